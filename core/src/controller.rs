@@ -1,0 +1,298 @@
+//! The configured controller: PFC law + observer + input limits.
+
+use crate::error::{ConfigError, InputError};
+use crate::horizon::automatic_horizon;
+use crate::law::PfcLaw;
+use crate::model::{ArxModel, StateSpace};
+use crate::observer::{Observer, ObserverKind};
+use crate::MAX_ORDER;
+
+/// Every parameter of the controller. [`PfcConfig::default`] is the paper's set-up.
+///
+/// The paper states neither its input limits nor its coincidence horizon. The defaults
+/// `u_min = -315`, `u_max = 315` and `coincidence_horizon = 8` are **inferred**: they are the
+/// values for which the closed loop on the paper's model reproduces its Table 1 (rise and
+/// settling times within 3 % for alpha 0.90..0.99; see `tests/table1.rs`). The observer pole
+/// 0.5 is this crate's choice; the paper does not give its observer gains, and in the
+/// linear simulation from rest the estimate is exact whatever the pole.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PfcConfig {
+    /// ARX denominator `a[1..=8]` (`A = 1 + a1 z^-1 + ...`).
+    pub a: [f64; MAX_ORDER],
+    /// ARX numerator `b[1..=8]` (`b[i]` multiplies `u(k-i)`).
+    pub b: [f64; MAX_ORDER],
+    /// Reference-trajectory pole, `0 < alpha <= 1`.
+    pub alpha: f64,
+    /// Coincidence horizon `n1` in samples; 0 chooses it automatically
+    /// (see [`crate::horizon`]).
+    pub coincidence_horizon: usize,
+    /// Which observer estimates the state.
+    pub observer: ObserverKind,
+    /// Every observer pole, `0 <= p < 1` (0 = deadbeat).
+    pub observer_pole: f64,
+    /// Lower input limit.
+    pub u_min: f64,
+    /// Upper input limit.
+    pub u_max: f64,
+    /// Sample period Ts in seconds (> 0). The law itself is discrete; this records the
+    /// period the model was identified at.
+    pub sample_period: f64,
+}
+
+impl PfcConfig {
+    /// Inferred default input limit magnitude (see the type's docs).
+    pub const DEFAULT_U_LIMIT: f64 = 315.0;
+    /// Inferred default coincidence horizon (see the type's docs).
+    pub const DEFAULT_COINCIDENCE_HORIZON: usize = 8;
+
+    /// The paper's set-up: its model, alpha = 0.9, reduced-order observer, inferred limits
+    /// and horizon, Ts = 0.01 s.
+    pub const fn paper() -> Self {
+        let mut a = [0.0; MAX_ORDER];
+        let mut b = [0.0; MAX_ORDER];
+        let mut i = 0;
+        while i < 3 {
+            a[i] = ArxModel::PAPER_A[i];
+            b[i] = ArxModel::PAPER_B[i];
+            i += 1;
+        }
+        PfcConfig {
+            a,
+            b,
+            alpha: 0.9,
+            coincidence_horizon: Self::DEFAULT_COINCIDENCE_HORIZON,
+            observer: ObserverKind::ReducedOrder,
+            observer_pole: 0.5,
+            u_min: -Self::DEFAULT_U_LIMIT,
+            u_max: Self::DEFAULT_U_LIMIT,
+            sample_period: 0.01,
+        }
+    }
+
+    /// Checks every parameter and returns the model they describe.
+    pub fn validate(&self) -> Result<ArxModel, ConfigError> {
+        check_alpha(self.alpha)?;
+        finite("observer_pole", self.observer_pole)?;
+        if !(0.0..1.0).contains(&self.observer_pole) {
+            return Err(ConfigError::OutOfRange {
+                parameter: "observer_pole",
+                value: self.observer_pole,
+                allowed: "0 <= observer_pole < 1",
+            });
+        }
+        check_limits(self.u_min, self.u_max)?;
+        finite("sample_period", self.sample_period)?;
+        if self.sample_period <= 0.0 {
+            return Err(ConfigError::OutOfRange {
+                parameter: "sample_period",
+                value: self.sample_period,
+                allowed: "sample_period > 0 s",
+            });
+        }
+        ArxModel::new(&self.a, &self.b)
+    }
+}
+
+impl Default for PfcConfig {
+    fn default() -> Self {
+        Self::paper()
+    }
+}
+
+fn finite(parameter: &'static str, value: f64) -> Result<(), ConfigError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(ConfigError::NotFinite { parameter })
+    }
+}
+
+fn check_alpha(alpha: f64) -> Result<(), ConfigError> {
+    finite("alpha", alpha)?;
+    if alpha > 0.0 && alpha <= 1.0 {
+        Ok(())
+    } else {
+        Err(ConfigError::OutOfRange {
+            parameter: "alpha",
+            value: alpha,
+            allowed: "0 < alpha <= 1",
+        })
+    }
+}
+
+fn check_limits(u_min: f64, u_max: f64) -> Result<(), ConfigError> {
+    finite("u_min", u_min)?;
+    finite("u_max", u_max)?;
+    if u_min < u_max {
+        Ok(())
+    } else {
+        Err(ConfigError::InputLimitsEmpty { u_min, u_max })
+    }
+}
+
+fn design_law(ss: &StateSpace, alpha: f64, n1: usize) -> Result<PfcLaw, ConfigError> {
+    if n1 == 0 {
+        automatic_horizon(ss, alpha)
+    } else {
+        PfcLaw::design(ss, alpha, n1)
+    }
+}
+
+/// The running state of a controller: everything that changes from one update to the next.
+/// Copy it out and back in to save and restore a controller (FMU state, rollback).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DynamicState {
+    /// The observer's internal state (`x^` or `eta`).
+    pub observer: [f64; MAX_ORDER],
+    /// The estimate `x^(k)` used by the last update (zero before the first).
+    pub x_hat: [f64; MAX_ORDER],
+    /// The last applied (clipped) input, 0 before the first update.
+    pub u: f64,
+}
+
+/// A configured PFC controller with observer. One [`PfcController::update`] per sample.
+///
+/// Configuration (the law's `P`, `H`, `alpha^n1` and the observer gains) happens once, in
+/// [`PfcController::new`]; an update allocates nothing and costs a few dozen multiply-adds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PfcController {
+    config: PfcConfig,
+    model: ArxModel,
+    ss: StateSpace,
+    law: PfcLaw,
+    observer: Observer,
+    state: DynamicState,
+}
+
+impl PfcController {
+    /// Validates `config` and designs the law and the observer.
+    pub fn new(config: &PfcConfig) -> Result<Self, ConfigError> {
+        let model = config.validate()?;
+        let ss = model.state_space();
+        let law = design_law(&ss, config.alpha, config.coincidence_horizon)?;
+        let observer = Observer::design(&ss, config.observer, config.observer_pole)?;
+        Ok(PfcController {
+            config: *config,
+            model,
+            ss,
+            law,
+            observer,
+            state: DynamicState {
+                observer: [0.0; MAX_ORDER],
+                x_hat: [0.0; MAX_ORDER],
+                u: 0.0,
+            },
+        })
+    }
+
+    /// One control update at sample `k`: takes the setpoint `r(k)` and the measured
+    /// position `y(k)` (mm), returns the applied input `u(k)`, clipped to the limits, and
+    /// advances the observer with that applied input.
+    ///
+    /// Non-finite inputs are refused and leave the controller unchanged.
+    #[inline]
+    pub fn update(&mut self, setpoint: f64, position: f64) -> Result<f64, InputError> {
+        if !setpoint.is_finite() {
+            return Err(InputError::SetpointNotFinite);
+        }
+        if !position.is_finite() {
+            return Err(InputError::PositionNotFinite);
+        }
+        let x_hat = self.observer.estimate(position);
+        let unconstrained = self.law.control(setpoint, position, &x_hat);
+        // NaN can only come from overflowing parameters; hold the last input then.
+        let u = if unconstrained.is_nan() {
+            self.state.u
+        } else {
+            unconstrained.clamp(self.config.u_min, self.config.u_max)
+        };
+        let next = self.observer.next_internal_state(position, u);
+        self.observer.set_internal_state(&next);
+        self.state.x_hat = x_hat;
+        self.state.u = u;
+        Ok(u)
+    }
+
+    /// Returns to the state just after [`PfcController::new`]: estimate zero, u = 0.
+    pub fn reset(&mut self) {
+        self.restore(&DynamicState {
+            observer: [0.0; MAX_ORDER],
+            x_hat: [0.0; MAX_ORDER],
+            u: 0.0,
+        });
+    }
+
+    /// Changes the reference pole online. With an automatic horizon the search runs again.
+    /// On error nothing changes.
+    pub fn set_alpha(&mut self, alpha: f64) -> Result<(), ConfigError> {
+        check_alpha(alpha)?;
+        self.law = design_law(&self.ss, alpha, self.config.coincidence_horizon)?;
+        self.config.alpha = alpha;
+        Ok(())
+    }
+
+    /// Changes the input limits online. On error nothing changes.
+    pub fn set_input_limits(&mut self, u_min: f64, u_max: f64) -> Result<(), ConfigError> {
+        check_limits(u_min, u_max)?;
+        self.config.u_min = u_min;
+        self.config.u_max = u_max;
+        Ok(())
+    }
+
+    /// The configuration in force (alpha and limits as last set).
+    pub fn config(&self) -> &PfcConfig {
+        &self.config
+    }
+
+    /// The validated model.
+    pub fn model(&self) -> &ArxModel {
+        &self.model
+    }
+
+    /// The designed law.
+    pub fn law(&self) -> &PfcLaw {
+        &self.law
+    }
+
+    /// The designed observer.
+    pub fn observer(&self) -> &Observer {
+        &self.observer
+    }
+
+    /// The coincidence horizon in force (the automatic choice when configured with 0).
+    pub fn coincidence_horizon(&self) -> usize {
+        self.law.coincidence_horizon()
+    }
+
+    /// The state estimate `x^(k)` used by the last update (zero past the order).
+    pub fn state_estimate(&self) -> &[f64; MAX_ORDER] {
+        &self.state.x_hat
+    }
+
+    /// The position estimate `y^(k) = C x^(k)` of the last update, mm. For the reduced-order
+    /// observer this is the measurement itself.
+    pub fn position_estimate(&self) -> f64 {
+        self.state.x_hat[0]
+    }
+
+    /// The last applied input.
+    pub fn last_input(&self) -> f64 {
+        self.state.u
+    }
+
+    /// A copy of the running state.
+    pub fn dynamic_state(&self) -> DynamicState {
+        DynamicState {
+            observer: *self.observer.internal_state(),
+            ..self.state
+        }
+    }
+
+    /// Restores a running state taken with [`PfcController::dynamic_state`] (from a
+    /// controller of the same configuration).
+    pub fn restore(&mut self, state: &DynamicState) {
+        self.observer.set_internal_state(&state.observer);
+        self.state = *state;
+        self.state.observer = *self.observer.internal_state();
+    }
+}

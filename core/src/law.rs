@@ -1,0 +1,115 @@
+//! The PFC law with one coincidence point (paper eq. 9-15).
+//!
+//! With the input held constant over the horizon, the `n1`-step prediction is
+//! `y(k+n1) = P x(k) + H u(k)` with `P = C A^n1` and `H = sum_{i<n1} C A^i B`. The reference
+//! trajectory is `w(k+n1) = r - (r - y(k)) alpha^n1`. Forcing the prediction onto it gives
+//!
+//! ```text
+//! u(k) = [ r - (r - y(k)) alpha^n1 - P x^(k) ] / H
+//! ```
+//!
+//! `P`, `1/H` and `alpha^n1` are computed once here; one update is `n + 3` multiply-adds.
+
+use crate::error::ConfigError;
+use crate::model::{Mat, StateSpace, Vector};
+use crate::MAX_ORDER;
+
+/// Longest explicit coincidence horizon accepted (samples).
+pub const MAX_COINCIDENCE_HORIZON: usize = 1000;
+
+/// The precomputed PFC law for one model, `alpha` and `n1`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PfcLaw {
+    p: [f64; MAX_ORDER],
+    h: f64,
+    inv_h: f64,
+    alpha: f64,
+    alpha_pow: f64,
+    n1: usize,
+    order: usize,
+}
+
+impl PfcLaw {
+    /// Designs the law for `ss`, reference pole `alpha` (checked by the caller) and
+    /// coincidence horizon `n1 >= 1`.
+    pub fn design(ss: &StateSpace, alpha: f64, n1: usize) -> Result<Self, ConfigError> {
+        if !(1..=MAX_COINCIDENCE_HORIZON).contains(&n1) {
+            return Err(ConfigError::OutOfRange {
+                parameter: "coincidence_horizon",
+                value: n1 as f64,
+                allowed: "0 (automatic) or 1 <= n1 <= 1000",
+            });
+        }
+        // row = C A^i, accumulated for i = 0 .. n1-1; afterwards row = C A^n1 = P.
+        let mut row = ss.c().transpose();
+        let mut h = 0.0;
+        let mut h_scale = 0.0;
+        for _ in 0..n1 {
+            let term = (row * ss.b)[0];
+            h += term;
+            h_scale += term.abs();
+            row *= ss.a;
+        }
+        if !h.is_finite() || !row.iter().all(|v| v.is_finite()) {
+            return Err(ConfigError::OutOfRange {
+                parameter: "coincidence_horizon",
+                value: n1 as f64,
+                allowed: "an n1 whose prediction stays finite for this model",
+            });
+        }
+        if h == 0.0 || h.abs() <= 1e-12 * h_scale {
+            return Err(ConfigError::ZeroPredictionGain {
+                coincidence_horizon: n1,
+            });
+        }
+        let mut p = [0.0; MAX_ORDER];
+        p.copy_from_slice(row.as_slice());
+        Ok(PfcLaw {
+            p,
+            h,
+            inv_h: 1.0 / h,
+            alpha,
+            alpha_pow: alpha.powi(n1 as i32),
+            n1,
+            order: ss.order,
+        })
+    }
+
+    /// The unconstrained control for setpoint `r`, measured position `y` and estimate `x_hat`.
+    #[inline]
+    pub fn control(&self, r: f64, y: f64, x_hat: &[f64; MAX_ORDER]) -> f64 {
+        let mut px = 0.0;
+        for (p, x) in self.p.iter().zip(x_hat).take(self.order) {
+            px += p * x;
+        }
+        (r - (r - y) * self.alpha_pow - px) * self.inv_h
+    }
+
+    /// The coincidence horizon `n1` in force.
+    pub fn coincidence_horizon(&self) -> usize {
+        self.n1
+    }
+
+    /// The reference-trajectory pole.
+    pub fn alpha(&self) -> f64 {
+        self.alpha
+    }
+
+    /// `P = C A^n1` (zero past the order).
+    pub fn p(&self) -> &[f64; MAX_ORDER] {
+        &self.p
+    }
+
+    /// `H = sum_{i<n1} C A^i B`.
+    pub fn h(&self) -> f64 {
+        self.h
+    }
+
+    /// The state matrix of the nominal unconstrained closed loop with exact state,
+    /// `A - B (P - alpha^n1 C) / H`.
+    pub fn closed_loop_matrix(&self, ss: &StateSpace) -> Mat {
+        let mut k = Vector::from_column_slice(&self.p);
+        k[0] -= self.alpha_pow;
+        ss.a - ss.b * (k * self.inv_h).transpose()
+    }
+}

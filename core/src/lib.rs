@@ -1,0 +1,39 @@
+//! Predictive Functional Control (PFC) with a full- or reduced-order state observer, for a
+//! plant given as an ARX model of order 1 to 8.
+//!
+//! This crate is the control law of PneumaticPFC, free of any FMI or C type: the FMU, the
+//! C API and the tools are layers over it. It is `no_std` (disable the default `std`
+//! feature) and never allocates.
+//!
+//! ```
+//! use pfc_core::{PfcConfig, PfcController};
+//! let mut pfc = PfcController::new(&PfcConfig::paper()).unwrap();
+//! let u = pfc.update(100.0, 0.0).unwrap(); // setpoint 100 mm, measured 0 mm
+//! assert_eq!(u, 315.0); // the step saturates the input at its (inferred) limit
+//! ```
+//!
+//! Modules, in the order the law is built: [`model`] (ARX -> state space), [`law`] (PFC),
+//! [`horizon`] (automatic coincidence horizon), [`placement`] and [`observer`],
+//! [`controller`] (all of it together), [`metrics`] and [`sim`] (step metrics and a plain ARX
+//! plant for closed-loop runs).
+#![cfg_attr(not(feature = "std"), no_std)]
+#![deny(missing_docs, unsafe_code)]
+
+pub mod controller;
+pub mod error;
+pub mod horizon;
+pub mod law;
+pub mod metrics;
+pub mod model;
+pub mod observer;
+pub mod placement;
+pub mod sim;
+
+/// Largest supported ARX model order.
+pub const MAX_ORDER: usize = 8;
+
+pub use controller::{DynamicState, PfcConfig, PfcController};
+pub use error::{ConfigError, InputError};
+pub use metrics::StepMetrics;
+pub use model::ArxModel;
+pub use observer::ObserverKind;

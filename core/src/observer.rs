@@ -1,0 +1,180 @@
+//! State observers for the canonical ARX realisation: the full-order prediction observer
+//! (paper eq. 18) and the reduced-order observer.
+//!
+//! Both are stored as one linear recursion `z(k+1) = M z(k) + g_y y(k) + g_u u(k)` over plain
+//! arrays, so one update costs `d^2 + 2d` multiply-adds for an observer of dimension `d`.
+//!
+//! **Reduced-order observer.** The paper's printed eq. 28 drops the term that carries
+//! `y(k+1)` and does not estimate the state. This module implements the standard form
+//! (Ogata), written with `eta = xb^ - K y` so that no future measurement is needed:
+//!
+//! ```text
+//! F = Abb - K Aab
+//! eta(k+1) = F eta(k) + (F K + Aba - K Aaa) y(k) + (Bb - K Ba) u(k)
+//! xb^(k)   = eta(k) + K y(k),      x^(k) = [y(k); xb^(k)]
+//! ```
+//!
+//! so the reduced-order estimate uses the current measurement, while the full-order
+//! estimate `x^(k)` is predicted from measurements up to `k - 1`.
+
+use crate::error::ConfigError;
+use crate::model::{Mat, StateSpace, Vector};
+use crate::placement::place_observer_poles;
+use crate::MAX_ORDER;
+
+/// Which observer estimates the state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ObserverKind {
+    /// Full-order prediction observer `x^(k+1) = A x^ + B u + L (y - C x^)` (paper eq. 18).
+    FullOrder,
+    /// Reduced-order observer of the `n - 1` unmeasured states (corrected paper eq. 28).
+    #[default]
+    ReducedOrder,
+}
+
+/// A designed observer with its running state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Observer {
+    kind: ObserverKind,
+    /// Model order `n`.
+    order: usize,
+    /// Observer dimension `d` (`n` or `n - 1`).
+    dim: usize,
+    /// Recursion matrix `M` (row-major, `d x d` block used).
+    m: [[f64; MAX_ORDER]; MAX_ORDER],
+    /// Measurement input vector `g_y`.
+    g_y: [f64; MAX_ORDER],
+    /// Control input vector `g_u`.
+    g_u: [f64; MAX_ORDER],
+    /// Reduced order only: `K`, so that `xb^ = eta + K y`.
+    k: [f64; MAX_ORDER],
+    /// Observer gain as designed (`L` or `K`), kept for inspection.
+    gain: [f64; MAX_ORDER],
+    /// The running state `z` (`x^` or `eta`).
+    z: [f64; MAX_ORDER],
+}
+
+impl Observer {
+    /// Designs the observer of `kind` for `ss` with every pole at `pole` (0 <= pole < 1,
+    /// checked by the caller). The running state starts at zero: the plant at rest.
+    pub fn design(ss: &StateSpace, kind: ObserverKind, pole: f64) -> Result<Self, ConfigError> {
+        let n = ss.order;
+        let mut obs = Observer {
+            kind,
+            order: n,
+            dim: 0,
+            m: [[0.0; MAX_ORDER]; MAX_ORDER],
+            g_y: [0.0; MAX_ORDER],
+            g_u: [0.0; MAX_ORDER],
+            k: [0.0; MAX_ORDER],
+            gain: [0.0; MAX_ORDER],
+            z: [0.0; MAX_ORDER],
+        };
+        match kind {
+            ObserverKind::FullOrder => {
+                let l = place_observer_poles(&ss.a, &ss.c(), n, pole)?;
+                let m = ss.a - l * ss.c().transpose();
+                obs.dim = n;
+                obs.fill(&m, &l, &ss.b);
+                obs.gain = to_array(&l);
+            }
+            ObserverKind::ReducedOrder => {
+                let d = n - 1;
+                // Partition x = [xa; xb] with xa = y.
+                let aaa = ss.a[(0, 0)];
+                let aab = Vector::from_fn(|j, _| if j < d { ss.a[(0, j + 1)] } else { 0.0 });
+                let aba = Vector::from_fn(|i, _| if i < d { ss.a[(i + 1, 0)] } else { 0.0 });
+                let abb = Mat::from_fn(|i, j| {
+                    if i < d && j < d {
+                        ss.a[(i + 1, j + 1)]
+                    } else {
+                        0.0
+                    }
+                });
+                let ba = ss.b[0];
+                let bb = Vector::from_fn(|i, _| if i < d { ss.b[i + 1] } else { 0.0 });
+
+                let k = place_observer_poles(&abb, &aab, d, pole)?;
+                let f = abb - k * aab.transpose();
+                let g_y = f * k + aba - k * aaa;
+                let g_u = bb - k * ba;
+                obs.dim = d;
+                obs.fill(&f, &g_y, &g_u);
+                obs.k = to_array(&k);
+                obs.gain = obs.k;
+            }
+        }
+        Ok(obs)
+    }
+
+    fn fill(&mut self, m: &Mat, g_y: &Vector, g_u: &Vector) {
+        for i in 0..self.dim {
+            for j in 0..self.dim {
+                self.m[i][j] = m[(i, j)];
+            }
+        }
+        self.g_y = to_array(g_y);
+        self.g_u = to_array(g_u);
+    }
+
+    /// The kind of this observer.
+    pub fn kind(&self) -> ObserverKind {
+        self.kind
+    }
+
+    /// The designed gain: `L` (n entries) for the full-order observer, `K` (n - 1 entries)
+    /// for the reduced-order one; zero past them.
+    pub fn gain(&self) -> &[f64; MAX_ORDER] {
+        &self.gain
+    }
+
+    /// The state estimate `x^(k)` given the measurement `y(k)` (entries past the order are 0).
+    #[inline]
+    pub fn estimate(&self, y: f64) -> [f64; MAX_ORDER] {
+        let mut x = [0.0; MAX_ORDER];
+        match self.kind {
+            ObserverKind::FullOrder => x[..self.order].copy_from_slice(&self.z[..self.order]),
+            ObserverKind::ReducedOrder => {
+                x[0] = y;
+                for i in 0..self.dim {
+                    x[i + 1] = self.z[i] + self.k[i] * y;
+                }
+            }
+        }
+        x
+    }
+
+    /// The observer state after one sample with measurement `y(k)` and applied input `u(k)`.
+    /// Does not change `self`; see [`Observer::set_internal_state`].
+    #[inline]
+    pub fn next_internal_state(&self, y: f64, u: f64) -> [f64; MAX_ORDER] {
+        let mut next = [0.0; MAX_ORDER];
+        for (i, out) in next.iter_mut().enumerate().take(self.dim) {
+            let row = &self.m[i];
+            let mut acc = self.g_y[i] * y + self.g_u[i] * u;
+            for j in 0..self.dim {
+                acc += row[j] * self.z[j];
+            }
+            *out = acc;
+        }
+        next
+    }
+
+    /// The running state `z`: `x^` (full order) or `eta` (reduced order); zero past the
+    /// observer's dimension.
+    pub fn internal_state(&self) -> &[f64; MAX_ORDER] {
+        &self.z
+    }
+
+    /// Replaces the running state (entries past the observer's dimension are ignored).
+    pub fn set_internal_state(&mut self, z: &[f64; MAX_ORDER]) {
+        self.z = [0.0; MAX_ORDER];
+        self.z[..self.dim].copy_from_slice(&z[..self.dim]);
+    }
+}
+
+fn to_array(v: &Vector) -> [f64; MAX_ORDER] {
+    let mut out = [0.0; MAX_ORDER];
+    out.copy_from_slice(v.as_slice());
+    out
+}
