@@ -48,7 +48,7 @@ pub fn automatic_horizon(ss: &StateSpace, alpha: f64) -> Result<PfcLaw, ConfigEr
             continue;
         };
         let distance = (dominant - alpha).abs();
-        if best.as_ref().is_none_or(|(d, _)| distance < *d) {
+        if best.as_ref().map_or(true, |(d, _)| distance < *d) {
             best = Some((distance, law));
         }
     }
@@ -65,7 +65,8 @@ pub fn admissible_dominant_pole(ss: &StateSpace, law: &PfcLaw) -> Option<f64> {
     let poles = schur.complex_eigenvalues();
     let mut dominant: f64 = 0.0;
     for pole in poles.iter() {
-        let modulus = pole.norm();
+        // `Complex::norm` needs `std`; `ComplexField::modulus` is the same `hypot(re, im)`.
+        let modulus = nalgebra::ComplexField::modulus(*pole);
         if !modulus.is_finite() || modulus > 1.0 + 1e-9 {
             return None;
         }

@@ -69,7 +69,8 @@ impl PfcLaw {
             h,
             inv_h: 1.0 / h,
             alpha,
-            alpha_pow: alpha.powi(n1 as i32),
+            // Through `ComplexField` so that it also builds without `std` (same result with `std`).
+            alpha_pow: <f64 as nalgebra::ComplexField>::powi(alpha, n1 as i32),
             n1,
             order: ss.order,
         })

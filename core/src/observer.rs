@@ -152,8 +152,8 @@ impl Observer {
         for (i, out) in next.iter_mut().enumerate().take(self.dim) {
             let row = &self.m[i];
             let mut acc = self.g_y[i] * y + self.g_u[i] * u;
-            for j in 0..self.dim {
-                acc += row[j] * self.z[j];
+            for (m, z) in row.iter().zip(&self.z).take(self.dim) {
+                acc += m * z;
             }
             *out = acc;
         }

@@ -63,7 +63,9 @@ pub fn place_observer_poles(
     let closed = a - gain * c.transpose();
     let residual = pole_polynomial(&closed, m, pole).amax();
     let size = closed.amax() + pole.abs() + 1.0;
-    if !gain.iter().all(|g| g.is_finite()) || residual > PLACEMENT_TOLERANCE * size.powi(m as i32) {
+    // `powi` through `ComplexField` so that it also builds without `std`.
+    let bound = PLACEMENT_TOLERANCE * <f64 as nalgebra::ComplexField>::powi(size, m as i32);
+    if !gain.iter().all(|g| g.is_finite()) || residual > bound {
         return Err(ConfigError::IllConditionedPlacement);
     }
     Ok(gain)

@@ -4,8 +4,11 @@
 use pfc_core::sim::{run_closed_loop, ArxPlant};
 use pfc_core::{ObserverKind, PfcConfig, PfcController, StepMetrics};
 
+/// Rise and settling time `(Tr, Ts)` in seconds.
+pub type Times = (f64, f64);
+
 /// Table 1 of the paper: alpha, then (Tr, Ts) for the reduced- and the full-order observer.
-pub const TABLE1: [(f64, (f64, f64), (f64, f64)); 6] = [
+pub const TABLE1: [(f64, Times, Times); 6] = [
     (0.90, (0.5665, 0.8166), (0.5665, 0.8163)),
     (0.95, (0.6379, 1.0493), (0.6379, 1.0485)),
     (0.96, (0.6953, 1.1874), (0.6949, 1.1863)),
