@@ -72,21 +72,21 @@ impl PfcConfig {
     /// Checks every parameter and returns the model they describe.
     pub fn validate(&self) -> Result<ArxModel, ConfigError> {
         check_alpha(self.alpha)?;
-        finite("observer_pole", self.observer_pole)?;
+        finite("observer_pole", self.observer_pole, OBSERVER_POLE_RANGE)?;
         if !(0.0..1.0).contains(&self.observer_pole) {
             return Err(ConfigError::OutOfRange {
                 parameter: "observer_pole",
                 value: self.observer_pole,
-                allowed: "0 <= observer_pole < 1",
+                allowed: OBSERVER_POLE_RANGE,
             });
         }
         check_limits(self.u_min, self.u_max)?;
-        finite("sample_period", self.sample_period)?;
+        finite("sample_period", self.sample_period, SAMPLE_PERIOD_RANGE)?;
         if self.sample_period <= 0.0 {
             return Err(ConfigError::OutOfRange {
                 parameter: "sample_period",
                 value: self.sample_period,
-                allowed: "sample_period > 0 s",
+                allowed: SAMPLE_PERIOD_RANGE,
             });
         }
         ArxModel::new(&self.a, &self.b)
@@ -99,30 +99,36 @@ impl Default for PfcConfig {
     }
 }
 
-fn finite(parameter: &'static str, value: f64) -> Result<(), ConfigError> {
+/// Allowed ranges, as the error messages state them.
+const ALPHA_RANGE: &str = "0 < alpha <= 1";
+const OBSERVER_POLE_RANGE: &str = "0 <= observer_pole < 1";
+const SAMPLE_PERIOD_RANGE: &str = "sample_period > 0 s";
+const INPUT_LIMITS_RANGE: &str = "finite u_min < u_max";
+
+fn finite(parameter: &'static str, value: f64, allowed: &'static str) -> Result<(), ConfigError> {
     if value.is_finite() {
         Ok(())
     } else {
-        Err(ConfigError::NotFinite { parameter })
+        Err(ConfigError::NotFinite { parameter, allowed })
     }
 }
 
 fn check_alpha(alpha: f64) -> Result<(), ConfigError> {
-    finite("alpha", alpha)?;
+    finite("alpha", alpha, ALPHA_RANGE)?;
     if alpha > 0.0 && alpha <= 1.0 {
         Ok(())
     } else {
         Err(ConfigError::OutOfRange {
             parameter: "alpha",
             value: alpha,
-            allowed: "0 < alpha <= 1",
+            allowed: ALPHA_RANGE,
         })
     }
 }
 
 fn check_limits(u_min: f64, u_max: f64) -> Result<(), ConfigError> {
-    finite("u_min", u_min)?;
-    finite("u_max", u_max)?;
+    finite("u_min", u_min, INPUT_LIMITS_RANGE)?;
+    finite("u_max", u_max, INPUT_LIMITS_RANGE)?;
     if u_min < u_max {
         Ok(())
     } else {

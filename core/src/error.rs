@@ -13,6 +13,8 @@ pub enum ConfigError {
     NotFinite {
         /// The parameter's name, as in the FMU's variable list (`a[2]`, `alpha`, ...).
         parameter: &'static str,
+        /// The allowed range, written for people (`0 < alpha <= 1`).
+        allowed: &'static str,
     },
     /// A parameter lies outside its allowed range.
     OutOfRange {
@@ -56,9 +58,10 @@ pub enum ConfigError {
 impl fmt::Display for ConfigError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
-            ConfigError::NotFinite { parameter } => {
-                write!(f, "parameter {parameter} must be a finite number")
-            }
+            ConfigError::NotFinite { parameter, allowed } => write!(
+                f,
+                "parameter {parameter} is not a finite number: allowed is {allowed}"
+            ),
             ConfigError::OutOfRange {
                 parameter,
                 value,
@@ -89,7 +92,8 @@ impl fmt::Display for ConfigError {
             ),
             ConfigError::Unobservable => write!(
                 f,
-                "model (a[i], b[i]) is not observable: the observer cannot be designed"
+                "model (a[i], b[i]) is not observable: allowed is an observable model \
+                 (the observer cannot be designed)"
             ),
             ConfigError::IllConditionedPlacement => write!(
                 f,

@@ -59,6 +59,7 @@ impl ArxModel {
                 if !c.is_finite() {
                     return Err(ConfigError::NotFinite {
                         parameter: names.get(i).copied().unwrap_or("ARX coefficient"),
+                        allowed: "a finite number (0 for an unused coefficient)",
                     });
                 }
                 if c != 0.0 {
