@@ -1,1 +1,39 @@
-fn main() {}
+//! Cost of one `PfcController::update` on the paper's third-order model, for each observer.
+//!
+//! Run with `cargo bench -p pneumatic-pfc-core --bench update`. Each iteration feeds a
+//! different measured position (a sawtooth over 0..100 mm) through `black_box`, so the
+//! update cannot be constant-folded or hoisted out of the loop.
+
+use std::hint::black_box;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use pfc_core::{ObserverKind, PfcConfig, PfcController};
+
+fn update(c: &mut Criterion) {
+    let mut group = c.benchmark_group("update");
+    for (name, observer) in [
+        ("reduced", ObserverKind::ReducedOrder),
+        ("full", ObserverKind::FullOrder),
+    ] {
+        let mut pfc = PfcController::new(&PfcConfig {
+            observer,
+            ..PfcConfig::paper()
+        })
+        .expect("the paper's configuration is valid");
+        assert_eq!(pfc.model().order(), 3);
+        let mut position = 0.0f64;
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                position += 0.37;
+                if position >= 100.0 {
+                    position -= 100.0;
+                }
+                pfc.update(black_box(100.0), black_box(position))
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, update);
+criterion_main!(benches);

@@ -1,0 +1,143 @@
+//! A control update never allocates.
+//!
+//! This file installs a counting global allocator, so it holds a single test. The allocator
+//! counts `alloc`, `alloc_zeroed` and `realloc` calls only while a counting window is open,
+//! and only on the thread that opened it, so the test harness's own allocations (other
+//! threads, output capture, result reporting) cannot interfere. Nothing inside the window
+//! formats or asserts: results are gathered into plain values and checked after it closes.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::hint::black_box;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use pfc_core::sim::ArxPlant;
+use pfc_core::{ObserverKind, PfcConfig, PfcController};
+
+/// `System`, counting allocations made inside a window (see the file's docs).
+struct CountingAllocator;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    // Const-initialised and without destructor: reading it never allocates.
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
+
+fn count() {
+    if COUNTING.with(Cell::get) {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+    }
+}
+
+// SAFETY: every call is forwarded unchanged to `System`; counting touches only an atomic
+// and a const thread-local cell, neither of which allocates.
+unsafe impl GlobalAlloc for CountingAllocator {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        count();
+        // SAFETY: same contract as the caller's.
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        count();
+        // SAFETY: same contract as the caller's.
+        unsafe { System.alloc_zeroed(layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        count();
+        // SAFETY: same contract as the caller's.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: same contract as the caller's.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: CountingAllocator = CountingAllocator;
+
+/// Runs `f` inside a counting window and returns its result with the number of
+/// allocations it made on this thread.
+fn allocations_during<T>(f: impl FnOnce() -> T) -> (T, usize) {
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    COUNTING.with(|c| c.set(true));
+    let result = f();
+    COUNTING.with(|c| c.set(false));
+    (result, ALLOCATIONS.load(Ordering::SeqCst) - before)
+}
+
+#[test]
+fn updates_do_not_allocate() {
+    const UPDATES: usize = 10_000;
+
+    // The counter itself works: a heap allocation inside a window is seen.
+    let (_, seen) = allocations_during(|| black_box(Box::new(black_box(1.0f64))));
+    assert_eq!(seen, 1, "the counting allocator missed a Box allocation");
+
+    // Configuration may allocate nothing either, but it is not what is checked: build first.
+    let mut controllers: Vec<PfcController> = [ObserverKind::ReducedOrder, ObserverKind::FullOrder]
+        .into_iter()
+        .flat_map(|observer| {
+            [8, 0].map(|coincidence_horizon| {
+                PfcController::new(&PfcConfig {
+                    observer,
+                    coincidence_horizon,
+                    ..PfcConfig::paper()
+                })
+                .expect("valid configuration")
+            })
+        })
+        .collect();
+
+    for pfc in &mut controllers {
+        let mut plant = ArxPlant::new(&pfc.config().a, &pfc.config().b);
+        let ((sum, failures), allocations) = allocations_during(|| {
+            // Setpoint steps between 100 and 20 mm every 5 s, so the position varies and the
+            // input moves in and out of saturation.
+            let (mut sum, mut failures) = (0.0f64, 0usize);
+            for k in 0..UPDATES {
+                let setpoint = if (k / 500) % 2 == 0 { 100.0 } else { 20.0 };
+                match pfc.update(black_box(setpoint), black_box(plant.output())) {
+                    Ok(u) => {
+                        sum += u;
+                        plant.advance(u);
+                    }
+                    Err(_) => failures += 1,
+                }
+            }
+            (black_box(sum), failures)
+        });
+        let config = *pfc.config();
+        assert_eq!(failures, 0, "{:?}: updates were refused", config.observer);
+        assert!(sum.is_finite(), "{:?}: input sum {sum}", config.observer);
+        assert_eq!(
+            allocations, 0,
+            "{:?}, coincidence_horizon {}: {UPDATES} updates allocated {allocations} times",
+            config.observer, config.coincidence_horizon
+        );
+
+        // Refused updates and the online operations an FMU performs between updates.
+        let (results, allocations) = allocations_during(|| {
+            let refused =
+                pfc.update(f64::NAN, 0.0).is_err() && pfc.update(0.0, f64::INFINITY).is_err();
+            let saved = pfc.dynamic_state();
+            let alpha = pfc.set_alpha(black_box(0.95)).is_ok();
+            let limits = pfc
+                .set_input_limits(black_box(-200.0), black_box(200.0))
+                .is_ok();
+            pfc.restore(&saved);
+            pfc.reset();
+            (refused, alpha, limits)
+        });
+        assert_eq!(results, (true, true, true), "{:?}", config.observer);
+        assert_eq!(
+            allocations, 0,
+            "{:?}, coincidence_horizon {}: online changes allocated {allocations} times",
+            config.observer, config.coincidence_horizon
+        );
+    }
+}
