@@ -1,1 +1,12 @@
+//! PneumaticPFC: the Predictive Functional Control position controller of the
+//! Intelligent Pneumatic Actuator as an FMI 2.0 Co-Simulation FMU.
+//!
+//! The control law is in the `pneumatic-pfc-core` crate (re-exported as [`core`]), which has
+//! no FMI type in it. This crate adds the FMI layer ([`fmi2`]) and keeps every raw-pointer
+//! operation in one module ([`ffi`]).
+#![deny(missing_docs, unsafe_op_in_unsafe_fn)]
 
+pub use pfc_core as core;
+
+pub mod ffi;
+pub mod fmi2;

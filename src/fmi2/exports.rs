@@ -1,0 +1,537 @@
+//! The `extern "C"` FMI 2.0 common and co-simulation functions.
+//!
+//! Each export converts its C arguments with [`crate::ffi`] (NULL pointers become
+//! fmi2Error) and delegates to [`Instance`] inside the panic boundary. The prototypes are
+//! checked against the official headers' function types at the end of this file.
+#![allow(unsafe_code)]
+#![allow(clippy::missing_safety_doc, clippy::not_unsafe_ptr_arg_deref)]
+
+use super::instance::{Instance, Snapshot, Value};
+use super::serialize;
+use super::state::Call;
+use super::variables::{Kind, GUID};
+use super::Status;
+use crate::ffi;
+use fmi::fmi2::binding::*;
+use std::ffi::c_char;
+
+/// Refuses a call whose pointer argument is NULL.
+fn null_argument(instance: &Instance, call: Call, what: &str) -> Status {
+    instance.refuse(call, format_args!("argument {what} is NULL"))
+}
+
+/// `fmi2GetTypesPlatform`: "default".
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+/// `fmi2GetVersion`: "2.0".
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// `fmi2Instantiate`: NULL for a missing logger, an empty name, a model-exchange request or
+/// a GUID that is not this FMU's.
+#[no_mangle]
+pub extern "C" fn fmi2Instantiate(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    _fmu_resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    ffi::guard(std::ptr::null_mut(), || {
+        let Some(logger) = ffi::logger_from(functions) else {
+            return std::ptr::null_mut();
+        };
+        let name = ffi::c_str(instance_name).unwrap_or("");
+        let instance = Instance::new(name, logger, logging_on != 0);
+        let problem = if name.is_empty() {
+            Some("instanceName must be a non-empty string".to_string())
+        } else if fmu_type != fmi2Type_fmi2CoSimulation {
+            Some("this FMU supports Co-Simulation only".to_string())
+        } else if ffi::c_str(fmu_guid) != Some(GUID) {
+            Some(format!("fmuGUID {:?} does not match this FMU's {GUID}", ffi::c_str(fmu_guid)))
+        } else {
+            None
+        };
+        match problem {
+            Some(msg) => {
+                instance.log_error(format_args!("fmi2Instantiate refused: {msg}"));
+                std::ptr::null_mut()
+            }
+            None => ffi::into_component(instance),
+        }
+    })
+}
+
+/// `fmi2FreeInstance`: frees the instance and the FMU states it still owns; NULL is a no-op.
+#[no_mangle]
+pub extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    ffi::guard((), || ffi::free_component(c))
+}
+
+/// `fmi2SetDebugLogging`.
+#[no_mangle]
+pub extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n_categories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    ffi::with_instance(c, "fmi2SetDebugLogging", |inst| {
+        let Some(ptrs) = ffi::slice(categories, n_categories) else {
+            return null_argument(inst, Call::SetDebugLogging, "categories");
+        };
+        let names: Option<Vec<&str>> = ptrs.iter().map(|&p| ffi::c_str(p)).collect();
+        match names {
+            Some(names) => inst.set_debug_logging(logging_on != 0, &names),
+            None => null_argument(inst, Call::SetDebugLogging, "categories[i]"),
+        }
+    })
+}
+
+/// `fmi2SetupExperiment`: tolerance and stop time are accepted and not needed.
+#[no_mangle]
+pub extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start_time: fmi2Real,
+    _stop_time_defined: fmi2Boolean,
+    _stop_time: fmi2Real,
+) -> fmi2Status {
+    ffi::with_instance(c, "fmi2SetupExperiment", |inst| inst.setup_experiment(start_time))
+}
+
+/// `fmi2EnterInitializationMode`.
+#[no_mangle]
+pub extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    ffi::with_instance(c, "fmi2EnterInitializationMode", Instance::enter_initialization_mode)
+}
+
+/// `fmi2ExitInitializationMode`: designs the controller; refuses an invalid configuration.
+#[no_mangle]
+pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    ffi::with_instance(c, "fmi2ExitInitializationMode", Instance::exit_initialization_mode)
+}
+
+/// `fmi2Terminate`.
+#[no_mangle]
+pub extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    ffi::with_instance(c, "fmi2Terminate", Instance::terminate)
+}
+
+/// `fmi2Reset`: back to the freshly instantiated state.
+#[no_mangle]
+pub extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    ffi::with_instance(c, "fmi2Reset", Instance::reset)
+}
+
+fn real_of(v: Value) -> Option<fmi2Real> {
+    match v {
+        Value::Real(x) => Some(x),
+        _ => None,
+    }
+}
+
+fn integer_of(v: Value) -> Option<fmi2Integer> {
+    match v {
+        Value::Integer(x) => Some(x),
+        _ => None,
+    }
+}
+
+fn boolean_of(v: Value) -> Option<fmi2Boolean> {
+    match v {
+        Value::Boolean(x) => Some(fmi2Boolean::from(x)),
+        _ => None,
+    }
+}
+
+fn no_string(_: Value) -> Option<fmi2String> {
+    None
+}
+
+fn is_real(k: Kind) -> bool {
+    k == Kind::Real
+}
+
+fn is_boolean(k: Kind) -> bool {
+    k == Kind::Boolean
+}
+
+fn is_string(k: Kind) -> bool {
+    k == Kind::String
+}
+
+/// Shared body of the fmi2Get* exports.
+fn get<T>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    accepts: fn(Kind) -> bool,
+    convert: fn(Value) -> Option<T>,
+) -> fmi2Status {
+    ffi::with_instance(c, "fmi2Get", |inst| {
+        match (ffi::slice(vr, nvr), ffi::slice_mut(value, nvr)) {
+            (Some(vrs), Some(out)) => inst.get(vrs, out, accepts, convert),
+            _ => null_argument(inst, Call::GetVariables, "vr or value"),
+        }
+    })
+}
+
+/// Shared body of the fmi2Set* exports.
+fn set<T: Copy>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    accepts: fn(Kind) -> bool,
+    wrap: fn(T) -> Value,
+) -> fmi2Status {
+    ffi::with_instance(c, "fmi2Set", |inst| match (ffi::slice(vr, nvr), ffi::slice(value, nvr)) {
+        (Some(vrs), Some(values)) => inst.set(vrs, values, accepts, wrap),
+        _ => null_argument(inst, Call::SetVariables, "vr or value"),
+    })
+}
+
+/// `fmi2GetReal`.
+#[no_mangle]
+pub extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+    get(c, vr, nvr, value, is_real, real_of)
+}
+
+/// `fmi2GetInteger` (integers and enumerations).
+#[no_mangle]
+pub extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
+    get(c, vr, nvr, value, Kind::is_integer, integer_of)
+}
+
+/// `fmi2GetBoolean`.
+#[no_mangle]
+pub extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
+    get(c, vr, nvr, value, is_boolean, boolean_of)
+}
+
+/// `fmi2GetString`: the FMU has no string variables, so any value reference is refused.
+#[no_mangle]
+pub extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+    get(c, vr, nvr, value, is_string, no_string)
+}
+
+/// `fmi2SetReal`: inputs, and parameters where FMI allows; non-finite values are refused.
+#[no_mangle]
+pub extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+    set(c, vr, nvr, value, is_real, Value::Real)
+}
+
+/// `fmi2SetInteger` (integers and enumerations).
+#[no_mangle]
+pub extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
+    set(c, vr, nvr, value, Kind::is_integer, Value::Integer)
+}
+
+/// `fmi2SetBoolean`.
+#[no_mangle]
+pub extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
+    set(c, vr, nvr, value, is_boolean, |b| Value::Boolean(b != 0))
+}
+
+/// `fmi2SetString`: the FMU has no string variables, so any value reference is refused.
+#[no_mangle]
+pub extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+    set(c, vr, nvr, value, is_string, |_| Value::Boolean(false))
+}
+
+/// `fmi2GetFMUstate`: a new state when `*state` is NULL, else overwrites that state (which
+/// must be one this instance handed out).
+#[no_mangle]
+pub extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    ffi::with_instance(c, "fmi2GetFMUstate", |inst| {
+        let Some(slot) = ffi::slice_mut(state, 1) else {
+            return null_argument(inst, Call::GetFmuState, "FMUstate");
+        };
+        let existing = slot[0];
+        let into = if existing.is_null() {
+            None
+        } else {
+            match ffi::snapshot_mut(inst, existing) {
+                Some(s) => Some(s),
+                None => {
+                    return inst.refuse(Call::GetFmuState, format_args!("*FMUstate is not a state of this instance"))
+                }
+            }
+        };
+        match inst.get_fmu_state(into) {
+            Ok(Some(snapshot)) => {
+                slot[0] = ffi::into_snapshot(inst, snapshot);
+                Status::Ok
+            }
+            Ok(None) => Status::Ok,
+            Err(s) => s,
+        }
+    })
+}
+
+/// `fmi2SetFMUstate`: restores a state of this instance; anything else is refused.
+#[no_mangle]
+pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    ffi::with_instance(c, "fmi2SetFMUstate", |inst| match ffi::snapshot_mut(inst, state) {
+        Some(snapshot) => {
+            let snapshot: Snapshot = snapshot.clone();
+            inst.set_fmu_state(&snapshot)
+        }
+        None => inst.refuse(Call::SetFmuState, format_args!("FMUstate is not a state of this instance")),
+    })
+}
+
+/// `fmi2FreeFMUstate`: frees a state of this instance and sets `*state` to NULL; a NULL
+/// `*state` is a no-op.
+#[no_mangle]
+pub extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    ffi::with_instance(c, "fmi2FreeFMUstate", |inst| {
+        if let Err(s) = inst.check(Call::FreeFmuState) {
+            return s;
+        }
+        let Some(slot) = ffi::slice_mut(state, 1) else {
+            return null_argument(inst, Call::FreeFmuState, "FMUstate");
+        };
+        if slot[0].is_null() {
+            return Status::Ok;
+        }
+        if ffi::free_snapshot(inst, slot[0]) {
+            slot[0] = std::ptr::null_mut();
+            Status::Ok
+        } else {
+            inst.refuse(Call::FreeFmuState, format_args!("*FMUstate is not a state of this instance"))
+        }
+    })
+}
+
+/// `fmi2SerializedFMUstateSize`.
+#[no_mangle]
+pub extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    ffi::with_instance(c, "fmi2SerializedFMUstateSize", |inst| {
+        if let Err(s) = inst.check(Call::SerializedFmuStateSize) {
+            return s;
+        }
+        let Some(snapshot) = ffi::snapshot_mut(inst, state) else {
+            return inst.refuse(Call::SerializedFmuStateSize, format_args!("FMUstate is not a state of this instance"));
+        };
+        if ffi::write(size, serialize::encode(&snapshot.0).len()) {
+            Status::Ok
+        } else {
+            null_argument(inst, Call::SerializedFmuStateSize, "size")
+        }
+    })
+}
+
+/// `fmi2SerializeFMUstate`: `size` must be at least fmi2SerializedFMUstateSize.
+#[no_mangle]
+pub extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
+    ffi::with_instance(c, "fmi2SerializeFMUstate", |inst| {
+        if let Err(s) = inst.check(Call::SerializeFmuState) {
+            return s;
+        }
+        let Some(snapshot) = ffi::snapshot_mut(inst, state) else {
+            return inst.refuse(Call::SerializeFmuState, format_args!("FMUstate is not a state of this instance"));
+        };
+        let encoded = serialize::encode(&snapshot.0);
+        if size < encoded.len() {
+            return inst.refuse(
+                Call::SerializeFmuState,
+                format_args!("buffer of {size} bytes is smaller than the state's {} bytes", encoded.len()),
+            );
+        }
+        let Some(out) = ffi::slice_mut(bytes.cast::<u8>(), encoded.len()) else {
+            return null_argument(inst, Call::SerializeFmuState, "serializedState");
+        };
+        out.copy_from_slice(&encoded);
+        Status::Ok
+    })
+}
+
+/// `fmi2DeSerializeFMUstate`: checks the bytes completely before making a new state.
+#[no_mangle]
+pub extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+    ffi::with_instance(c, "fmi2DeSerializeFMUstate", |inst| {
+        if let Err(s) = inst.check(Call::DeSerializeFmuState) {
+            return s;
+        }
+        let (Some(input), Some(slot)) = (ffi::slice(bytes.cast::<u8>(), size), ffi::slice_mut(state, 1)) else {
+            return null_argument(inst, Call::DeSerializeFmuState, "serializedState or FMUstate");
+        };
+        match serialize::decode(input) {
+            Ok(sim) => {
+                let existing = slot[0];
+                if !existing.is_null() {
+                    if let Some(s) = ffi::snapshot_mut(inst, existing) {
+                        s.0 = sim;
+                        return Status::Ok;
+                    }
+                }
+                slot[0] = ffi::into_snapshot(inst, Snapshot(sim));
+                Status::Ok
+            }
+            Err(msg) => inst.refuse(Call::DeSerializeFmuState, format_args!("{msg}")),
+        }
+    })
+}
+
+/// Refuses a function this FMU does not provide (after the state-machine check).
+fn unsupported(c: fmi2Component, call: Call, why: &'static str) -> fmi2Status {
+    ffi::with_instance(c, call.name(), |inst| match inst.check(call) {
+        Err(s) => s,
+        Ok(()) => inst.refuse(call, format_args!("not supported: {why}")),
+    })
+}
+
+/// `fmi2GetDirectionalDerivative`: not provided (providesDirectionalDerivative = false).
+#[no_mangle]
+pub extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _v_unknown: *const fmi2ValueReference,
+    _n_unknown: usize,
+    _v_known: *const fmi2ValueReference,
+    _n_known: usize,
+    _dv_known: *const fmi2Real,
+    _dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    unsupported(c, Call::GetDirectionalDerivative, "providesDirectionalDerivative is false")
+}
+
+/// `fmi2SetRealInputDerivatives`: not provided (canInterpolateInputs = false).
+#[no_mangle]
+pub extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    unsupported(c, Call::SetRealInputDerivatives, "canInterpolateInputs is false")
+}
+
+/// `fmi2GetRealOutputDerivatives`: not provided (maxOutputDerivativeOrder = 0).
+#[no_mangle]
+pub extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    unsupported(c, Call::GetRealOutputDerivatives, "maxOutputDerivativeOrder is 0")
+}
+
+/// `fmi2DoStep`: every controller sample in `[t, t + h)`.
+#[no_mangle]
+pub extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_set_prior: fmi2Boolean) -> fmi2Status {
+    ffi::with_instance(c, "fmi2DoStep", |inst| inst.do_step(t, h))
+}
+
+/// `fmi2CancelStep`: steps are never asynchronous, so there is nothing to cancel.
+#[no_mangle]
+pub extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    unsupported(c, Call::CancelStep, "steps are never asynchronous")
+}
+
+/// `fmi2GetStatus`: no asynchronous step exists, so no status kind is available.
+#[no_mangle]
+pub extern "C" fn fmi2GetStatus(c: fmi2Component, _kind: fmi2StatusKind, _value: *mut fmi2Status) -> fmi2Status {
+    unsupported(c, Call::GetStatus, "fmi2DoStep never returns fmi2Pending")
+}
+
+/// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` is the current communication point.
+#[no_mangle]
+pub extern "C" fn fmi2GetRealStatus(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+    ffi::with_instance(c, "fmi2GetRealStatus", |inst| {
+        let time = match inst.last_successful_time() {
+            Ok(t) => t,
+            Err(s) => return s,
+        };
+        if kind != fmi2StatusKind_fmi2LastSuccessfulTime {
+            return inst.refuse(Call::GetStatus, format_args!("fmi2GetRealStatus supports fmi2LastSuccessfulTime only"));
+        }
+        if ffi::write(value, time) {
+            Status::Ok
+        } else {
+            null_argument(inst, Call::GetStatus, "value")
+        }
+    })
+}
+
+/// `fmi2GetIntegerStatus`: no integer status kind exists in FMI 2.0.
+#[no_mangle]
+pub extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, _kind: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
+    unsupported(c, Call::GetStatus, "FMI 2.0 defines no integer status")
+}
+
+/// `fmi2GetBooleanStatus`: `fmi2Terminated` is always false (the controller never asks to
+/// stop).
+#[no_mangle]
+pub extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+    ffi::with_instance(c, "fmi2GetBooleanStatus", |inst| {
+        if let Err(s) = inst.last_successful_time() {
+            return s;
+        }
+        if kind != fmi2StatusKind_fmi2Terminated {
+            return inst.refuse(Call::GetStatus, format_args!("fmi2GetBooleanStatus supports fmi2Terminated only"));
+        }
+        if ffi::write(value, fmi2False as fmi2Boolean) {
+            Status::Ok
+        } else {
+            null_argument(inst, Call::GetStatus, "value")
+        }
+    })
+}
+
+/// `fmi2GetStringStatus`: fmi2PendingStatus never applies (no asynchronous step).
+#[no_mangle]
+pub extern "C" fn fmi2GetStringStatus(c: fmi2Component, _kind: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
+    unsupported(c, Call::GetStatus, "fmi2DoStep never returns fmi2Pending")
+}
+
+// Every export has the official prototype: a mismatch is a type error here.
+const _: () = {
+    let _: fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
+    let _: fmi2GetVersionTYPE = Some(fmi2GetVersion);
+    let _: fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
+    let _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
+    let _: fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
+    let _: fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
+    let _: fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
+    let _: fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
+    let _: fmi2TerminateTYPE = Some(fmi2Terminate);
+    let _: fmi2ResetTYPE = Some(fmi2Reset);
+    let _: fmi2GetRealTYPE = Some(fmi2GetReal);
+    let _: fmi2GetIntegerTYPE = Some(fmi2GetInteger);
+    let _: fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
+    let _: fmi2GetStringTYPE = Some(fmi2GetString);
+    let _: fmi2SetRealTYPE = Some(fmi2SetReal);
+    let _: fmi2SetIntegerTYPE = Some(fmi2SetInteger);
+    let _: fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
+    let _: fmi2SetStringTYPE = Some(fmi2SetString);
+    let _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
+    let _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
+    let _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
+    let _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
+    let _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
+    let _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
+    let _: fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
+    let _: fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
+    let _: fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
+    let _: fmi2DoStepTYPE = Some(fmi2DoStep);
+    let _: fmi2CancelStepTYPE = Some(fmi2CancelStep);
+    let _: fmi2GetStatusTYPE = Some(fmi2GetStatus);
+    let _: fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
+    let _: fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
+    let _: fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
+    let _: fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
+};

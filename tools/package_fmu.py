@@ -1,0 +1,41 @@
+#!/usr/bin/env python3
+"""Packages the controller FMU: modelDescription.xml, the shared library and the
+documentation, zipped as target/fmu/PneumaticPFC.fmu. Standard library only.
+
+usage: package_fmu.py [--library PATH] [--model-description PATH] [--out PATH]
+"""
+import argparse
+import pathlib
+import sys
+import zipfile
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--library", default=ROOT / "target/release/libpneumatic_pfc.so", type=pathlib.Path)
+    parser.add_argument("--model-description", default=ROOT / "modelDescription.xml", type=pathlib.Path)
+    parser.add_argument("--documentation", default=ROOT / "fmu/documentation", type=pathlib.Path)
+    parser.add_argument("--out", default=ROOT / "target/fmu/PneumaticPFC.fmu", type=pathlib.Path)
+    args = parser.parse_args()
+
+    for path in (args.library, args.model_description, args.documentation):
+        if not path.exists():
+            print(f"package_fmu: {path} does not exist (build with `cargo build --release` first)", file=sys.stderr)
+            return 2
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = args.out.with_suffix(".fmu.tmp")
+    with zipfile.ZipFile(tmp, "w", compression=zipfile.ZIP_DEFLATED) as fmu:
+        fmu.write(args.model_description, "modelDescription.xml")
+        fmu.write(args.library, "binaries/linux64/PneumaticPFC.so")
+        for doc in sorted(args.documentation.rglob("*")):
+            if doc.is_file():
+                fmu.write(doc, "documentation/" + doc.relative_to(args.documentation).as_posix())
+    tmp.replace(args.out)
+    print(f"wrote {args.out.relative_to(ROOT) if args.out.is_relative_to(ROOT) else args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
