@@ -15,7 +15,7 @@
 //! Modules, in the order the law is built: [`model`] (ARX -> state space), [`law`] (PFC),
 //! [`horizon`] (automatic coincidence horizon), [`placement`] and [`observer`],
 //! [`controller`] (all of it together), [`metrics`] and [`sim`] (step metrics and a plain ARX
-//! plant for closed-loop runs).
+//! plant for closed-loop runs), and [`paper`] (the published tables).
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(missing_docs, unsafe_code)]
 
@@ -26,6 +26,7 @@ pub mod law;
 pub mod metrics;
 pub mod model;
 pub mod observer;
+pub mod paper;
 pub mod placement;
 pub mod sim;
 

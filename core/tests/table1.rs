@@ -2,7 +2,8 @@
 //! Run with `cargo test -p pneumatic-pfc-core --test table1 -- --nocapture` to see the table.
 
 mod common;
-use common::{paper_metrics, paper_step, TABLE1};
+use common::{paper_metrics, paper_step};
+use pfc_core::paper::TABLE1;
 use pfc_core::ObserverKind;
 
 fn rel(a: f64, b: f64) -> f64 {
@@ -15,11 +16,13 @@ fn table1_is_reproduced_within_five_percent_for_both_observers() {
         "alpha | observer | Tr paper  Tr here  diff  | Ts paper  Ts here  diff  | %OS    | Sse mm"
     );
     let mut worst: f64 = 0.0;
-    for (alpha, reduced, full) in TABLE1 {
-        for (kind, (tr_paper, ts_paper)) in [
-            (ObserverKind::ReducedOrder, reduced),
-            (ObserverKind::FullOrder, full),
+    for row in TABLE1 {
+        let alpha = row.alpha;
+        for (kind, paper) in [
+            (ObserverKind::ReducedOrder, row.reduced),
+            (ObserverKind::FullOrder, row.full),
         ] {
+            let (tr_paper, ts_paper) = (paper.rise_time, paper.settling_time);
             let m = paper_metrics(alpha, kind);
             let (dtr, dts) = (rel(m.rise_time, tr_paper), rel(m.settling_time, ts_paper));
             println!(
