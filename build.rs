@@ -97,7 +97,12 @@ fn generate(md: &Fmi2ModelDescription) -> String {
             sv.name, sv.value_reference
         )
         .unwrap();
-        writeln!(lookup, "        {} => Some(&VARIABLES[{i}]),", sv.value_reference).unwrap();
+        writeln!(
+            lookup,
+            "        {} => Some(&VARIABLES[{i}]),",
+            sv.value_reference
+        )
+        .unwrap();
     }
     let count = seen_vr.len();
     let mut code = String::new();
@@ -105,8 +110,15 @@ fn generate(md: &Fmi2ModelDescription) -> String {
     writeln!(code, "/// The FMU's GUID, as in modelDescription.xml.").unwrap();
     writeln!(code, "pub const GUID: &str = {:?};", md.guid).unwrap();
     writeln!(code, "/// The co-simulation model identifier.").unwrap();
-    writeln!(code, "pub const MODEL_IDENTIFIER: &str = {:?};", cs.model_identifier).unwrap();
-    code.push_str("\n/// Every variable of modelDescription.xml; arrays carry their 0-based index.\n");
+    writeln!(
+        code,
+        "pub const MODEL_IDENTIFIER: &str = {:?};",
+        cs.model_identifier
+    )
+    .unwrap();
+    code.push_str(
+        "\n/// Every variable of modelDescription.xml; arrays carry their 0-based index.\n",
+    );
     code.push_str("#[derive(Debug, Clone, Copy, PartialEq, Eq)]\npub enum Variable {\n");
     for (v, is_array) in &variants {
         writeln!(code, "    /// See modelDescription.xml.").unwrap();
@@ -122,7 +134,9 @@ fn generate(md: &Fmi2ModelDescription) -> String {
     code.push_str(&table);
     code.push_str("];\n\n");
     code.push_str("/// The variable with value reference `vr`, if any.\n");
-    code.push_str("pub const fn lookup(vr: u32) -> Option<&'static VariableInfo> {\n    match vr {\n");
+    code.push_str(
+        "pub const fn lookup(vr: u32) -> Option<&'static VariableInfo> {\n    match vr {\n",
+    );
     code.push_str(&lookup);
     code.push_str("        _ => None,\n    }\n}\n");
     code

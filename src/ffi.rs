@@ -57,7 +57,11 @@ struct Component {
 
 /// Moves `instance` to the heap and returns it as an `fmi2Component`.
 pub(crate) fn into_component(instance: Instance) -> fmi2::fmi2Component {
-    Box::into_raw(Box::new(Component { magic: MAGIC, instance })).cast()
+    Box::into_raw(Box::new(Component {
+        magic: MAGIC,
+        instance,
+    }))
+    .cast()
 }
 
 /// Frees a component made by [`into_component`] and every FMU state it still owns.
@@ -174,7 +178,10 @@ pub(crate) fn into_snapshot(instance: &mut Instance, snapshot: Snapshot) -> fmi2
 }
 
 /// The snapshot behind `state`, only if `instance` handed it out and has not freed it.
-pub(crate) fn snapshot_mut<'a>(instance: &Instance, state: fmi2::fmi2FMUstate) -> Option<&'a mut Snapshot> {
+pub(crate) fn snapshot_mut<'a>(
+    instance: &Instance,
+    state: fmi2::fmi2FMUstate,
+) -> Option<&'a mut Snapshot> {
     let address = state as usize;
     if state.is_null() || !instance.owns_snapshot(address) {
         return None;

@@ -55,7 +55,10 @@ pub extern "C" fn fmi2Instantiate(
         } else if fmu_type != fmi2Type_fmi2CoSimulation {
             Some("this FMU supports Co-Simulation only".to_string())
         } else if ffi::c_str(fmu_guid) != Some(GUID) {
-            Some(format!("fmuGUID {:?} does not match this FMU's {GUID}", ffi::c_str(fmu_guid)))
+            Some(format!(
+                "fmuGUID {:?} does not match this FMU's {GUID}",
+                ffi::c_str(fmu_guid)
+            ))
         } else {
             None
         };
@@ -105,19 +108,29 @@ pub extern "C" fn fmi2SetupExperiment(
     _stop_time_defined: fmi2Boolean,
     _stop_time: fmi2Real,
 ) -> fmi2Status {
-    ffi::with_instance(c, "fmi2SetupExperiment", |inst| inst.setup_experiment(start_time))
+    ffi::with_instance(c, "fmi2SetupExperiment", |inst| {
+        inst.setup_experiment(start_time)
+    })
 }
 
 /// `fmi2EnterInitializationMode`.
 #[no_mangle]
 pub extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    ffi::with_instance(c, "fmi2EnterInitializationMode", Instance::enter_initialization_mode)
+    ffi::with_instance(
+        c,
+        "fmi2EnterInitializationMode",
+        Instance::enter_initialization_mode,
+    )
 }
 
 /// `fmi2ExitInitializationMode`: designs the controller; refuses an invalid configuration.
 #[no_mangle]
 pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    ffi::with_instance(c, "fmi2ExitInitializationMode", Instance::exit_initialization_mode)
+    ffi::with_instance(
+        c,
+        "fmi2ExitInitializationMode",
+        Instance::exit_initialization_mode,
+    )
 }
 
 /// `fmi2Terminate`.
@@ -195,57 +208,99 @@ fn set<T: Copy>(
     accepts: fn(Kind) -> bool,
     wrap: fn(T) -> Value,
 ) -> fmi2Status {
-    ffi::with_instance(c, "fmi2Set", |inst| match (ffi::slice(vr, nvr), ffi::slice(value, nvr)) {
-        (Some(vrs), Some(values)) => inst.set(vrs, values, accepts, wrap),
-        _ => null_argument(inst, Call::SetVariables, "vr or value"),
+    ffi::with_instance(c, "fmi2Set", |inst| {
+        match (ffi::slice(vr, nvr), ffi::slice(value, nvr)) {
+            (Some(vrs), Some(values)) => inst.set(vrs, values, accepts, wrap),
+            _ => null_argument(inst, Call::SetVariables, "vr or value"),
+        }
     })
 }
 
 /// `fmi2GetReal`.
 #[no_mangle]
-pub extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+pub extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     get(c, vr, nvr, value, is_real, real_of)
 }
 
 /// `fmi2GetInteger` (integers and enumerations).
 #[no_mangle]
-pub extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
+pub extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     get(c, vr, nvr, value, Kind::is_integer, integer_of)
 }
 
 /// `fmi2GetBoolean`.
 #[no_mangle]
-pub extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
+pub extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     get(c, vr, nvr, value, is_boolean, boolean_of)
 }
 
 /// `fmi2GetString`: the FMU has no string variables, so any value reference is refused.
 #[no_mangle]
-pub extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+pub extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
     get(c, vr, nvr, value, is_string, no_string)
 }
 
 /// `fmi2SetReal`: inputs, and parameters where FMI allows; non-finite values are refused.
 #[no_mangle]
-pub extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+pub extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
     set(c, vr, nvr, value, is_real, Value::Real)
 }
 
 /// `fmi2SetInteger` (integers and enumerations).
 #[no_mangle]
-pub extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
+pub extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
     set(c, vr, nvr, value, Kind::is_integer, Value::Integer)
 }
 
 /// `fmi2SetBoolean`.
 #[no_mangle]
-pub extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
+pub extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
     set(c, vr, nvr, value, is_boolean, |b| Value::Boolean(b != 0))
 }
 
 /// `fmi2SetString`: the FMU has no string variables, so any value reference is refused.
 #[no_mangle]
-pub extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+pub extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
     set(c, vr, nvr, value, is_string, |_| Value::Boolean(false))
 }
 
@@ -264,7 +319,10 @@ pub extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) ->
             match ffi::snapshot_mut(inst, existing) {
                 Some(s) => Some(s),
                 None => {
-                    return inst.refuse(Call::GetFmuState, format_args!("*FMUstate is not a state of this instance"))
+                    return inst.refuse(
+                        Call::GetFmuState,
+                        format_args!("*FMUstate is not a state of this instance"),
+                    )
                 }
             }
         };
@@ -282,12 +340,17 @@ pub extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) ->
 /// `fmi2SetFMUstate`: restores a state of this instance; anything else is refused.
 #[no_mangle]
 pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    ffi::with_instance(c, "fmi2SetFMUstate", |inst| match ffi::snapshot_mut(inst, state) {
-        Some(snapshot) => {
-            let snapshot: Snapshot = snapshot.clone();
-            inst.set_fmu_state(&snapshot)
+    ffi::with_instance(c, "fmi2SetFMUstate", |inst| {
+        match ffi::snapshot_mut(inst, state) {
+            Some(snapshot) => {
+                let snapshot: Snapshot = snapshot.clone();
+                inst.set_fmu_state(&snapshot)
+            }
+            None => inst.refuse(
+                Call::SetFmuState,
+                format_args!("FMUstate is not a state of this instance"),
+            ),
         }
-        None => inst.refuse(Call::SetFmuState, format_args!("FMUstate is not a state of this instance")),
     })
 }
 
@@ -309,20 +372,30 @@ pub extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -
             slot[0] = std::ptr::null_mut();
             Status::Ok
         } else {
-            inst.refuse(Call::FreeFmuState, format_args!("*FMUstate is not a state of this instance"))
+            inst.refuse(
+                Call::FreeFmuState,
+                format_args!("*FMUstate is not a state of this instance"),
+            )
         }
     })
 }
 
 /// `fmi2SerializedFMUstateSize`.
 #[no_mangle]
-pub extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     ffi::with_instance(c, "fmi2SerializedFMUstateSize", |inst| {
         if let Err(s) = inst.check(Call::SerializedFmuStateSize) {
             return s;
         }
         let Some(snapshot) = ffi::snapshot_mut(inst, state) else {
-            return inst.refuse(Call::SerializedFmuStateSize, format_args!("FMUstate is not a state of this instance"));
+            return inst.refuse(
+                Call::SerializedFmuStateSize,
+                format_args!("FMUstate is not a state of this instance"),
+            );
         };
         if ffi::write(size, serialize::encode(&snapshot.0).len()) {
             Status::Ok
@@ -334,19 +407,30 @@ pub extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, state: fmi2FMUsta
 
 /// `fmi2SerializeFMUstate`: `size` must be at least fmi2SerializedFMUstateSize.
 #[no_mangle]
-pub extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     ffi::with_instance(c, "fmi2SerializeFMUstate", |inst| {
         if let Err(s) = inst.check(Call::SerializeFmuState) {
             return s;
         }
         let Some(snapshot) = ffi::snapshot_mut(inst, state) else {
-            return inst.refuse(Call::SerializeFmuState, format_args!("FMUstate is not a state of this instance"));
+            return inst.refuse(
+                Call::SerializeFmuState,
+                format_args!("FMUstate is not a state of this instance"),
+            );
         };
         let encoded = serialize::encode(&snapshot.0);
         if size < encoded.len() {
             return inst.refuse(
                 Call::SerializeFmuState,
-                format_args!("buffer of {size} bytes is smaller than the state's {} bytes", encoded.len()),
+                format_args!(
+                    "buffer of {size} bytes is smaller than the state's {} bytes",
+                    encoded.len()
+                ),
             );
         }
         let Some(out) = ffi::slice_mut(bytes.cast::<u8>(), encoded.len()) else {
@@ -359,13 +443,25 @@ pub extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, state: fmi2FMUstate, b
 
 /// `fmi2DeSerializeFMUstate`: checks the bytes completely before making a new state.
 #[no_mangle]
-pub extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+pub extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     ffi::with_instance(c, "fmi2DeSerializeFMUstate", |inst| {
         if let Err(s) = inst.check(Call::DeSerializeFmuState) {
             return s;
         }
-        let (Some(input), Some(slot)) = (ffi::slice(bytes.cast::<u8>(), size), ffi::slice_mut(state, 1)) else {
-            return null_argument(inst, Call::DeSerializeFmuState, "serializedState or FMUstate");
+        let (Some(input), Some(slot)) = (
+            ffi::slice(bytes.cast::<u8>(), size),
+            ffi::slice_mut(state, 1),
+        ) else {
+            return null_argument(
+                inst,
+                Call::DeSerializeFmuState,
+                "serializedState or FMUstate",
+            );
         };
         match serialize::decode(input) {
             Ok(sim) => {
@@ -403,7 +499,11 @@ pub extern "C" fn fmi2GetDirectionalDerivative(
     _dv_known: *const fmi2Real,
     _dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
-    unsupported(c, Call::GetDirectionalDerivative, "providesDirectionalDerivative is false")
+    unsupported(
+        c,
+        Call::GetDirectionalDerivative,
+        "providesDirectionalDerivative is false",
+    )
 }
 
 /// `fmi2SetRealInputDerivatives`: not provided (canInterpolateInputs = false).
@@ -415,7 +515,11 @@ pub extern "C" fn fmi2SetRealInputDerivatives(
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> fmi2Status {
-    unsupported(c, Call::SetRealInputDerivatives, "canInterpolateInputs is false")
+    unsupported(
+        c,
+        Call::SetRealInputDerivatives,
+        "canInterpolateInputs is false",
+    )
 }
 
 /// `fmi2GetRealOutputDerivatives`: not provided (maxOutputDerivativeOrder = 0).
@@ -427,12 +531,21 @@ pub extern "C" fn fmi2GetRealOutputDerivatives(
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    unsupported(c, Call::GetRealOutputDerivatives, "maxOutputDerivativeOrder is 0")
+    unsupported(
+        c,
+        Call::GetRealOutputDerivatives,
+        "maxOutputDerivativeOrder is 0",
+    )
 }
 
 /// `fmi2DoStep`: every controller sample in `[t, t + h)`.
 #[no_mangle]
-pub extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_set_prior: fmi2Boolean) -> fmi2Status {
+pub extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    t: fmi2Real,
+    h: fmi2Real,
+    _no_set_prior: fmi2Boolean,
+) -> fmi2Status {
     ffi::with_instance(c, "fmi2DoStep", |inst| inst.do_step(t, h))
 }
 
@@ -444,20 +557,31 @@ pub extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
 
 /// `fmi2GetStatus`: no asynchronous step exists, so no status kind is available.
 #[no_mangle]
-pub extern "C" fn fmi2GetStatus(c: fmi2Component, _kind: fmi2StatusKind, _value: *mut fmi2Status) -> fmi2Status {
+pub extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    _value: *mut fmi2Status,
+) -> fmi2Status {
     unsupported(c, Call::GetStatus, "fmi2DoStep never returns fmi2Pending")
 }
 
 /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` is the current communication point.
 #[no_mangle]
-pub extern "C" fn fmi2GetRealStatus(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+pub extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     ffi::with_instance(c, "fmi2GetRealStatus", |inst| {
         let time = match inst.last_successful_time() {
             Ok(t) => t,
             Err(s) => return s,
         };
         if kind != fmi2StatusKind_fmi2LastSuccessfulTime {
-            return inst.refuse(Call::GetStatus, format_args!("fmi2GetRealStatus supports fmi2LastSuccessfulTime only"));
+            return inst.refuse(
+                Call::GetStatus,
+                format_args!("fmi2GetRealStatus supports fmi2LastSuccessfulTime only"),
+            );
         }
         if ffi::write(value, time) {
             Status::Ok
@@ -469,20 +593,31 @@ pub extern "C" fn fmi2GetRealStatus(c: fmi2Component, kind: fmi2StatusKind, valu
 
 /// `fmi2GetIntegerStatus`: no integer status kind exists in FMI 2.0.
 #[no_mangle]
-pub extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, _kind: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
+pub extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
     unsupported(c, Call::GetStatus, "FMI 2.0 defines no integer status")
 }
 
 /// `fmi2GetBooleanStatus`: `fmi2Terminated` is always false (the controller never asks to
 /// stop).
 #[no_mangle]
-pub extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     ffi::with_instance(c, "fmi2GetBooleanStatus", |inst| {
         if let Err(s) = inst.last_successful_time() {
             return s;
         }
         if kind != fmi2StatusKind_fmi2Terminated {
-            return inst.refuse(Call::GetStatus, format_args!("fmi2GetBooleanStatus supports fmi2Terminated only"));
+            return inst.refuse(
+                Call::GetStatus,
+                format_args!("fmi2GetBooleanStatus supports fmi2Terminated only"),
+            );
         }
         if ffi::write(value, fmi2False as fmi2Boolean) {
             Status::Ok
@@ -494,7 +629,11 @@ pub extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, kind: fmi2StatusKind, v
 
 /// `fmi2GetStringStatus`: fmi2PendingStatus never applies (no asynchronous step).
 #[no_mangle]
-pub extern "C" fn fmi2GetStringStatus(c: fmi2Component, _kind: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
+pub extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    _value: *mut fmi2String,
+) -> fmi2Status {
     unsupported(c, Call::GetStatus, "fmi2DoStep never returns fmi2Pending")
 }
 

@@ -117,7 +117,10 @@ impl Instance {
         } else {
             Err(self.refuse(
                 call,
-                format_args!("illegal call sequence: not allowed in state {:?}", self.sim.phase),
+                format_args!(
+                    "illegal call sequence: not allowed in state {:?}",
+                    self.sim.phase
+                ),
             ))
         }
     }
@@ -264,9 +267,10 @@ impl Instance {
             });
         }
         match (info.variable, value) {
-            (_, Value::Real(v)) if !v.is_finite() => {
-                Err(format!("{} = {v} refused: the value must be finite", info.name))
-            }
+            (_, Value::Real(v)) if !v.is_finite() => Err(format!(
+                "{} = {v} refused: the value must be finite",
+                info.name
+            )),
             (Variable::CoincidenceHorizon, Value::Integer(n)) if n < 0 => Err(format!(
                 "coincidence_horizon = {n} refused: allowed is 0 (automatic) or n1 >= 1"
             )),
@@ -285,7 +289,9 @@ impl Instance {
             (Variable::Setpoint, Value::Real(v)) => sim.setpoint = v,
             (Variable::Position, Value::Real(v)) => sim.position = v,
             (Variable::Alpha, Value::Real(v)) => cfg.alpha = v,
-            (Variable::CoincidenceHorizon, Value::Integer(n)) => cfg.coincidence_horizon = n as usize,
+            (Variable::CoincidenceHorizon, Value::Integer(n)) => {
+                cfg.coincidence_horizon = n as usize
+            }
             (Variable::Observer, Value::Integer(n)) => {
                 cfg.observer = if n == 1 {
                     ObserverKind::FullOrder
@@ -306,7 +312,11 @@ impl Instance {
     }
 
     /// Looks up `vr` and checks its type against the accessor `accepts`.
-    fn variable(&self, vr: u32, accepts: fn(Kind) -> bool) -> Result<&'static VariableInfo, String> {
+    fn variable(
+        &self,
+        vr: u32,
+        accepts: fn(Kind) -> bool,
+    ) -> Result<&'static VariableInfo, String> {
         let info = lookup(vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
         if accepts(info.kind) {
             Ok(info)
@@ -333,7 +343,9 @@ impl Instance {
             let result = self
                 .variable(vr, accepts)
                 .and_then(|info| self.value(info))
-                .and_then(|v| convert(v).ok_or_else(|| format!("value reference {vr} has another type")));
+                .and_then(|v| {
+                    convert(v).ok_or_else(|| format!("value reference {vr} has another type"))
+                });
             match result {
                 Ok(v) => *slot = v,
                 Err(msg) => return self.refuse(Call::GetVariables, format_args!("{msg}")),
@@ -345,7 +357,13 @@ impl Instance {
     /// fmi2Set{Real,Integer,Boolean}: all values are checked first; if any is refused,
     /// nothing is written. Tunable parameters set while stepping are applied to the running
     /// controller (re-designing the law when alpha changes).
-    pub fn set<T: Copy>(&mut self, vrs: &[u32], values: &[T], accepts: fn(Kind) -> bool, wrap: fn(T) -> Value) -> Status {
+    pub fn set<T: Copy>(
+        &mut self,
+        vrs: &[u32],
+        values: &[T],
+        accepts: fn(Kind) -> bool,
+        wrap: fn(T) -> Value,
+    ) -> Status {
         if let Err(s) = self.check(Call::SetVariables) {
             return s;
         }
@@ -453,7 +471,10 @@ impl Instance {
     }
 
     /// fmi2GetFMUstate: a new state, or `into` overwritten if it is one of ours.
-    pub fn get_fmu_state(&mut self, into: Option<&mut Snapshot>) -> Result<Option<Snapshot>, Status> {
+    pub fn get_fmu_state(
+        &mut self,
+        into: Option<&mut Snapshot>,
+    ) -> Result<Option<Snapshot>, Status> {
         self.check(Call::GetFmuState)?;
         match into {
             Some(s) => {

@@ -19,7 +19,12 @@ pub enum Category {
 }
 
 impl Category {
-    const ALL: [Category; 4] = [Category::Warning, Category::Error, Category::Fatal, Category::Calls];
+    const ALL: [Category; 4] = [
+        Category::Warning,
+        Category::Error,
+        Category::Fatal,
+        Category::Calls,
+    ];
 
     /// The category's name in modelDescription.xml.
     pub fn name(self) -> &'static str {
@@ -81,7 +86,10 @@ impl Logger {
                 enabled = [on; 4];
                 continue;
             }
-            let category = Category::ALL.iter().find(|c| c.name() == name).ok_or(name)?;
+            let category = Category::ALL
+                .iter()
+                .find(|c| c.name() == name)
+                .ok_or(name)?;
             enabled[category.index()] = on;
         }
         self.enabled = enabled;
@@ -101,7 +109,8 @@ impl Logger {
         }
         let text = to_c_string(&message.to_string());
         let category = to_c_string(category.name());
-        self.callback.call(&self.instance_name, status, &category, &text);
+        self.callback
+            .call(&self.instance_name, status, &category, &text);
     }
 }
 

@@ -44,7 +44,16 @@ pub fn encode(sim: &Simulation) -> Vec<u8> {
     });
     put_all(
         &mut w,
-        &[c.observer_pole, c.u_min, c.u_max, c.sample_period, sim.setpoint, sim.position, sim.start_time, sim.time],
+        &[
+            c.observer_pole,
+            c.u_min,
+            c.u_max,
+            c.sample_period,
+            sim.setpoint,
+            sim.position,
+            sim.start_time,
+            sim.time,
+        ],
     );
     w.extend_from_slice(&sim.next_sample.to_le_bytes());
     match &sim.controller {
@@ -140,7 +149,9 @@ pub fn decode(bytes: &[u8]) -> Result<Simulation, String> {
     if fnv1a(body) != u64::from_le_bytes(sum_bytes) {
         return Err("FMU state checksum mismatch (corrupted bytes)".into());
     }
-    let mut r = Reader { bytes: &body[HEADER..] };
+    let mut r = Reader {
+        bytes: &body[HEADER..],
+    };
     let phase = match r.u8()? {
         0 => FmiState::Instantiated,
         1 => FmiState::InitializationMode,
@@ -151,7 +162,8 @@ pub fn decode(bytes: &[u8]) -> Result<Simulation, String> {
     let a = r.f64s("a[i]")?;
     let b = r.f64s("b[i]")?;
     let alpha = r.f64("alpha")?;
-    let coincidence_horizon = usize::try_from(r.u64()?).map_err(|_| "coincidence_horizon too large")?;
+    let coincidence_horizon =
+        usize::try_from(r.u64()?).map_err(|_| "coincidence_horizon too large")?;
     let observer = match r.u8()? {
         1 => ObserverKind::FullOrder,
         2 => ObserverKind::ReducedOrder,

@@ -77,19 +77,27 @@ impl Call {
 pub fn allowed(call: Call, state: FmiState) -> bool {
     use FmiState::*;
     let mask: &[FmiState] = match call {
-        Call::SetDebugLogging | Call::Reset => &[Instantiated, InitializationMode, StepComplete, Terminated],
+        Call::SetDebugLogging | Call::Reset => {
+            &[Instantiated, InitializationMode, StepComplete, Terminated]
+        }
         Call::SetupExperiment | Call::EnterInitializationMode => &[Instantiated],
         Call::ExitInitializationMode => &[InitializationMode],
         Call::Terminate | Call::DoStep | Call::GetRealOutputDerivatives => &[StepComplete],
         Call::GetStatus => &[StepComplete, Terminated],
-        Call::GetVariables | Call::GetDirectionalDerivative => &[InitializationMode, StepComplete, Terminated],
-        Call::SetVariables | Call::SetRealInputDerivatives => &[Instantiated, InitializationMode, StepComplete],
+        Call::GetVariables | Call::GetDirectionalDerivative => {
+            &[InitializationMode, StepComplete, Terminated]
+        }
+        Call::SetVariables | Call::SetRealInputDerivatives => {
+            &[Instantiated, InitializationMode, StepComplete]
+        }
         Call::GetFmuState
         | Call::SetFmuState
         | Call::FreeFmuState
         | Call::SerializedFmuStateSize
         | Call::SerializeFmuState
-        | Call::DeSerializeFmuState => &[Instantiated, InitializationMode, StepComplete, Terminated],
+        | Call::DeSerializeFmuState => {
+            &[Instantiated, InitializationMode, StepComplete, Terminated]
+        }
         Call::CancelStep => &[],
     };
     mask.contains(&state)
