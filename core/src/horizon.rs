@@ -48,7 +48,7 @@ pub fn automatic_horizon(ss: &StateSpace, alpha: f64) -> Result<PfcLaw, ConfigEr
             continue;
         };
         let distance = (dominant - alpha).abs();
-        if best.as_ref().map_or(true, |(d, _)| distance < *d) {
+        if best.as_ref().is_none_or(|(d, _)| distance < *d) {
             best = Some((distance, law));
         }
     }

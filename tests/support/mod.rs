@@ -1,0 +1,90 @@
+//! Drives the FMU's C exports in-process, as a C master would after dlopen.
+#![allow(dead_code, unsafe_code)]
+
+use fmi::fmi2::binding::{self as fmi2, fmi2CallbackFunctions, fmi2Component};
+use pneumatic_pfc::fmi2::exports::*;
+use pneumatic_pfc::fmi2::variables::{lookup, VARIABLES};
+use std::ffi::CString;
+
+/// Callbacks with a C logger (the fmi crate's, which forwards to the `log` crate).
+pub fn callbacks() -> Box<fmi2CallbackFunctions> {
+    Box::new(fmi2CallbackFunctions {
+        logger: Some(fmi2::logger::callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    })
+}
+
+/// The value reference of `name`.
+pub fn vr(name: &str) -> u32 {
+    let info = VARIABLES.iter().find(|v| v.name == name).expect("variable");
+    assert!(lookup(info.value_reference).is_some());
+    info.value_reference
+}
+
+/// An instance that is initialised and ready to step, with its callbacks kept alive.
+pub struct Running {
+    /// The component.
+    pub c: fmi2Component,
+    _callbacks: Box<fmi2CallbackFunctions>,
+}
+
+impl Running {
+    /// Instantiates and initialises with default parameters.
+    pub fn new() -> Self {
+        let callbacks = callbacks();
+        let name = CString::new("bench").unwrap();
+        let guid = CString::new(pneumatic_pfc::fmi2::variables::GUID).unwrap();
+        let c = fmi2Instantiate(
+            name.as_ptr(),
+            fmi2::fmi2Type_fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &*callbacks,
+            0,
+            0,
+        );
+        assert!(!c.is_null());
+        assert_eq!(
+            fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+            fmi2::fmi2Status_fmi2OK
+        );
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2::fmi2Status_fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2::fmi2Status_fmi2OK);
+        Running {
+            c,
+            _callbacks: callbacks,
+        }
+    }
+
+    /// One co-simulation cycle: set setpoint and position, step `h` from `t`, get u.
+    #[inline]
+    pub fn cycle(
+        &self,
+        inputs: &[u32; 2],
+        u: u32,
+        setpoint: f64,
+        position: f64,
+        t: f64,
+        h: f64,
+    ) -> f64 {
+        let values = [setpoint, position];
+        let mut out = 0.0;
+        let s1 = fmi2SetReal(self.c, inputs.as_ptr(), 2, values.as_ptr());
+        let s2 = fmi2DoStep(self.c, t, h, 1);
+        let s3 = fmi2GetReal(self.c, &u, 1, &mut out);
+        debug_assert_eq!((s1, s2, s3), (0, 0, 0));
+        if s1 | s2 | s3 != 0 {
+            return f64::NAN;
+        }
+        out
+    }
+}
+
+impl Drop for Running {
+    fn drop(&mut self) {
+        fmi2FreeInstance(self.c);
+    }
+}
