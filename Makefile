@@ -42,8 +42,9 @@ test: lint rust-test python-test
 demo: fmu venv
 	$(VPY) examples/closed_loop.py
 
-bench: fmu
+bench: setup
 	$(CARGO) bench -p pneumatic-pfc-core --bench update -- --warm-up-time 1 --measurement-time 3
+	$(CARGO) bench -p pneumatic-pfc --bench fmi_cycle -- --warm-up-time 1 --measurement-time 3
 
 clean:
 	$(CARGO) clean
