@@ -5,11 +5,34 @@ documentation, zipped as target/fmu/PneumaticPFC.fmu. Standard library only.
 usage: package_fmu.py [--library PATH] [--model-description PATH] [--out PATH]
 """
 import argparse
+import html
 import pathlib
 import sys
+import xml.etree.ElementTree as ET
 import zipfile
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+
+def variable_table(model_description: pathlib.Path) -> str:
+    """The variables of modelDescription.xml as an HTML table."""
+    root = ET.parse(model_description).getroot()
+    rows = ["<table>", "<tr><th>name</th><th>causality</th><th>variability</th><th>type</th>"
+            "<th>start</th><th>unit</th><th>description</th></tr>"]
+    for sv in root.iter("ScalarVariable"):
+        typ = next(iter(sv))
+        cells = [sv.get("name"), sv.get("causality", "local"), sv.get("variability", "continuous"),
+                 typ.tag, typ.get("start", ""), typ.get("unit", ""), sv.get("description", "")]
+        rows.append("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in cells) + "</tr>")
+    rows.append("</table>")
+    return "\n".join(rows)
+
+
+def documentation(template: pathlib.Path, model_description: pathlib.Path) -> str:
+    """index.html: the template with the variable table and version filled in."""
+    version = ET.parse(model_description).getroot().get("version", "")
+    text = template.read_text(encoding="utf-8")
+    return text.replace("{{variables}}", variable_table(model_description)).replace("{{version}}", version)
 
 
 def main() -> int:
@@ -30,8 +53,11 @@ def main() -> int:
         fmu.write(args.model_description, "modelDescription.xml")
         fmu.write(args.library, "binaries/linux64/PneumaticPFC.so")
         for doc in sorted(args.documentation.rglob("*")):
-            if doc.is_file():
-                fmu.write(doc, "documentation/" + doc.relative_to(args.documentation).as_posix())
+            name = "documentation/" + doc.relative_to(args.documentation).as_posix()
+            if doc.suffix == ".in":
+                fmu.writestr(name.removesuffix(".in"), documentation(doc, args.model_description))
+            elif doc.is_file():
+                fmu.write(doc, name)
     tmp.replace(args.out)
     print(f"wrote {args.out.relative_to(ROOT) if args.out.is_relative_to(ROOT) else args.out}")
     return 0
