@@ -231,6 +231,16 @@
       description="ARX numerator coefficient b8, multiplies u(k-8) (paper's model by default)">
       <Real start="0"/>
     </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="offset_free" valueReference="37" causality="parameter" variability="fixed" initial="exact"
+      description="Offset-free control: estimate a constant input disturbance (dead band, friction, gain error) with the observer and compensate it; false reproduces the paper">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="disturbance_estimate" valueReference="38" causality="output" variability="discrete" initial="exact"
+      description="Input-disturbance estimate d^ in units of u (0 unless offset_free)">
+      <Real start="0"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -245,6 +255,7 @@
       <Unknown index="10"/>
       <Unknown index="11"/>
       <Unknown index="12"/>
+      <Unknown index="38"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="15"/>

@@ -5,7 +5,7 @@ use crate::horizon::automatic_horizon;
 use crate::law::PfcLaw;
 use crate::model::{ArxModel, StateSpace};
 use crate::observer::{Observer, ObserverKind};
-use crate::MAX_ORDER;
+use crate::{MAX_ORDER, MAX_STATES};
 
 /// Every parameter of the controller. [`PfcConfig::default`] is the paper's set-up.
 ///
@@ -37,6 +37,12 @@ pub struct PfcConfig {
     /// Sample period Ts in seconds (> 0). The law itself is discrete; this records the
     /// period the model was identified at.
     pub sample_period: f64,
+    /// Offset-free control: the observer also estimates a constant input disturbance `d`
+    /// (what a dead band, friction or a gain error look like to the controller) and the law
+    /// applies `u - d^`, so the steady-state error vanishes under such mismatch. The
+    /// disturbance pole is placed at `observer_pole` with the others. Off by default, so the
+    /// paper's results stay reproducible.
+    pub offset_free: bool,
 }
 
 impl PfcConfig {
@@ -66,6 +72,7 @@ impl PfcConfig {
             u_min: -Self::DEFAULT_U_LIMIT,
             u_max: Self::DEFAULT_U_LIMIT,
             sample_period: 0.01,
+            offset_free: false,
         }
     }
 
@@ -148,12 +155,25 @@ fn design_law(ss: &StateSpace, alpha: f64, n1: usize) -> Result<PfcLaw, ConfigEr
 /// Copy it out and back in to save and restore a controller (FMU state, rollback).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DynamicState {
-    /// The observer's internal state (`x^` or `eta`).
-    pub observer: [f64; MAX_ORDER],
+    /// The observer's internal state (`x^` or `eta`, with the disturbance last when
+    /// offset-free).
+    pub observer: [f64; MAX_STATES],
     /// The estimate `x^(k)` used by the last update (zero before the first).
     pub x_hat: [f64; MAX_ORDER],
+    /// The disturbance estimate `d^(k)` used by the last update (0 unless offset-free).
+    pub disturbance: f64,
     /// The last applied (clipped) input, 0 before the first update.
     pub u: f64,
+}
+
+impl DynamicState {
+    /// The state of a controller at rest: every estimate zero, u = 0.
+    pub const AT_REST: DynamicState = DynamicState {
+        observer: [0.0; MAX_STATES],
+        x_hat: [0.0; MAX_ORDER],
+        disturbance: 0.0,
+        u: 0.0,
+    };
 }
 
 /// A configured PFC controller with observer. One [`PfcController::update`] per sample.
@@ -176,18 +196,19 @@ impl PfcController {
         let model = config.validate()?;
         let ss = model.state_space();
         let law = design_law(&ss, config.alpha, config.coincidence_horizon)?;
-        let observer = Observer::design(&ss, config.observer, config.observer_pole)?;
+        let observed = if config.offset_free {
+            ss.with_input_disturbance()
+        } else {
+            ss
+        };
+        let observer = Observer::design(&observed, config.observer, config.observer_pole)?;
         Ok(PfcController {
             config: *config,
             model,
             ss,
             law,
             observer,
-            state: DynamicState {
-                observer: [0.0; MAX_ORDER],
-                x_hat: [0.0; MAX_ORDER],
-                u: 0.0,
-            },
+            state: DynamicState::AT_REST,
         })
     }
 
@@ -204,8 +225,15 @@ impl PfcController {
         if !position.is_finite() {
             return Err(InputError::PositionNotFinite);
         }
-        let x_hat = self.observer.estimate(position);
-        let unconstrained = self.law.control(setpoint, position, &x_hat);
+        let estimate = self.observer.estimate(position);
+        // With offset-free control the entry after the model's states is d^; the law then
+        // cancels it (the prediction with u held is P x + H (u + d)).
+        let disturbance = if self.config.offset_free {
+            estimate[self.ss.order]
+        } else {
+            0.0
+        };
+        let unconstrained = self.law.control(setpoint, position, &estimate) - disturbance;
         // NaN can only come from overflowing parameters; hold the last input then.
         let u = if unconstrained.is_nan() {
             self.state.u
@@ -214,18 +242,16 @@ impl PfcController {
         };
         let next = self.observer.next_internal_state(position, u);
         self.observer.set_internal_state(&next);
-        self.state.x_hat = x_hat;
+        self.state.x_hat.copy_from_slice(&estimate[..MAX_ORDER]);
+        self.state.x_hat[self.ss.order..].fill(0.0);
+        self.state.disturbance = disturbance;
         self.state.u = u;
         Ok(u)
     }
 
     /// Returns to the state just after [`PfcController::new`]: estimate zero, u = 0.
     pub fn reset(&mut self) {
-        self.restore(&DynamicState {
-            observer: [0.0; MAX_ORDER],
-            x_hat: [0.0; MAX_ORDER],
-            u: 0.0,
-        });
+        self.restore(&DynamicState::AT_REST);
     }
 
     /// Changes the reference pole online. With an automatic horizon the search runs again.
@@ -284,6 +310,12 @@ impl PfcController {
     /// The last applied input.
     pub fn last_input(&self) -> f64 {
         self.state.u
+    }
+
+    /// The input-disturbance estimate `d^` of the last update (0 unless offset-free), in
+    /// units of u.
+    pub fn disturbance_estimate(&self) -> f64 {
+        self.state.disturbance
     }
 
     /// A copy of the running state.

@@ -25,7 +25,7 @@ use crate::error::ConfigError;
 use crate::law::PfcLaw;
 use crate::model::StateSpace;
 use crate::placement::block;
-use crate::MAX_ORDER;
+use crate::MAX_STATES;
 use nalgebra::Schur;
 
 /// Longest horizon the automatic search tries.
@@ -86,7 +86,7 @@ pub fn admissible_dominant_pole(ss: &StateSpace, law: &PfcLaw) -> Option<f64> {
 /// whether the input changes sign.
 fn input_changes_sign(ss: &StateSpace, law: &PfcLaw) -> bool {
     let n = ss.order;
-    let mut x = [0.0; MAX_ORDER];
+    let mut x = [0.0; MAX_STATES];
     let mut first_sign = 0.0;
     let mut largest: f64 = 0.0;
     for _ in 0..SIGN_CHECK_SAMPLES {
@@ -99,7 +99,7 @@ fn input_changes_sign(ss: &StateSpace, law: &PfcLaw) -> bool {
                 return true;
             }
         }
-        let mut next = [0.0; MAX_ORDER];
+        let mut next = [0.0; MAX_STATES];
         for (i, out) in next.iter_mut().enumerate().take(n) {
             let mut acc = ss.b[i] * u;
             for (j, xj) in x.iter().enumerate().take(n) {

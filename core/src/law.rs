@@ -12,7 +12,7 @@
 
 use crate::error::ConfigError;
 use crate::model::{Mat, StateSpace, Vector};
-use crate::MAX_ORDER;
+use crate::{MAX_ORDER, MAX_STATES};
 
 /// Longest explicit coincidence horizon accepted (samples).
 pub const MAX_COINCIDENCE_HORIZON: usize = 1000;
@@ -63,7 +63,7 @@ impl PfcLaw {
             });
         }
         let mut p = [0.0; MAX_ORDER];
-        p.copy_from_slice(row.as_slice());
+        p.copy_from_slice(&row.as_slice()[..MAX_ORDER]);
         Ok(PfcLaw {
             p,
             h,
@@ -76,9 +76,10 @@ impl PfcLaw {
         })
     }
 
-    /// The unconstrained control for setpoint `r`, measured position `y` and estimate `x_hat`.
+    /// The unconstrained control for setpoint `r`, measured position `y` and estimate `x_hat`
+    /// (its first `n` entries are the model's states; any further entry is ignored).
     #[inline]
-    pub fn control(&self, r: f64, y: f64, x_hat: &[f64; MAX_ORDER]) -> f64 {
+    pub fn control(&self, r: f64, y: f64, x_hat: &[f64; MAX_STATES]) -> f64 {
         let mut px = 0.0;
         for (p, x) in self.p.iter().zip(x_hat).take(self.order) {
             px += p * x;
@@ -109,7 +110,7 @@ impl PfcLaw {
     /// The state matrix of the nominal unconstrained closed loop with exact state,
     /// `A - B (P - alpha^n1 C) / H`.
     pub fn closed_loop_matrix(&self, ss: &StateSpace) -> Mat {
-        let mut k = Vector::from_column_slice(&self.p);
+        let mut k = Vector::from_fn(|i, _| if i < MAX_ORDER { self.p[i] } else { 0.0 });
         k[0] -= self.alpha_pow;
         ss.a - ss.b * (k * self.inv_h).transpose()
     }

@@ -19,6 +19,7 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(missing_docs, unsafe_code)]
 
+pub mod actuator;
 pub mod controller;
 pub mod error;
 pub mod horizon;
@@ -32,6 +33,9 @@ pub mod sim;
 
 /// Largest supported ARX model order.
 pub const MAX_ORDER: usize = 8;
+/// Largest state dimension the observers work with: the model's states plus the
+/// disturbance state of the offset-free observer.
+pub const MAX_STATES: usize = MAX_ORDER + 1;
 
 pub use controller::{DynamicState, PfcConfig, PfcController};
 pub use error::{ConfigError, InputError};

@@ -5,14 +5,14 @@
 //! `b[i]` multiplies `u(k-i)`, and leading zeros in `b` are extra input delay.
 
 use crate::error::ConfigError;
-use crate::MAX_ORDER;
+use crate::{MAX_ORDER, MAX_STATES};
 use nalgebra::{SMatrix, SVector};
 
-/// Square matrix of the largest supported order. A model of order `n` occupies the
+/// Square matrix of the largest state dimension. A system of order `n` occupies the
 /// top-left `n x n` block; everything outside it is zero.
-pub type Mat = SMatrix<f64, MAX_ORDER, MAX_ORDER>;
-/// Column vector of the largest supported order (entries past the model order are zero).
-pub type Vector = SVector<f64, MAX_ORDER>;
+pub type Mat = SMatrix<f64, MAX_STATES, MAX_STATES>;
+/// Column vector of the largest state dimension (entries past the order are zero).
+pub type Vector = SVector<f64, MAX_STATES>;
 
 /// Names of the ARX coefficients, used in error messages (`a[1]` .. `a[8]`).
 const A_NAMES: [&str; MAX_ORDER] = [
@@ -132,7 +132,7 @@ impl Default for ArxModel {
 }
 
 /// A state-space model `x(k+1) = A x(k) + B u(k)`, `y(k) = x1(k)`, in the top-left block
-/// of fixed-size matrices.
+/// of fixed-size matrices (order at most [`MAX_STATES`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StateSpace {
     /// State matrix (order x order block used).
@@ -144,6 +144,25 @@ pub struct StateSpace {
 }
 
 impl StateSpace {
+    /// The model augmented with a constant input disturbance `d`, which enters like `u`:
+    /// `x(k+1) = A x + B (u + d)`, `d(k+1) = d`. The state is `[x; d]` (order `n + 1`) and
+    /// the output is still `x1`. A dead band, friction or a gain error look like such a
+    /// disturbance to the controller; estimating it makes the law offset-free.
+    pub fn with_input_disturbance(&self) -> StateSpace {
+        let n = self.order;
+        debug_assert!(n < MAX_STATES);
+        let mut a = self.a;
+        for i in 0..n {
+            a[(i, n)] = self.b[i];
+        }
+        a[(n, n)] = 1.0;
+        StateSpace {
+            a,
+            b: self.b,
+            order: n + 1,
+        }
+    }
+
     /// The output row `C = [1 0 ... 0]`.
     pub fn c(&self) -> Vector {
         let mut c = Vector::zeros();

@@ -20,7 +20,7 @@
 use crate::error::ConfigError;
 use crate::model::{Mat, StateSpace, Vector};
 use crate::placement::place_observer_poles;
-use crate::MAX_ORDER;
+use crate::MAX_STATES;
 
 /// Which observer estimates the state.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -41,17 +41,17 @@ pub struct Observer {
     /// Observer dimension `d` (`n` or `n - 1`).
     dim: usize,
     /// Recursion matrix `M` (row-major, `d x d` block used).
-    m: [[f64; MAX_ORDER]; MAX_ORDER],
+    m: [[f64; MAX_STATES]; MAX_STATES],
     /// Measurement input vector `g_y`.
-    g_y: [f64; MAX_ORDER],
+    g_y: [f64; MAX_STATES],
     /// Control input vector `g_u`.
-    g_u: [f64; MAX_ORDER],
+    g_u: [f64; MAX_STATES],
     /// Reduced order only: `K`, so that `xb^ = eta + K y`.
-    k: [f64; MAX_ORDER],
+    k: [f64; MAX_STATES],
     /// Observer gain as designed (`L` or `K`), kept for inspection.
-    gain: [f64; MAX_ORDER],
+    gain: [f64; MAX_STATES],
     /// The running state `z` (`x^` or `eta`).
-    z: [f64; MAX_ORDER],
+    z: [f64; MAX_STATES],
 }
 
 impl Observer {
@@ -63,12 +63,12 @@ impl Observer {
             kind,
             order: n,
             dim: 0,
-            m: [[0.0; MAX_ORDER]; MAX_ORDER],
-            g_y: [0.0; MAX_ORDER],
-            g_u: [0.0; MAX_ORDER],
-            k: [0.0; MAX_ORDER],
-            gain: [0.0; MAX_ORDER],
-            z: [0.0; MAX_ORDER],
+            m: [[0.0; MAX_STATES]; MAX_STATES],
+            g_y: [0.0; MAX_STATES],
+            g_u: [0.0; MAX_STATES],
+            k: [0.0; MAX_STATES],
+            gain: [0.0; MAX_STATES],
+            z: [0.0; MAX_STATES],
         };
         match kind {
             ObserverKind::FullOrder => {
@@ -124,14 +124,14 @@ impl Observer {
 
     /// The designed gain: `L` (n entries) for the full-order observer, `K` (n - 1 entries)
     /// for the reduced-order one; zero past them.
-    pub fn gain(&self) -> &[f64; MAX_ORDER] {
+    pub fn gain(&self) -> &[f64; MAX_STATES] {
         &self.gain
     }
 
     /// The state estimate `x^(k)` given the measurement `y(k)` (entries past the order are 0).
     #[inline]
-    pub fn estimate(&self, y: f64) -> [f64; MAX_ORDER] {
-        let mut x = [0.0; MAX_ORDER];
+    pub fn estimate(&self, y: f64) -> [f64; MAX_STATES] {
+        let mut x = [0.0; MAX_STATES];
         match self.kind {
             ObserverKind::FullOrder => x[..self.order].copy_from_slice(&self.z[..self.order]),
             ObserverKind::ReducedOrder => {
@@ -147,8 +147,8 @@ impl Observer {
     /// The observer state after one sample with measurement `y(k)` and applied input `u(k)`.
     /// Does not change `self`; see [`Observer::set_internal_state`].
     #[inline]
-    pub fn next_internal_state(&self, y: f64, u: f64) -> [f64; MAX_ORDER] {
-        let mut next = [0.0; MAX_ORDER];
+    pub fn next_internal_state(&self, y: f64, u: f64) -> [f64; MAX_STATES] {
+        let mut next = [0.0; MAX_STATES];
         for (i, out) in next.iter_mut().enumerate().take(self.dim) {
             let row = &self.m[i];
             let mut acc = self.g_y[i] * y + self.g_u[i] * u;
@@ -162,19 +162,19 @@ impl Observer {
 
     /// The running state `z`: `x^` (full order) or `eta` (reduced order); zero past the
     /// observer's dimension.
-    pub fn internal_state(&self) -> &[f64; MAX_ORDER] {
+    pub fn internal_state(&self) -> &[f64; MAX_STATES] {
         &self.z
     }
 
     /// Replaces the running state (entries past the observer's dimension are ignored).
-    pub fn set_internal_state(&mut self, z: &[f64; MAX_ORDER]) {
-        self.z = [0.0; MAX_ORDER];
+    pub fn set_internal_state(&mut self, z: &[f64; MAX_STATES]) {
+        self.z = [0.0; MAX_STATES];
         self.z[..self.dim].copy_from_slice(&z[..self.dim]);
     }
 }
 
-fn to_array(v: &Vector) -> [f64; MAX_ORDER] {
-    let mut out = [0.0; MAX_ORDER];
+fn to_array(v: &Vector) -> [f64; MAX_STATES] {
+    let mut out = [0.0; MAX_STATES];
     out.copy_from_slice(v.as_slice());
     out
 }

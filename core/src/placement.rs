@@ -6,7 +6,7 @@
 
 use crate::error::ConfigError;
 use crate::model::{Mat, Vector};
-use crate::MAX_ORDER;
+use crate::MAX_STATES;
 
 /// Smallest singular-value ratio of the observability matrix still taken as full rank.
 const RANK_TOLERANCE: f64 = 1e-12;
@@ -25,7 +25,7 @@ pub fn place_observer_poles(
     m: usize,
     pole: f64,
 ) -> Result<Vector, ConfigError> {
-    debug_assert!(m <= MAX_ORDER);
+    debug_assert!(m <= MAX_STATES);
     if m == 0 {
         return Ok(Vector::zeros());
     }
@@ -45,7 +45,7 @@ pub fn place_observer_poles(
     if scale == 0.0 {
         return Err(ConfigError::Unobservable);
     }
-    for i in m..MAX_ORDER {
+    for i in m..MAX_STATES {
         obs[(i, i)] = scale;
     }
     let sv = obs.singular_values();

@@ -51,10 +51,40 @@ impl ArxPlant {
         self.u_past[0] = u;
     }
 
-    /// Sets the output history as if the plant had been resting at `y` with the input that
-    /// holds it there is not modelled: only for observer tests that need a wrong estimate.
-    pub fn set_output_history(&mut self, y: [f64; MAX_ORDER]) {
-        self.y_past = y;
+    /// Puts the plant at rest at `position`: the output history is `position` and the input
+    /// history the input that holds it there (`position / dc_gain`). For a model without a
+    /// finite, non-zero static gain the input history is left as it is.
+    pub fn hold_at(&mut self, position: f64) {
+        let num: f64 = self.b.iter().sum();
+        let den: f64 = 1.0 + self.a.iter().sum::<f64>();
+        self.y_past = [position; MAX_ORDER];
+        if num != 0.0 && den.is_finite() {
+            self.u_past = [position * den / num; MAX_ORDER];
+        }
+    }
+
+    /// The output one sample ahead if `u` were applied now, without changing the plant.
+    pub fn peek(&self, u: f64) -> f64 {
+        let mut next = *self;
+        next.advance(u);
+        next.output()
+    }
+}
+
+/// A sampled plant: its measured output now, and one sample forward with an input.
+pub trait Plant {
+    /// The measured output `y(k)` (depends on inputs up to `u(k-1)`).
+    fn output(&self) -> f64;
+    /// Applies `u(k)` and moves to sample `k + 1`.
+    fn advance(&mut self, u: f64);
+}
+
+impl Plant for ArxPlant {
+    fn output(&self) -> f64 {
+        ArxPlant::output(self)
+    }
+    fn advance(&mut self, u: f64) {
+        ArxPlant::advance(self, u)
     }
 }
 
@@ -62,7 +92,7 @@ impl ArxPlant {
 /// setpoint `setpoint(k)`, calling `record(k, y(k), u(k))` at every sample.
 pub fn run_closed_loop(
     controller: &mut PfcController,
-    plant: &mut ArxPlant,
+    plant: &mut impl Plant,
     samples: usize,
     mut setpoint: impl FnMut(usize) -> f64,
     mut record: impl FnMut(usize, f64, f64),

@@ -10,7 +10,7 @@ mod common;
 
 use common::step_response;
 use pfc_core::model::{StateSpace, Vector};
-use pfc_core::{ArxModel, DynamicState, ObserverKind, PfcConfig, PfcController, MAX_ORDER};
+use pfc_core::{ArxModel, DynamicState, ObserverKind, PfcConfig, PfcController};
 
 const KINDS: [ObserverKind; 2] = [ObserverKind::ReducedOrder, ObserverKind::FullOrder];
 
@@ -82,13 +82,9 @@ fn controller(kind: ObserverKind, pole: f64) -> PfcController {
         ..PfcConfig::paper()
     })
     .expect("valid configuration");
-    let mut observer = [0.0; MAX_ORDER];
-    observer[..3].copy_from_slice(&OBSERVER_START);
-    pfc.restore(&DynamicState {
-        observer,
-        x_hat: [0.0; MAX_ORDER],
-        u: 0.0,
-    });
+    let mut state = DynamicState::AT_REST;
+    state.observer[..3].copy_from_slice(&OBSERVER_START);
+    pfc.restore(&state);
     pfc
 }
 
@@ -101,7 +97,8 @@ fn estimation_errors(pfc: &mut PfcController, samples: usize) -> Vec<(f64, f64)>
     for _ in 0..samples {
         let y = plant.output();
         let u = pfc.update(setpoint.next(), y).expect("finite inputs");
-        let x_hat = Vector::from_column_slice(pfc.state_estimate());
+        let estimate = pfc.state_estimate();
+        let x_hat = Vector::from_fn(|i, _| estimate.get(i).copied().unwrap_or(0.0));
         out.push(((x_hat - plant.x).norm(), plant.x.norm()));
         plant.advance(u);
     }

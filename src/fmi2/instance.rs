@@ -246,6 +246,10 @@ impl Instance {
             Variable::SamplePeriod => Value::Real(cfg.sample_period),
             Variable::A(i) => Value::Real(cfg.a[i]),
             Variable::B(i) => Value::Real(cfg.b[i]),
+            Variable::OffsetFree => Value::Boolean(cfg.offset_free),
+            Variable::DisturbanceEstimate => {
+                Value::Real(ctrl.map_or(0.0, |c| c.disturbance_estimate()))
+            }
         })
     }
 
@@ -305,6 +309,7 @@ impl Instance {
             (Variable::SamplePeriod, Value::Real(v)) => cfg.sample_period = v,
             (Variable::A(i), Value::Real(v)) => cfg.a[i] = v,
             (Variable::B(i), Value::Real(v)) => cfg.b[i] = v,
+            (Variable::OffsetFree, Value::Boolean(v)) => cfg.offset_free = v,
             // Outputs and calculated parameters are refused by check_set; the exhaustive
             // match in `value` is what makes every new variable need handling.
             _ => {}

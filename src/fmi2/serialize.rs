@@ -9,7 +9,7 @@
 
 use super::instance::Simulation;
 use super::state::FmiState;
-use pfc_core::{DynamicState, ObserverKind, PfcConfig, PfcController, MAX_ORDER};
+use pfc_core::{DynamicState, ObserverKind, PfcConfig, PfcController};
 
 const MAGIC: &[u8; 8] = b"PPFCSTAT";
 /// Version of the layout; bump it when the payload changes.
@@ -42,6 +42,7 @@ pub fn encode(sim: &Simulation) -> Vec<u8> {
         ObserverKind::FullOrder => 1,
         ObserverKind::ReducedOrder => 2,
     });
+    w.push(u8::from(c.offset_free));
     put_all(
         &mut w,
         &[
@@ -63,7 +64,7 @@ pub fn encode(sim: &Simulation) -> Vec<u8> {
             let d = ctrl.dynamic_state();
             put_all(&mut w, &d.observer);
             put_all(&mut w, &d.x_hat);
-            put_all(&mut w, &[d.u]);
+            put_all(&mut w, &[d.disturbance, d.u]);
         }
     }
     let mut out = Vec::with_capacity(HEADER + w.len() + TRAILER);
@@ -112,8 +113,8 @@ impl Reader<'_> {
             Err(format!("FMU state holds a non-finite {what}"))
         }
     }
-    fn f64s(&mut self, what: &str) -> Result<[f64; MAX_ORDER], String> {
-        let mut out = [0.0; MAX_ORDER];
+    fn f64s<const N: usize>(&mut self, what: &str) -> Result<[f64; N], String> {
+        let mut out = [0.0; N];
         for v in &mut out {
             *v = self.f64(what)?;
         }
@@ -169,6 +170,11 @@ pub fn decode(bytes: &[u8]) -> Result<Simulation, String> {
         2 => ObserverKind::ReducedOrder,
         o => return Err(format!("FMU state holds an invalid observer {o}")),
     };
+    let offset_free = match r.u8()? {
+        0 => false,
+        1 => true,
+        f => return Err(format!("FMU state holds an invalid offset_free flag {f}")),
+    };
     let config = PfcConfig {
         a,
         b,
@@ -179,6 +185,7 @@ pub fn decode(bytes: &[u8]) -> Result<Simulation, String> {
         u_min: r.f64("u_min")?,
         u_max: r.f64("u_max")?,
         sample_period: r.f64("sample_period")?,
+        offset_free,
     };
     let setpoint = r.f64("setpoint")?;
     let position = r.f64("position")?;
@@ -191,6 +198,7 @@ pub fn decode(bytes: &[u8]) -> Result<Simulation, String> {
             let state = DynamicState {
                 observer: r.f64s("observer state")?,
                 x_hat: r.f64s("state estimate")?,
+                disturbance: r.f64("disturbance estimate")?,
                 u: r.f64("u")?,
             };
             let mut ctrl = PfcController::new(&config).map_err(|e| format!("FMU state: {e}"))?;

@@ -1,0 +1,196 @@
+//! A model of the real actuator: the ARX model plus the effects that make the Intelligent
+//! Pneumatic Actuator differ from it (the paper's section I): a dead band on the valve
+//! command, Coulomb and static friction (stick-slip), a transport delay, the stroke limits
+//! and the optical encoder's quantization. Every effect is off when its parameter is zero.
+//!
+//! This is a model for trying the controller against something harder than its own
+//! design model, not an identification of the paper's hardware.
+//!
+//! Effects, in the order they act on one sample:
+//!
+//! 1. **transport delay**: the command reaches the valve `delay_samples` samples late;
+//! 2. **dead band**: commands with `|u| <= dead_band` do nothing, larger ones lose
+//!    `dead_band` (`u - sign(u) dead_band`);
+//! 3. **friction**, as forces in units of u against the spring of the ARX model (its static
+//!    gain `g` maps a held input to a position): at rest the piston sticks while the net
+//!    force `|u - y / g|` stays at most `static_friction`; moving, `coulomb_friction` opposes
+//!    the motion, and when the velocity reverses the piston sticks again;
+//! 4. **stroke**: the position is limited to `0 ..= stroke` mm (end stops);
+//! 5. **quantization**: the measured position is rounded to a multiple of `quantization` mm.
+
+use crate::sim::{ArxPlant, Plant};
+
+/// Largest transport delay supported, in samples.
+pub const MAX_DELAY_SAMPLES: usize = 64;
+
+/// The actuator effects; all zero is the plain ARX model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ActuatorEffects {
+    /// Dead band on u (units of u).
+    pub dead_band: f64,
+    /// Coulomb (sliding) friction, units of u.
+    pub coulomb_friction: f64,
+    /// Static (breakaway) friction, units of u.
+    pub static_friction: f64,
+    /// Transport delay of u, samples (at most [`MAX_DELAY_SAMPLES`]).
+    pub delay_samples: usize,
+    /// Stroke length, mm: the position is limited to `0 ..= stroke` (0 = unlimited).
+    pub stroke: f64,
+    /// Sensor resolution, mm (0 = exact).
+    pub quantization: f64,
+}
+
+impl ActuatorEffects {
+    /// No effect: the actuator is its ARX model.
+    pub const NONE: ActuatorEffects = ActuatorEffects {
+        dead_band: 0.0,
+        coulomb_friction: 0.0,
+        static_friction: 0.0,
+        delay_samples: 0,
+        stroke: 0.0,
+        quantization: 0.0,
+    };
+
+    /// The `realistic` preset: a dead band of 10 units, Coulomb friction 4 and static
+    /// friction 6 units, one sample of transport delay, the 200 mm stroke and the encoder's
+    /// 0.01 mm resolution. Chosen so that closing the loop with the paper's controller shows
+    /// the pattern of the paper's Table 2 (Sse grows with alpha; the reduced-order observer
+    /// gives the smaller Sse); a model, not the paper's hardware.
+    pub const REALISTIC: ActuatorEffects = ActuatorEffects {
+        dead_band: 10.0,
+        coulomb_friction: 4.0,
+        static_friction: 6.0,
+        delay_samples: 1,
+        stroke: 200.0,
+        quantization: 0.01,
+    };
+}
+
+impl Default for ActuatorEffects {
+    fn default() -> Self {
+        Self::NONE
+    }
+}
+
+/// The ARX model with [`ActuatorEffects`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ActuatorPlant {
+    arx: ArxPlant,
+    effects: ActuatorEffects,
+    /// Static gain of the ARX model (mm per unit of u); friction needs it finite.
+    gain: f64,
+    /// Commands on their way to the valve (ring buffer of `delay_samples`).
+    delay_line: [f64; MAX_DELAY_SAMPLES],
+    delay_index: usize,
+    /// The true position now and one sample ago, mm.
+    position: f64,
+    previous: f64,
+    stuck: bool,
+}
+
+impl ActuatorPlant {
+    /// The actuator with ARX coefficients `a`, `b` and `effects`, at rest at 0 mm.
+    /// The delay is capped at [`MAX_DELAY_SAMPLES`].
+    pub fn new(a: &[f64], b: &[f64], effects: ActuatorEffects) -> Self {
+        let arx = ArxPlant::new(a, b);
+        let num: f64 = b.iter().sum();
+        let den: f64 = 1.0 + a.iter().sum::<f64>();
+        let mut effects = effects;
+        effects.delay_samples = effects.delay_samples.min(MAX_DELAY_SAMPLES);
+        ActuatorPlant {
+            arx,
+            effects,
+            gain: num / den,
+            delay_line: [0.0; MAX_DELAY_SAMPLES],
+            delay_index: 0,
+            position: 0.0,
+            previous: 0.0,
+            stuck: effects.static_friction > 0.0,
+        }
+    }
+
+    /// The true (unquantized) position, mm.
+    pub fn true_position(&self) -> f64 {
+        self.position
+    }
+
+    fn delayed(&mut self, u: f64) -> f64 {
+        let n = self.effects.delay_samples;
+        if n == 0 {
+            return u;
+        }
+        let out = self.delay_line[self.delay_index];
+        self.delay_line[self.delay_index] = u;
+        self.delay_index = (self.delay_index + 1) % n;
+        out
+    }
+
+    fn dead_band(&self, u: f64) -> f64 {
+        let db = self.effects.dead_band;
+        if u.abs() <= db {
+            0.0
+        } else {
+            u - db.copysign(u)
+        }
+    }
+
+    fn friction_applies(&self) -> bool {
+        let e = &self.effects;
+        (e.static_friction > 0.0 || e.coulomb_friction > 0.0)
+            && self.gain.is_finite()
+            && self.gain != 0.0
+    }
+}
+
+impl Plant for ActuatorPlant {
+    fn output(&self) -> f64 {
+        let q = self.effects.quantization;
+        if q > 0.0 {
+            (self.position / q).round() * q
+        } else {
+            self.position
+        }
+    }
+
+    fn advance(&mut self, u: f64) {
+        let u = self.delayed(u);
+        let u = self.dead_band(u);
+        let mut next;
+        if self.friction_applies() {
+            // Net force on the piston against the spring, in units of u.
+            let net = u - self.position / self.gain;
+            if self.stuck && net.abs() <= self.effects.static_friction {
+                next = self.position;
+                self.arx.hold_at(next);
+            } else {
+                let velocity = self.position - self.previous;
+                let direction = if self.stuck || velocity == 0.0 {
+                    net.signum()
+                } else {
+                    velocity.signum()
+                };
+                self.stuck = false;
+                next = self.arx.peek(u - self.effects.coulomb_friction * direction);
+                if (next - self.position) * direction < 0.0 {
+                    // The velocity reversed: friction holds the piston where it is.
+                    next = self.position;
+                    self.arx.hold_at(next);
+                    self.stuck = self.effects.static_friction > 0.0;
+                } else {
+                    self.arx
+                        .advance(u - self.effects.coulomb_friction * direction);
+                }
+            }
+        } else {
+            self.arx.advance(u);
+            next = self.arx.output();
+        }
+        let stroke = self.effects.stroke;
+        if stroke > 0.0 && !(0.0..=stroke).contains(&next) {
+            next = next.clamp(0.0, stroke);
+            self.arx.hold_at(next);
+        }
+        self.previous = self.position;
+        self.position = next;
+    }
+}

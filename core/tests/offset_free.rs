@@ -1,0 +1,194 @@
+//! Offset-free PFC: the observer estimates an input disturbance and the law cancels it.
+//! `cargo test -p pneumatic-pfc-core --test offset_free -- --nocapture` prints the table of
+//! steady-state errors, plain law beside offset-free law.
+
+use pfc_core::actuator::{ActuatorEffects, ActuatorPlant};
+use pfc_core::sim::{run_closed_loop, ArxPlant, Plant};
+use pfc_core::{ArxModel, ObserverKind, PfcConfig, PfcController, StepMetrics};
+
+const ALPHAS: [f64; 6] = [0.90, 0.95, 0.96, 0.97, 0.98, 0.99];
+const OBSERVERS: [ObserverKind; 2] = [ObserverKind::ReducedOrder, ObserverKind::FullOrder];
+
+/// A 0 -> 100 mm step of 20 s: the positions and the final disturbance estimate.
+fn step(config: &PfcConfig, plant: &mut impl Plant) -> (Vec<f64>, f64) {
+    let mut pfc = PfcController::new(config).expect("valid configuration");
+    let mut y = Vec::new();
+    run_closed_loop(&mut pfc, plant, 2001, |_| 100.0, |_, yk, _| y.push(yk)).expect("finite");
+    (y, pfc.disturbance_estimate())
+}
+
+/// The steady-state error as the mean of the last second, mm.
+fn sse_last_second(y: &[f64]) -> f64 {
+    let tail = &y[y.len() - 100..];
+    100.0 - tail.iter().sum::<f64>() / tail.len() as f64
+}
+
+fn config(alpha: f64, observer: ObserverKind, offset_free: bool) -> PfcConfig {
+    PfcConfig {
+        alpha,
+        observer,
+        offset_free,
+        ..PfcConfig::paper()
+    }
+}
+
+#[test]
+fn nominal_plant_response_is_unchanged_by_offset_free() {
+    for alpha in ALPHAS {
+        for observer in OBSERVERS {
+            let mut plant = ArxPlant::new(&ArxModel::PAPER_A, &ArxModel::PAPER_B);
+            let (plain, _) = step(&config(alpha, observer, false), &mut plant);
+            let mut plant = ArxPlant::new(&ArxModel::PAPER_A, &ArxModel::PAPER_B);
+            let (offset_free, d) = step(&config(alpha, observer, true), &mut plant);
+            let worst = plain
+                .iter()
+                .zip(&offset_free)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            assert!(
+                worst < 1e-9,
+                "alpha {alpha} {observer:?}: responses differ by {worst}"
+            );
+            assert!(
+                d.abs() < 1e-9,
+                "no disturbance on the nominal plant, got {d}"
+            );
+        }
+    }
+}
+
+/// The mismatched plants of the offset-free requirement: name, gain factor on b, effects.
+fn mismatches() -> Vec<(&'static str, f64, ActuatorEffects)> {
+    let none = ActuatorEffects::NONE;
+    vec![
+        ("gain -30 %", 0.7, none),
+        ("gain +30 %", 1.3, none),
+        (
+            "dead band 10",
+            1.0,
+            ActuatorEffects {
+                dead_band: 10.0,
+                ..none
+            },
+        ),
+        (
+            "dead band 20",
+            1.0,
+            ActuatorEffects {
+                dead_band: 20.0,
+                ..none
+            },
+        ),
+        (
+            "quantization 0.01 mm",
+            1.0,
+            ActuatorEffects {
+                quantization: 0.01,
+                ..none
+            },
+        ),
+        ("realistic preset", 1.0, ActuatorEffects::REALISTIC),
+    ]
+}
+
+#[test]
+fn offset_free_removes_the_steady_state_error_of_mismatched_plants() {
+    println!("plant                  observer  alpha | Sse plain mm | Sse offset-free mm | %OS offset-free");
+    for (name, gain, effects) in mismatches() {
+        let b: Vec<f64> = ArxModel::PAPER_B.iter().map(|b| b * gain).collect();
+        for observer in OBSERVERS {
+            for alpha in ALPHAS {
+                let mut plant = ActuatorPlant::new(&ArxModel::PAPER_A, &b, effects);
+                let (plain, _) = step(&config(alpha, observer, false), &mut plant);
+                let mut plant = ActuatorPlant::new(&ArxModel::PAPER_A, &b, effects);
+                let (fixed, _) = step(&config(alpha, observer, true), &mut plant);
+                let sse_plain = sse_last_second(&plain);
+                let sse = sse_last_second(&fixed);
+                let os = StepMetrics::from_response(&fixed, 0.01, 100.0).overshoot_percent;
+                println!(
+                    "{name:<22} {:<9} {alpha:.2}  | {sse_plain:>12.3} | {sse:>18.4} | {os:>6.3}",
+                    if observer == ObserverKind::FullOrder {
+                        "full"
+                    } else {
+                        "reduced"
+                    }
+                );
+                assert!(
+                    sse.abs() <= 0.05,
+                    "{name}, {observer:?}, alpha {alpha}: Sse {sse}"
+                );
+                assert!(
+                    os <= 2.0,
+                    "{name}, {observer:?}, alpha {alpha}: overshoot {os} %"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn disturbance_estimate_stays_bounded_with_the_input_saturated() {
+    // The stroke ends at 200 mm and the setpoint asks for 250 mm: u sits at u_max for 10 s.
+    let effects = ActuatorEffects {
+        stroke: 200.0,
+        ..ActuatorEffects::NONE
+    };
+    for observer in OBSERVERS {
+        let cfg = config(0.9, observer, true);
+        let mut pfc = PfcController::new(&cfg).expect("valid configuration");
+        let mut plant = ActuatorPlant::new(&ArxModel::PAPER_A, &ArxModel::PAPER_B, effects);
+        let mut d = Vec::new();
+        let mut saturated = 0;
+        run_closed_loop(
+            &mut pfc,
+            &mut plant,
+            1000,
+            |_| 250.0,
+            |_, _, u| {
+                saturated += usize::from(u == cfg.u_max);
+            },
+        )
+        .expect("finite");
+        // Record the estimate during a second saturated stretch.
+        for _ in 0..1000 {
+            let u = pfc.update(250.0, plant.output()).expect("finite");
+            plant.advance(u);
+            d.push(pfc.disturbance_estimate());
+            saturated += usize::from(u == cfg.u_max);
+        }
+        assert!(
+            saturated > 1900,
+            "{observer:?}: the input was saturated {saturated} of 2000 samples"
+        );
+        let largest = d.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        assert!(
+            largest.is_finite() && largest < cfg.u_max - cfg.u_min,
+            "{observer:?}: |d^| reached {largest}"
+        );
+        let spread = d[900..].iter().fold(f64::NEG_INFINITY, |m, &v| m.max(v))
+            - d[900..].iter().fold(f64::INFINITY, |m, &v| m.min(v));
+        assert!(
+            spread < 1e-6,
+            "{observer:?}: d^ still moving by {spread} after 20 s"
+        );
+
+        // Back to a reachable setpoint: no wound-up overshoot, settles to it.
+        let mut y = Vec::new();
+        for _ in 0..1000 {
+            let yk = plant.output();
+            y.push(yk);
+            let u = pfc.update(100.0, yk).expect("finite");
+            plant.advance(u);
+        }
+        let undershoot = 100.0 - y.iter().fold(f64::INFINITY, |m, &v| m.min(v));
+        assert!(
+            undershoot < 2.0,
+            "{observer:?}: went {undershoot} mm below 100 mm on the way back"
+        );
+        assert!(
+            sse_last_second(&y).abs() < 1e-3,
+            "{observer:?}: Sse {}",
+            sse_last_second(&y)
+        );
+    }
+}
