@@ -137,11 +137,10 @@ fn realistic_preset_shows_the_pattern_of_table2() {
             "alpha {alpha}: the preset should leave an offset"
         );
     }
-    for o in 0..2 {
+    for row in &sse {
         assert!(
-            sse[o].windows(2).all(|w| w[0] < w[1]),
-            "Sse does not grow with alpha: {:?}",
-            sse[o]
+            row.windows(2).all(|w| w[0] < w[1]),
+            "Sse does not grow with alpha: {row:?}"
         );
     }
 }
