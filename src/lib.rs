@@ -4,9 +4,11 @@
 //! The control law is in the `pneumatic-pfc-core` crate (re-exported as [`core`]), which has
 //! no FMI type in it. This crate adds the FMI layer ([`fmi2`]) and keeps every raw-pointer
 //! operation in one module ([`ffi`]).
+//! The same controller is also a C library: [`capi`], declared in `include/pneumatic_pfc.h`.
 #![deny(missing_docs, unsafe_op_in_unsafe_fn)]
 
 pub use pfc_core as core;
 
+pub mod capi;
 pub mod ffi;
 pub mod fmi2;
