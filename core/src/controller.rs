@@ -187,7 +187,23 @@ pub struct PfcController {
     ss: StateSpace,
     law: PfcLaw,
     observer: Observer,
-    state: DynamicState,
+    last: LastUpdate,
+}
+
+/// What the last update computed (the observer's own state lives in `Observer`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct LastUpdate {
+    x_hat: [f64; MAX_ORDER],
+    disturbance: f64,
+    u: f64,
+}
+
+impl LastUpdate {
+    const AT_REST: LastUpdate = LastUpdate {
+        x_hat: [0.0; MAX_ORDER],
+        disturbance: 0.0,
+        u: 0.0,
+    };
 }
 
 impl PfcController {
@@ -208,7 +224,7 @@ impl PfcController {
             ss,
             law,
             observer,
-            state: DynamicState::AT_REST,
+            last: LastUpdate::AT_REST,
         })
     }
 
@@ -236,16 +252,16 @@ impl PfcController {
         let unconstrained = self.law.control(setpoint, position, &estimate) - disturbance;
         // NaN can only come from overflowing parameters; hold the last input then.
         let u = if unconstrained.is_nan() {
-            self.state.u
+            self.last.u
         } else {
             unconstrained.clamp(self.config.u_min, self.config.u_max)
         };
         let next = self.observer.next_internal_state(position, u);
         self.observer.set_internal_state(&next);
-        self.state.x_hat.copy_from_slice(&estimate[..MAX_ORDER]);
-        self.state.x_hat[self.ss.order..].fill(0.0);
-        self.state.disturbance = disturbance;
-        self.state.u = u;
+        self.last.x_hat.copy_from_slice(&estimate[..MAX_ORDER]);
+        self.last.x_hat[self.ss.order..].fill(0.0);
+        self.last.disturbance = disturbance;
+        self.last.u = u;
         Ok(u)
     }
 
@@ -298,31 +314,33 @@ impl PfcController {
 
     /// The state estimate `x^(k)` used by the last update (zero past the order).
     pub fn state_estimate(&self) -> &[f64; MAX_ORDER] {
-        &self.state.x_hat
+        &self.last.x_hat
     }
 
     /// The position estimate `y^(k) = C x^(k)` of the last update, mm. For the reduced-order
     /// observer this is the measurement itself.
     pub fn position_estimate(&self) -> f64 {
-        self.state.x_hat[0]
+        self.last.x_hat[0]
     }
 
     /// The last applied input.
     pub fn last_input(&self) -> f64 {
-        self.state.u
+        self.last.u
     }
 
     /// The input-disturbance estimate `d^` of the last update (0 unless offset-free), in
     /// units of u.
     pub fn disturbance_estimate(&self) -> f64 {
-        self.state.disturbance
+        self.last.disturbance
     }
 
     /// A copy of the running state.
     pub fn dynamic_state(&self) -> DynamicState {
         DynamicState {
             observer: *self.observer.internal_state(),
-            ..self.state
+            x_hat: self.last.x_hat,
+            disturbance: self.last.disturbance,
+            u: self.last.u,
         }
     }
 
@@ -330,7 +348,10 @@ impl PfcController {
     /// controller of the same configuration).
     pub fn restore(&mut self, state: &DynamicState) {
         self.observer.set_internal_state(&state.observer);
-        self.state = *state;
-        self.state.observer = *self.observer.internal_state();
+        self.last = LastUpdate {
+            x_hat: state.x_hat,
+            disturbance: state.disturbance,
+            u: state.u,
+        };
     }
 }

@@ -50,8 +50,8 @@ pub extern "C" fn fmi2Instantiate(
         };
         let name = ffi::c_str(instance_name).unwrap_or("");
         let instance = Instance::new(name, logger, logging_on != 0);
-        let problem = if name.is_empty() {
-            Some("instanceName must be a non-empty string".to_string())
+        let problem = if name.trim().is_empty() {
+            Some("instanceName must contain a character that is not white space".to_string())
         } else if fmu_type != fmi2Type_fmi2CoSimulation {
             Some("this FMU supports Co-Simulation only".to_string())
         } else if ffi::c_str(fmu_guid) != Some(GUID) {
