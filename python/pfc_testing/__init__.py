@@ -1,0 +1,1 @@
+"""Helpers for the FMU test suite in python/tests (fmpy + pytest)."""

@@ -1,0 +1,78 @@
+"""An independent NumPy reimplementation of the controller the FMU runs (CONTROL-NOTES.md):
+the PFC law with one coincidence point and the full- or reduced-order observer with every
+pole at p, in the observable canonical form of the ARX model. Used as a second opinion on
+the FMU's outputs; written from the notes, not from the Rust code.
+
+In the observable canonical form the output-injection gains follow from the characteristic
+polynomial directly (A - L C and Abb - K Aab are companion matrices), so no Ackermann
+formula is needed: L_i = c_i - a_i with (z - p)^n = z^n + c_1 z^(n-1) + ... + c_n, and
+K_i = d_i with (z - p)^(n-1) = z^(n-1) + d_1 z^(n-2) + ... .
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+FULL_ORDER = 1
+REDUCED_ORDER = 2
+
+
+def _poly_of_repeated_root(p: float, n: int) -> np.ndarray:
+    """Coefficients [1, c1, ..., cn] of (z - p)^n."""
+    return np.poly(np.full(n, p)) if n > 0 else np.array([1.0])
+
+
+class ReferencePfc:
+    def __init__(self, a, b, alpha=0.9, n1=8, observer=REDUCED_ORDER, pole=0.5,
+                 u_min=-315.0, u_max=315.0):
+        a = np.asarray(a, float)
+        b = np.asarray(b, float)
+        n = len(a)
+        self.n = n
+        A = np.zeros((n, n))
+        A[:, 0] = -a
+        A[: n - 1, 1:] = np.eye(n - 1)
+        B = b.reshape(n)
+        C = np.zeros(n)
+        C[0] = 1.0
+        self.A, self.B, self.C = A, B, C
+        An = np.linalg.matrix_power(A, n1)
+        self.P = C @ An
+        self.H = sum(C @ np.linalg.matrix_power(A, i) @ B for i in range(n1))
+        self.alpha_n1 = alpha ** n1
+        self.u_min, self.u_max = u_min, u_max
+        self.kind = observer
+        if observer == FULL_ORDER:
+            c = _poly_of_repeated_root(pole, n)[1:]
+            self.L = c - a
+            self.z = np.zeros(n)  # x^
+        else:
+            d = _poly_of_repeated_root(pole, n - 1)[1:]
+            self.K = d
+            Aaa, Aab = A[0, 0], A[0, 1:]
+            Aba, Abb = A[1:, 0], A[1:, 1:]
+            Ba, Bb = B[0], B[1:]
+            F = Abb - np.outer(self.K, Aab)
+            self.F = F
+            self.Gy = F @ self.K + Aba - self.K * Aaa
+            self.Gu = Bb - self.K * Ba
+            self.z = np.zeros(n - 1)  # eta
+        self.x_hat = np.zeros(n)
+        self.u = 0.0
+
+    def estimate(self, y: float) -> np.ndarray:
+        if self.kind == FULL_ORDER:
+            return self.z.copy()
+        return np.concatenate(([y], self.z + self.K * y))
+
+    def update(self, r: float, y: float) -> float:
+        x = self.estimate(y)
+        u = (r - (r - y) * self.alpha_n1 - self.P @ x) / self.H
+        u = min(max(u, self.u_min), self.u_max)
+        if self.kind == FULL_ORDER:
+            self.z = self.A @ self.z + self.B * u + self.L * (y - self.C @ self.z)
+        else:
+            self.z = self.F @ self.z + self.Gy * y + self.Gu * u
+        self.x_hat = x
+        self.u = u
+        return u
