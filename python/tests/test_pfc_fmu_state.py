@@ -5,7 +5,7 @@ import copy
 
 import fmpy.fmi2 as fmi2
 
-from pfc_testing.fmi import Slave, assert_refused, same_bits
+from pfc_testing.fmi import Slave, assert_refused, call_status, same_bits
 from pfc_testing.loop import OUTPUTS, closed_loop
 from pfc_testing.plant import ArxPlant
 
@@ -133,11 +133,18 @@ def test_states_still_held_are_freed_with_the_instance(pfc):
             assert len({st.value for st in states}) == 5
 
 
-def test_format_version_change_is_refused(pfc):
+def test_every_single_byte_change_is_refused(pfc):
+    """Layout-independent: whatever the byte (magic, versions, GUID, lengths, payload,
+    checksum), changing it makes the bytes refused, and the instance is unchanged."""
     with Slave(pfc) as s:
         s.init()
-        data = bytearray(s.s.serializeFMUstate(s.s.getFMUstate()))
-        assert data[:8] == b"PPFCSTAT"
-        data[8] += 1  # version field; the checksum is checked after the version
-        errors = assert_refused(s, "fmi2DeSerializeFMUstate", s.s.deSerializeFMUstate, bytes(data))
-        assert any("version" in m.message for m in errors), s.log_text()
+        plant = ArxPlant()
+        closed_loop(s, 30, plant=plant)
+        data = s.s.serializeFMUstate(s.s.getFMUstate())
+        before = s.reals(OUTPUTS)
+        for i in range(len(data)):
+            bad = data[:i] + bytes([(data[i] + 1) % 256]) + data[i + 1:]
+            status = call_status(s.s.deSerializeFMUstate, bad)
+            assert status == 3, f"byte {i} of {len(data)} changed: status {status}"
+        assert len(s.errors()) == len(data)
+        assert same_bits(s.reals(OUTPUTS), before)
