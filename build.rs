@@ -1,15 +1,14 @@
 //! Reads `modelDescription.xml`, the single source of truth for the FMU's variables, and
-//! generates `$OUT_DIR/variables.rs`: the `Variable` enum (one variant per variable or array
-//! of variables), the table `VARIABLES` with each one's value reference, type, causality and
-//! variability, the value-reference lookup, and the GUID. The FMI layer matches on
-//! `Variable` exhaustively, so a variable added to the XML does not compile until the code
-//! handles it, and the code cannot name a variable the XML does not have.
+//! generates with `fmi2_slave::codegen`:
+//!
+//! - `$OUT_DIR/variables.rs`: the `Variable` enum, the table `VARIABLES`, the value-reference
+//!   lookup and the GUID. `PfcModel::get` matches on `Variable` exhaustively, so a variable
+//!   added to the XML does not compile until the code handles it, and the code cannot name a
+//!   variable the XML does not have;
+//! - `$OUT_DIR/exports.rs`: the `extern "C"` fmi2* functions for `PfcModel`.
 //!
 //! It also generates the C headers with cbindgen (see [`generate_c_headers`]).
 
-use fmi_schema::fmi2::{Causality, Fmi2ModelDescription, ScalarVariableElement, Variability};
-use std::fmt::Write as _;
-use std::str::FromStr;
 use std::{env, fs, path::PathBuf};
 
 fn main() {
@@ -17,132 +16,12 @@ fn main() {
     let xml_path = manifest.join("modelDescription.xml");
     println!("cargo:rerun-if-changed={}", xml_path.display());
     let xml = fs::read_to_string(&xml_path).expect("read modelDescription.xml");
-    let md = Fmi2ModelDescription::from_str(&xml)
-        .unwrap_or_else(|e| panic!("modelDescription.xml does not parse: {e}"));
-    let out = PathBuf::from(env::var("OUT_DIR").unwrap()).join("variables.rs");
-    fs::write(&out, generate(&md)).expect("write variables.rs");
-    generate_c_headers(&manifest, out.parent().expect("OUT_DIR"));
-}
-
-/// Splits `x_hat[3]` into (`x_hat`, Some(3)).
-fn split_name(name: &str) -> (&str, Option<usize>) {
-    match name.strip_suffix(']').and_then(|s| s.split_once('[')) {
-        Some((base, index)) => (base, Some(index.parse().expect("array index"))),
-        None => (name, None),
-    }
-}
-
-fn camel(base: &str) -> String {
-    base.split('_')
-        .map(|w| {
-            let mut c = w.chars();
-            c.next()
-                .map(|f| f.to_ascii_uppercase().to_string() + c.as_str())
-                .unwrap_or_default()
-        })
-        .collect()
-}
-
-fn generate(md: &Fmi2ModelDescription) -> String {
-    let cs = md
-        .co_simulation
-        .as_ref()
-        .expect("modelDescription.xml must have a CoSimulation element");
-    let mut variants: Vec<(String, bool)> = Vec::new();
-    let mut table = String::new();
-    let mut lookup = String::new();
-    let mut seen_vr = std::collections::BTreeSet::new();
-    for (i, sv) in md.get_model_variables().enumerate() {
-        let (base, index) = split_name(&sv.name);
-        let variant = camel(base);
-        let expr = match index {
-            Some(k) => {
-                assert!(k >= 1, "{}: array indices start at 1", sv.name);
-                format!("Variable::{variant}({})", k - 1)
-            }
-            None => format!("Variable::{variant}"),
-        };
-        if !variants.iter().any(|(v, _)| *v == variant) {
-            variants.push((variant, index.is_some()));
-        }
-        assert!(
-            seen_vr.insert(sv.value_reference),
-            "{}: value reference {} used twice",
-            sv.name,
-            sv.value_reference
-        );
-        let kind = match &sv.elem {
-            ScalarVariableElement::Real(_) => "Real",
-            ScalarVariableElement::Integer(_) => "Integer",
-            ScalarVariableElement::Boolean(_) => "Boolean",
-            ScalarVariableElement::Enumeration => "Enumeration",
-            ScalarVariableElement::String => "String",
-        };
-        let causality = match sv.causality {
-            Causality::Parameter => "Parameter",
-            Causality::CalculatedParameter => "CalculatedParameter",
-            Causality::Input => "Input",
-            Causality::Output => "Output",
-            Causality::Local => "Local",
-            Causality::Independent => "Independent",
-        };
-        let variability = match sv.variability.unwrap_or(Variability::Continuous) {
-            Variability::Constant => "Constant",
-            Variability::Fixed => "Fixed",
-            Variability::Tunable => "Tunable",
-            Variability::Discrete => "Discrete",
-            Variability::Continuous => "Continuous",
-        };
-        writeln!(
-            table,
-            "    VariableInfo {{ name: {:?}, value_reference: {}, variable: {expr}, kind: Kind::{kind}, \
-             causality: Causality::{causality}, variability: Variability::{variability} }},",
-            sv.name, sv.value_reference
-        )
-        .unwrap();
-        writeln!(
-            lookup,
-            "        {} => Some(&VARIABLES[{i}]),",
-            sv.value_reference
-        )
-        .unwrap();
-    }
-    let count = seen_vr.len();
-    let mut code = String::new();
-    code.push_str("// Generated by build.rs from modelDescription.xml. Do not edit.\n\n");
-    writeln!(code, "/// The FMU's GUID, as in modelDescription.xml.").unwrap();
-    writeln!(code, "pub const GUID: &str = {:?};", md.guid).unwrap();
-    writeln!(code, "/// The co-simulation model identifier.").unwrap();
-    writeln!(
-        code,
-        "pub const MODEL_IDENTIFIER: &str = {:?};",
-        cs.model_identifier
-    )
-    .unwrap();
-    code.push_str(
-        "\n/// Every variable of modelDescription.xml; arrays carry their 0-based index.\n",
-    );
-    code.push_str("#[derive(Debug, Clone, Copy, PartialEq, Eq)]\npub enum Variable {\n");
-    for (v, is_array) in &variants {
-        writeln!(code, "    /// See modelDescription.xml.").unwrap();
-        if *is_array {
-            writeln!(code, "    {v}(usize),").unwrap();
-        } else {
-            writeln!(code, "    {v},").unwrap();
-        }
-    }
-    code.push_str("}\n\n");
-    writeln!(code, "/// All variables, in modelDescription.xml order.").unwrap();
-    writeln!(code, "pub const VARIABLES: [VariableInfo; {count}] = [").unwrap();
-    code.push_str(&table);
-    code.push_str("];\n\n");
-    code.push_str("/// The variable with value reference `vr`, if any.\n");
-    code.push_str(
-        "pub const fn lookup(vr: u32) -> Option<&'static VariableInfo> {\n    match vr {\n",
-    );
-    code.push_str(&lookup);
-    code.push_str("        _ => None,\n    }\n}\n");
-    code
+    let out_dir = PathBuf::from(env::var("OUT_DIR").unwrap());
+    let variables = fmi2_slave::codegen::variables(&xml).unwrap_or_else(|e| panic!("{e}"));
+    fs::write(out_dir.join("variables.rs"), variables).expect("write variables.rs");
+    let exports = fmi2_slave::codegen::exports("crate::fmi2::PfcModel");
+    fs::write(out_dir.join("exports.rs"), exports).expect("write exports.rs");
+    generate_c_headers(&manifest, &out_dir);
 }
 
 /// Runs cbindgen on `src/capi.rs` alone, so that only the `pfc_*` API and none of the `fmi2*`
@@ -151,11 +30,11 @@ fn generate(md: &Fmi2ModelDescription) -> String {
 /// `tests/c_header.rs` fails when the two differ.
 ///
 /// Also writes `$OUT_DIR/fmi2_exports.h`: the prototypes of the `fmi2*` exports as cbindgen
-/// reads them from `src/fmi2/exports.rs` (the FMI type names are left as they are), which
+/// reads them from the generated `$OUT_DIR/exports.rs` (the FMI type names are left as they are), which
 /// `make c-test` compiles after the official `fmi2Functions.h`: a prototype that differs
 /// from the standard's is a C compile error.
 fn generate_c_headers(manifest: &std::path::Path, out_dir: &std::path::Path) {
-    for input in ["cbindgen.toml", "src/capi.rs", "src/fmi2/exports.rs"] {
+    for input in ["cbindgen.toml", "src/capi.rs"] {
         println!("cargo:rerun-if-changed={}", manifest.join(input).display());
     }
     println!("cargo:rerun-if-env-changed=PFC_WRITE_HEADER");
@@ -179,8 +58,8 @@ fn generate_c_headers(manifest: &std::path::Path, out_dir: &std::path::Path) {
         documentation: false,
         include_guard: Some("PNEUMATIC_PFC_FMI2_EXPORTS_H".to_string()),
         autogen_warning: Some(
-            "/* Generated by build.rs (cbindgen) from src/fmi2/exports.rs. Include it after \
-             fmi2Functions.h. */"
+            "/* Generated by build.rs (cbindgen) from the generated fmi2* exports. Include it \
+             after fmi2Functions.h. */"
                 .to_string(),
         ),
         ..Default::default()
@@ -188,8 +67,8 @@ fn generate_c_headers(manifest: &std::path::Path, out_dir: &std::path::Path) {
     fmi2.export.item_types = vec![cbindgen::ItemType::Functions];
     cbindgen::Builder::new()
         .with_config(fmi2)
-        .with_src(manifest.join("src").join("fmi2").join("exports.rs"))
+        .with_src(out_dir.join("exports.rs"))
         .generate()
-        .unwrap_or_else(|e| panic!("cbindgen on src/fmi2/exports.rs: {e}"))
+        .unwrap_or_else(|e| panic!("cbindgen on the generated exports.rs: {e}"))
         .write_to_file(out_dir.join("fmi2_exports.h"));
 }

@@ -2,8 +2,9 @@
 //! Intelligent Pneumatic Actuator as an FMI 2.0 Co-Simulation FMU.
 //!
 //! The control law is in the `pneumatic-pfc-core` crate (re-exported as [`core`]), which has
-//! no FMI type in it. This crate adds the FMI layer ([`fmi2`]) and keeps every raw-pointer
-//! operation in one module ([`ffi`]).
+//! no FMI type in it. This crate adds the FMI model ([`fmi2`]: where each variable lives and
+//! what a sample does) over the shared `fmi2_slave` glue, and the C API; every raw-pointer
+//! operation of the C API is in one module ([`ffi`]).
 //! The same controller is also a C library: [`capi`], declared in `include/pneumatic_pfc.h`.
 #![deny(missing_docs, unsafe_op_in_unsafe_fn)]
 

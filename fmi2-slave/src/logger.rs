@@ -1,7 +1,7 @@
 //! Logging through the master's `fmi2CallbackLogger`, with the FMU's log categories.
 
-use super::Status;
 use crate::ffi::LoggerCallback;
+use crate::Status;
 use std::ffi::CString;
 use std::fmt;
 

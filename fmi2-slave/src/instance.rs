@@ -1,13 +1,12 @@
 //! One FMU instance, in safe Rust: the state machine, variable access, sampling and FMU
-//! state. The C exports in [`crate::fmi2::exports`] only convert pointers and call these
+//! state. The C exports in [`crate::exports`] only convert pointers and call these
 //! methods; nothing here touches a raw pointer.
 
-use super::logger::{Category, Logger};
-use super::state::{allowed, Call, FmiState};
-use super::variables::{lookup, Causality, Kind, Variability, Variable, VariableInfo};
-use super::Status;
 use crate::ffi::LoggerCallback;
-use pfc_core::{ObserverKind, PfcConfig, PfcController};
+use crate::logger::{Category, Logger};
+use crate::state::{allowed, Call, FmiState};
+use crate::variables::{Causality, Kind, Variability, VariableInfo};
+use crate::{Model, Status};
 
 /// A variable's value, typed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -22,75 +21,64 @@ pub enum Value {
 
 /// Everything an FMU state (fmi2GetFMUstate, serialization) captures.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Simulation {
+pub struct Simulation<M> {
     /// Where the instance is in the FMI state machine.
     pub phase: FmiState,
-    /// The parameters as set (validated at fmi2ExitInitializationMode).
-    pub config: PfcConfig,
-    /// Input `setpoint`, mm.
-    pub setpoint: f64,
-    /// Input `position`, mm.
-    pub position: f64,
-    /// The controller, from fmi2ExitInitializationMode on.
-    pub controller: Option<PfcController>,
     /// Start time from fmi2SetupExperiment, s.
     pub start_time: f64,
     /// The current communication point, s.
     pub time: f64,
-    /// Index `k` of the next controller sample, at `start_time + k * sample_period`.
+    /// Index `k` of the next sample, at `start_time + k * sample_period`.
     pub next_sample: u64,
+    /// The model.
+    pub model: M,
 }
 
-impl Simulation {
-    /// The state of a freshly instantiated FMU: the start values of modelDescription.xml.
-    pub fn new() -> Self {
+impl<M: Model> Simulation<M> {
+    /// A freshly instantiated FMU with the model at `start`.
+    pub fn new(start: M) -> Self {
         Simulation {
             phase: FmiState::Instantiated,
-            config: PfcConfig::paper(),
-            setpoint: 0.0,
-            position: 0.0,
-            controller: None,
             start_time: 0.0,
             time: 0.0,
             next_sample: 0,
+            model: start,
         }
-    }
-}
-
-impl Default for Simulation {
-    fn default() -> Self {
-        Self::new()
     }
 }
 
 /// An opaque FMU state handed out by fmi2GetFMUstate.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Snapshot(pub Simulation);
+pub struct Snapshot<M>(pub Simulation<M>);
 
-/// One FMU instance.
+/// One FMU instance of model `M`.
 #[derive(Debug)]
-pub struct Instance {
+pub struct Instance<M: Model> {
     logger: Logger,
     logging_on: bool,
-    sim: Simulation,
+    /// The model as instantiated (its start values), for fmi2Reset.
+    start: M,
+    sim: Simulation<M>,
     /// Addresses of the FMU states this instance handed out and has not freed: a state
     /// pointer is only used after it is found here.
     snapshots: Vec<usize>,
 }
 
-impl Instance {
-    /// A new instance (fmi2Instantiate after its arguments were checked).
-    pub fn new(name: &str, logger: LoggerCallback, logging_on: bool) -> Self {
+impl<M: Model> Instance<M> {
+    /// A new instance (fmi2Instantiate after its arguments were checked) whose model starts
+    /// as `start`.
+    pub fn new(name: &str, logger: LoggerCallback, logging_on: bool, start: M) -> Self {
         Instance {
             logger: Logger::new(logger, name, logging_on),
             logging_on,
-            sim: Simulation::new(),
+            start: start.clone(),
+            sim: Simulation::new(start),
             snapshots: Vec::new(),
         }
     }
 
     /// The state captured by an FMU state.
-    pub fn simulation(&self) -> &Simulation {
+    pub fn simulation(&self) -> &Simulation<M> {
         &self.sim
     }
 
@@ -149,8 +137,8 @@ impl Instance {
         }
     }
 
-    /// fmi2SetupExperiment. The stop time is not needed: the controller runs as long as it
-    /// is stepped.
+    /// fmi2SetupExperiment. The stop time is not needed: the model runs as long as it is
+    /// stepped.
     pub fn setup_experiment(&mut self, start_time: f64) -> Status {
         if let Err(s) = self.check(Call::SetupExperiment) {
             return s;
@@ -175,23 +163,28 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2ExitInitializationMode: designs the controller from the parameters; an invalid
-    /// configuration is refused with the core's message and the instance stays in
-    /// initialization mode, so the parameter can be corrected.
+    /// fmi2ExitInitializationMode: initialises the model; an invalid configuration is
+    /// refused with the model's message and the instance stays in initialization mode, so
+    /// the parameter can be corrected.
     pub fn exit_initialization_mode(&mut self) -> Status {
         if let Err(s) = self.check(Call::ExitInitializationMode) {
             return s;
         }
-        match PfcController::new(&self.sim.config) {
-            Ok(controller) => {
-                self.sim.controller = Some(controller);
-                self.sim.time = self.sim.start_time;
-                self.sim.next_sample = 0;
-                self.sim.phase = FmiState::StepComplete;
-                Status::Ok
-            }
-            Err(e) => self.refuse(Call::ExitInitializationMode, format_args!("{e}")),
+        let mut model = self.sim.model.clone();
+        if let Err(e) = model.initialize() {
+            return self.refuse(Call::ExitInitializationMode, format_args!("{e}"));
         }
+        if !(model.sample_period() > 0.0 && model.sample_period().is_finite()) {
+            return self.refuse(
+                Call::ExitInitializationMode,
+                format_args!("the sample period must be positive and finite"),
+            );
+        }
+        self.sim.model = model;
+        self.sim.time = self.sim.start_time;
+        self.sim.next_sample = 0;
+        self.sim.phase = FmiState::StepComplete;
+        Status::Ok
     }
 
     /// fmi2Terminate.
@@ -208,53 +201,13 @@ impl Instance {
         if let Err(s) = self.check(Call::Reset) {
             return s;
         }
-        self.sim = Simulation::new();
+        self.sim = Simulation::new(self.start.clone());
         self.logger.reset(self.logging_on);
         Status::Ok
     }
 
-    /// The current value of `info`'s variable.
-    fn value(&self, info: &VariableInfo) -> Result<Value, String> {
-        let sim = &self.sim;
-        let cfg = &sim.config;
-        let ctrl = sim.controller.as_ref();
-        Ok(match info.variable {
-            Variable::Setpoint => Value::Real(sim.setpoint),
-            Variable::Position => Value::Real(sim.position),
-            Variable::U => Value::Real(ctrl.map_or(0.0, |c| c.last_input())),
-            Variable::PositionEstimate => Value::Real(ctrl.map_or(0.0, |c| c.position_estimate())),
-            Variable::XHat(i) => Value::Real(ctrl.map_or(0.0, |c| c.state_estimate()[i])),
-            Variable::Alpha => Value::Real(cfg.alpha),
-            Variable::CoincidenceHorizon => Value::Integer(cfg.coincidence_horizon as i32),
-            Variable::CoincidenceHorizonUsed => {
-                let n1 = match ctrl {
-                    Some(c) => c.coincidence_horizon(),
-                    // Initialization mode: design the law now to report its horizon.
-                    None => PfcController::new(cfg)
-                        .map_err(|e| format!("coincidence_horizon_used cannot be computed: {e}"))?
-                        .coincidence_horizon(),
-                };
-                Value::Integer(n1 as i32)
-            }
-            Variable::Observer => Value::Integer(match cfg.observer {
-                ObserverKind::FullOrder => 1,
-                ObserverKind::ReducedOrder => 2,
-            }),
-            Variable::ObserverPole => Value::Real(cfg.observer_pole),
-            Variable::UMin => Value::Real(cfg.u_min),
-            Variable::UMax => Value::Real(cfg.u_max),
-            Variable::SamplePeriod => Value::Real(cfg.sample_period),
-            Variable::A(i) => Value::Real(cfg.a[i]),
-            Variable::B(i) => Value::Real(cfg.b[i]),
-            Variable::OffsetFree => Value::Boolean(cfg.offset_free),
-            Variable::DisturbanceEstimate => {
-                Value::Real(ctrl.map_or(0.0, |c| c.disturbance_estimate()))
-            }
-        })
-    }
-
     /// Checks that `value` may be written to `info` now, without writing it.
-    fn check_set(&self, info: &VariableInfo, value: Value) -> Result<(), String> {
+    fn check_set(&self, info: &VariableInfo<M::Variable>, value: Value) -> Result<(), String> {
         let phase = self.sim.phase;
         let settable = match (info.causality, info.variability) {
             (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => true,
@@ -270,50 +223,18 @@ impl Instance {
                 _ => format!("{} ({:?}) cannot be set", info.name, info.causality),
             });
         }
-        match (info.variable, value) {
-            (_, Value::Real(v)) if !v.is_finite() => Err(format!(
-                "{} = {v} refused: the value must be finite",
-                info.name
-            )),
-            (Variable::CoincidenceHorizon, Value::Integer(n)) if n < 0 => Err(format!(
-                "coincidence_horizon = {n} refused: allowed is 0 (automatic) or n1 >= 1"
-            )),
-            (Variable::Observer, Value::Integer(n)) if !(1..=2).contains(&n) => Err(format!(
-                "observer = {n} refused: allowed is 1 (full order) or 2 (reduced order)"
-            )),
-            _ => Ok(()),
-        }
-    }
-
-    /// Writes a value already checked by [`Instance::check_set`].
-    fn store(&mut self, info: &VariableInfo, value: Value) {
-        let sim = &mut self.sim;
-        let cfg = &mut sim.config;
-        match (info.variable, value) {
-            (Variable::Setpoint, Value::Real(v)) => sim.setpoint = v,
-            (Variable::Position, Value::Real(v)) => sim.position = v,
-            (Variable::Alpha, Value::Real(v)) => cfg.alpha = v,
-            (Variable::CoincidenceHorizon, Value::Integer(n)) => {
-                cfg.coincidence_horizon = n as usize
+        if let Value::Real(v) = value {
+            if !v.is_finite() {
+                return Err(format!(
+                    "{} = {v} refused: the value must be finite",
+                    info.name
+                ));
             }
-            (Variable::Observer, Value::Integer(n)) => {
-                cfg.observer = if n == 1 {
-                    ObserverKind::FullOrder
-                } else {
-                    ObserverKind::ReducedOrder
-                }
-            }
-            (Variable::ObserverPole, Value::Real(v)) => cfg.observer_pole = v,
-            (Variable::UMin, Value::Real(v)) => cfg.u_min = v,
-            (Variable::UMax, Value::Real(v)) => cfg.u_max = v,
-            (Variable::SamplePeriod, Value::Real(v)) => cfg.sample_period = v,
-            (Variable::A(i), Value::Real(v)) => cfg.a[i] = v,
-            (Variable::B(i), Value::Real(v)) => cfg.b[i] = v,
-            (Variable::OffsetFree, Value::Boolean(v)) => cfg.offset_free = v,
-            // Outputs and calculated parameters are refused by check_set; the exhaustive
-            // match in `value` is what makes every new variable need handling.
-            _ => {}
         }
+        self.sim
+            .model
+            .check(info.variable, value)
+            .map_err(|e| format!("{} = {}", info.name, e))
     }
 
     /// Looks up `vr` and checks its type against the accessor `accepts`.
@@ -321,8 +242,8 @@ impl Instance {
         &self,
         vr: u32,
         accepts: fn(Kind) -> bool,
-    ) -> Result<&'static VariableInfo, String> {
-        let info = lookup(vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
+    ) -> Result<&'static VariableInfo<M::Variable>, String> {
+        let info = M::lookup(vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
         if accepts(info.kind) {
             Ok(info)
         } else {
@@ -333,7 +254,8 @@ impl Instance {
         }
     }
 
-    /// fmi2Get{Real,Integer,Boolean}: fills `out` (same length as `vrs`) through `convert`.
+    /// fmi2Get{Real,Integer,Boolean,String}: fills `out` (same length as `vrs`) through
+    /// `convert`.
     pub fn get<T>(
         &self,
         vrs: &[u32],
@@ -347,7 +269,7 @@ impl Instance {
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let result = self
                 .variable(vr, accepts)
-                .and_then(|info| self.value(info))
+                .and_then(|info| self.sim.model.get(info.variable))
                 .and_then(|v| {
                     convert(v).ok_or_else(|| format!("value reference {vr} has another type"))
                 });
@@ -359,9 +281,9 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2Set{Real,Integer,Boolean}: all values are checked first; if any is refused,
-    /// nothing is written. Tunable parameters set while stepping are applied to the running
-    /// controller (re-designing the law when alpha changes).
+    /// fmi2Set{Real,Integer,Boolean,String}: all values are checked first; if any is
+    /// refused, nothing is written. Tunable parameters set while stepping are applied to a
+    /// copy of the model, which replaces it only if [`Model::retune`] accepts them.
     pub fn set<T: Copy>(
         &mut self,
         vrs: &[u32],
@@ -383,54 +305,77 @@ impl Instance {
             }
         }
         if retune && self.sim.phase == FmiState::StepComplete {
-            return self.set_tunables(vrs, values, wrap);
-        }
-        for (&vr, &v) in vrs.iter().zip(values) {
-            if let Some(info) = lookup(vr) {
-                self.store(info, wrap(v));
+            let mut model = self.sim.model.clone();
+            store(&mut model, vrs, values, wrap);
+            if let Err(e) = model.retune() {
+                return self.refuse(Call::SetVariables, format_args!("{e}; nothing was changed"));
             }
+            self.sim.model = model;
+        } else {
+            store(&mut self.sim.model, vrs, values, wrap);
         }
         Status::Ok
     }
 
-    /// Applies checked values that include tunable parameters while stepping: the new
-    /// alpha and limits are tried on a copy of the controller first.
-    fn set_tunables<T: Copy>(&mut self, vrs: &[u32], values: &[T], wrap: fn(T) -> Value) -> Status {
-        let saved = (self.sim.config, self.sim.setpoint, self.sim.position);
-        for (&vr, &v) in vrs.iter().zip(values) {
-            if let Some(info) = lookup(vr) {
-                self.store(info, wrap(v));
+    /// Applies start values given by name (`name = value` lines), before initialisation.
+    /// Every name must be a parameter of the model; on error nothing is changed and the
+    /// message names the line.
+    pub fn apply_start_values(&mut self, text: &str) -> Result<(), String> {
+        let mut model = self.sim.model.clone();
+        for (number, line) in text.lines().enumerate() {
+            let line = line.split('#').next().unwrap_or("").trim();
+            if line.is_empty() {
+                continue;
             }
+            let at = |msg: String| format!("start values, line {}: {msg}", number + 1);
+            let (name, value) = line
+                .split_once('=')
+                .ok_or_else(|| at(format!("expected `name = value`, found {line:?}")))?;
+            let (name, value) = (name.trim(), value.trim());
+            let info = M::variables()
+                .iter()
+                .find(|v| v.name == name)
+                .ok_or_else(|| at(format!("unknown variable {name:?}")))?;
+            if info.causality != Causality::Parameter {
+                return Err(at(format!("{name} is not a parameter")));
+            }
+            let parsed = match info.kind {
+                Kind::Real => value.parse().ok().map(Value::Real),
+                Kind::Integer | Kind::Enumeration => value.parse().ok().map(Value::Integer),
+                Kind::Boolean => match value {
+                    "true" | "1" => Some(Value::Boolean(true)),
+                    "false" | "0" => Some(Value::Boolean(false)),
+                    _ => None,
+                },
+                Kind::String => None,
+            }
+            .ok_or_else(|| {
+                at(format!(
+                    "{value:?} is not a valid {:?} for {name}",
+                    info.kind
+                ))
+            })?;
+            if let Value::Real(v) = parsed {
+                if !v.is_finite() {
+                    return Err(at(format!("{name} = {v} must be finite")));
+                }
+            }
+            model.check(info.variable, parsed).map_err(&at)?;
+            model.set(info.variable, parsed);
         }
-        let cfg = self.sim.config;
-        let Some(mut controller) = self.sim.controller.clone() else {
-            return Status::Ok;
-        };
-        let result = controller
-            .set_input_limits(cfg.u_min, cfg.u_max)
-            .and_then(|()| controller.set_alpha(cfg.alpha));
-        match result {
-            Ok(()) => {
-                self.sim.controller = Some(controller);
-                Status::Ok
-            }
-            Err(e) => {
-                // Undo: inputs in the same call are refused with the parameters.
-                (self.sim.config, self.sim.setpoint, self.sim.position) = saved;
-                self.refuse(Call::SetVariables, format_args!("{e}; nothing was changed"))
-            }
-        }
+        self.start = model.clone();
+        self.sim.model = model;
+        Ok(())
     }
 
     /// The tolerance for comparing communication points with sample instants: float noise
     /// in `t + h`, far below any step or sample period.
     fn time_tolerance(&self, step: f64) -> f64 {
-        1e-6 * step.min(self.sim.config.sample_period) + 1e-12 * self.sim.time.abs()
+        1e-6 * step.min(self.sim.model.sample_period()) + 1e-12 * self.sim.time.abs()
     }
 
-    /// fmi2DoStep: performs every controller update whose sample instant
-    /// `t_k = start + k * sample_period` lies in `[t, t + h)`, with the inputs as set before
-    /// this call. `u` then holds the latest update's result until the next sample.
+    /// fmi2DoStep: performs every sample whose instant `t_k = start + k * sample_period`
+    /// lies in `[t, t + h)`, with the inputs as set before this call.
     #[inline]
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
         if let Err(s) = self.check(Call::DoStep) {
@@ -453,18 +398,14 @@ impl Instance {
             );
         }
         let sim = &mut self.sim;
-        let Some(controller) = sim.controller.as_mut() else {
-            return Status::Error;
-        };
-        let ts = sim.config.sample_period;
+        let ts = sim.model.sample_period();
         let end = t + h - tol;
         while sim.start_time + sim.next_sample as f64 * ts < end {
-            // Inputs were checked finite when set, so the update cannot be refused.
-            if controller.update(sim.setpoint, sim.position).is_err() {
-                return Status::Error;
-            }
+            sim.model.sample();
             sim.next_sample += 1;
         }
+        let next_reached = sim.start_time + sim.next_sample as f64 * ts <= t + h + tol;
+        sim.model.end_of_step(next_reached);
         sim.time = t + h;
         Status::Ok
     }
@@ -478,8 +419,8 @@ impl Instance {
     /// fmi2GetFMUstate: a new state, or `into` overwritten if it is one of ours.
     pub fn get_fmu_state(
         &mut self,
-        into: Option<&mut Snapshot>,
-    ) -> Result<Option<Snapshot>, Status> {
+        into: Option<&mut Snapshot<M>>,
+    ) -> Result<Option<Snapshot<M>>, Status> {
         self.check(Call::GetFmuState)?;
         match into {
             Some(s) => {
@@ -517,11 +458,20 @@ impl Instance {
     }
 
     /// fmi2SetFMUstate with a state already found to be ours.
-    pub fn set_fmu_state(&mut self, snapshot: &Snapshot) -> Status {
+    pub fn set_fmu_state(&mut self, snapshot: &Snapshot<M>) -> Status {
         if let Err(s) = self.check(Call::SetFmuState) {
             return s;
         }
         self.sim = snapshot.0.clone();
         Status::Ok
+    }
+}
+
+/// Writes checked values into `model`.
+fn store<M: Model, T: Copy>(model: &mut M, vrs: &[u32], values: &[T], wrap: fn(T) -> Value) {
+    for (&vr, &v) in vrs.iter().zip(values) {
+        if let Some(info) = M::lookup(vr) {
+            model.set(info.variable, wrap(v));
+        }
     }
 }

@@ -3,43 +3,39 @@
 //! Each export converts its C arguments with [`crate::ffi`] (NULL pointers become
 //! fmi2Error) and delegates to [`Instance`] inside the panic boundary. The prototypes are
 //! checked against the official headers' function types at the end of this file.
-#![allow(unsafe_code)]
-#![allow(clippy::missing_safety_doc, clippy::not_unsafe_ptr_arg_deref)]
+#![allow(non_snake_case, clippy::not_unsafe_ptr_arg_deref)]
 
-use super::instance::{Instance, Snapshot, Value};
-use super::serialize;
-use super::state::Call;
-use super::variables::{Kind, GUID};
-use super::Status;
-use crate::ffi;
+use crate::instance::{Instance, Snapshot, Value};
+use crate::serialize;
+use crate::state::Call;
+use crate::variables::Kind;
+use crate::{ffi, Model, Status};
 use fmi::fmi2::binding::*;
 use std::ffi::c_char;
 
 /// Refuses a call whose pointer argument is NULL.
-fn null_argument(instance: &Instance, call: Call, what: &str) -> Status {
+fn null_argument<M: Model>(instance: &Instance<M>, call: Call, what: &str) -> Status {
     instance.refuse(call, format_args!("argument {what} is NULL"))
 }
 
 /// `fmi2GetTypesPlatform`: "default".
-#[no_mangle]
-pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+pub fn fmi2GetTypesPlatform<M: Model>() -> *const c_char {
     c"default".as_ptr()
 }
 
 /// `fmi2GetVersion`: "2.0".
-#[no_mangle]
-pub extern "C" fn fmi2GetVersion() -> *const c_char {
+pub fn fmi2GetVersion<M: Model>() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-/// `fmi2Instantiate`: NULL for a missing logger, an empty name, a model-exchange request or
-/// a GUID that is not this FMU's.
-#[no_mangle]
-pub extern "C" fn fmi2Instantiate(
+/// `fmi2Instantiate`: NULL for a missing logger, an empty name, a model-exchange request, a
+/// GUID that is not this FMU's, or unreadable start values. Start values are the model's
+/// defaults, overridden by `resources/start_values.txt` when the FMU carries one.
+pub fn fmi2Instantiate<M: Model>(
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     fmu_guid: fmi2String,
-    _fmu_resource_location: fmi2String,
+    fmu_resource_location: fmi2String,
     functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
@@ -49,18 +45,24 @@ pub extern "C" fn fmi2Instantiate(
             return std::ptr::null_mut();
         };
         let name = ffi::c_str(instance_name).unwrap_or("");
-        let instance = Instance::new(name, logger, logging_on != 0);
+        let mut instance = Instance::new(name, logger, logging_on != 0, M::new());
         let problem = if name.trim().is_empty() {
             Some("instanceName must contain a character that is not white space".to_string())
         } else if fmu_type != fmi2Type_fmi2CoSimulation {
             Some("this FMU supports Co-Simulation only".to_string())
-        } else if ffi::c_str(fmu_guid) != Some(GUID) {
+        } else if ffi::c_str(fmu_guid) != Some(M::GUID) {
             Some(format!(
-                "fmuGUID {:?} does not match this FMU's {GUID}",
-                ffi::c_str(fmu_guid)
+                "fmuGUID {:?} does not match this FMU's {}",
+                ffi::c_str(fmu_guid),
+                M::GUID
             ))
         } else {
-            None
+            start_values(ffi::c_str(fmu_resource_location))
+                .and_then(|text| match text {
+                    Some(text) => instance.apply_start_values(&text),
+                    None => Ok(()),
+                })
+                .err()
         };
         match problem {
             Some(msg) => {
@@ -72,21 +74,57 @@ pub extern "C" fn fmi2Instantiate(
     })
 }
 
+/// The text of `start_values.txt` in the resource folder given as a `file:` URI, if there is
+/// one. A location that is absent or not a local file URI means no start values.
+fn start_values(resource_location: Option<&str>) -> Result<Option<String>, String> {
+    let Some(path) = resource_location.and_then(file_uri_path) else {
+        return Ok(None);
+    };
+    let file = std::path::Path::new(&path).join("start_values.txt");
+    match std::fs::read_to_string(&file) {
+        Ok(text) => Ok(Some(text)),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
+        Err(e) => Err(format!("cannot read {}: {e}", file.display())),
+    }
+}
+
+/// The local path of a `file:` URI (`file:///p`, `file:/p` or `file://localhost/p`), with
+/// `%XX` escapes decoded.
+fn file_uri_path(uri: &str) -> Option<String> {
+    let rest = uri.strip_prefix("file:")?;
+    let rest = rest
+        .strip_prefix("//localhost")
+        .or_else(|| rest.strip_prefix("//"))
+        .unwrap_or(rest);
+    let bytes = rest.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%' && i + 2 < bytes.len() {
+            let hex = std::str::from_utf8(&bytes[i + 1..i + 3]).ok()?;
+            out.push(u8::from_str_radix(hex, 16).ok()?);
+            i += 3;
+        } else {
+            out.push(bytes[i]);
+            i += 1;
+        }
+    }
+    String::from_utf8(out).ok()
+}
+
 /// `fmi2FreeInstance`: frees the instance and the FMU states it still owns; NULL is a no-op.
-#[no_mangle]
-pub extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    ffi::guard((), || ffi::free_component(c))
+pub fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
+    ffi::guard((), || ffi::free_component::<M>(c))
 }
 
 /// `fmi2SetDebugLogging`.
-#[no_mangle]
-pub extern "C" fn fmi2SetDebugLogging(
+pub fn fmi2SetDebugLogging<M: Model>(
     c: fmi2Component,
     logging_on: fmi2Boolean,
     n_categories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    ffi::with_instance(c, "fmi2SetDebugLogging", |inst| {
+    ffi::with_instance::<M>(c, "fmi2SetDebugLogging", |inst| {
         let Some(ptrs) = ffi::slice(categories, n_categories) else {
             return null_argument(inst, Call::SetDebugLogging, "categories");
         };
@@ -99,8 +137,7 @@ pub extern "C" fn fmi2SetDebugLogging(
 }
 
 /// `fmi2SetupExperiment`: tolerance and stop time are accepted and not needed.
-#[no_mangle]
-pub extern "C" fn fmi2SetupExperiment(
+pub fn fmi2SetupExperiment<M: Model>(
     c: fmi2Component,
     _tolerance_defined: fmi2Boolean,
     _tolerance: fmi2Real,
@@ -108,41 +145,37 @@ pub extern "C" fn fmi2SetupExperiment(
     _stop_time_defined: fmi2Boolean,
     _stop_time: fmi2Real,
 ) -> fmi2Status {
-    ffi::with_instance(c, "fmi2SetupExperiment", |inst| {
+    ffi::with_instance::<M>(c, "fmi2SetupExperiment", |inst| {
         inst.setup_experiment(start_time)
     })
 }
 
 /// `fmi2EnterInitializationMode`.
-#[no_mangle]
-pub extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    ffi::with_instance(
+pub fn fmi2EnterInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
+    ffi::with_instance::<M>(
         c,
         "fmi2EnterInitializationMode",
-        Instance::enter_initialization_mode,
+        Instance::<M>::enter_initialization_mode,
     )
 }
 
 /// `fmi2ExitInitializationMode`: designs the controller; refuses an invalid configuration.
-#[no_mangle]
-pub extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    ffi::with_instance(
+pub fn fmi2ExitInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
+    ffi::with_instance::<M>(
         c,
         "fmi2ExitInitializationMode",
-        Instance::exit_initialization_mode,
+        Instance::<M>::exit_initialization_mode,
     )
 }
 
 /// `fmi2Terminate`.
-#[no_mangle]
-pub extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    ffi::with_instance(c, "fmi2Terminate", Instance::terminate)
+pub fn fmi2Terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    ffi::with_instance::<M>(c, "fmi2Terminate", Instance::<M>::terminate)
 }
 
 /// `fmi2Reset`: back to the freshly instantiated state.
-#[no_mangle]
-pub extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    ffi::with_instance(c, "fmi2Reset", Instance::reset)
+pub fn fmi2Reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    ffi::with_instance::<M>(c, "fmi2Reset", Instance::<M>::reset)
 }
 
 fn real_of(v: Value) -> Option<fmi2Real> {
@@ -183,7 +216,7 @@ fn is_string(k: Kind) -> bool {
 }
 
 /// Shared body of the fmi2Get* exports.
-fn get<T>(
+fn get<M: Model, T>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -191,7 +224,7 @@ fn get<T>(
     accepts: fn(Kind) -> bool,
     convert: fn(Value) -> Option<T>,
 ) -> fmi2Status {
-    ffi::with_instance(c, "fmi2Get", |inst| {
+    ffi::with_instance::<M>(c, "fmi2Get", |inst| {
         match (ffi::slice(vr, nvr), ffi::slice_mut(value, nvr)) {
             (Some(vrs), Some(out)) => inst.get(vrs, out, accepts, convert),
             _ => null_argument(inst, Call::GetVariables, "vr or value"),
@@ -200,7 +233,7 @@ fn get<T>(
 }
 
 /// Shared body of the fmi2Set* exports.
-fn set<T: Copy>(
+fn set<M: Model, T: Copy>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -208,7 +241,7 @@ fn set<T: Copy>(
     accepts: fn(Kind) -> bool,
     wrap: fn(T) -> Value,
 ) -> fmi2Status {
-    ffi::with_instance(c, "fmi2Set", |inst| {
+    ffi::with_instance::<M>(c, "fmi2Set", |inst| {
         match (ffi::slice(vr, nvr), ffi::slice(value, nvr)) {
             (Some(vrs), Some(values)) => inst.set(vrs, values, accepts, wrap),
             _ => null_argument(inst, Call::SetVariables, "vr or value"),
@@ -217,98 +250,89 @@ fn set<T: Copy>(
 }
 
 /// `fmi2GetReal`.
-#[no_mangle]
-pub extern "C" fn fmi2GetReal(
+pub fn fmi2GetReal<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    get(c, vr, nvr, value, is_real, real_of)
+    get::<M, _>(c, vr, nvr, value, is_real, real_of)
 }
 
 /// `fmi2GetInteger` (integers and enumerations).
-#[no_mangle]
-pub extern "C" fn fmi2GetInteger(
+pub fn fmi2GetInteger<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    get(c, vr, nvr, value, Kind::is_integer, integer_of)
+    get::<M, _>(c, vr, nvr, value, Kind::is_integer, integer_of)
 }
 
 /// `fmi2GetBoolean`.
-#[no_mangle]
-pub extern "C" fn fmi2GetBoolean(
+pub fn fmi2GetBoolean<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    get(c, vr, nvr, value, is_boolean, boolean_of)
+    get::<M, _>(c, vr, nvr, value, is_boolean, boolean_of)
 }
 
 /// `fmi2GetString`: the FMU has no string variables, so any value reference is refused.
-#[no_mangle]
-pub extern "C" fn fmi2GetString(
+pub fn fmi2GetString<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    get(c, vr, nvr, value, is_string, no_string)
+    get::<M, _>(c, vr, nvr, value, is_string, no_string)
 }
 
 /// `fmi2SetReal`: inputs, and parameters where FMI allows; non-finite values are refused.
-#[no_mangle]
-pub extern "C" fn fmi2SetReal(
+pub fn fmi2SetReal<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    set(c, vr, nvr, value, is_real, Value::Real)
+    set::<M, _>(c, vr, nvr, value, is_real, Value::Real)
 }
 
 /// `fmi2SetInteger` (integers and enumerations).
-#[no_mangle]
-pub extern "C" fn fmi2SetInteger(
+pub fn fmi2SetInteger<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    set(c, vr, nvr, value, Kind::is_integer, Value::Integer)
+    set::<M, _>(c, vr, nvr, value, Kind::is_integer, Value::Integer)
 }
 
 /// `fmi2SetBoolean`.
-#[no_mangle]
-pub extern "C" fn fmi2SetBoolean(
+pub fn fmi2SetBoolean<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    set(c, vr, nvr, value, is_boolean, |b| Value::Boolean(b != 0))
+    set::<M, _>(c, vr, nvr, value, is_boolean, |b| Value::Boolean(b != 0))
 }
 
 /// `fmi2SetString`: the FMU has no string variables, so any value reference is refused.
-#[no_mangle]
-pub extern "C" fn fmi2SetString(
+pub fn fmi2SetString<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    set(c, vr, nvr, value, is_string, |_| Value::Boolean(false))
+    set::<M, _>(c, vr, nvr, value, is_string, |_| Value::Boolean(false))
 }
 
 /// `fmi2GetFMUstate`: a new state when `*state` is NULL, else overwrites that state (which
 /// must be one this instance handed out).
-#[no_mangle]
-pub extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    ffi::with_instance(c, "fmi2GetFMUstate", |inst| {
+pub fn fmi2GetFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    ffi::with_instance::<M>(c, "fmi2GetFMUstate", |inst| {
         let Some(slot) = ffi::slice_mut(state, 1) else {
             return null_argument(inst, Call::GetFmuState, "FMUstate");
         };
@@ -338,12 +362,11 @@ pub extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) ->
 }
 
 /// `fmi2SetFMUstate`: restores a state of this instance; anything else is refused.
-#[no_mangle]
-pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    ffi::with_instance(c, "fmi2SetFMUstate", |inst| {
+pub fn fmi2SetFMUstate<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    ffi::with_instance::<M>(c, "fmi2SetFMUstate", |inst| {
         match ffi::snapshot_mut(inst, state) {
             Some(snapshot) => {
-                let snapshot: Snapshot = snapshot.clone();
+                let snapshot: Snapshot<M> = snapshot.clone();
                 inst.set_fmu_state(&snapshot)
             }
             None => inst.refuse(
@@ -356,9 +379,8 @@ pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2
 
 /// `fmi2FreeFMUstate`: frees a state of this instance and sets `*state` to NULL; a NULL
 /// `*state` is a no-op.
-#[no_mangle]
-pub extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    ffi::with_instance(c, "fmi2FreeFMUstate", |inst| {
+pub fn fmi2FreeFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    ffi::with_instance::<M>(c, "fmi2FreeFMUstate", |inst| {
         if let Err(s) = inst.check(Call::FreeFmuState) {
             return s;
         }
@@ -381,13 +403,12 @@ pub extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -
 }
 
 /// `fmi2SerializedFMUstateSize`.
-#[no_mangle]
-pub extern "C" fn fmi2SerializedFMUstateSize(
+pub fn fmi2SerializedFMUstateSize<M: Model>(
     c: fmi2Component,
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    ffi::with_instance(c, "fmi2SerializedFMUstateSize", |inst| {
+    ffi::with_instance::<M>(c, "fmi2SerializedFMUstateSize", |inst| {
         if let Err(s) = inst.check(Call::SerializedFmuStateSize) {
             return s;
         }
@@ -406,14 +427,13 @@ pub extern "C" fn fmi2SerializedFMUstateSize(
 }
 
 /// `fmi2SerializeFMUstate`: `size` must be at least fmi2SerializedFMUstateSize.
-#[no_mangle]
-pub extern "C" fn fmi2SerializeFMUstate(
+pub fn fmi2SerializeFMUstate<M: Model>(
     c: fmi2Component,
     state: fmi2FMUstate,
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    ffi::with_instance(c, "fmi2SerializeFMUstate", |inst| {
+    ffi::with_instance::<M>(c, "fmi2SerializeFMUstate", |inst| {
         if let Err(s) = inst.check(Call::SerializeFmuState) {
             return s;
         }
@@ -442,14 +462,13 @@ pub extern "C" fn fmi2SerializeFMUstate(
 }
 
 /// `fmi2DeSerializeFMUstate`: checks the bytes completely before making a new state.
-#[no_mangle]
-pub extern "C" fn fmi2DeSerializeFMUstate(
+pub fn fmi2DeSerializeFMUstate<M: Model>(
     c: fmi2Component,
     bytes: *const fmi2Byte,
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    ffi::with_instance(c, "fmi2DeSerializeFMUstate", |inst| {
+    ffi::with_instance::<M>(c, "fmi2DeSerializeFMUstate", |inst| {
         if let Err(s) = inst.check(Call::DeSerializeFmuState) {
             return s;
         }
@@ -463,7 +482,7 @@ pub extern "C" fn fmi2DeSerializeFMUstate(
                 "serializedState or FMUstate",
             );
         };
-        match serialize::decode(input) {
+        match serialize::decode::<M>(input) {
             Ok(sim) => {
                 let existing = slot[0];
                 if !existing.is_null() {
@@ -481,16 +500,15 @@ pub extern "C" fn fmi2DeSerializeFMUstate(
 }
 
 /// Refuses a function this FMU does not provide (after the state-machine check).
-fn unsupported(c: fmi2Component, call: Call, why: &'static str) -> fmi2Status {
-    ffi::with_instance(c, call.name(), |inst| match inst.check(call) {
+fn unsupported<M: Model>(c: fmi2Component, call: Call, why: &'static str) -> fmi2Status {
+    ffi::with_instance::<M>(c, call.name(), |inst| match inst.check(call) {
         Err(s) => s,
         Ok(()) => inst.refuse(call, format_args!("not supported: {why}")),
     })
 }
 
 /// `fmi2GetDirectionalDerivative`: not provided (providesDirectionalDerivative = false).
-#[no_mangle]
-pub extern "C" fn fmi2GetDirectionalDerivative(
+pub fn fmi2GetDirectionalDerivative<M: Model>(
     c: fmi2Component,
     _v_unknown: *const fmi2ValueReference,
     _n_unknown: usize,
@@ -499,7 +517,7 @@ pub extern "C" fn fmi2GetDirectionalDerivative(
     _dv_known: *const fmi2Real,
     _dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
-    unsupported(
+    unsupported::<M>(
         c,
         Call::GetDirectionalDerivative,
         "providesDirectionalDerivative is false",
@@ -507,15 +525,14 @@ pub extern "C" fn fmi2GetDirectionalDerivative(
 }
 
 /// `fmi2SetRealInputDerivatives`: not provided (canInterpolateInputs = false).
-#[no_mangle]
-pub extern "C" fn fmi2SetRealInputDerivatives(
+pub fn fmi2SetRealInputDerivatives<M: Model>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     _nvr: usize,
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> fmi2Status {
-    unsupported(
+    unsupported::<M>(
         c,
         Call::SetRealInputDerivatives,
         "canInterpolateInputs is false",
@@ -523,15 +540,14 @@ pub extern "C" fn fmi2SetRealInputDerivatives(
 }
 
 /// `fmi2GetRealOutputDerivatives`: not provided (maxOutputDerivativeOrder = 0).
-#[no_mangle]
-pub extern "C" fn fmi2GetRealOutputDerivatives(
+pub fn fmi2GetRealOutputDerivatives<M: Model>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     _nvr: usize,
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    unsupported(
+    unsupported::<M>(
         c,
         Call::GetRealOutputDerivatives,
         "maxOutputDerivativeOrder is 0",
@@ -539,40 +555,36 @@ pub extern "C" fn fmi2GetRealOutputDerivatives(
 }
 
 /// `fmi2DoStep`: every controller sample in `[t, t + h)`.
-#[no_mangle]
-pub extern "C" fn fmi2DoStep(
+pub fn fmi2DoStep<M: Model>(
     c: fmi2Component,
     t: fmi2Real,
     h: fmi2Real,
     _no_set_prior: fmi2Boolean,
 ) -> fmi2Status {
-    ffi::with_instance(c, "fmi2DoStep", |inst| inst.do_step(t, h))
+    ffi::with_instance::<M>(c, "fmi2DoStep", |inst| inst.do_step(t, h))
 }
 
 /// `fmi2CancelStep`: steps are never asynchronous, so there is nothing to cancel.
-#[no_mangle]
-pub extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    unsupported(c, Call::CancelStep, "steps are never asynchronous")
+pub fn fmi2CancelStep<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsupported::<M>(c, Call::CancelStep, "steps are never asynchronous")
 }
 
 /// `fmi2GetStatus`: no asynchronous step exists, so no status kind is available.
-#[no_mangle]
-pub extern "C" fn fmi2GetStatus(
+pub fn fmi2GetStatus<M: Model>(
     c: fmi2Component,
     _kind: fmi2StatusKind,
     _value: *mut fmi2Status,
 ) -> fmi2Status {
-    unsupported(c, Call::GetStatus, "fmi2DoStep never returns fmi2Pending")
+    unsupported::<M>(c, Call::GetStatus, "fmi2DoStep never returns fmi2Pending")
 }
 
 /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` is the current communication point.
-#[no_mangle]
-pub extern "C" fn fmi2GetRealStatus(
+pub fn fmi2GetRealStatus<M: Model>(
     c: fmi2Component,
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    ffi::with_instance(c, "fmi2GetRealStatus", |inst| {
+    ffi::with_instance::<M>(c, "fmi2GetRealStatus", |inst| {
         let time = match inst.last_successful_time() {
             Ok(t) => t,
             Err(s) => return s,
@@ -592,24 +604,22 @@ pub extern "C" fn fmi2GetRealStatus(
 }
 
 /// `fmi2GetIntegerStatus`: no integer status kind exists in FMI 2.0.
-#[no_mangle]
-pub extern "C" fn fmi2GetIntegerStatus(
+pub fn fmi2GetIntegerStatus<M: Model>(
     c: fmi2Component,
     _kind: fmi2StatusKind,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
-    unsupported(c, Call::GetStatus, "FMI 2.0 defines no integer status")
+    unsupported::<M>(c, Call::GetStatus, "FMI 2.0 defines no integer status")
 }
 
 /// `fmi2GetBooleanStatus`: `fmi2Terminated` is always false (the controller never asks to
 /// stop).
-#[no_mangle]
-pub extern "C" fn fmi2GetBooleanStatus(
+pub fn fmi2GetBooleanStatus<M: Model>(
     c: fmi2Component,
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    ffi::with_instance(c, "fmi2GetBooleanStatus", |inst| {
+    ffi::with_instance::<M>(c, "fmi2GetBooleanStatus", |inst| {
         if let Err(s) = inst.last_successful_time() {
             return s;
         }
@@ -628,49 +638,10 @@ pub extern "C" fn fmi2GetBooleanStatus(
 }
 
 /// `fmi2GetStringStatus`: fmi2PendingStatus never applies (no asynchronous step).
-#[no_mangle]
-pub extern "C" fn fmi2GetStringStatus(
+pub fn fmi2GetStringStatus<M: Model>(
     c: fmi2Component,
     _kind: fmi2StatusKind,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    unsupported(c, Call::GetStatus, "fmi2DoStep never returns fmi2Pending")
+    unsupported::<M>(c, Call::GetStatus, "fmi2DoStep never returns fmi2Pending")
 }
-
-// Every export has the official prototype: a mismatch is a type error here.
-const _: () = {
-    let _: fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
-    let _: fmi2GetVersionTYPE = Some(fmi2GetVersion);
-    let _: fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
-    let _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
-    let _: fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
-    let _: fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
-    let _: fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
-    let _: fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
-    let _: fmi2TerminateTYPE = Some(fmi2Terminate);
-    let _: fmi2ResetTYPE = Some(fmi2Reset);
-    let _: fmi2GetRealTYPE = Some(fmi2GetReal);
-    let _: fmi2GetIntegerTYPE = Some(fmi2GetInteger);
-    let _: fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
-    let _: fmi2GetStringTYPE = Some(fmi2GetString);
-    let _: fmi2SetRealTYPE = Some(fmi2SetReal);
-    let _: fmi2SetIntegerTYPE = Some(fmi2SetInteger);
-    let _: fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
-    let _: fmi2SetStringTYPE = Some(fmi2SetString);
-    let _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
-    let _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
-    let _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
-    let _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
-    let _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
-    let _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
-    let _: fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
-    let _: fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
-    let _: fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
-    let _: fmi2DoStepTYPE = Some(fmi2DoStep);
-    let _: fmi2CancelStepTYPE = Some(fmi2CancelStep);
-    let _: fmi2GetStatusTYPE = Some(fmi2GetStatus);
-    let _: fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
-    let _: fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
-    let _: fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
-    let _: fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
-};

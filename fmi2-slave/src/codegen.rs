@@ -1,0 +1,223 @@
+//! Code generation for an FMU crate's build script.
+//!
+//! [`variables`] reads `modelDescription.xml` and writes the `Variable` enum (one variant per
+//! variable or array of variables), the table `VARIABLES` with each one's value reference,
+//! type, causality and variability, the value-reference lookup and the GUID. The model
+//! matches on `Variable` exhaustively, so a variable added to the XML does not compile until
+//! the code handles it, and the code cannot name a variable the XML does not have.
+//!
+//! [`exports`] writes the `#[no_mangle] extern "C"` fmi2* functions for one model type: each
+//! a one-line call of the generic body in [`crate::exports`], with the official prototype
+//! (checked against the bindgen types of the FMI 2 headers, and by `make c-test` against the
+//! headers themselves).
+
+use fmi_schema::fmi2::{Causality, Fmi2ModelDescription, ScalarVariableElement, Variability};
+use std::fmt::Write as _;
+use std::str::FromStr;
+
+/// The variable table of `xml` (a modelDescription.xml) as Rust source.
+pub fn variables(xml: &str) -> Result<String, String> {
+    let md = Fmi2ModelDescription::from_str(xml)
+        .map_err(|e| format!("modelDescription.xml does not parse: {e}"))?;
+    Ok(generate_variables(&md))
+}
+
+/// Every exported function: name, C parameters (name: type) and return type.
+const EXPORTS: &[(&str, &str, &str)] = &[
+    ("fmi2GetTypesPlatform", "", "*const ::std::ffi::c_char"),
+    ("fmi2GetVersion", "", "*const ::std::ffi::c_char"),
+    ("fmi2SetDebugLogging", "c: fmi2Component, logging_on: fmi2Boolean, n_categories: usize, categories: *const fmi2String", "fmi2Status"),
+    ("fmi2Instantiate", "instance_name: fmi2String, fmu_type: fmi2Type, fmu_guid: fmi2String, fmu_resource_location: fmi2String, functions: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging_on: fmi2Boolean", "fmi2Component"),
+    ("fmi2FreeInstance", "c: fmi2Component", ""),
+    ("fmi2SetupExperiment", "c: fmi2Component, tolerance_defined: fmi2Boolean, tolerance: fmi2Real, start_time: fmi2Real, stop_time_defined: fmi2Boolean, stop_time: fmi2Real", "fmi2Status"),
+    ("fmi2EnterInitializationMode", "c: fmi2Component", "fmi2Status"),
+    ("fmi2ExitInitializationMode", "c: fmi2Component", "fmi2Status"),
+    ("fmi2Terminate", "c: fmi2Component", "fmi2Status"),
+    ("fmi2Reset", "c: fmi2Component", "fmi2Status"),
+    ("fmi2GetReal", "c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real", "fmi2Status"),
+    ("fmi2GetInteger", "c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer", "fmi2Status"),
+    ("fmi2GetBoolean", "c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean", "fmi2Status"),
+    ("fmi2GetString", "c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String", "fmi2Status"),
+    ("fmi2SetReal", "c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real", "fmi2Status"),
+    ("fmi2SetInteger", "c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer", "fmi2Status"),
+    ("fmi2SetBoolean", "c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean", "fmi2Status"),
+    ("fmi2SetString", "c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String", "fmi2Status"),
+    ("fmi2GetFMUstate", "c: fmi2Component, state: *mut fmi2FMUstate", "fmi2Status"),
+    ("fmi2SetFMUstate", "c: fmi2Component, state: fmi2FMUstate", "fmi2Status"),
+    ("fmi2FreeFMUstate", "c: fmi2Component, state: *mut fmi2FMUstate", "fmi2Status"),
+    ("fmi2SerializedFMUstateSize", "c: fmi2Component, state: fmi2FMUstate, size: *mut usize", "fmi2Status"),
+    ("fmi2SerializeFMUstate", "c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize", "fmi2Status"),
+    ("fmi2DeSerializeFMUstate", "c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate", "fmi2Status"),
+    ("fmi2GetDirectionalDerivative", "c: fmi2Component, v_unknown: *const fmi2ValueReference, n_unknown: usize, v_known: *const fmi2ValueReference, n_known: usize, dv_known: *const fmi2Real, dv_unknown: *mut fmi2Real", "fmi2Status"),
+    ("fmi2SetRealInputDerivatives", "c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, order: *const fmi2Integer, value: *const fmi2Real", "fmi2Status"),
+    ("fmi2GetRealOutputDerivatives", "c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, order: *const fmi2Integer, value: *mut fmi2Real", "fmi2Status"),
+    ("fmi2DoStep", "c: fmi2Component, t: fmi2Real, h: fmi2Real, no_set_prior: fmi2Boolean", "fmi2Status"),
+    ("fmi2CancelStep", "c: fmi2Component", "fmi2Status"),
+    ("fmi2GetStatus", "c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status", "fmi2Status"),
+    ("fmi2GetRealStatus", "c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real", "fmi2Status"),
+    ("fmi2GetIntegerStatus", "c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Integer", "fmi2Status"),
+    ("fmi2GetBooleanStatus", "c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean", "fmi2Status"),
+    ("fmi2GetStringStatus", "c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String", "fmi2Status"),
+];
+
+/// The `extern "C"` fmi2* exports for the model type at path `model` (e.g.
+/// `crate::fmu::PfcModel`) as Rust source, to `include!` in a module of the FMU crate.
+pub fn exports(model: &str) -> String {
+    let mut code = String::new();
+    code.push_str("// Generated by fmi2_slave::codegen::exports. Do not edit.\n");
+    code.push_str("#[allow(unused_imports)]\nuse ::fmi2_slave::binding::*;\n\n");
+    for (name, params, ret) in EXPORTS {
+        let args: Vec<&str> = params
+            .split(", ")
+            .filter(|p| !p.is_empty())
+            .map(|p| p.split(':').next().unwrap_or("").trim())
+            .collect();
+        let ret = if ret.is_empty() {
+            String::new()
+        } else {
+            format!(" -> {ret}")
+        };
+        writeln!(code, "/// `{name}`: see [`::fmi2_slave::exports::{name}`].").unwrap();
+        writeln!(code, "#[no_mangle]").unwrap();
+        writeln!(code, "pub extern \"C\" fn {name}({params}){ret} {{").unwrap();
+        writeln!(
+            code,
+            "    ::fmi2_slave::exports::{name}::<{model}>({})",
+            args.join(", ")
+        )
+        .unwrap();
+        writeln!(code, "}}\n").unwrap();
+    }
+    code.push_str("// Every export has the official prototype: a mismatch is a type error here.\n");
+    code.push_str("const _: () = {\n");
+    for (name, _, _) in EXPORTS {
+        writeln!(code, "    let _: {name}TYPE = Some({name});").unwrap();
+    }
+    code.push_str("};\n");
+    code
+}
+
+/// Splits `x_hat[3]` into (`x_hat`, Some(3)).
+fn split_name(name: &str) -> (&str, Option<usize>) {
+    match name.strip_suffix(']').and_then(|s| s.split_once('[')) {
+        Some((base, index)) => (base, Some(index.parse().expect("array index"))),
+        None => (name, None),
+    }
+}
+
+fn camel(base: &str) -> String {
+    base.split('_')
+        .map(|w| {
+            let mut c = w.chars();
+            c.next()
+                .map(|f| f.to_ascii_uppercase().to_string() + c.as_str())
+                .unwrap_or_default()
+        })
+        .collect()
+}
+
+fn generate_variables(md: &Fmi2ModelDescription) -> String {
+    let cs = md
+        .co_simulation
+        .as_ref()
+        .expect("modelDescription.xml must have a CoSimulation element");
+    let mut variants: Vec<(String, bool)> = Vec::new();
+    let mut table = String::new();
+    let mut lookup = String::new();
+    let mut seen_vr = std::collections::BTreeSet::new();
+    for (i, sv) in md.get_model_variables().enumerate() {
+        let (base, index) = split_name(&sv.name);
+        let variant = camel(base);
+        let expr = match index {
+            Some(k) => {
+                assert!(k >= 1, "{}: array indices start at 1", sv.name);
+                format!("Variable::{variant}({})", k - 1)
+            }
+            None => format!("Variable::{variant}"),
+        };
+        if !variants.iter().any(|(v, _)| *v == variant) {
+            variants.push((variant, index.is_some()));
+        }
+        assert!(
+            seen_vr.insert(sv.value_reference),
+            "{}: value reference {} used twice",
+            sv.name,
+            sv.value_reference
+        );
+        let kind = match &sv.elem {
+            ScalarVariableElement::Real(_) => "Real",
+            ScalarVariableElement::Integer(_) => "Integer",
+            ScalarVariableElement::Boolean(_) => "Boolean",
+            ScalarVariableElement::Enumeration => "Enumeration",
+            ScalarVariableElement::String => "String",
+        };
+        let causality = match sv.causality {
+            Causality::Parameter => "Parameter",
+            Causality::CalculatedParameter => "CalculatedParameter",
+            Causality::Input => "Input",
+            Causality::Output => "Output",
+            Causality::Local => "Local",
+            Causality::Independent => "Independent",
+        };
+        let variability = match sv.variability.unwrap_or(Variability::Continuous) {
+            Variability::Constant => "Constant",
+            Variability::Fixed => "Fixed",
+            Variability::Tunable => "Tunable",
+            Variability::Discrete => "Discrete",
+            Variability::Continuous => "Continuous",
+        };
+        writeln!(
+            table,
+            "    VariableInfo {{ name: {:?}, value_reference: {}, variable: {expr}, kind: ::fmi2_slave::Kind::{kind}, \
+             causality: ::fmi2_slave::Causality::{causality}, variability: ::fmi2_slave::Variability::{variability} }},",
+            sv.name, sv.value_reference
+        )
+        .unwrap();
+        writeln!(
+            lookup,
+            "        {} => Some(&VARIABLES[{i}]),",
+            sv.value_reference
+        )
+        .unwrap();
+    }
+    let count = seen_vr.len();
+    let mut code = String::new();
+    code.push_str(
+        "// Generated by fmi2_slave::codegen from modelDescription.xml. Do not edit.\n\n",
+    );
+    code.push_str("/// A row of this FMU's variable table.\n");
+    code.push_str("pub type VariableInfo = ::fmi2_slave::VariableInfo<Variable>;\n\n");
+    writeln!(code, "/// The FMU's GUID, as in modelDescription.xml.").unwrap();
+    writeln!(code, "pub const GUID: &str = {:?};", md.guid).unwrap();
+    writeln!(code, "/// The co-simulation model identifier.").unwrap();
+    writeln!(
+        code,
+        "pub const MODEL_IDENTIFIER: &str = {:?};",
+        cs.model_identifier
+    )
+    .unwrap();
+    code.push_str(
+        "\n/// Every variable of modelDescription.xml; arrays carry their 0-based index.\n",
+    );
+    code.push_str("#[derive(Debug, Clone, Copy, PartialEq, Eq)]\npub enum Variable {\n");
+    for (v, is_array) in &variants {
+        writeln!(code, "    /// See modelDescription.xml.").unwrap();
+        if *is_array {
+            writeln!(code, "    {v}(usize),").unwrap();
+        } else {
+            writeln!(code, "    {v},").unwrap();
+        }
+    }
+    code.push_str("}\n\n");
+    writeln!(code, "/// All variables, in modelDescription.xml order.").unwrap();
+    writeln!(code, "pub const VARIABLES: [VariableInfo; {count}] = [").unwrap();
+    code.push_str(&table);
+    code.push_str("];\n\n");
+    code.push_str("/// The variable with value reference `vr`, if any.\n");
+    code.push_str(
+        "pub const fn lookup(vr: u32) -> Option<&'static VariableInfo> {\n    match vr {\n",
+    );
+    code.push_str(&lookup);
+    code.push_str("        _ => None,\n    }\n}\n");
+    code
+}
