@@ -505,8 +505,8 @@ pub extern "C" fn pfc_controller_reset(c: *mut PfcController) -> PfcStatus {
 }
 
 /// Retunes the reference-trajectory pole online, `0 < alpha <= 1`. The running state is
-/// kept, so the next `pfc_controller_step` continues smoothly with the new law. With an
-/// automatic coincidence horizon (configured as 0) the horizon is chosen again.
+/// kept, so the next `pfc_controller_step` continues smoothly with the new law. The
+/// coincidence horizon in force is kept, also when it was chosen automatically.
 ///
 /// `c` is borrowed. `err` may be NULL; otherwise it is caller-owned storage that receives
 /// the outcome. Returns `PFC_OK`; `PFC_ERROR_INVALID_CONFIG` for an invalid alpha, in which

@@ -270,11 +270,13 @@ impl PfcController {
         self.restore(&DynamicState::AT_REST);
     }
 
-    /// Changes the reference pole online. With an automatic horizon the search runs again.
-    /// On error nothing changes.
+    /// Changes the reference pole online. The coincidence horizon in force is kept, also
+    /// when it was chosen automatically: the law changes smoothly and the horizon stays what
+    /// initialisation reported (make a new controller to search again). On error nothing
+    /// changes.
     pub fn set_alpha(&mut self, alpha: f64) -> Result<(), ConfigError> {
         check_alpha(alpha)?;
-        self.law = design_law(&self.ss, alpha, self.config.coincidence_horizon)?;
+        self.law = PfcLaw::design(&self.ss, alpha, self.law.coincidence_horizon())?;
         self.config.alpha = alpha;
         Ok(())
     }

@@ -228,10 +228,8 @@ def test_variable_communication_steps(pfc):
         assert k > 400
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="FMU bug: coincidence_horizon_used is declared "
-                   "variability='fixed' but changes after initialization when "
-                   "coincidence_horizon = 0 (automatic) and the tunable alpha is changed")
 def test_fixed_calculated_parameter_does_not_change_after_initialization(pfc):
+    """coincidence_horizon_used is fixed: retuning alpha keeps the automatic n1."""
     with Slave(pfc) as s:
         s.init(integers={"coincidence_horizon": 0})
         n1 = s.integer("coincidence_horizon_used")
