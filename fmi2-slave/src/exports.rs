@@ -217,6 +217,7 @@ fn is_string(k: Kind) -> bool {
 
 /// Shared body of the fmi2Get* exports.
 fn get<M: Model, T>(
+    call: Call,
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -224,16 +225,17 @@ fn get<M: Model, T>(
     accepts: fn(Kind) -> bool,
     convert: fn(Value) -> Option<T>,
 ) -> fmi2Status {
-    ffi::with_instance::<M>(c, "fmi2Get", |inst| {
+    ffi::with_instance::<M>(c, call.name(), |inst| {
         match (ffi::slice(vr, nvr), ffi::slice_mut(value, nvr)) {
-            (Some(vrs), Some(out)) => inst.get(vrs, out, accepts, convert),
-            _ => null_argument(inst, Call::GetVariables, "vr or value"),
+            (Some(vrs), Some(out)) => inst.get(call, vrs, out, accepts, convert),
+            _ => null_argument(inst, call, "vr or value"),
         }
     })
 }
 
 /// Shared body of the fmi2Set* exports.
 fn set<M: Model, T: Copy>(
+    call: Call,
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -241,10 +243,10 @@ fn set<M: Model, T: Copy>(
     accepts: fn(Kind) -> bool,
     wrap: fn(T) -> Value,
 ) -> fmi2Status {
-    ffi::with_instance::<M>(c, "fmi2Set", |inst| {
+    ffi::with_instance::<M>(c, call.name(), |inst| {
         match (ffi::slice(vr, nvr), ffi::slice(value, nvr)) {
-            (Some(vrs), Some(values)) => inst.set(vrs, values, accepts, wrap),
-            _ => null_argument(inst, Call::SetVariables, "vr or value"),
+            (Some(vrs), Some(values)) => inst.set(call, vrs, values, accepts, wrap),
+            _ => null_argument(inst, call, "vr or value"),
         }
     })
 }
@@ -256,7 +258,7 @@ pub fn fmi2GetReal<M: Model>(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    get::<M, _>(c, vr, nvr, value, is_real, real_of)
+    get::<M, _>(Call::GetReal, c, vr, nvr, value, is_real, real_of)
 }
 
 /// `fmi2GetInteger` (integers and enumerations).
@@ -266,7 +268,15 @@ pub fn fmi2GetInteger<M: Model>(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    get::<M, _>(c, vr, nvr, value, Kind::is_integer, integer_of)
+    get::<M, _>(
+        Call::GetInteger,
+        c,
+        vr,
+        nvr,
+        value,
+        Kind::is_integer,
+        integer_of,
+    )
 }
 
 /// `fmi2GetBoolean`.
@@ -276,7 +286,7 @@ pub fn fmi2GetBoolean<M: Model>(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    get::<M, _>(c, vr, nvr, value, is_boolean, boolean_of)
+    get::<M, _>(Call::GetBoolean, c, vr, nvr, value, is_boolean, boolean_of)
 }
 
 /// `fmi2GetString`: the FMU has no string variables, so any value reference is refused.
@@ -286,7 +296,7 @@ pub fn fmi2GetString<M: Model>(
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    get::<M, _>(c, vr, nvr, value, is_string, no_string)
+    get::<M, _>(Call::GetString, c, vr, nvr, value, is_string, no_string)
 }
 
 /// `fmi2SetReal`: inputs, and parameters where FMI allows; non-finite values are refused.
@@ -296,7 +306,7 @@ pub fn fmi2SetReal<M: Model>(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    set::<M, _>(c, vr, nvr, value, is_real, Value::Real)
+    set::<M, _>(Call::SetReal, c, vr, nvr, value, is_real, Value::Real)
 }
 
 /// `fmi2SetInteger` (integers and enumerations).
@@ -306,7 +316,15 @@ pub fn fmi2SetInteger<M: Model>(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    set::<M, _>(c, vr, nvr, value, Kind::is_integer, Value::Integer)
+    set::<M, _>(
+        Call::SetInteger,
+        c,
+        vr,
+        nvr,
+        value,
+        Kind::is_integer,
+        Value::Integer,
+    )
 }
 
 /// `fmi2SetBoolean`.
@@ -316,7 +334,9 @@ pub fn fmi2SetBoolean<M: Model>(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    set::<M, _>(c, vr, nvr, value, is_boolean, |b| Value::Boolean(b != 0))
+    set::<M, _>(Call::SetBoolean, c, vr, nvr, value, is_boolean, |b| {
+        Value::Boolean(b != 0)
+    })
 }
 
 /// `fmi2SetString`: the FMU has no string variables, so any value reference is refused.
@@ -326,7 +346,9 @@ pub fn fmi2SetString<M: Model>(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    set::<M, _>(c, vr, nvr, value, is_string, |_| Value::Boolean(false))
+    set::<M, _>(Call::SetString, c, vr, nvr, value, is_string, |_| {
+        Value::Boolean(false)
+    })
 }
 
 /// `fmi2GetFMUstate`: a new state when `*state` is NULL, else overwrites that state (which
@@ -585,20 +607,20 @@ pub fn fmi2GetRealStatus<M: Model>(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     ffi::with_instance::<M>(c, "fmi2GetRealStatus", |inst| {
-        let time = match inst.last_successful_time() {
+        let time = match inst.last_successful_time(Call::GetRealStatus) {
             Ok(t) => t,
             Err(s) => return s,
         };
         if kind != fmi2StatusKind_fmi2LastSuccessfulTime {
             return inst.refuse(
-                Call::GetStatus,
+                Call::GetRealStatus,
                 format_args!("fmi2GetRealStatus supports fmi2LastSuccessfulTime only"),
             );
         }
         if ffi::write(value, time) {
             Status::Ok
         } else {
-            null_argument(inst, Call::GetStatus, "value")
+            null_argument(inst, Call::GetRealStatus, "value")
         }
     })
 }
@@ -609,7 +631,11 @@ pub fn fmi2GetIntegerStatus<M: Model>(
     _kind: fmi2StatusKind,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
-    unsupported::<M>(c, Call::GetStatus, "FMI 2.0 defines no integer status")
+    unsupported::<M>(
+        c,
+        Call::GetIntegerStatus,
+        "FMI 2.0 defines no integer status",
+    )
 }
 
 /// `fmi2GetBooleanStatus`: `fmi2Terminated` is always false (the controller never asks to
@@ -620,19 +646,19 @@ pub fn fmi2GetBooleanStatus<M: Model>(
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
     ffi::with_instance::<M>(c, "fmi2GetBooleanStatus", |inst| {
-        if let Err(s) = inst.last_successful_time() {
+        if let Err(s) = inst.last_successful_time(Call::GetBooleanStatus) {
             return s;
         }
         if kind != fmi2StatusKind_fmi2Terminated {
             return inst.refuse(
-                Call::GetStatus,
+                Call::GetBooleanStatus,
                 format_args!("fmi2GetBooleanStatus supports fmi2Terminated only"),
             );
         }
         if ffi::write(value, fmi2False as fmi2Boolean) {
             Status::Ok
         } else {
-            null_argument(inst, Call::GetStatus, "value")
+            null_argument(inst, Call::GetBooleanStatus, "value")
         }
     })
 }
@@ -643,5 +669,9 @@ pub fn fmi2GetStringStatus<M: Model>(
     _kind: fmi2StatusKind,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    unsupported::<M>(c, Call::GetStatus, "fmi2DoStep never returns fmi2Pending")
+    unsupported::<M>(
+        c,
+        Call::GetStringStatus,
+        "fmi2DoStep never returns fmi2Pending",
+    )
 }

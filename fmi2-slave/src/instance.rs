@@ -258,12 +258,13 @@ impl<M: Model> Instance<M> {
     /// `convert`.
     pub fn get<T>(
         &self,
+        call: Call,
         vrs: &[u32],
         out: &mut [T],
         accepts: fn(Kind) -> bool,
         convert: fn(Value) -> Option<T>,
     ) -> Status {
-        if let Err(s) = self.check(Call::GetVariables) {
+        if let Err(s) = self.check(call) {
             return s;
         }
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
@@ -275,7 +276,7 @@ impl<M: Model> Instance<M> {
                 });
             match result {
                 Ok(v) => *slot = v,
-                Err(msg) => return self.refuse(Call::GetVariables, format_args!("{msg}")),
+                Err(msg) => return self.refuse(call, format_args!("{msg}")),
             }
         }
         Status::Ok
@@ -286,12 +287,13 @@ impl<M: Model> Instance<M> {
     /// copy of the model, which replaces it only if [`Model::retune`] accepts them.
     pub fn set<T: Copy>(
         &mut self,
+        call: Call,
         vrs: &[u32],
         values: &[T],
         accepts: fn(Kind) -> bool,
         wrap: fn(T) -> Value,
     ) -> Status {
-        if let Err(s) = self.check(Call::SetVariables) {
+        if let Err(s) = self.check(call) {
             return s;
         }
         let mut retune = false;
@@ -301,14 +303,14 @@ impl<M: Model> Instance<M> {
                 .and_then(|info| self.check_set(info, wrap(v)).map(|()| info));
             match result {
                 Ok(info) => retune |= info.causality == Causality::Parameter,
-                Err(msg) => return self.refuse(Call::SetVariables, format_args!("{msg}")),
+                Err(msg) => return self.refuse(call, format_args!("{msg}")),
             }
         }
         if retune && self.sim.phase == FmiState::StepComplete {
             let mut model = self.sim.model.clone();
             store(&mut model, vrs, values, wrap);
             if let Err(e) = model.retune() {
-                return self.refuse(Call::SetVariables, format_args!("{e}; nothing was changed"));
+                return self.refuse(call, format_args!("{e}; nothing was changed"));
             }
             self.sim.model = model;
         } else {
@@ -410,9 +412,10 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
-    /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
-    pub fn last_successful_time(&self) -> Result<f64, Status> {
-        self.check(Call::GetStatus)?;
+    /// The current communication point, for fmi2GetRealStatus(fmi2LastSuccessfulTime) and
+    /// the other status queries (`call`).
+    pub fn last_successful_time(&self, call: Call) -> Result<f64, Status> {
+        self.check(call)?;
         Ok(self.sim.time)
     }
 

@@ -26,8 +26,14 @@ pub enum Call {
     ExitInitializationMode,
     Terminate,
     Reset,
-    GetVariables,
-    SetVariables,
+    GetReal,
+    GetInteger,
+    GetBoolean,
+    GetString,
+    SetReal,
+    SetInteger,
+    SetBoolean,
+    SetString,
     GetFmuState,
     SetFmuState,
     FreeFmuState,
@@ -40,6 +46,10 @@ pub enum Call {
     DoStep,
     CancelStep,
     GetStatus,
+    GetRealStatus,
+    GetIntegerStatus,
+    GetBooleanStatus,
+    GetStringStatus,
 }
 
 impl Call {
@@ -52,8 +62,14 @@ impl Call {
             Call::ExitInitializationMode => "fmi2ExitInitializationMode",
             Call::Terminate => "fmi2Terminate",
             Call::Reset => "fmi2Reset",
-            Call::GetVariables => "fmi2Get{Real,Integer,Boolean,String}",
-            Call::SetVariables => "fmi2Set{Real,Integer,Boolean,String}",
+            Call::GetReal => "fmi2GetReal",
+            Call::GetInteger => "fmi2GetInteger",
+            Call::GetBoolean => "fmi2GetBoolean",
+            Call::GetString => "fmi2GetString",
+            Call::SetReal => "fmi2SetReal",
+            Call::SetInteger => "fmi2SetInteger",
+            Call::SetBoolean => "fmi2SetBoolean",
+            Call::SetString => "fmi2SetString",
             Call::GetFmuState => "fmi2GetFMUstate",
             Call::SetFmuState => "fmi2SetFMUstate",
             Call::FreeFmuState => "fmi2FreeFMUstate",
@@ -65,7 +81,11 @@ impl Call {
             Call::GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
             Call::DoStep => "fmi2DoStep",
             Call::CancelStep => "fmi2CancelStep",
-            Call::GetStatus => "fmi2Get*Status",
+            Call::GetStatus => "fmi2GetStatus",
+            Call::GetRealStatus => "fmi2GetRealStatus",
+            Call::GetIntegerStatus => "fmi2GetIntegerStatus",
+            Call::GetBooleanStatus => "fmi2GetBooleanStatus",
+            Call::GetStringStatus => "fmi2GetStringStatus",
         }
     }
 }
@@ -83,13 +103,21 @@ pub fn allowed(call: Call, state: FmiState) -> bool {
         Call::SetupExperiment | Call::EnterInitializationMode => &[Instantiated],
         Call::ExitInitializationMode => &[InitializationMode],
         Call::Terminate | Call::DoStep | Call::GetRealOutputDerivatives => &[StepComplete],
-        Call::GetStatus => &[StepComplete, Terminated],
-        Call::GetVariables | Call::GetDirectionalDerivative => {
-            &[InitializationMode, StepComplete, Terminated]
-        }
-        Call::SetVariables | Call::SetRealInputDerivatives => {
-            &[Instantiated, InitializationMode, StepComplete]
-        }
+        Call::GetStatus
+        | Call::GetRealStatus
+        | Call::GetIntegerStatus
+        | Call::GetBooleanStatus
+        | Call::GetStringStatus => &[StepComplete, Terminated],
+        Call::GetReal
+        | Call::GetInteger
+        | Call::GetBoolean
+        | Call::GetString
+        | Call::GetDirectionalDerivative => &[InitializationMode, StepComplete, Terminated],
+        Call::SetReal
+        | Call::SetInteger
+        | Call::SetBoolean
+        | Call::SetString
+        | Call::SetRealInputDerivatives => &[Instantiated, InitializationMode, StepComplete],
         Call::GetFmuState
         | Call::SetFmuState
         | Call::FreeFmuState

@@ -15,6 +15,7 @@ an FMI requirement (messages with an unknown environment land in `UNROUTED`).
 
 from __future__ import annotations
 
+import re
 import atexit
 import itertools
 import pathlib
@@ -248,21 +249,9 @@ def call_status(fn, *args, **kwargs) -> int:
 
 
 def names_function(message: str, function: str) -> bool:
-    """Whether `message` names FMI function `function`, written out or as a family such as
-    `fmi2Get{Real,Integer,Boolean,String}` or `fmi2Get*Status`."""
-    if function in message:
-        return True
-    import re
-
-    for m in re.finditer(r"(fmi2\w*)\{([\w,]*)\}(\w*)", message):
-        prefix, alts, suffix = m.groups()
-        if any(prefix + a + suffix == function for a in alts.split(",")):
-            return True
-    for m in re.finditer(r"(fmi2\w*)\*(\w*)", message):
-        prefix, suffix = m.groups()
-        if function.startswith(prefix) and function.endswith(suffix):
-            return True
-    return False
+    """Whether `message` names FMI function `function` as a whole word (`fmi2GetReal` does
+    not name `fmi2GetRealStatus`)."""
+    return re.search(rf"\b{re.escape(function)}\b", message) is not None
 
 
 def assert_refused(slave: Slave, function: str, fn, *args, **kwargs) -> list[LogMessage]:

@@ -46,7 +46,7 @@ def test_arx_plant_has_the_papers_dc_gain_and_delay():
 
 def test_function_names_in_messages():
     assert names_function("fmi2DoStep: refused", "fmi2DoStep")
-    assert names_function("fmi2Get{Real,Integer,Boolean,String}: x", "fmi2GetInteger")
-    assert names_function("fmi2Get*Status: x", "fmi2GetRealStatus")
-    assert not names_function("fmi2Get{Real,Integer}: x", "fmi2SetReal")
+    assert names_function("fmi2GetInteger: x", "fmi2GetInteger")
+    assert not names_function("fmi2GetRealStatus: x", "fmi2GetReal")
+    assert not names_function("fmi2GetReal: x", "fmi2SetReal")
     assert not names_function("fmi2DoStep: x", "fmi2Terminate")
