@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PneumaticPFC"
-  guid="{9b0383a3-3577-44e5-ba98-f4adcb7815d8}"
+  guid="{710cbb00-e323-d347-3411-ad34482c0c1a}"
   description="Predictive Functional Control with full- or reduced-order state observer for the position of an Intelligent Pneumatic Actuator (ARX model of order 1 to 8)"
   generationTool="PneumaticPFC"
   version="0.1.0"

@@ -16,10 +16,65 @@ use std::fmt::Write as _;
 use std::str::FromStr;
 
 /// The variable table of `xml` (a modelDescription.xml) as Rust source.
+///
+/// Refuses a description whose `guid` is not [`interface_guid`]: the GUID identifies the
+/// interface (model name and identifier, and every variable's name, value reference, type,
+/// causality, variability and initial), so it changes exactly when the interface does, and
+/// a binary can never meet a description of another interface under the same GUID. Start
+/// values, units and descriptions are not part of it: re-packaging an FMU with other start
+/// values keeps its GUID.
 pub fn variables(xml: &str) -> Result<String, String> {
     let md = Fmi2ModelDescription::from_str(xml)
         .map_err(|e| format!("modelDescription.xml does not parse: {e}"))?;
+    let guid = interface_guid(&md);
+    if md.guid != guid {
+        return Err(format!(
+            "modelDescription.xml: guid is {} but this interface's GUID is {guid}: set guid=\"{guid}\"",
+            md.guid
+        ));
+    }
     Ok(generate_variables(&md))
+}
+
+/// The GUID of a model description's interface: a 128-bit hash (two FNV-1a 64 with
+/// different offsets) of its model name, model identifier and, for every variable, name,
+/// value reference, type, causality, variability and initial, written as `{8-4-4-4-12}`.
+pub fn interface_guid(md: &Fmi2ModelDescription) -> String {
+    let mut text = String::new();
+    let identifier = md
+        .co_simulation
+        .as_ref()
+        .map_or("", |cs| cs.model_identifier.as_str());
+    writeln!(text, "{}\n{identifier}", md.model_name).unwrap();
+    for sv in md.get_model_variables() {
+        let kind = match &sv.elem {
+            ScalarVariableElement::Real(_) => "Real",
+            ScalarVariableElement::Integer(_) => "Integer",
+            ScalarVariableElement::Boolean(_) => "Boolean",
+            ScalarVariableElement::Enumeration => "Enumeration",
+            ScalarVariableElement::String => "String",
+        };
+        writeln!(
+            text,
+            "{} {} {kind} {:?} {:?} {:?}",
+            sv.name, sv.value_reference, sv.causality, sv.variability, sv.initial
+        )
+        .unwrap();
+    }
+    let fnv = |offset: u64| {
+        text.bytes().fold(offset, |h, b| {
+            (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+        })
+    };
+    let (hi, lo) = (fnv(0xcbf2_9ce4_8422_2325), fnv(0x6c62_272e_07bb_0142));
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        hi >> 32,
+        (hi >> 16) & 0xffff,
+        hi & 0xffff,
+        lo >> 48,
+        lo & 0xffff_ffff_ffff
+    )
 }
 
 /// Every exported function: name, C parameters (name: type) and return type.
