@@ -5,6 +5,7 @@ PYTHON ?= python3
 VENV   := .venv
 VPY    := $(VENV)/bin/python
 FMU    := target/fmu/PneumaticPFC.fmu
+PLANT_FMU := target/fmu/PneumaticIPA.fmu
 CARGO  ?= cargo
 
 .PHONY: all fmu test demo bench lint setup venv clean rust-test python-test
@@ -22,8 +23,11 @@ $(VENV)/.installed: python/requirements.txt
 venv: $(VENV)/.installed
 
 fmu: setup
-	$(CARGO) build --release --lib -p pneumatic-pfc
+	$(CARGO) build --release --lib -p pneumatic-pfc -p pneumatic-ipa
 	$(PYTHON) tools/package_fmu.py
+	$(PYTHON) tools/package_fmu.py --library target/release/libpneumatic_ipa.so \
+	    --model-description plant/modelDescription.xml --documentation plant/documentation \
+	    --out $(PLANT_FMU)
 
 lint: setup
 	$(CARGO) fmt --all -- --check
@@ -32,7 +36,7 @@ lint: setup
 
 rust-test: fmu
 	$(CARGO) build -p pneumatic-pfc-core --no-default-features
-	PFC_FMU=$(CURDIR)/$(FMU) $(CARGO) test --workspace
+	PFC_FMU=$(CURDIR)/$(FMU) IPA_FMU=$(CURDIR)/$(PLANT_FMU) $(CARGO) test --workspace
 
 python-test: fmu venv
 	$(VPY) -m pytest -q python/tests
@@ -40,7 +44,7 @@ python-test: fmu venv
 test: lint rust-test python-test c-test
 
 demo: fmu venv
-	$(VPY) examples/closed_loop.py
+	$(VPY) examples/demo.py
 
 bench: setup
 	$(CARGO) bench -p pneumatic-pfc-core --bench update -- --warm-up-time 1 --measurement-time 3

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""Packages the controller FMU: modelDescription.xml, the shared library and the
-documentation, zipped as target/fmu/PneumaticPFC.fmu. Standard library only.
+"""Packages an FMU: modelDescription.xml, the shared library (as
+binaries/linux64/<modelIdentifier>.so) and the documentation (templates *.in get the
+variable table), zipped. The defaults package the controller as
+target/fmu/PneumaticPFC.fmu. Standard library only.
 
-usage: package_fmu.py [--library PATH] [--model-description PATH] [--out PATH]
+usage: package_fmu.py [--library PATH] [--model-description PATH] [--documentation DIR] [--out PATH]
 """
 import argparse
 import html
@@ -51,7 +53,8 @@ def main() -> int:
     tmp = args.out.with_suffix(".fmu.tmp")
     with zipfile.ZipFile(tmp, "w", compression=zipfile.ZIP_DEFLATED) as fmu:
         fmu.write(args.model_description, "modelDescription.xml")
-        fmu.write(args.library, "binaries/linux64/PneumaticPFC.so")
+        identifier = ET.parse(args.model_description).getroot().find("CoSimulation").get("modelIdentifier")
+        fmu.write(args.library, f"binaries/linux64/{identifier}.so")
         for doc in sorted(args.documentation.rglob("*")):
             name = "documentation/" + doc.relative_to(args.documentation).as_posix()
             if doc.suffix == ".in":

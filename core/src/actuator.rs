@@ -19,6 +19,7 @@
 //! 5. **quantization**: the measured position is rounded to a multiple of `quantization` mm.
 
 use crate::sim::{ArxPlant, Plant};
+use crate::MAX_ORDER;
 
 /// Largest transport delay supported, in samples.
 pub const MAX_DELAY_SAMPLES: usize = 64;
@@ -72,6 +73,26 @@ impl Default for ActuatorEffects {
     }
 }
 
+/// Everything that changes in an [`ActuatorPlant`] from one sample to the next: copy it
+/// out and back in to save and restore the plant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ActuatorState {
+    /// ARX output history `y(k-1) .. y(k-8)` the model continues from.
+    pub y_past: [f64; MAX_ORDER],
+    /// ARX input history `u(k-1) .. u(k-8)` (effective inputs).
+    pub u_past: [f64; MAX_ORDER],
+    /// Commands on their way to the valve.
+    pub delay_line: [f64; MAX_DELAY_SAMPLES],
+    /// Next slot of the delay line (below `delay_samples`, or 0).
+    pub delay_index: usize,
+    /// True position now, mm.
+    pub position: f64,
+    /// True position one sample ago, mm.
+    pub previous: f64,
+    /// Whether static friction holds the piston.
+    pub stuck: bool,
+}
+
 /// The ARX model with [`ActuatorEffects`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ActuatorPlant {
@@ -112,6 +133,40 @@ impl ActuatorPlant {
     /// The true (unquantized) position, mm.
     pub fn true_position(&self) -> f64 {
         self.position
+    }
+
+    /// The effects in force (with the delay capped at [`MAX_DELAY_SAMPLES`]).
+    pub fn effects(&self) -> &ActuatorEffects {
+        &self.effects
+    }
+
+    /// A copy of the running state.
+    pub fn state(&self) -> ActuatorState {
+        let (y_past, u_past) = self.arx.history();
+        ActuatorState {
+            y_past,
+            u_past,
+            delay_line: self.delay_line,
+            delay_index: self.delay_index,
+            position: self.position,
+            previous: self.previous,
+            stuck: self.stuck,
+        }
+    }
+
+    /// Restores a state taken with [`ActuatorPlant::state`] from a plant with the same
+    /// effects; a delay index out of range is refused and nothing changes.
+    pub fn restore(&mut self, state: &ActuatorState) -> Result<(), &'static str> {
+        if state.delay_index >= self.effects.delay_samples.max(1) {
+            return Err("delay index out of range");
+        }
+        self.arx.set_history(state.y_past, state.u_past);
+        self.delay_line = state.delay_line;
+        self.delay_index = state.delay_index;
+        self.position = state.position;
+        self.previous = state.previous;
+        self.stuck = state.stuck;
+        Ok(())
     }
 
     fn delayed(&mut self, u: f64) -> f64 {

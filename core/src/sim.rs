@@ -42,6 +42,17 @@ impl ArxPlant {
         y
     }
 
+    /// The output and input histories `(y(k-1..k-8), u(k-1..k-8))`: the plant's state.
+    pub fn history(&self) -> ([f64; MAX_ORDER], [f64; MAX_ORDER]) {
+        (self.y_past, self.u_past)
+    }
+
+    /// Restores histories taken with [`ArxPlant::history`].
+    pub fn set_history(&mut self, y_past: [f64; MAX_ORDER], u_past: [f64; MAX_ORDER]) {
+        self.y_past = y_past;
+        self.u_past = u_past;
+    }
+
     /// Applies `u(k)` and moves to sample `k + 1`.
     pub fn advance(&mut self, u: f64) {
         let y = self.output();

@@ -1,7 +1,7 @@
 //! FMI 2.0 Co-Simulation glue for sampled (discrete-time) models.
 //!
 //! A model is a value-reference table generated from its `modelDescription.xml`
-//! ([`codegen::variables`]), a data struct, and the [`Model`] trait: how to get and set each
+//! (`codegen::variables` (feature `codegen`)), a data struct, and the [`Model`] trait: how to get and set each
 //! variable, how to initialise, and what one sample does. Everything FMI is here and shared:
 //!
 //! - [`state`]: the FMI 2.0 state machine (which call is legal in which state);
@@ -10,7 +10,7 @@
 //! - [`serialize`]: the versioned, checksummed FMU-state format;
 //! - [`logger`]: log categories and the master's callback;
 //! - [`exports`]: the bodies of the `extern "C"` fmi2* functions, generic over the model;
-//!   [`codegen::exports`] writes the one-line `#[no_mangle]` wrappers for a model type;
+//!   `codegen::exports` writes the one-line `#[no_mangle]` wrappers for a model type;
 //! - [`ffi`]: every raw-pointer operation and the panic boundary.
 #![deny(missing_docs, unsafe_op_in_unsafe_fn)]
 

@@ -209,3 +209,27 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
         model,
     })
 }
+
+/// Checks, for the tests of a model, that `sim` survives serialization exactly and that
+/// every truncation, every single-bit flip and one extra byte of its bytes are refused.
+/// Panics with the failing case otherwise.
+pub fn assert_round_trip_and_corruption<M: Model>(sim: &Simulation<M>) {
+    let bytes = encode(sim);
+    assert_eq!(&decode::<M>(&bytes).expect("decode"), sim, "round trip");
+    for len in 0..bytes.len() {
+        assert!(
+            decode::<M>(&bytes[..len]).is_err(),
+            "truncated to {len} bytes"
+        );
+    }
+    for i in 0..bytes.len() {
+        for bit in 0..8 {
+            let mut bad = bytes.clone();
+            bad[i] ^= 1 << bit;
+            assert!(decode::<M>(&bad).is_err(), "flip of byte {i} bit {bit}");
+        }
+    }
+    let mut long = bytes;
+    long.push(0);
+    assert!(decode::<M>(&long).is_err(), "one extra byte");
+}

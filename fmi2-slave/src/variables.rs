@@ -1,5 +1,5 @@
 //! Descriptions of an FMU's variables. Each FMU's table of [`VariableInfo`] is generated
-//! from its `modelDescription.xml` by [`crate::codegen::variables`] (in its build script).
+//! from its `modelDescription.xml` by `codegen::variables` (feature `codegen`) (in its build script).
 
 /// FMI base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

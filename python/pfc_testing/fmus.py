@@ -40,11 +40,22 @@ def pfc_fmu() -> FmuUnderTest:
     )
 
 
+def ipa_fmu_path() -> pathlib.Path:
+    """IPA_FMU, or target/fmu/PneumaticIPA.fmu in the repository."""
+    env = os.environ.get("IPA_FMU")
+    return pathlib.Path(env) if env else REPO_ROOT / "target" / "fmu" / "PneumaticIPA.fmu"
+
+
+def ipa_fmu() -> FmuUnderTest:
+    return FmuUnderTest(
+        id="PneumaticIPA",
+        path=ipa_fmu_path(),
+        build_hint="run `make fmu` (writes target/fmu/PneumaticIPA.fmu) or set IPA_FMU",
+    )
+
+
 def conformance_fmus() -> list[FmuUnderTest]:
-    known = [pfc_fmu()]
-    # The plant FMU, once it exists, goes here, e.g.:
-    # known.append(FmuUnderTest("PneumaticIPA", REPO_ROOT / "target/fmu/PneumaticIPA.fmu",
-    #                           "run `make fmu`"))
+    known = [pfc_fmu(), ipa_fmu()]
     extra = os.environ.get("PFC_CONFORMANCE_EXTRA", "")
     for p in filter(None, extra.split(os.pathsep)):
         path = pathlib.Path(p)

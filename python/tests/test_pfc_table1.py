@@ -5,6 +5,7 @@ Run with `pytest -s` to see the table."""
 
 import pytest
 
+from pfc_testing import paper
 from pfc_testing.fmi import Slave
 from pfc_testing.loop import closed_loop
 from pfc_testing.metrics import step_info
@@ -13,15 +14,7 @@ from pfc_testing.plant import PAPER_A, PAPER_B, TS
 FULL, REDUCED = 1, 2
 
 # alpha, (Tr, Ts) reduced-order observer, (Tr, Ts) full-order observer -- the paper's Table 1
-# (the same numbers as core/tests/common/mod.rs TABLE1).
-TABLE1 = [
-    (0.90, (0.5665, 0.8166), (0.5665, 0.8163)),
-    (0.95, (0.6379, 1.0493), (0.6379, 1.0485)),
-    (0.96, (0.6953, 1.1874), (0.6949, 1.1863)),
-    (0.97, (0.8130, 1.4394), (0.8122, 1.4378)),
-    (0.98, (1.1080, 2.0030), (1.1066, 2.0004)),
-    (0.99, (2.1909, 3.9114), (2.1878, 3.9058)),
-]
+TABLE1 = [(alpha, reduced[1:], full[1:]) for alpha, reduced, full in paper.TABLE1]
 SAMPLES = 2001
 R = 100.0
 TOLERANCE = 0.05  # relative, on Tr and Ts

@@ -242,48 +242,25 @@ impl Model for PfcModel {
 mod tests {
     use super::*;
     use fmi2_slave::instance::Simulation;
-    use fmi2_slave::serialize::{decode, encode};
+    use fmi2_slave::serialize::assert_round_trip_and_corruption;
     use fmi2_slave::state::FmiState;
 
-    fn running() -> Simulation<PfcModel> {
-        let mut sim = Simulation::new(PfcModel::new());
-        let mut ctrl = PfcController::new(&sim.model.config).unwrap();
-        for k in 0..50 {
-            ctrl.update(100.0, k as f64).unwrap();
-        }
-        sim.model.controller = Some(ctrl);
-        sim.phase = FmiState::StepComplete;
-        sim.time = 0.5;
-        sim.next_sample = 50;
-        sim
-    }
-
     #[test]
-    fn fmu_state_round_trip_is_exact() {
-        let sim = running();
-        assert_eq!(decode::<PfcModel>(&encode(&sim)).unwrap(), sim);
-        let fresh = Simulation::new(PfcModel::new());
-        assert_eq!(decode::<PfcModel>(&encode(&fresh)).unwrap(), fresh);
-    }
-
-    #[test]
-    fn every_truncation_and_every_bit_flip_of_an_fmu_state_is_refused() {
-        let bytes = encode(&running());
-        for len in 0..bytes.len() {
-            assert!(
-                decode::<PfcModel>(&bytes[..len]).is_err(),
-                "truncated to {len}"
-            );
-        }
-        for i in 0..bytes.len() {
-            for bit in 0..8 {
-                let mut bad = bytes.clone();
-                bad[i] ^= 1 << bit;
-                assert!(decode::<PfcModel>(&bad).is_err(), "flip byte {i} bit {bit}");
+    fn fmu_state_round_trips_and_refuses_corruption() {
+        assert_round_trip_and_corruption(&Simulation::new(PfcModel::new()));
+        for offset_free in [false, true] {
+            let mut sim = Simulation::new(PfcModel::new());
+            sim.model.config.offset_free = offset_free;
+            sim.model.initialize().unwrap();
+            sim.model.setpoint = 100.0;
+            for k in 0..50 {
+                sim.model.position = k as f64;
+                sim.model.sample();
             }
+            sim.phase = FmiState::StepComplete;
+            sim.time = 0.5;
+            sim.next_sample = 50;
+            assert_round_trip_and_corruption(&sim);
         }
-        let mut long = bytes.clone();
-        long.push(0);
-        assert!(decode::<PfcModel>(&long).is_err());
     }
 }

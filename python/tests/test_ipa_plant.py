@@ -1,0 +1,94 @@
+"""The plant FMU PneumaticIPA with fmpy: it is the ARX model when its effects are off, it
+samples the same at a communication step finer than its sample period, its realistic preset
+shows the pattern of the paper's Table 2 with the controller FMU, and its parameters are
+checked."""
+
+import pathlib
+import sys
+
+import pytest
+from fmpy.fmi1 import FMICallException
+
+from pfc_testing import paper
+from pfc_testing.fmus import ipa_fmu, pfc_fmu, require
+from pfc_testing.plant import ArxPlant
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "examples"))
+from cosim import Fmu, closed_loop  # noqa: E402
+
+PFC, IPA = pfc_fmu(), ipa_fmu()
+
+
+@pytest.fixture
+def paths():
+    require(PFC)
+    require(IPA)
+    return PFC.path, IPA.path
+
+
+def test_plant_without_effects_is_the_arx_model(paths):
+    plant = Fmu(paths[1])
+    reference = ArxPlant()
+    for k in range(500):
+        u = 150.0 * ((k // 40) % 2) - 40.0
+        assert plant.get("position") == pytest.approx(reference.output(), abs=1e-12), f"sample {k}"
+        plant.set("u", u)
+        plant.slave.doStep(k * 0.01, 0.01)
+        reference.advance(u)
+    plant.close()
+
+
+def test_a_1ms_plant_step_gives_the_samples_of_a_10ms_step(paths):
+    coarse = closed_loop(*paths, controller={"alpha": 0.95}, duration=5.0, step=0.01)
+    fine = closed_loop(*paths, controller={"alpha": 0.95}, duration=5.0, step=0.001)
+    assert len(fine["position"]) == 10 * (len(coarse["position"]) - 1) + 1
+    for k, (y, u) in enumerate(zip(coarse["position"], coarse["u"])):
+        assert fine["position"][10 * k] == y, f"position at sample {k}"
+        assert fine["u"][10 * k] == u, f"u at sample {k}"
+    # Between samples the plant holds its output.
+    assert all(fine["position"][10 * k + j] == coarse["position"][k] for k in range(50) for j in range(10))
+
+
+def sse_at_end(run):
+    return 100.0 - run["position"][-1]
+
+
+def test_realistic_preset_shows_the_table2_pattern(paths):
+    alphas = [row[0] for row in paper.TABLE2]
+    sse = {obs: [sse_at_end(closed_loop(*paths, controller={"alpha": a, "observer": code},
+                                        plant={"preset": 2}))
+                 for a in alphas]
+           for obs, code in (("reduced", 2), ("full", 1))}
+    for obs in sse:
+        assert all(x > 0 for x in sse[obs]), f"{obs}: the preset must leave an offset: {sse[obs]}"
+        assert sse[obs] == sorted(sse[obs]) and len(set(sse[obs])) == len(alphas), \
+            f"{obs}: Sse does not grow with alpha: {sse[obs]}"
+    for a, r, f in zip(alphas, sse["reduced"], sse["full"]):
+        assert r < f, f"alpha {a}: reduced-order Sse {r} is not below full-order {f}"
+
+
+def test_offset_free_controller_removes_the_realistic_offset(paths):
+    for code in (1, 2):
+        run = closed_loop(*paths, controller={"alpha": 0.95, "observer": code, "offset_free": True},
+                          plant={"preset": 2})
+        tail = run["position"][-100:]
+        assert abs(100.0 - sum(tail) / len(tail)) <= 0.05
+
+
+@pytest.mark.parametrize("name,value", [("dead_band", -1.0), ("stroke", -5.0), ("quantization", -0.01)])
+def test_negative_effect_parameters_are_refused_at_initialization(paths, name, value):
+    with pytest.raises(FMICallException):
+        Fmu(paths[1], {name: value})
+
+
+def test_realistic_preset_refuses_effect_parameters_set_beside_it(paths):
+    with pytest.raises(FMICallException):
+        Fmu(paths[1], {"preset": 2, "dead_band": 5.0})
+    plant = Fmu(paths[1], {"preset": 1, "dead_band": 5.0})  # custom takes them
+    plant.close()
+
+
+def test_out_of_range_integer_parameters_are_refused_when_set(paths):
+    for name, value in (("delay_samples", 65), ("delay_samples", -1), ("preset", 3)):
+        with pytest.raises(FMICallException):
+            Fmu(paths[1], {name: value})
