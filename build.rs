@@ -9,18 +9,11 @@
 //!
 //! It also generates the C headers with cbindgen (see [`generate_c_headers`]).
 
-use std::{env, fs, path::PathBuf};
+use std::{env, path::PathBuf};
 
 fn main() {
+    let out_dir = fmi2_slave::codegen::generate_fmu_sources("crate::fmi2::PfcModel");
     let manifest = PathBuf::from(env::var("CARGO_MANIFEST_DIR").unwrap());
-    let xml_path = manifest.join("modelDescription.xml");
-    println!("cargo:rerun-if-changed={}", xml_path.display());
-    let xml = fs::read_to_string(&xml_path).expect("read modelDescription.xml");
-    let out_dir = PathBuf::from(env::var("OUT_DIR").unwrap());
-    let variables = fmi2_slave::codegen::variables(&xml).unwrap_or_else(|e| panic!("{e}"));
-    fs::write(out_dir.join("variables.rs"), variables).expect("write variables.rs");
-    let exports = fmi2_slave::codegen::exports("crate::fmi2::PfcModel");
-    fs::write(out_dir.join("exports.rs"), exports).expect("write exports.rs");
     generate_c_headers(&manifest, &out_dir);
 }
 

@@ -36,6 +36,35 @@ pub fn variables(xml: &str) -> Result<String, String> {
     Ok(generate_variables(&md))
 }
 
+/// The FMI type name of a variable (`Real`, `Integer`, ...).
+fn kind_name(elem: &ScalarVariableElement) -> &'static str {
+    match elem {
+        ScalarVariableElement::Real(_) => "Real",
+        ScalarVariableElement::Integer(_) => "Integer",
+        ScalarVariableElement::Boolean(_) => "Boolean",
+        ScalarVariableElement::Enumeration => "Enumeration",
+        ScalarVariableElement::String => "String",
+    }
+}
+
+/// For an FMU crate's build script: reads `$CARGO_MANIFEST_DIR/modelDescription.xml` and
+/// writes `$OUT_DIR/variables.rs` ([`variables`]) and `$OUT_DIR/exports.rs` ([`exports`]
+/// for the model type at path `model`). Returns `$OUT_DIR`. Panics with the reason on any
+/// problem, which is how a build script reports one.
+pub fn generate_fmu_sources(model: &str) -> std::path::PathBuf {
+    use std::{env, fs, path::PathBuf};
+    let manifest = PathBuf::from(env::var("CARGO_MANIFEST_DIR").expect("CARGO_MANIFEST_DIR"));
+    let xml_path = manifest.join("modelDescription.xml");
+    println!("cargo:rerun-if-changed={}", xml_path.display());
+    let xml = fs::read_to_string(&xml_path)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", xml_path.display()));
+    let out_dir = PathBuf::from(env::var("OUT_DIR").expect("OUT_DIR"));
+    let table = variables(&xml).unwrap_or_else(|e| panic!("{e}"));
+    fs::write(out_dir.join("variables.rs"), table).expect("write variables.rs");
+    fs::write(out_dir.join("exports.rs"), exports(model)).expect("write exports.rs");
+    out_dir
+}
+
 /// The GUID of a model description's interface: a 128-bit hash (two FNV-1a 64 with
 /// different offsets) of its model name, model identifier and, for every variable, name,
 /// value reference, type, causality, variability and initial, written as `{8-4-4-4-12}`.
@@ -47,13 +76,7 @@ pub fn interface_guid(md: &Fmi2ModelDescription) -> String {
         .map_or("", |cs| cs.model_identifier.as_str());
     writeln!(text, "{}\n{identifier}", md.model_name).unwrap();
     for sv in md.get_model_variables() {
-        let kind = match &sv.elem {
-            ScalarVariableElement::Real(_) => "Real",
-            ScalarVariableElement::Integer(_) => "Integer",
-            ScalarVariableElement::Boolean(_) => "Boolean",
-            ScalarVariableElement::Enumeration => "Enumeration",
-            ScalarVariableElement::String => "String",
-        };
+        let kind = kind_name(&sv.elem);
         writeln!(
             text,
             "{} {} {kind} {:?} {:?} {:?}",
@@ -199,13 +222,7 @@ fn generate_variables(md: &Fmi2ModelDescription) -> String {
             sv.name,
             sv.value_reference
         );
-        let kind = match &sv.elem {
-            ScalarVariableElement::Real(_) => "Real",
-            ScalarVariableElement::Integer(_) => "Integer",
-            ScalarVariableElement::Boolean(_) => "Boolean",
-            ScalarVariableElement::Enumeration => "Enumeration",
-            ScalarVariableElement::String => "String",
-        };
+        let kind = kind_name(&sv.elem);
         let causality = match sv.causality {
             Causality::Parameter => "Parameter",
             Causality::CalculatedParameter => "CalculatedParameter",
@@ -268,6 +285,13 @@ fn generate_variables(md: &Fmi2ModelDescription) -> String {
     writeln!(code, "pub const VARIABLES: [VariableInfo; {count}] = [").unwrap();
     code.push_str(&table);
     code.push_str("];\n\n");
+    code.push_str(
+        "/// This FMU's variable table for the glue.\n#[derive(Debug)]\npub struct Table;\n\n\
+         impl ::fmi2_slave::VariableTable for Table {\n    type Variable = Variable;\n    \
+         const GUID: &'static str = GUID;\n    \
+         fn lookup(vr: u32) -> Option<&'static VariableInfo> {\n        lookup(vr)\n    }\n    \
+         fn all() -> &'static [VariableInfo] {\n        &VARIABLES\n    }\n}\n\n",
+    );
     code.push_str("/// The variable with value reference `vr`, if any.\n");
     code.push_str(
         "pub const fn lookup(vr: u32) -> Option<&'static VariableInfo> {\n    match vr {\n",

@@ -9,7 +9,7 @@ use crate::instance::{Instance, Snapshot, Value};
 use crate::serialize;
 use crate::state::Call;
 use crate::variables::Kind;
-use crate::{ffi, Model, Status};
+use crate::{ffi, Model, Status, VariableTable};
 use fmi::fmi2::binding::*;
 use std::ffi::c_char;
 
@@ -50,11 +50,11 @@ pub fn fmi2Instantiate<M: Model>(
             Some("instanceName must contain a character that is not white space".to_string())
         } else if fmu_type != fmi2Type_fmi2CoSimulation {
             Some("this FMU supports Co-Simulation only".to_string())
-        } else if ffi::c_str(fmu_guid) != Some(M::GUID) {
+        } else if ffi::c_str(fmu_guid) != Some(<M::Table as VariableTable>::GUID) {
             Some(format!(
                 "fmuGUID {:?} does not match this FMU's {}",
                 ffi::c_str(fmu_guid),
-                M::GUID
+                <M::Table as VariableTable>::GUID
             ))
         } else {
             start_values(ffi::c_str(fmu_resource_location))

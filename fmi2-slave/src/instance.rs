@@ -6,7 +6,7 @@ use crate::ffi::LoggerCallback;
 use crate::logger::{Category, Logger};
 use crate::state::{allowed, Call, FmiState};
 use crate::variables::{Causality, Kind, Variability, VariableInfo};
-use crate::{Model, Status};
+use crate::{Model, Status, Var, VariableTable};
 
 /// A variable's value, typed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -207,7 +207,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// Checks that `value` may be written to `info` now, without writing it.
-    fn check_set(&self, info: &VariableInfo<M::Variable>, value: Value) -> Result<(), String> {
+    fn check_set(&self, info: &VariableInfo<Var<M>>, value: Value) -> Result<(), String> {
         let phase = self.sim.phase;
         let settable = match (info.causality, info.variability) {
             (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => true,
@@ -242,8 +242,8 @@ impl<M: Model> Instance<M> {
         &self,
         vr: u32,
         accepts: fn(Kind) -> bool,
-    ) -> Result<&'static VariableInfo<M::Variable>, String> {
-        let info = M::lookup(vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
+    ) -> Result<&'static VariableInfo<Var<M>>, String> {
+        let info = M::Table::lookup(vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
         if accepts(info.kind) {
             Ok(info)
         } else {
@@ -334,7 +334,7 @@ impl<M: Model> Instance<M> {
                 .split_once('=')
                 .ok_or_else(|| at(format!("expected `name = value`, found {line:?}")))?;
             let (name, value) = (name.trim(), value.trim());
-            let info = M::variables()
+            let info = M::Table::all()
                 .iter()
                 .find(|v| v.name == name)
                 .ok_or_else(|| at(format!("unknown variable {name:?}")))?;
@@ -473,7 +473,7 @@ impl<M: Model> Instance<M> {
 /// Writes checked values into `model`.
 fn store<M: Model, T: Copy>(model: &mut M, vrs: &[u32], values: &[T], wrap: fn(T) -> Value) {
     for (&vr, &v) in vrs.iter().zip(values) {
-        if let Some(info) = M::lookup(vr) {
+        if let Some(info) = M::Table::lookup(vr) {
             model.set(info.variable, wrap(v));
         }
     }

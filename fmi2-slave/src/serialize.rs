@@ -10,7 +10,7 @@
 
 use crate::instance::Simulation;
 use crate::state::FmiState;
-use crate::Model;
+use crate::{Model, VariableTable};
 
 const MAGIC: &[u8; 8] = b"FMI2SLV1";
 /// Version of the glue's part of the layout.
@@ -120,8 +120,9 @@ impl<'a> Reader<'a> {
 fn header<M: Model>(payload_len: usize) -> Vec<u8> {
     let mut w = Writer::default();
     w.bytes.extend_from_slice(MAGIC);
-    w.u32(M::GUID.len() as u32);
-    w.bytes.extend_from_slice(M::GUID.as_bytes());
+    w.u32(<M::Table as VariableTable>::GUID.len() as u32);
+    w.bytes
+        .extend_from_slice(<M::Table as VariableTable>::GUID.as_bytes());
     w.u32(FORMAT_VERSION);
     w.u32(M::STATE_VERSION);
     w.u32(payload_len as u32);

@@ -90,17 +90,8 @@ impl IpaModel {
 }
 
 impl Model for IpaModel {
-    type Variable = Variable;
-    const GUID: &'static str = variables::GUID;
+    type Table = variables::Table;
     const STATE_VERSION: u32 = 1;
-
-    fn lookup(vr: u32) -> Option<&'static variables::VariableInfo> {
-        variables::lookup(vr)
-    }
-
-    fn variables() -> &'static [variables::VariableInfo] {
-        &variables::VARIABLES
-    }
 
     fn new() -> Self {
         let mut a = [0.0; MAX_ORDER];

@@ -32,17 +32,8 @@ pub struct PfcModel {
 }
 
 impl Model for PfcModel {
-    type Variable = Variable;
-    const GUID: &'static str = variables::GUID;
+    type Table = variables::Table;
     const STATE_VERSION: u32 = 1;
-
-    fn lookup(vr: u32) -> Option<&'static variables::VariableInfo> {
-        variables::lookup(vr)
-    }
-
-    fn variables() -> &'static [variables::VariableInfo] {
-        &variables::VARIABLES
-    }
 
     fn new() -> Self {
         PfcModel {
