@@ -49,6 +49,7 @@ demo: fmu venv
 bench: setup
 	$(CARGO) bench -p pneumatic-pfc-core --bench update -- --warm-up-time 1 --measurement-time 3
 	$(CARGO) bench -p pneumatic-pfc --bench fmi_cycle -- --warm-up-time 1 --measurement-time 3
+	$(CARGO) run --release --quiet -p pfc-cli --bin pfc -- bench-tune --seconds 3
 
 clean:
 	$(CARGO) clean

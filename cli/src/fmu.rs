@@ -1,0 +1,478 @@
+//! Re-packaging the PneumaticPFC FMU with other start values.
+//!
+//! The new FMU is the base FMU with three entries rewritten and everything else copied byte
+//! for byte (same binary, same GUID):
+//!
+//! - `modelDescription.xml`: only the `start` attribute of each parameter's type element
+//!   changes. The XML is parsed (roxmltree) to find each `ScalarVariable` by name and the
+//!   byte range of its start value, and only those bytes are replaced in the original text,
+//!   so comments, layout and every other attribute stay as they were;
+//! - `resources/start_values.txt`: every parameter as `name = value`, one a line (the FMU
+//!   reads it at `fmi2Instantiate`; reals are written in Rust's shortest round-trip form, so
+//!   they are read back exactly);
+//! - `documentation/index.html`, when present: the start column of the variable table.
+//!
+//! The written FMU is then opened again and validated: the required entries exist, every
+//! start value in the XML and in `start_values.txt` equals the parameter, the GUID and the
+//! binary are the base's.
+
+use crate::error::{Error, Result};
+use pfc_core::{ObserverKind, PfcConfig, MAX_ORDER};
+use std::fs::File;
+use std::io::{Read, Write};
+use std::path::Path;
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, ZipArchive, ZipWriter};
+
+/// Archive path of the model description.
+pub const MODEL_DESCRIPTION: &str = "modelDescription.xml";
+/// Archive path of the Linux x86-64 binary.
+pub const BINARY: &str = "binaries/linux64/PneumaticPFC.so";
+/// Archive path of the start values the FMU reads at instantiation.
+pub const START_VALUES: &str = "resources/start_values.txt";
+/// Archive path of the generated documentation.
+pub const DOCUMENTATION: &str = "documentation/index.html";
+
+/// A start value, typed as its variable in `modelDescription.xml`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StartValue {
+    /// `<Real start=...>`.
+    Real(f64),
+    /// `<Integer start=...>`.
+    Integer(i64),
+    /// `<Enumeration start=...>` (the item's value).
+    Enumeration(i64),
+    /// `<Boolean start=...>`.
+    Boolean(bool),
+}
+
+impl StartValue {
+    /// The type element's tag.
+    pub fn element(&self) -> &'static str {
+        match self {
+            StartValue::Real(_) => "Real",
+            StartValue::Integer(_) => "Integer",
+            StartValue::Enumeration(_) => "Enumeration",
+            StartValue::Boolean(_) => "Boolean",
+        }
+    }
+
+    /// The attribute text: reals in shortest round-trip form (`{:?}`).
+    pub fn text(&self) -> String {
+        match self {
+            StartValue::Real(v) => format!("{v:?}"),
+            StartValue::Integer(v) | StartValue::Enumeration(v) => v.to_string(),
+            StartValue::Boolean(v) => v.to_string(),
+        }
+    }
+
+    /// Parses attribute text as a value of the same type as `self`.
+    pub fn parse_like(&self, text: &str) -> Option<StartValue> {
+        let t = text.trim();
+        match self {
+            StartValue::Real(_) => t.parse().ok().map(StartValue::Real),
+            StartValue::Integer(_) => t.parse().ok().map(StartValue::Integer),
+            StartValue::Enumeration(_) => t.parse().ok().map(StartValue::Enumeration),
+            StartValue::Boolean(_) => match t {
+                "true" | "1" => Some(StartValue::Boolean(true)),
+                "false" | "0" => Some(StartValue::Boolean(false)),
+                _ => None,
+            },
+        }
+    }
+}
+
+/// Every parameter of `config` under its FMU variable name, in the order of
+/// `modelDescription.xml`.
+pub fn start_values(config: &PfcConfig) -> Vec<(String, StartValue)> {
+    let mut v = vec![
+        ("alpha".to_string(), StartValue::Real(config.alpha)),
+        (
+            "coincidence_horizon".to_string(),
+            StartValue::Integer(config.coincidence_horizon as i64),
+        ),
+        (
+            "observer".to_string(),
+            StartValue::Enumeration(match config.observer {
+                ObserverKind::FullOrder => 1,
+                ObserverKind::ReducedOrder => 2,
+            }),
+        ),
+        (
+            "observer_pole".to_string(),
+            StartValue::Real(config.observer_pole),
+        ),
+        ("u_min".to_string(), StartValue::Real(config.u_min)),
+        ("u_max".to_string(), StartValue::Real(config.u_max)),
+        (
+            "sample_period".to_string(),
+            StartValue::Real(config.sample_period),
+        ),
+    ];
+    for i in 0..MAX_ORDER {
+        v.push((format!("a[{}]", i + 1), StartValue::Real(config.a[i])));
+    }
+    for i in 0..MAX_ORDER {
+        v.push((format!("b[{}]", i + 1), StartValue::Real(config.b[i])));
+    }
+    v.push((
+        "offset_free".to_string(),
+        StartValue::Boolean(config.offset_free),
+    ));
+    v
+}
+
+/// Where a variable's start value sits in the XML text.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StartLocation {
+    /// The type element's tag (`Real`, ...).
+    pub element: String,
+    /// Byte range of the start attribute's value, or None when the element has none.
+    pub value_range: Option<std::ops::Range<usize>>,
+    /// Byte offset just after the type element's tag name (where a missing attribute goes).
+    pub after_tag: usize,
+    /// The current start text, if any.
+    pub current: Option<String>,
+    /// 1-based line of the type element.
+    pub line: usize,
+}
+
+/// Finds the start value of variable `name` in `xml`.
+pub fn locate_start(doc: &roxmltree::Document, xml: &str, name: &str) -> Option<StartLocation> {
+    let sv = doc
+        .descendants()
+        .find(|n| n.has_tag_name("ScalarVariable") && n.attribute("name") == Some(name))?;
+    let ty = sv.children().find(|c| c.is_element())?;
+    let tag = ty.tag_name().name().to_string();
+    let start = ty.attributes().find(|a| a.name() == "start");
+    let element_start = ty.range().start;
+    // `<` + the tag as written (possibly with a prefix).
+    let written = &xml[element_start + 1..];
+    let tag_len = written
+        .find(|c: char| c.is_whitespace() || c == '/' || c == '>')
+        .unwrap_or(0);
+    Some(StartLocation {
+        element: tag,
+        value_range: start.map(|a| a.range_value()),
+        after_tag: element_start + 1 + tag_len,
+        current: start.map(|a| a.value().to_string()),
+        line: doc.text_pos_at(element_start).row as usize,
+    })
+}
+
+/// Rewrites the start attribute of every variable in `values`, changing nothing else.
+pub fn rewrite_model_description(
+    xml: &str,
+    values: &[(String, StartValue)],
+    name: &str,
+) -> Result<String> {
+    let doc = roxmltree::Document::parse(xml)
+        .map_err(|e| Error::input(format!("{name}: modelDescription.xml is not XML: {e}")))?;
+    let mut edits: Vec<(std::ops::Range<usize>, String)> = Vec::new();
+    for (var, value) in values {
+        let loc = locate_start(&doc, xml, var).ok_or_else(|| {
+            Error::input(format!(
+                "{name}: modelDescription.xml has no ScalarVariable named {var:?} with a type \
+                 element: this base FMU is not a PneumaticPFC FMU of a compatible version"
+            ))
+        })?;
+        if loc.element != value.element() {
+            return Err(Error::input(format!(
+                "{name}: modelDescription.xml, line {}: variable {var:?} is <{}>, expected \
+                 <{}>: this base FMU is not a PneumaticPFC FMU of a compatible version",
+                loc.line,
+                loc.element,
+                value.element()
+            )));
+        }
+        // A start that already has this value keeps its text ("315" stays "315").
+        let same = loc.current.as_deref().and_then(|c| value.parse_like(c)) == Some(*value);
+        match loc.value_range {
+            Some(_) if same => {}
+            Some(r) => edits.push((r, value.text())),
+            None => edits.push((
+                loc.after_tag..loc.after_tag,
+                format!(" start=\"{}\"", value.text()),
+            )),
+        }
+    }
+    edits.sort_by_key(|(r, _)| std::cmp::Reverse(r.start));
+    let mut out = xml.to_string();
+    for (r, text) in edits {
+        out.replace_range(r, &text);
+    }
+    Ok(out)
+}
+
+/// The text of `resources/start_values.txt`.
+pub fn start_values_text(values: &[(String, StartValue)], source: &str) -> String {
+    let mut s = String::new();
+    s.push_str("# PneumaticPFC start values, read by the FMU at fmi2Instantiate.\n");
+    s.push_str(&format!("# Written by pfc fmu from {source}.\n"));
+    s.push_str("# One `name = value` a line, names as in modelDescription.xml;\n");
+    s.push_str("# observer: 1 = full order, 2 = reduced order.\n");
+    for (name, value) in values {
+        s.push_str(&format!("{name} = {}\n", value.text()));
+    }
+    s
+}
+
+/// Parses `start_values.txt` text into `(name, value text, line)`.
+pub fn parse_start_values(text: &str) -> std::result::Result<Vec<(String, String)>, String> {
+    let mut out = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        let content = line.split('#').next().unwrap_or("").trim();
+        if content.is_empty() {
+            continue;
+        }
+        let (name, value) = content
+            .split_once('=')
+            .ok_or_else(|| format!("line {}: expected `name = value`", i + 1))?;
+        out.push((name.trim().to_string(), value.trim().to_string()));
+    }
+    Ok(out)
+}
+
+/// Rewrites the start column of the documentation's variable table, whose rows are
+/// `<tr><td>name</td><td>causality</td><td>variability</td><td>type</td><td>start</td>...`.
+/// Returns the new text and the names whose row was not found.
+pub fn rewrite_documentation(html: &str, values: &[(String, StartValue)]) -> (String, Vec<String>) {
+    let mut out = html.to_string();
+    let mut missing = Vec::new();
+    for (name, value) in values {
+        let row = format!("<tr><td>{name}</td>");
+        let Some(row_start) = out.find(&row) else {
+            missing.push(name.clone());
+            continue;
+        };
+        // Skip to the fifth cell.
+        let mut at = row_start;
+        let mut ok = true;
+        for _ in 0..4 {
+            match out[at..].find("<td>") {
+                Some(p) => at += p + 4,
+                None => ok = false,
+            }
+        }
+        let cell = out[at..].find("<td>").map(|p| at + p + 4);
+        match (ok, cell) {
+            (true, Some(cell_start)) => match out[cell_start..].find("</td>") {
+                Some(len) => out.replace_range(cell_start..cell_start + len, &value.text()),
+                None => missing.push(name.clone()),
+            },
+            _ => missing.push(name.clone()),
+        }
+    }
+    (out, missing)
+}
+
+fn zip_error(path: &Path, e: impl std::fmt::Display) -> Error {
+    Error::input(format!(
+        "{}: is not a readable FMU (zip): {e}",
+        path.display()
+    ))
+}
+
+fn read_entry<R: Read + std::io::Seek>(
+    archive: &mut ZipArchive<R>,
+    path: &Path,
+    entry: &str,
+) -> Result<Vec<u8>> {
+    let mut f = archive.by_name(entry).map_err(|_| {
+        Error::input(format!(
+            "{}: has no {entry}: not a PneumaticPFC FMU",
+            path.display()
+        ))
+    })?;
+    let mut bytes = Vec::new();
+    f.read_to_end(&mut bytes)
+        .map_err(|e| zip_error(path, format!("{entry}: {e}")))?;
+    Ok(bytes)
+}
+
+/// What [`package`] did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PackageReport {
+    /// Variables whose start value changed, with old and new text.
+    pub changed: Vec<(String, String, String)>,
+    /// Number of parameters written.
+    pub parameters: usize,
+    /// The model's GUID.
+    pub guid: String,
+    /// Documentation rows that could not be updated.
+    pub documentation_missing: Vec<String>,
+}
+
+fn guid_of(xml: &str) -> Option<String> {
+    let doc = roxmltree::Document::parse(xml).ok()?;
+    doc.root_element().attribute("guid").map(str::to_string)
+}
+
+/// Writes the FMU `out` from `base` with the start values of `config`, then validates it.
+pub fn package(base: &Path, out: &Path, config: &PfcConfig, source: &str) -> Result<PackageReport> {
+    let file = File::open(base).map_err(|e| {
+        Error::input(format!(
+            "base FMU {}: cannot be opened: {e} (build it with `make fmu`, or pass --base)",
+            base.display()
+        ))
+    })?;
+    let mut archive = ZipArchive::new(file).map_err(|e| zip_error(base, e))?;
+    let xml_bytes = read_entry(&mut archive, base, MODEL_DESCRIPTION)?;
+    read_entry(&mut archive, base, BINARY)?;
+    let xml = String::from_utf8(xml_bytes).map_err(|_| {
+        Error::input(format!(
+            "{}: modelDescription.xml is not UTF-8",
+            base.display()
+        ))
+    })?;
+    let base_name = base.display().to_string();
+    let values = start_values(config);
+    let new_xml = rewrite_model_description(&xml, &values, &base_name)?;
+    let guid = guid_of(&xml).ok_or_else(|| {
+        Error::input(format!(
+            "{base_name}: modelDescription.xml has no guid attribute"
+        ))
+    })?;
+    let old_doc = roxmltree::Document::parse(&xml)
+        .map_err(|e| Error::input(format!("{base_name}: modelDescription.xml: {e}")))?;
+    let changed = values
+        .iter()
+        .filter_map(|(n, v)| {
+            let old = locate_start(&old_doc, &xml, n)?.current.unwrap_or_default();
+            let same = v.parse_like(&old) == Some(*v);
+            (!same).then(|| (n.clone(), old, v.text()))
+        })
+        .collect();
+
+    let tmp = out.with_extension("fmu.tmp");
+    let mut documentation_missing = Vec::new();
+    {
+        let f = File::create(&tmp)
+            .map_err(|e| Error::failure(format!("cannot write {}: {e}", tmp.display())))?;
+        let mut w = ZipWriter::new(f);
+        let options = SimpleFileOptions::default().compression_method(CompressionMethod::Deflated);
+        let werr = |e: &dyn std::fmt::Display| {
+            Error::failure(format!("cannot write {}: {e}", tmp.display()))
+        };
+        let mut wrote_xml = false;
+        // Rewritten entries keep the base's time stamp of modelDescription.xml.
+        let stamp = archive
+            .by_name(MODEL_DESCRIPTION)
+            .ok()
+            .and_then(|f| f.last_modified());
+        let options = match stamp {
+            Some(t) => options.last_modified_time(t),
+            None => options,
+        };
+        for i in 0..archive.len() {
+            let name = archive
+                .by_index_raw(i)
+                .map_err(|e| zip_error(base, e))?
+                .name()
+                .to_string();
+            if name == MODEL_DESCRIPTION {
+                w.start_file(name, options).map_err(|e| werr(&e))?;
+                w.write_all(new_xml.as_bytes()).map_err(|e| werr(&e))?;
+                wrote_xml = true;
+            } else if name == START_VALUES {
+                // Replaced below.
+            } else if name == DOCUMENTATION {
+                let html = read_entry(&mut archive, base, DOCUMENTATION)?;
+                let html = String::from_utf8_lossy(&html);
+                let (doc, missing) = rewrite_documentation(&html, &values);
+                documentation_missing = missing;
+                w.start_file(name, options).map_err(|e| werr(&e))?;
+                w.write_all(doc.as_bytes()).map_err(|e| werr(&e))?;
+            } else {
+                let entry = archive.by_index_raw(i).map_err(|e| zip_error(base, e))?;
+                w.raw_copy_file(entry).map_err(|e| werr(&e))?;
+            }
+        }
+        debug_assert!(wrote_xml);
+        w.start_file(START_VALUES, options).map_err(|e| werr(&e))?;
+        w.write_all(start_values_text(&values, source).as_bytes())
+            .map_err(|e| werr(&e))?;
+        w.finish().map_err(|e| werr(&e))?;
+    }
+    let result = validate(&tmp, base, config).and_then(|()| {
+        std::fs::rename(&tmp, out)
+            .map_err(|e| Error::failure(format!("cannot write {}: {e}", out.display())))
+    });
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result?;
+    Ok(PackageReport {
+        changed,
+        parameters: values.len(),
+        guid,
+        documentation_missing,
+    })
+}
+
+/// Checks a written FMU against its base and the parameters it must carry: the required
+/// entries exist, every start value (XML and `start_values.txt`) equals the parameter, the
+/// GUID and the binary are unchanged.
+pub fn validate(fmu: &Path, base: &Path, config: &PfcConfig) -> Result<()> {
+    let fail = |m: String| Error::failure(format!("validation of {} failed: {m}", fmu.display()));
+    let open = |p: &Path| -> Result<ZipArchive<File>> {
+        let f = File::open(p).map_err(|e| fail(format!("{}: {e}", p.display())))?;
+        ZipArchive::new(f).map_err(|e| fail(format!("{}: {e}", p.display())))
+    };
+    let mut new = open(fmu)?;
+    let mut old = open(base)?;
+    for entry in [MODEL_DESCRIPTION, BINARY, START_VALUES] {
+        if new.by_name(entry).is_err() {
+            return Err(fail(format!("{entry} is missing")));
+        }
+    }
+    let xml = String::from_utf8(read_entry(&mut new, fmu, MODEL_DESCRIPTION)?)
+        .map_err(|_| fail("modelDescription.xml is not UTF-8".into()))?;
+    let old_xml =
+        String::from_utf8_lossy(&read_entry(&mut old, base, MODEL_DESCRIPTION)?).into_owned();
+    if guid_of(&xml) != guid_of(&old_xml) {
+        return Err(fail("the GUID differs from the base FMU's".into()));
+    }
+    if read_entry(&mut new, fmu, BINARY)? != read_entry(&mut old, base, BINARY)? {
+        return Err(fail(format!("{BINARY} differs from the base FMU's")));
+    }
+    let doc = roxmltree::Document::parse(&xml)
+        .map_err(|e| fail(format!("modelDescription.xml is not XML: {e}")))?;
+    let txt = String::from_utf8(read_entry(&mut new, fmu, START_VALUES)?)
+        .map_err(|_| fail("start_values.txt is not UTF-8".into()))?;
+    let listed = parse_start_values(&txt).map_err(|e| fail(format!("start_values.txt, {e}")))?;
+    let values = start_values(config);
+    for (name, value) in &values {
+        let loc = locate_start(&doc, &xml, name)
+            .ok_or_else(|| fail(format!("variable {name} is missing")))?;
+        let text = loc.current.unwrap_or_default();
+        if value.parse_like(&text) != Some(*value) {
+            return Err(fail(format!(
+                "{name} has start {text:?} in modelDescription.xml, expected {}",
+                value.text()
+            )));
+        }
+        let in_txt: Vec<&String> = listed
+            .iter()
+            .filter(|(n, _)| n == name)
+            .map(|(_, v)| v)
+            .collect();
+        match in_txt.as_slice() {
+            [v] if value.parse_like(v) == Some(*value) => {}
+            _ => {
+                return Err(fail(format!(
+                    "{name} is not listed once with value {} in start_values.txt",
+                    value.text()
+                )))
+            }
+        }
+    }
+    if listed.len() != values.len() {
+        return Err(fail(format!(
+            "start_values.txt lists {} values, expected {}",
+            listed.len(),
+            values.len()
+        )));
+    }
+    Ok(())
+}
