@@ -201,7 +201,7 @@ impl Plant for ActuatorPlant {
     fn output(&self) -> f64 {
         let q = self.effects.quantization;
         if q > 0.0 {
-            (self.position / q).round() * q
+            <f64 as nalgebra::ComplexField>::round(self.position / q) * q
         } else {
             self.position
         }
