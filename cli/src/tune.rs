@@ -11,8 +11,9 @@
 //! the 2 % settling time plus [`SSE_WEIGHT`] times |Sse| (s), where Sse is the setpoint minus
 //! the mean position of the last second. Candidates are compared by Deb's feasibility rules:
 //! a feasible candidate beats every infeasible one, infeasible ones compare by violation,
-//! feasible ones by objective. A configuration the controller refuses (e.g. H = 0) or a loop
-//! that diverges has infinite violation.
+//! feasible ones by objective. A configuration the controller refuses (e.g. H = 0), a law that
+//! rings by the rule of the automatic horizon (`pfc_core::horizon`), or a loop that diverges
+//! has infinite violation.
 //!
 //! **Swarm.** Global-best PSO with Clerc's constriction coefficients ([`INERTIA`],
 //! [`ACCELERATION`]), velocities limited to half the range of each dimension, positions
@@ -24,7 +25,8 @@
 //! result is therefore the same for a given seed whatever the number of threads.
 
 use crate::closed_loop::{performance, run, Experiment, Performance};
-use pfc_core::PfcConfig;
+use pfc_core::horizon::admissible_dominant_pole;
+use pfc_core::{PfcConfig, PfcController};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -173,6 +175,20 @@ pub fn evaluate(
         },
         refused: None,
     };
+    // The rule of the automatic horizon: a law whose nominal closed loop rings (negative or
+    // complex poles above the limit, or an input that changes sign) is not a candidate, however
+    // fast its step response (on the paper's model n1 = 1 cancels a plant zero and rings).
+    if let Ok(controller) = PfcController::new(&c.apply(base)) {
+        let ss = controller.model().state_space();
+        if admissible_dominant_pole(&ss, controller.law()).is_none() {
+            c.refused = Some(
+                "the law rings (pfc_core::horizon's rule: negative or complex closed-loop poles, \
+                 or an input that changes sign)"
+                    .to_string(),
+            );
+            return c;
+        }
+    }
     match run(&c.apply(base), &settings.experiment) {
         Err(e) => c.refused = Some(e.to_string()),
         Ok(r) => {

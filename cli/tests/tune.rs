@@ -77,6 +77,16 @@ fn tuned_linear_plant_settles_no_slower_than_the_papers_best_hand_tuning() {
     let y = step(&config, &mut ArxPlant::new(&PAPER_A, &PAPER_B));
     let m = StepMetrics::from_response(&y, 0.01, 100.0);
     println!("independent check: {m:?} (Table 1 best Ts {best_hand} s)");
+    let controller = pfc_core::PfcController::new(&config).expect("tuned configuration");
+    assert!(
+        pfc_core::horizon::admissible_dominant_pole(
+            &controller.model().state_space(),
+            controller.law()
+        )
+        .is_some(),
+        "the tuned law must not ring (n1 = {})",
+        config.coincidence_horizon
+    );
     assert!(m.overshoot_percent <= 1.0, "{m:?}");
     assert!(m.settling_time <= best_hand, "{m:?}");
     assert!(m.steady_state_error.abs() < 1e-6, "{m:?}");
