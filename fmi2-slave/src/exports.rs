@@ -222,8 +222,8 @@ fn get<M: Model, T>(
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut T,
-    accepts: fn(Kind) -> bool,
-    convert: fn(Value) -> Option<T>,
+    accepts: impl Fn(Kind) -> bool + Copy,
+    convert: impl Fn(Value) -> Option<T>,
 ) -> fmi2Status {
     ffi::with_instance::<M>(c, call.name(), |inst| {
         match (ffi::slice(vr, nvr), ffi::slice_mut(value, nvr)) {
@@ -240,8 +240,8 @@ fn set<M: Model, T: Copy>(
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const T,
-    accepts: fn(Kind) -> bool,
-    wrap: fn(T) -> Value,
+    accepts: impl Fn(Kind) -> bool + Copy,
+    wrap: impl Fn(T) -> Value + Copy,
 ) -> fmi2Status {
     ffi::with_instance::<M>(c, call.name(), |inst| {
         match (ffi::slice(vr, nvr), ffi::slice(value, nvr)) {

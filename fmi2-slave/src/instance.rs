@@ -94,23 +94,39 @@ impl<M: Model> Instance<M> {
     }
 
     /// Checks that `call` is legal now; logs and returns `Err(Status::Error)` otherwise.
-    #[inline]
+    ///
+    /// On every call's hot path: inlined, with the logging and the refusal out of line.
+    #[inline(always)]
     pub fn check(&self, call: Call) -> Result<(), Status> {
         if self.logger.is_enabled(Category::Calls) {
-            self.logger
-                .log(Status::Ok, Category::Calls, format_args!("{}", call.name()));
+            self.log_call(call);
         }
         if allowed(call, self.sim.phase) {
             Ok(())
         } else {
-            Err(self.refuse(
-                call,
-                format_args!(
-                    "illegal call sequence: not allowed in state {:?}",
-                    self.sim.phase
-                ),
-            ))
+            Err(self.refuse_illegal(call))
         }
+    }
+
+    /// Logs `call` in the `logCalls` category.
+    #[cold]
+    #[inline(never)]
+    fn log_call(&self, call: Call) {
+        self.logger
+            .log(Status::Ok, Category::Calls, format_args!("{}", call.name()));
+    }
+
+    /// Refuses `call`, which is illegal in the current state.
+    #[cold]
+    #[inline(never)]
+    fn refuse_illegal(&self, call: Call) -> Status {
+        self.refuse(
+            call,
+            format_args!(
+                "illegal call sequence: not allowed in state {:?}",
+                self.sim.phase
+            ),
+        )
     }
 
     /// Marks the instance unusable after an internal failure.
@@ -207,6 +223,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// Checks that `value` may be written to `info` now, without writing it.
+    #[inline(always)]
     fn check_set(&self, info: &VariableInfo<Var<M>>, value: Value) -> Result<(), String> {
         let phase = self.sim.phase;
         let settable = match (info.causality, info.variability) {
@@ -238,10 +255,11 @@ impl<M: Model> Instance<M> {
     }
 
     /// Looks up `vr` and checks its type against the accessor `accepts`.
+    #[inline]
     fn variable(
         &self,
         vr: u32,
-        accepts: fn(Kind) -> bool,
+        accepts: impl Fn(Kind) -> bool,
     ) -> Result<&'static VariableInfo<Var<M>>, String> {
         let info = M::Table::lookup(vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
         if accepts(info.kind) {
@@ -256,13 +274,14 @@ impl<M: Model> Instance<M> {
 
     /// fmi2Get{Real,Integer,Boolean,String}: fills `out` (same length as `vrs`) through
     /// `convert`.
+    #[inline]
     pub fn get<T>(
         &self,
         call: Call,
         vrs: &[u32],
         out: &mut [T],
-        accepts: fn(Kind) -> bool,
-        convert: fn(Value) -> Option<T>,
+        accepts: impl Fn(Kind) -> bool + Copy,
+        convert: impl Fn(Value) -> Option<T>,
     ) -> Status {
         if let Err(s) = self.check(call) {
             return s;
@@ -285,13 +304,14 @@ impl<M: Model> Instance<M> {
     /// fmi2Set{Real,Integer,Boolean,String}: all values are checked first; if any is
     /// refused, nothing is written. Tunable parameters set while stepping are applied to a
     /// copy of the model, which replaces it only if [`Model::retune`] accepts them.
+    #[inline]
     pub fn set<T: Copy>(
         &mut self,
         call: Call,
         vrs: &[u32],
         values: &[T],
-        accepts: fn(Kind) -> bool,
-        wrap: fn(T) -> Value,
+        accepts: impl Fn(Kind) -> bool + Copy,
+        wrap: impl Fn(T) -> Value + Copy,
     ) -> Status {
         if let Err(s) = self.check(call) {
             return s;
@@ -383,7 +403,8 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.check(Call::DoStep) {
             return s;
         }
-        if !(h > 0.0 && h.is_finite()) {
+        // `0 < h < inf` is `h > 0 && h.is_finite()` (NaN fails both), in two comparisons.
+        if !(h > 0.0 && h < f64::INFINITY) {
             return self.refuse(
                 Call::DoStep,
                 format_args!("communicationStepSize = {h} refused: it must be positive and finite"),
@@ -402,11 +423,14 @@ impl<M: Model> Instance<M> {
         let sim = &mut self.sim;
         let ts = sim.model.sample_period();
         let end = t + h - tol;
-        while sim.start_time + sim.next_sample as f64 * ts < end {
+        // The instant of sample `next_sample`, computed once per sample.
+        let mut t_next = sim.start_time + sim.next_sample as f64 * ts;
+        while t_next < end {
             sim.model.sample();
             sim.next_sample += 1;
+            t_next = sim.start_time + sim.next_sample as f64 * ts;
         }
-        let next_reached = sim.start_time + sim.next_sample as f64 * ts <= t + h + tol;
+        let next_reached = t_next <= t + h + tol;
         sim.model.end_of_step(next_reached);
         sim.time = t + h;
         Status::Ok
@@ -471,7 +495,8 @@ impl<M: Model> Instance<M> {
 }
 
 /// Writes checked values into `model`.
-fn store<M: Model, T: Copy>(model: &mut M, vrs: &[u32], values: &[T], wrap: fn(T) -> Value) {
+#[inline(always)]
+fn store<M: Model, T: Copy>(model: &mut M, vrs: &[u32], values: &[T], wrap: impl Fn(T) -> Value) {
     for (&vr, &v) in vrs.iter().zip(values) {
         if let Some(info) = M::Table::lookup(vr) {
             model.set(info.variable, wrap(v));

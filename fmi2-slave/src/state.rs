@@ -90,43 +90,144 @@ impl Call {
     }
 }
 
+impl FmiState {
+    /// This state's bit in a set of states.
+    const fn bit(self) -> u8 {
+        1 << self as u8
+    }
+}
+
+/// The set of `states` as a bit mask (see [`FmiState::bit`]).
+const fn states(states: &[FmiState]) -> u8 {
+    let mut mask = 0;
+    let mut i = 0;
+    while i < states.len() {
+        mask |= states[i].bit();
+        i += 1;
+    }
+    mask
+}
+
 /// Whether `call` is legal in `state`. This FMU never runs a step asynchronously, so the
 /// standard's stepInProgress, stepFailed and stepCanceled states do not occur, and
 /// fmi2CancelStep (legal only in stepInProgress) is never legal. In the fatal state nothing
 /// but fmi2FreeInstance is.
+///
+/// The sets are bit masks built at compile time, so the check is one AND on every call's
+/// hot path.
+#[inline]
 pub fn allowed(call: Call, state: FmiState) -> bool {
     use FmiState::*;
-    let mask: &[FmiState] = match call {
-        Call::SetDebugLogging | Call::Reset => {
-            &[Instantiated, InitializationMode, StepComplete, Terminated]
-        }
-        Call::SetupExperiment | Call::EnterInitializationMode => &[Instantiated],
-        Call::ExitInitializationMode => &[InitializationMode],
-        Call::Terminate | Call::DoStep | Call::GetRealOutputDerivatives => &[StepComplete],
-        Call::GetStatus
+    const EVERY_LIVE_STATE: u8 =
+        states(&[Instantiated, InitializationMode, StepComplete, Terminated]);
+    const INSTANTIATED: u8 = states(&[Instantiated]);
+    const INITIALIZATION_MODE: u8 = states(&[InitializationMode]);
+    const STEP_COMPLETE: u8 = states(&[StepComplete]);
+    const STEP_COMPLETE_OR_TERMINATED: u8 = states(&[StepComplete, Terminated]);
+    const INITIALIZED: u8 = states(&[InitializationMode, StepComplete, Terminated]);
+    const BEFORE_TERMINATION: u8 = states(&[Instantiated, InitializationMode, StepComplete]);
+    let legal = match call {
+        Call::SetDebugLogging | Call::Reset => EVERY_LIVE_STATE,
+        Call::SetupExperiment | Call::EnterInitializationMode => INSTANTIATED,
+        Call::ExitInitializationMode => INITIALIZATION_MODE,
+        Call::Terminate | Call::DoStep => STEP_COMPLETE,
+        // The standard allows fmi2GetRealOutputDerivatives after fmi2Terminate too.
+        Call::GetRealOutputDerivatives
+        | Call::GetStatus
         | Call::GetRealStatus
         | Call::GetIntegerStatus
         | Call::GetBooleanStatus
-        | Call::GetStringStatus => &[StepComplete, Terminated],
+        | Call::GetStringStatus => STEP_COMPLETE_OR_TERMINATED,
         Call::GetReal
         | Call::GetInteger
         | Call::GetBoolean
         | Call::GetString
-        | Call::GetDirectionalDerivative => &[InitializationMode, StepComplete, Terminated],
+        | Call::GetDirectionalDerivative => INITIALIZED,
         Call::SetReal
         | Call::SetInteger
         | Call::SetBoolean
         | Call::SetString
-        | Call::SetRealInputDerivatives => &[Instantiated, InitializationMode, StepComplete],
+        | Call::SetRealInputDerivatives => BEFORE_TERMINATION,
         Call::GetFmuState
         | Call::SetFmuState
         | Call::FreeFmuState
         | Call::SerializedFmuStateSize
         | Call::SerializeFmuState
-        | Call::DeSerializeFmuState => {
-            &[Instantiated, InitializationMode, StepComplete, Terminated]
-        }
-        Call::CancelStep => &[],
+        | Call::DeSerializeFmuState => EVERY_LIVE_STATE,
+        Call::CancelStep => 0,
     };
-    mask.contains(&state)
+    legal & state.bit() != 0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const STATES: [FmiState; 5] = [
+        FmiState::Instantiated,
+        FmiState::InitializationMode,
+        FmiState::StepComplete,
+        FmiState::Terminated,
+        FmiState::Fatal,
+    ];
+
+    /// Every call with the states the standard's table allows it in, written as lists: the
+    /// specification the bit masks of [`allowed`] must equal.
+    fn table() -> Vec<(Call, Vec<FmiState>)> {
+        use FmiState::*;
+        let live = vec![Instantiated, InitializationMode, StepComplete, Terminated];
+        let initialized = vec![InitializationMode, StepComplete, Terminated];
+        let before_termination = vec![Instantiated, InitializationMode, StepComplete];
+        let stepping = vec![StepComplete, Terminated];
+        vec![
+            (Call::SetDebugLogging, live.clone()),
+            (Call::Reset, live.clone()),
+            (Call::SetupExperiment, vec![Instantiated]),
+            (Call::EnterInitializationMode, vec![Instantiated]),
+            (Call::ExitInitializationMode, vec![InitializationMode]),
+            (Call::Terminate, vec![StepComplete]),
+            (Call::DoStep, vec![StepComplete]),
+            (
+                Call::GetRealOutputDerivatives,
+                vec![StepComplete, Terminated],
+            ),
+            (Call::GetStatus, stepping.clone()),
+            (Call::GetRealStatus, stepping.clone()),
+            (Call::GetIntegerStatus, stepping.clone()),
+            (Call::GetBooleanStatus, stepping.clone()),
+            (Call::GetStringStatus, stepping),
+            (Call::GetReal, initialized.clone()),
+            (Call::GetInteger, initialized.clone()),
+            (Call::GetBoolean, initialized.clone()),
+            (Call::GetString, initialized.clone()),
+            (Call::GetDirectionalDerivative, initialized),
+            (Call::SetReal, before_termination.clone()),
+            (Call::SetInteger, before_termination.clone()),
+            (Call::SetBoolean, before_termination.clone()),
+            (Call::SetString, before_termination.clone()),
+            (Call::SetRealInputDerivatives, before_termination),
+            (Call::GetFmuState, live.clone()),
+            (Call::SetFmuState, live.clone()),
+            (Call::FreeFmuState, live.clone()),
+            (Call::SerializedFmuStateSize, live.clone()),
+            (Call::SerializeFmuState, live.clone()),
+            (Call::DeSerializeFmuState, live),
+            (Call::CancelStep, vec![]),
+        ]
+    }
+
+    #[test]
+    fn allowed_matches_the_state_table_for_every_call_and_state() {
+        let table = table();
+        assert_eq!(table.len(), 30, "every Call variant is in the table once");
+        for (call, legal) in &table {
+            for state in STATES {
+                assert_eq!(
+                    allowed(*call, state),
+                    legal.contains(&state),
+                    "{call:?} in {state:?}"
+                );
+            }
+        }
+    }
 }

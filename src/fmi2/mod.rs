@@ -44,6 +44,7 @@ impl Model for PfcModel {
         }
     }
 
+    #[inline]
     fn get(&self, variable: Variable) -> Result<Value, String> {
         let cfg = &self.config;
         let ctrl = self.controller.as_ref();
@@ -82,6 +83,7 @@ impl Model for PfcModel {
         })
     }
 
+    #[inline]
     fn check(&self, variable: Variable, value: Value) -> Result<(), String> {
         match (variable, value) {
             (Variable::CoincidenceHorizon, Value::Integer(n)) if n < 0 => {
@@ -94,6 +96,7 @@ impl Model for PfcModel {
         }
     }
 
+    #[inline(always)]
     fn set(&mut self, variable: Variable, value: Value) {
         let cfg = &mut self.config;
         match (variable, value) {
