@@ -46,10 +46,12 @@ test: lint rust-test python-test c-test
 demo: fmu venv
 	$(VPY) examples/demo.py
 
-bench: setup
-	$(CARGO) bench -p pneumatic-pfc-core --bench update -- --warm-up-time 1 --measurement-time 3
-	$(CARGO) bench -p pneumatic-pfc --bench fmi_cycle -- --warm-up-time 1 --measurement-time 3
+# Every speed figure in one table, also written to target/bench/bench.md: bench/report.py
+# runs the criterion benches, the C floor and C master (bench/c), the fmpy loop, the tuning
+# throughput and the allocation count, and names the command of each row.
+bench: fmu venv
 	$(CARGO) run --release --quiet -p pfc-cli --bin pfc -- bench-tune --seconds 3
+	CARGO="$(CARGO)" $(VPY) bench/report.py
 
 clean:
 	$(CARGO) clean

@@ -1,8 +1,11 @@
-//! Cost of one `PfcController::update` on the paper's third-order model, for each observer.
+//! Cost of one `PfcController::update` on the paper's third-order model, for each observer,
+//! plain and offset-free (`update/reduced`, `update/full`, `update/reduced_offset_free`,
+//! `update/full_offset_free`).
 //!
 //! Run with `cargo bench -p pneumatic-pfc-core --bench update`. Each iteration feeds a
 //! different measured position (a sawtooth over 0..100 mm) through `black_box`, so the
-//! update cannot be constant-folded or hoisted out of the loop.
+//! update cannot be constant-folded or hoisted out of the loop. `bench/c/floor.c` drives
+//! its C implementation of the same arithmetic the same way, for `make bench`'s ratios.
 
 use std::hint::black_box;
 
@@ -11,12 +14,15 @@ use pfc_core::{ObserverKind, PfcConfig, PfcController};
 
 fn update(c: &mut Criterion) {
     let mut group = c.benchmark_group("update");
-    for (name, observer) in [
-        ("reduced", ObserverKind::ReducedOrder),
-        ("full", ObserverKind::FullOrder),
+    for (name, observer, offset_free) in [
+        ("reduced", ObserverKind::ReducedOrder, false),
+        ("full", ObserverKind::FullOrder, false),
+        ("reduced_offset_free", ObserverKind::ReducedOrder, true),
+        ("full_offset_free", ObserverKind::FullOrder, true),
     ] {
         let mut pfc = PfcController::new(&PfcConfig {
             observer,
+            offset_free,
             ..PfcConfig::paper()
         })
         .expect("the paper's configuration is valid");
