@@ -354,7 +354,8 @@ def main() -> int:
         "FMI cycle SetReal(setpoint, position) + DoStep + GetReal(u), C master, dlopen, "
         "closed loop",
         f"{fmt_ns(c_ns)} (open loop, sawtooth input: {fmt_ns(cycle['open_loop_cycle_ns'])})",
-        f"C floor, reduced, closed loop − plant: {fmt_ns(floor_loop)}",
+        f"C floor, reduced, closed loop − plant: {fmt_ns(floor_loop)}; the Rust core "
+        f"update alone (criterion, reduced): {fmt_ns(core['update/reduced'])}",
         f"{c_ratio:.2f}× floor",
         f"≤ {CYCLE_TARGET_NS:.0f} ns: {verdict(c_ns <= CYCLE_TARGET_NS)}; "
         f"≤ {CYCLE_TARGET_RATIO:.0f}× floor: {verdict(c_ratio <= CYCLE_TARGET_RATIO)}",
@@ -440,6 +441,7 @@ def main() -> int:
         "figure); open loop it feeds the criterion benches' sawtooth position instead. The "
         "FMU runs its default configuration (reduced-order observer, n1 = 8).",
         checks,
+        f"Every command's full output: {LOG_DIR}.",
     ]
     text = "\n".join([
         "## PneumaticPFC benchmarks (`make bench`)",
