@@ -441,7 +441,7 @@ def main() -> int:
         "figure); open loop it feeds the criterion benches' sawtooth position instead. The "
         "FMU runs its default configuration (reduced-order observer, n1 = 8).",
         checks,
-        f"Every command's full output: {LOG_DIR}.",
+        f"Every command's full output: {shown([LOG_DIR])}/.",
     ]
     text = "\n".join([
         "## PneumaticPFC benchmarks (`make bench`)",
