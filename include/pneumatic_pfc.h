@@ -54,8 +54,8 @@ typedef enum PfcStatus {
      */
     PFC_ERROR_INVALID_CONFIG = 3,
     /**
-     * The setpoint or the position is NaN or infinite. The controller's state is unchanged
-     * and the output was not written.
+     * The setpoint or the position is NaN or infinite, or so large that the state estimate
+     * would overflow. The controller's state is unchanged and the output was not written.
      */
     PFC_ERROR_INVALID_INPUT = 4,
     /**
@@ -210,8 +210,9 @@ void pfc_controller_free(struct PfcController *c);
  *
  * `c` is borrowed (still owned by the caller); `u` is caller-owned storage for one double,
  * written only on success. Returns `PFC_OK`; `PFC_ERROR_NULL_ARGUMENT` if `c` or `u` is
- * NULL; `PFC_ERROR_INVALID_INPUT` if `setpoint` or `position` is NaN or infinite, in which
- * case the controller's state is unchanged and `*u` is not written;
+ * NULL; `PFC_ERROR_INVALID_INPUT` if `setpoint` or `position` is NaN or infinite (or so
+ * large that the state estimate would overflow), in which case the controller's state is
+ * unchanged and `*u` is not written;
  * `PFC_ERROR_INVALID_HANDLE` or `PFC_ERROR_PANIC` (see `PfcStatus`).
  */
 enum PfcStatus pfc_controller_step(struct PfcController *c,

@@ -56,8 +56,8 @@ pub enum PfcStatus {
     /// A parameter is invalid; `PfcError::message` names it and its allowed range.
     /// Nothing was changed.
     PfcErrorInvalidConfig = 3,
-    /// The setpoint or the position is NaN or infinite. The controller's state is unchanged
-    /// and the output was not written.
+    /// The setpoint or the position is NaN or infinite, or so large that the state estimate
+    /// would overflow. The controller's state is unchanged and the output was not written.
     PfcErrorInvalidInput = 4,
     /// A Rust panic was caught (a bug in the library). The controller is unusable: every
     /// later call on it returns `PFC_ERROR_PANIC`, and it must still be freed.
@@ -460,8 +460,9 @@ pub extern "C" fn pfc_controller_free(c: *mut PfcController) {
 ///
 /// `c` is borrowed (still owned by the caller); `u` is caller-owned storage for one double,
 /// written only on success. Returns `PFC_OK`; `PFC_ERROR_NULL_ARGUMENT` if `c` or `u` is
-/// NULL; `PFC_ERROR_INVALID_INPUT` if `setpoint` or `position` is NaN or infinite, in which
-/// case the controller's state is unchanged and `*u` is not written;
+/// NULL; `PFC_ERROR_INVALID_INPUT` if `setpoint` or `position` is NaN or infinite (or so
+/// large that the state estimate would overflow), in which case the controller's state is
+/// unchanged and `*u` is not written;
 /// `PFC_ERROR_INVALID_HANDLE` or `PFC_ERROR_PANIC` (see `PfcStatus`).
 #[no_mangle]
 pub extern "C" fn pfc_controller_step(
@@ -480,9 +481,11 @@ pub extern "C" fn pfc_controller_step(
                     ffi::write(u, value);
                     PfcStatus::PfcOk
                 }
-                Err(InputError::SetpointNotFinite | InputError::PositionNotFinite) => {
-                    PfcStatus::PfcErrorInvalidInput
-                }
+                Err(
+                    InputError::SetpointNotFinite
+                    | InputError::PositionNotFinite
+                    | InputError::StateOverflow,
+                ) => PfcStatus::PfcErrorInvalidInput,
             }
         })
     })
@@ -664,7 +667,7 @@ fn status_text(code: c_int) -> &'static CStr {
         NULL_ARGUMENT => c"a pointer argument is NULL",
         INVALID_HANDLE => c"the controller pointer is not a live controller",
         INVALID_CONFIG => c"a parameter is invalid",
-        INVALID_INPUT => c"setpoint or position is not a finite number",
+        INVALID_INPUT => c"setpoint or position is not a finite number, or too large",
         PANIC => c"internal error (panic caught); the controller is unusable",
         _ => c"unknown status code",
     }

@@ -232,7 +232,10 @@ impl PfcController {
     /// position `y(k)` (mm), returns the applied input `u(k)`, clipped to the limits, and
     /// advances the observer with that applied input.
     ///
-    /// Non-finite inputs are refused and leave the controller unchanged.
+    /// Non-finite inputs are refused and leave the controller unchanged, and so is an update
+    /// whose state estimate would not be finite ([`InputError::StateOverflow`]: inputs or
+    /// parameters near the limits of f64), so the controller's state and outputs stay
+    /// finite whatever it is fed.
     #[inline]
     pub fn update(&mut self, setpoint: f64, position: f64) -> Result<f64, InputError> {
         if !setpoint.is_finite() {
@@ -257,6 +260,9 @@ impl PfcController {
             unconstrained.clamp(self.config.u_min, self.config.u_max)
         };
         let next = self.observer.next_internal_state(position, u);
+        if !(estimate.iter().chain(&next).all(|v| v.is_finite())) {
+            return Err(InputError::StateOverflow);
+        }
         self.observer.set_internal_state(&next);
         self.last.x_hat.copy_from_slice(&estimate[..MAX_ORDER]);
         self.last.x_hat[self.ss.order..].fill(0.0);

@@ -121,6 +121,9 @@ pub enum InputError {
     SetpointNotFinite,
     /// The measured position is NaN or infinite.
     PositionNotFinite,
+    /// The update would leave a non-finite state estimate: the inputs or the parameters are
+    /// so large that the observer overflows (a position of 1e308 mm, say).
+    StateOverflow,
 }
 
 impl fmt::Display for InputError {
@@ -128,6 +131,11 @@ impl fmt::Display for InputError {
         match self {
             InputError::SetpointNotFinite => write!(f, "input setpoint must be a finite number"),
             InputError::PositionNotFinite => write!(f, "input position must be a finite number"),
+            InputError::StateOverflow => write!(
+                f,
+                "inputs setpoint and position are too large: the state estimate would not be \
+                 a finite number"
+            ),
         }
     }
 }

@@ -13,6 +13,8 @@ const RANK_TOLERANCE: f64 = 1e-12;
 /// Largest relative residual `|(A - L c - p I)^m|` accepted after placement: all poles at
 /// `p` make that matrix exactly zero, so anything larger means the placement is unreliable.
 const PLACEMENT_TOLERANCE: f64 = 1e-6;
+/// Iteration bound of the SVD of the observability matrix (it converges in a few dozen).
+const SVD_MAX_ITERATIONS: usize = 10_000;
 
 /// Places every eigenvalue of `A - L c` at `pole`, for the top-left `m x m` block of `a` and
 /// the first `m` entries of `c`. Returns `L` (zero past `m`).
@@ -48,7 +50,20 @@ pub fn place_observer_poles(
     for i in m..MAX_STATES {
         obs[(i, i)] = scale;
     }
-    let sv = obs.singular_values();
+    // Coefficients near the limits of f64 overflow c A^i: such a matrix has no meaningful
+    // rank, and nalgebra's SVD never converges on a non-finite one (it looped forever in
+    // fmi2ExitInitializationMode). The iteration bound makes the SVD end for any input.
+    if !obs.iter().all(|v| v.is_finite()) {
+        return Err(ConfigError::IllConditionedPlacement);
+    }
+    // Unordered: ordering panics on a NaN singular value, which the SVD of a finite matrix
+    // near the limits of f64 can still produce.
+    let sv = nalgebra::SVD::try_new_unordered(obs, false, false, f64::EPSILON, SVD_MAX_ITERATIONS)
+        .ok_or(ConfigError::IllConditionedPlacement)?
+        .singular_values;
+    if !sv.iter().all(|v| v.is_finite()) {
+        return Err(ConfigError::IllConditionedPlacement);
+    }
     if sv.min() <= RANK_TOLERANCE * sv.max() {
         return Err(ConfigError::Unobservable);
     }

@@ -18,6 +18,17 @@ fn null_argument<M: Model>(instance: &Instance<M>, call: Call, what: &str) -> St
     instance.refuse(call, format_args!("argument {what} is NULL"))
 }
 
+/// Refuses `call` when the state machine forbids it now, before any argument is looked at,
+/// so that an illegal call is reported as one even when its arguments are wrong too (the
+/// instance methods check the state again; this only decides which refusal is reported).
+fn illegal<M: Model>(instance: &Instance<M>, call: Call) -> Option<Status> {
+    if crate::state::allowed(call, instance.simulation().phase) {
+        None
+    } else {
+        instance.check(call).err()
+    }
+}
+
 /// `fmi2GetTypesPlatform`: "default".
 pub fn fmi2GetTypesPlatform<M: Model>() -> *const c_char {
     c"default".as_ptr()
@@ -125,6 +136,9 @@ pub fn fmi2SetDebugLogging<M: Model>(
     categories: *const fmi2String,
 ) -> fmi2Status {
     ffi::with_instance::<M>(c, "fmi2SetDebugLogging", |inst| {
+        if let Some(refused) = illegal(inst, Call::SetDebugLogging) {
+            return refused;
+        }
         let Some(ptrs) = ffi::slice(categories, n_categories) else {
             return null_argument(inst, Call::SetDebugLogging, "categories");
         };
@@ -226,6 +240,9 @@ fn get<M: Model, T>(
     convert: impl Fn(Value) -> Option<T>,
 ) -> fmi2Status {
     ffi::with_instance::<M>(c, call.name(), |inst| {
+        if let Some(refused) = illegal(inst, call) {
+            return refused;
+        }
         match (ffi::slice(vr, nvr), ffi::slice_mut(value, nvr)) {
             (Some(vrs), Some(out)) => inst.get(call, vrs, out, accepts, convert),
             _ => null_argument(inst, call, "vr or value"),
@@ -244,6 +261,9 @@ fn set<M: Model, T: Copy>(
     wrap: impl Fn(T) -> Value + Copy,
 ) -> fmi2Status {
     ffi::with_instance::<M>(c, call.name(), |inst| {
+        if let Some(refused) = illegal(inst, call) {
+            return refused;
+        }
         match (ffi::slice(vr, nvr), ffi::slice(value, nvr)) {
             (Some(vrs), Some(values)) => inst.set(call, vrs, values, accepts, wrap),
             _ => null_argument(inst, call, "vr or value"),
@@ -355,6 +375,9 @@ pub fn fmi2SetString<M: Model>(
 /// must be one this instance handed out).
 pub fn fmi2GetFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     ffi::with_instance::<M>(c, "fmi2GetFMUstate", |inst| {
+        if let Some(refused) = illegal(inst, Call::GetFmuState) {
+            return refused;
+        }
         let Some(slot) = ffi::slice_mut(state, 1) else {
             return null_argument(inst, Call::GetFmuState, "FMUstate");
         };
@@ -386,6 +409,9 @@ pub fn fmi2GetFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> 
 /// `fmi2SetFMUstate`: restores a state of this instance; anything else is refused.
 pub fn fmi2SetFMUstate<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     ffi::with_instance::<M>(c, "fmi2SetFMUstate", |inst| {
+        if let Some(refused) = illegal(inst, Call::SetFmuState) {
+            return refused;
+        }
         match ffi::snapshot_mut(inst, state) {
             Some(snapshot) => {
                 let snapshot: Snapshot<M> = snapshot.clone();

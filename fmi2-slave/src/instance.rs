@@ -51,6 +51,10 @@ impl<M: Model> Simulation<M> {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Snapshot<M>(pub Simulation<M>);
 
+/// The largest sample index `k` a step may reach: up to 2^53, `k` and the instants
+/// `start + k * Ts` are exact in an f64; fmi2DoStep refuses steps that would go beyond it.
+pub const MAX_SAMPLE_INDEX: f64 = 9_007_199_254_740_992.0;
+
 /// One FMU instance of model `M`.
 #[derive(Debug)]
 pub struct Instance<M: Model> {
@@ -417,6 +421,22 @@ impl<M: Model> Instance<M> {
                 format_args!(
                     "currentCommunicationPoint = {t} refused: the current time is {}",
                     self.sim.time
+                ),
+            );
+        }
+        // The end of the step must be a finite time at a countable sample index: past 2^53
+        // the instants `start + k * Ts` are no longer exact and `k` itself would overflow (a
+        // step of 1e300 s, or a subnormal sample period, used to loop without end).
+        let samples_to_end = (t + h - self.sim.start_time) / self.sim.model.sample_period();
+        if !(t + h).is_finite() || samples_to_end > MAX_SAMPLE_INDEX {
+            return self.refuse(
+                Call::DoStep,
+                format_args!(
+                    "communicationStepSize = {h} refused: the step would end at t = {}, \
+                     beyond sample index 2^53 of sample_period = {} s from startTime = {}",
+                    t + h,
+                    self.sim.model.sample_period(),
+                    self.sim.start_time
                 ),
             );
         }

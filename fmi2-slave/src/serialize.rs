@@ -202,6 +202,19 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
     if initialised != model.is_initialized() {
         return Err("FMU state is inconsistent: phase and model disagree".into());
     }
+    if !sampling_consistent(
+        initialised,
+        start_time,
+        time,
+        next_sample,
+        model.sample_period(),
+    ) {
+        return Err(format!(
+            "FMU state is inconsistent: time {time} s and next sample {next_sample} disagree \
+             (start {start_time} s, sample period {} s)",
+            model.sample_period()
+        ));
+    }
     Ok(Simulation {
         phase,
         start_time,
@@ -209,6 +222,27 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
         next_sample,
         model,
     })
+}
+
+/// Whether the communication point `time` and the index `next` of the next sample are what
+/// stepping from `start` can produce: before initialisation both at the start; after it a
+/// countable index (at most 2^53) whose instant `start + next * ts` lies within one sample
+/// period after `time`. A state that breaks this (crafted bytes with a valid checksum, say)
+/// would make the next fmi2DoStep take samples that were never due, up to 10^15 of them.
+fn sampling_consistent(initialised: bool, start: f64, time: f64, next: u64, ts: f64) -> bool {
+    if !initialised {
+        return time == start && next == 0;
+    }
+    if !(ts > 0.0 && ts.is_finite())
+        || next as f64 > crate::instance::MAX_SAMPLE_INDEX
+        || time < start
+    {
+        return false;
+    }
+    // fmi2DoStep's tolerance (1e-6 of the period, 1e-12 of the time), doubled.
+    let slack = 2e-6 * ts + 2e-12 * time.abs();
+    let t_next = start + next as f64 * ts;
+    t_next >= time - slack && t_next <= time + ts + slack
 }
 
 /// Checks, for the tests of a model, that `sim` survives serialization exactly and that

@@ -33,7 +33,9 @@ pub struct PfcModel {
 
 impl Model for PfcModel {
     type Table = variables::Table;
-    const STATE_VERSION: u32 = 1;
+    /// 2: the coincidence horizon in force is stored with the controller (version 1 lost it
+    /// when alpha had been retuned under an automatic horizon).
+    const STATE_VERSION: u32 = 2;
 
     fn new() -> Self {
         PfcModel {
@@ -154,7 +156,9 @@ impl Model for PfcModel {
     #[inline]
     fn sample(&mut self) {
         if let Some(c) = self.controller.as_mut() {
-            // The glue refuses non-finite inputs when they are set, so this cannot fail.
+            // The glue refuses non-finite inputs when they are set; an update that would
+            // overflow the state estimate (inputs near 1e308) is refused by the core and the
+            // controller holds its last input and state, so its outputs stay finite.
             let _ = c.update(self.setpoint, self.position);
         }
     }
@@ -176,6 +180,9 @@ impl Model for PfcModel {
             None => w.bool(false),
             Some(ctrl) => {
                 w.bool(true);
+                // The horizon in force: with coincidence_horizon = 0 the automatic choice was
+                // made for the alpha of initialization, which a retuned alpha does not redo.
+                w.u64(ctrl.coincidence_horizon() as u64);
                 let d = ctrl.dynamic_state();
                 w.f64s(&d.observer);
                 w.f64s(&d.x_hat);
@@ -211,13 +218,25 @@ impl Model for PfcModel {
         let setpoint = r.f64("setpoint")?;
         let position = r.f64("position")?;
         let controller = if r.bool("controller")? {
+            let n1 = usize::try_from(r.u64()?)
+                .ok()
+                .filter(|&n| n >= 1 && (coincidence_horizon == 0 || n == coincidence_horizon))
+                .ok_or(
+                    "FMU state holds a coincidence horizon in force that is not the configured one",
+                )?;
             let state = DynamicState {
                 observer: r.f64s("observer state")?,
                 x_hat: r.f64s("state estimate")?,
                 disturbance: r.f64("disturbance estimate")?,
                 u: r.f64("u")?,
             };
-            let mut ctrl = PfcController::new(&config).map_err(|e| format!("FMU state: {e}"))?;
+            // Designed with the horizon in force: for an automatic horizon (0) a new search
+            // with a retuned alpha could choose another one than initialization did.
+            let in_force = PfcConfig {
+                coincidence_horizon: n1,
+                ..config
+            };
+            let mut ctrl = PfcController::new(&in_force).map_err(|e| format!("FMU state: {e}"))?;
             ctrl.restore(&state);
             Some(ctrl)
         } else {
