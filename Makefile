@@ -41,7 +41,7 @@ rust-test: fmu
 python-test: fmu venv
 	$(VPY) -m pytest -q python/tests
 
-test: lint rust-test python-test c-test
+test: lint rust-test python-test c-test reliability
 
 demo: fmu venv
 	$(VPY) examples/demo.py
@@ -67,3 +67,27 @@ header: setup
 
 c-test: setup
 	CARGO="$(CARGO)" PYTHON="$(PYTHON)" bash tests/c/run.sh
+
+# Reliability (RELIABILITY.md): the state-machine model test, hostile bytes, threads and the
+# long run in release; the panic boundary with the test-only feature fault-injection, built
+# in a target directory of its own so that it never reaches the packaged FMU; the C master
+# tests/c/fmu_master.c under valgrind and ASan/UBSan. `make fuzz` runs each cargo-fuzz
+# target for FUZZ_SECONDS (not part of `make test`; installs cargo-fuzz when missing).
+.PHONY: reliability fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS := deserialize deserialize_resealed parameters plant_deserialize
+
+reliability: setup
+	$(CARGO) test --release -p pneumatic-pfc --test reliability_state_machine \
+	    --test reliability_hostile --test reliability_threads --test reliability_long_run \
+	    -- --nocapture
+	CARGO_TARGET_DIR="$(CURDIR)/target/fault-injection" $(CARGO) test -p pneumatic-pfc \
+	    --features fault-injection --test reliability_panic
+	CARGO="$(CARGO)" PYTHON="$(PYTHON)" bash tests/c/reliability.sh
+
+fuzz: setup
+	@command -v cargo-fuzz >/dev/null || $(CARGO) install cargo-fuzz --locked
+	cd fuzz && for t in $(FUZZ_TARGETS); do \
+	    RUSTC_BOOTSTRAP=1 $(CARGO) fuzz run $$t -- -max_total_time=$(FUZZ_SECONDS) \
+	        -print_final_stats=1 || exit 1; \
+	done

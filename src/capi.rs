@@ -287,6 +287,9 @@ impl fmt::Display for Refusal {
 
 /// Validates a C configuration and builds the controller.
 fn build(cfg: &PfcConfig) -> Result<pfc_core::PfcController, Refusal> {
+    // Inside pfc_controller_new's panic boundary.
+    #[cfg(feature = "fault-injection")]
+    fmi2_slave::fault::trip("pfc_controller_new");
     let core = pfc_core::PfcConfig {
         a: cfg.a,
         b: cfg.b,
@@ -476,6 +479,8 @@ pub extern "C" fn pfc_controller_step(
             return PfcStatus::PfcErrorNullArgument;
         }
         with_controller(c, |controller| {
+            #[cfg(feature = "fault-injection")]
+            fmi2_slave::fault::trip("pfc_controller_step");
             match controller.update(setpoint, position) {
                 Ok(value) => {
                     ffi::write(u, value);

@@ -52,6 +52,8 @@ pub fn fmi2Instantiate<M: Model>(
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
     ffi::guard(std::ptr::null_mut(), || {
+        #[cfg(feature = "fault-injection")]
+        crate::fault::trip("fmi2Instantiate");
         let Some(logger) = ffi::logger_from(functions) else {
             return std::ptr::null_mut();
         };
@@ -125,7 +127,11 @@ fn file_uri_path(uri: &str) -> Option<String> {
 
 /// `fmi2FreeInstance`: frees the instance and the FMU states it still owns; NULL is a no-op.
 pub fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
-    ffi::guard((), || ffi::free_component::<M>(c))
+    ffi::guard((), || {
+        #[cfg(feature = "fault-injection")]
+        crate::fault::trip("fmi2FreeInstance");
+        ffi::free_component::<M>(c)
+    })
 }
 
 /// `fmi2SetDebugLogging`.

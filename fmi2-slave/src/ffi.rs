@@ -106,7 +106,11 @@ pub(crate) fn with_instance<M: Model>(
     let Some(instance) = instance_mut::<M>(c) else {
         return Status::Error.to_fmi2();
     };
-    match catch_unwind(AssertUnwindSafe(|| f(instance))) {
+    match catch_unwind(AssertUnwindSafe(|| {
+        #[cfg(feature = "fault-injection")]
+        crate::fault::trip(function);
+        f(instance)
+    })) {
         Ok(status) => status.to_fmi2(),
         Err(_) => {
             if let Some(instance) = instance_mut::<M>(c) {

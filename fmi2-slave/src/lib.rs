@@ -11,12 +11,15 @@
 //! - [`logger`]: log categories and the master's callback;
 //! - [`exports`]: the bodies of the `extern "C"` fmi2* functions, generic over the model;
 //!   `codegen::exports` writes the one-line `#[no_mangle]` wrappers for a model type;
-//! - [`ffi`]: every raw-pointer operation and the panic boundary.
+//! - [`ffi`]: every raw-pointer operation and the panic boundary;
+//! - `fault` (feature `fault-injection`, test-only): forces a panic inside the boundary.
 #![deny(missing_docs, unsafe_op_in_unsafe_fn)]
 
 #[cfg(feature = "codegen")]
 pub mod codegen;
 pub mod exports;
+#[cfg(feature = "fault-injection")]
+pub mod fault;
 pub mod ffi;
 pub mod instance;
 pub mod logger;

@@ -1,0 +1,26 @@
+//! Raw bytes into fmi2DeSerializeFMUstate of a running PneumaticPFC instance: refused, or a
+//! state whose steps end and whose outputs stay finite.
+#![no_main]
+
+#[path = "common.rs"]
+mod common;
+
+use libfuzzer_sys::fuzz_target;
+
+mod pfc {
+    use super::common;
+    crate::fmu_driver!(
+        pneumatic_pfc::fmi2::exports,
+        pneumatic_pfc::fmi2::variables::GUID
+    );
+}
+
+/// u, position_estimate, x_hat[1..8], disturbance_estimate.
+const OUTPUTS: [u32; 11] = [3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 38];
+
+fuzz_target!(|data: &[u8]| {
+    let f = pfc::Fmu::running();
+    if f.restore(data) {
+        f.step_and_check(10, 0.01, &OUTPUTS);
+    }
+});
