@@ -260,12 +260,19 @@ impl PfcController {
             unconstrained.clamp(self.config.u_min, self.config.u_max)
         };
         let next = self.observer.next_internal_state(position, u);
-        if !(estimate.iter().chain(&next).all(|v| v.is_finite())) {
+        // `v - v` is 0 for a finite v and NaN otherwise; summing without an early exit keeps
+        // the check branch-free over fixed-length arrays.
+        let overflow = estimate.iter().chain(&next).fold(0.0, |acc, v| acc + (v - v));
+        if overflow != 0.0 {
             return Err(InputError::StateOverflow);
         }
-        self.observer.set_internal_state(&next);
-        self.last.x_hat.copy_from_slice(&estimate[..MAX_ORDER]);
-        self.last.x_hat[self.ss.order..].fill(0.0);
+        self.observer.advance_to(next);
+        // Fixed-length loop (not a slice copy of run-time length, which becomes a memcpy
+        // call on the hot path).
+        let n = self.ss.order;
+        for (i, x) in self.last.x_hat.iter_mut().enumerate() {
+            *x = if i < n { estimate[i] } else { 0.0 };
+        }
         self.last.disturbance = disturbance;
         self.last.u = u;
         Ok(u)

@@ -166,6 +166,13 @@ impl Observer {
         &self.z
     }
 
+    /// Moves to a state computed by [`Observer::next_internal_state`] (zero past the
+    /// observer's dimension, as that function returns it).
+    #[inline]
+    pub fn advance_to(&mut self, next: [f64; MAX_STATES]) {
+        self.z = next;
+    }
+
     /// Replaces the running state (entries past the observer's dimension are ignored).
     pub fn set_internal_state(&mut self, z: &[f64; MAX_STATES]) {
         self.z = [0.0; MAX_STATES];
