@@ -262,7 +262,10 @@ impl PfcController {
         let next = self.observer.next_internal_state(position, u);
         // `v * 0` is 0 for a finite v and NaN otherwise; summing without an early exit keeps
         // the check branch-free over fixed-length arrays.
-        let overflow = estimate.iter().chain(&next).fold(0.0, |acc, v| acc + v * 0.0);
+        let overflow = estimate
+            .iter()
+            .chain(&next)
+            .fold(0.0, |acc, v| acc + v * 0.0);
         if overflow != 0.0 {
             return Err(InputError::StateOverflow);
         }
