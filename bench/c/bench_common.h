@@ -81,4 +81,26 @@ static inline double bench_median(double *v, size_t n) {
     return (n % 2 == 1) ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+/* Keeps the timed loops' results alive. */
+static volatile double bench_sink;
+
+/* ns per sample of the benchmarks' closed loop with a fixed gain in place of the
+ * controller: the plant's own cost, subtracted from the closed-loop figures. */
+static inline double bench_time_plant(long steps) {
+    BenchPlant plant;
+    double sum = 0.0, t0, t1;
+    long k;
+    bench_plant_init(&plant);
+    t0 = bench_now_ns();
+    for (k = 0; k < steps; k++) {
+        double y = bench_plant_output(&plant);
+        double u = 1.5 * bench_setpoint(k);
+        sum += u + y;
+        bench_plant_advance(&plant, u);
+    }
+    t1 = bench_now_ns();
+    bench_sink = sum;
+    return (t1 - t0) / (double)steps;
+}
+
 #endif

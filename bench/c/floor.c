@@ -425,7 +425,6 @@ static inline int floor_update(Floor *f, double r, double y, double *u_out) {
 
 /* ---------------------------------------------------------------- drivers */
 
-static volatile double sink;
 
 static void design_variant(Floor *f, const Variant *v) {
     int n = model_order;
@@ -456,27 +455,10 @@ static double time_loop(Floor *f, long steps) {
         fprintf(stderr, "floor: %d updates refused\n", -failures);
         exit(1);
     }
-    sink = sum;
+    bench_sink = sum;
     return (t1 - t0) / (double)steps;
 }
 
-/* ns per sample of the same loop with a fixed gain in place of the controller. */
-static double time_plant(long steps) {
-    BenchPlant plant;
-    double sum = 0.0, t0, t1;
-    long k;
-    bench_plant_init(&plant);
-    t0 = bench_now_ns();
-    for (k = 0; k < steps; k++) {
-        double y = bench_plant_output(&plant);
-        double u = 1.5 * bench_setpoint(k);
-        sum += u + y;
-        bench_plant_advance(&plant, u);
-    }
-    t1 = bench_now_ns();
-    sink = sum;
-    return (t1 - t0) / (double)steps;
-}
 
 /* ns per update with the sawtooth position of core/benches/update.rs. */
 static double time_sawtooth(Floor *f, long steps) {
@@ -498,7 +480,7 @@ static double time_sawtooth(Floor *f, long steps) {
         fprintf(stderr, "floor: %d updates refused\n", -failures);
         exit(1);
     }
-    sink = sum;
+    bench_sink = sum;
     return (t1 - t0) / (double)steps;
 }
 
@@ -560,13 +542,13 @@ int main(int argc, char **argv) {
             design_variant(&floors[v], &VARIANTS[v]);
         }
         /* warm-up */
-        time_plant(steps / 10 + 1);
+        bench_time_plant(steps / 10 + 1);
         for (v = 0; v < N_VARIANTS; v++) {
             time_loop(&floors[v], steps / 10 + 1);
             time_sawtooth(&floors[v], steps / 10 + 1);
         }
         for (b = 0; b < batches; b++) {
-            plant_ns[b] = time_plant(steps);
+            plant_ns[b] = bench_time_plant(steps);
             for (v = 0; v < N_VARIANTS; v++) {
                 loop_ns[v][b] = time_loop(&floors[v], steps);
                 saw_ns[v][b] = time_sawtooth(&floors[v], steps);

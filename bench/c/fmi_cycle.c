@@ -203,7 +203,6 @@ static double time_init(const Fmu *fmu, const Interface *itf, fmi2Integer n1, in
     return median;
 }
 
-static volatile double sink;
 
 /* ns per sample of `steps` closed-loop samples through the FMI cycle; the plant and the
  * time index continue from the previous batch. */
@@ -233,7 +232,7 @@ static double time_cycles(const Fmu *fmu, const Interface *itf, fmi2Component c,
         fprintf(stderr, "fmi_cycle: a call failed\n");
         exit(1);
     }
-    sink = sum;
+    bench_sink = sum;
     return (t1 - t0) / (double)steps;
 }
 
@@ -266,27 +265,10 @@ static double time_open_cycles(const Fmu *fmu, const Interface *itf, fmi2Compone
         fprintf(stderr, "fmi_cycle: a call failed\n");
         exit(1);
     }
-    sink = sum;
+    bench_sink = sum;
     return (t1 - t0) / (double)steps;
 }
 
-/* ns per sample of the same loop with a fixed gain in place of the FMU. */
-static double time_plant(long steps) {
-    BenchPlant plant;
-    double sum = 0.0, t0, t1;
-    long k;
-    bench_plant_init(&plant);
-    t0 = bench_now_ns();
-    for (k = 0; k < steps; k++) {
-        double y = bench_plant_output(&plant);
-        double u = 1.5 * bench_setpoint(k);
-        sum += u + y;
-        bench_plant_advance(&plant, u);
-    }
-    t1 = bench_now_ns();
-    sink = sum;
-    return (t1 - t0) / (double)steps;
-}
 
 #define MAX_BATCHES 101
 
@@ -361,10 +343,10 @@ int main(int argc, char **argv) {
         double init_fixed, init_auto;
         fmi2Component c = instantiate(&fmu, &itf, 8);
         bench_plant_init(&plant);
-        time_plant(steps / 10 + 1); /* warm-up */
+        bench_time_plant(steps / 10 + 1); /* warm-up */
         time_cycles(&fmu, &itf, c, &plant, &k, steps / 10 + 1, 0);
         for (b = 0; b < batches; b++) {
-            plant_ns[b] = time_plant(steps);
+            plant_ns[b] = bench_time_plant(steps);
             loop_ns[b] = time_cycles(&fmu, &itf, c, &plant, &k, steps, 0);
             diff_ns[b] = loop_ns[b] - plant_ns[b];
             open_ns[b] = time_open_cycles(&fmu, &itf, c, &k, steps);
