@@ -13,9 +13,9 @@ CARGO  ?= cargo
 all: fmu
 
 setup:
-	@bash tools/ensure-libclang.sh
+	@bash tools/ensure-system-packages.sh
 
-$(VENV)/.installed: python/requirements.txt
+$(VENV)/.installed: python/requirements.txt | setup
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install --quiet --disable-pip-version-check -r python/requirements.txt
 	touch $@
