@@ -21,15 +21,7 @@ step() { printf '\n== %s\n' "$*"; }
 
 step "cargo build --release --lib -p pneumatic-pfc -p pneumatic-ipa"
 "$CARGO" build --release --lib -p pneumatic-pfc -p pneumatic-ipa
-metadata=$("$CARGO" metadata --format-version 1)
-target_dir=$(printf '%s' "$metadata" | "$PYTHON" -c 'import json,sys; print(json.load(sys.stdin)["target_directory"])')
-fmi_headers=$(printf '%s' "$metadata" | "$PYTHON" -c '
-import json, os, sys
-for p in json.load(sys.stdin)["packages"]:
-    if p["name"] == "fmi-sys":
-        print(os.path.join(os.path.dirname(p["manifest_path"]), "fmi-standard2", "headers"))
-        break
-')
+. tests/c/cargo_paths.sh
 lib_dir="$target_dir/release"
 out="$target_dir/c/reliability"
 mkdir -p "$out"

@@ -33,16 +33,7 @@ for line in sys.stdin:
     if m.get("reason") == "build-script-executed" and "#pneumatic-pfc@" in m.get("package_id", ""):
         print(m["out_dir"])
 ')
-metadata=$("$CARGO" metadata --format-version 1)
-target_dir=$(printf '%s' "$metadata" | "$PYTHON" -c 'import json,sys; print(json.load(sys.stdin)["target_directory"])')
-# The official FMI 2 headers ship in the fmi-sys crate.
-fmi_headers=$(printf '%s' "$metadata" | "$PYTHON" -c '
-import json, os, sys
-for p in json.load(sys.stdin)["packages"]:
-    if p["name"] == "fmi-sys":
-        print(os.path.join(os.path.dirname(p["manifest_path"]), "fmi-standard2", "headers"))
-        break
-')
+. tests/c/cargo_paths.sh
 lib_dir="$target_dir/release"
 out="$target_dir/c"
 mkdir -p "$out"
