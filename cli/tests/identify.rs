@@ -71,7 +71,7 @@ fn identification_recovers_the_paper_coefficients_within_one_percent() {
     println!("least squares, error %: {ls:.3?}");
     println!("instrumental variables, error %: {iv:.3?}");
     assert!(worst(&iv) <= 1.0, "IV errors {iv:?} %");
-    // The printed poles are the paper's (CONTROL-NOTES: 0.9894, 0.7218, 0.2208).
+    // The printed poles are the paper's (docs/paper-errata.md §1: 0.9894, 0.7218, 0.2208).
     let poles = stdout
         .lines()
         .find(|l| l.starts_with("poles:"))

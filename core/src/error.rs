@@ -104,7 +104,7 @@ impl fmt::Display for ConfigError {
                 f,
                 "parameter coincidence_horizon = 0 (automatic) found no admissible n1 in 1..={}: \
                  set coincidence_horizon explicitly",
-                crate::horizon::MAX_SEARCHED_HORIZON
+                crate::MAX_SEARCHED_HORIZON
             ),
         }
     }

@@ -25,11 +25,9 @@ use crate::error::ConfigError;
 use crate::law::PfcLaw;
 use crate::model::StateSpace;
 use crate::placement::block;
-use crate::MAX_STATES;
+use crate::{MAX_SEARCHED_HORIZON, MAX_STATES};
 use nalgebra::Schur;
 
-/// Longest horizon the automatic search tries.
-pub const MAX_SEARCHED_HORIZON: usize = 50;
 /// Largest modulus allowed for a negative-real or complex closed-loop pole.
 pub const RINGING_POLE_LIMIT: f64 = 0.1;
 /// Length of the simulated step used for the sign check (samples).

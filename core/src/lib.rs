@@ -36,6 +36,8 @@ pub const MAX_ORDER: usize = 8;
 /// Largest state dimension the observers work with: the model's states plus the
 /// disturbance state of the offset-free observer.
 pub const MAX_STATES: usize = MAX_ORDER + 1;
+/// Longest coincidence horizon the automatic search (`coincidence_horizon = 0`) tries.
+pub const MAX_SEARCHED_HORIZON: usize = 50;
 
 pub use controller::{DynamicState, PfcConfig, PfcController};
 pub use error::{ConfigError, InputError};

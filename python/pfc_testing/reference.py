@@ -1,4 +1,4 @@
-"""An independent NumPy reimplementation of the controller the FMU runs (CONTROL-NOTES.md):
+"""An independent NumPy reimplementation of the controller the FMU runs (docs/paper-errata.md):
 the PFC law with one coincidence point and the full- or reduced-order observer with every
 pole at p, in the observable canonical form of the ARX model. Used as a second opinion on
 the FMU's outputs; written from the notes, not from the Rust code.

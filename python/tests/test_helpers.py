@@ -40,7 +40,7 @@ def test_arx_plant_has_the_papers_dc_gain_and_delay():
         ys.append(p.advance(1.0))
     assert ys[0] == 0.0 and ys[1] == PAPER_B[0]  # one sample of delay, then b1
     gain = sum(PAPER_B) / (1 + sum(PAPER_A))
-    assert gain == pytest.approx(0.596, abs=5e-4)  # CONTROL-NOTES: 0.596 mm per unit of u
+    assert gain == pytest.approx(0.596, abs=5e-4)  # docs/paper-errata.md §1: 0.596 mm per unit of u
     assert ys[-1] == pytest.approx(gain, rel=1e-9)
 
 

@@ -189,7 +189,7 @@ def test_coincidence_horizon_used_follows_the_parameter(pfc):
         assert s.integer("coincidence_horizon_used") == 5
         s.set(integers={"coincidence_horizon": 0})  # automatic
         n1 = s.integer("coincidence_horizon_used")
-        assert n1 > 1, "the automatic choice must reject the ringing n1 = 1 (CONTROL-NOTES)"
+        assert n1 > 1, "the automatic choice must reject the ringing n1 = 1 (docs/paper-errata.md §4)"
         s.s.exitInitializationMode()
         assert s.integer("coincidence_horizon_used") == n1
         assert s.integer("coincidence_horizon") == 0

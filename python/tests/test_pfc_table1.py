@@ -62,7 +62,7 @@ def test_table1_is_reproduced_within_five_percent_for_both_observers(pfc):
 
 
 def test_both_observers_give_the_same_response_in_the_linear_simulation(pfc):
-    """CONTROL-NOTES: started at rest, the estimate is exact whatever the observer."""
+    """docs/paper-errata.md §6: started at rest, the estimate is exact whatever the observer."""
     for alpha in (0.9, 0.97):
         y_full, _ = step_response(pfc, alpha, FULL)
         y_red, _ = step_response(pfc, alpha, REDUCED)

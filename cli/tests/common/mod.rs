@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-/// The paper's model (CONTROL-NOTES.md).
+/// The paper's model (docs/paper-errata.md §1).
 pub const PAPER_A: [f64; 3] = [-1.932, 1.092, -0.1577];
 /// The paper's numerator.
 pub const PAPER_B: [f64; 3] = [0.001269, 0.0004517, -0.0003498];
