@@ -48,7 +48,7 @@
     <Category name="logAll" description="All messages"/>
   </LogCategories>
 
-  <DefaultExperiment startTime="0" stopTime="20" stepSize="0.01"/>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
 
   <ModelVariables>
     <!-- index 1 -->
@@ -190,8 +190,8 @@
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="2"/>
-      <Unknown index="3"/>
+      <Unknown index="2" dependencies=""/>
+      <Unknown index="3" dependencies=""/>
     </Outputs>
   </ModelStructure>
 

@@ -163,7 +163,8 @@ def _check_simulation_result(fmu, result, interval):
 
 def test_simulate_fmu_with_defaults_returns_every_output(fmu, fmu_path):
     """fmpy's defaults: the default experiment's interval, doubled by fmpy until there are
-    at most 1000 communication steps (0.01 s over 20 s becomes 0.02 s)."""
+    at most 1000 communication steps (the default experiment is chosen so that this keeps
+    the sample period; test_docs.py checks that)."""
     de = fmu.md.defaultExperiment
     interval = float(de.stepSize)
     while (float(de.stopTime) - float(de.startTime)) / interval > 1000:
