@@ -82,7 +82,7 @@ pub fn parse_log(text: &str, name: &str, tolerance: f64) -> Result<Log> {
     if names.iter().all(|n| n.parse::<f64>().is_ok()) {
         return Err(Error::input(format!(
             "{name}, line {header_line}: expected a header row naming the columns time, u, y, \
-             found numbers: {header:?}"
+             found numbers: {header}"
         )));
     }
     let column = |wanted: &str| -> Result<usize> {
@@ -90,14 +90,14 @@ pub fn parse_log(text: &str, name: &str, tolerance: f64) -> Result<Log> {
         match (found.next(), found.next()) {
             (Some((i, _)), None) => Ok(i),
             (Some(_), Some(_)) => Err(Error::input(format!(
-                "{name}, line {header_line}: column {wanted:?} appears more than once in the header"
+                "{name}, line {header_line}: column \"{wanted}\" appears more than once in the header"
             ))),
             (None, _) => Err(Error::input(format!(
-                "{name}, line {header_line}: missing column {wanted:?}: the header has {} \
+                "{name}, line {header_line}: missing column \"{wanted}\": the header has {} \
                  (required: time, u, y, in any order and case)",
                 names
                     .iter()
-                    .map(|n| format!("{n:?}"))
+                    .map(|n| format!("\"{n}\""))
                     .collect::<Vec<_>>()
                     .join(", ")
             ))),
@@ -126,10 +126,10 @@ pub fn parse_log(text: &str, name: &str, tolerance: f64) -> Result<Log> {
             match cell.parse::<f64>() {
                 Ok(v) if v.is_finite() => Ok(v),
                 Ok(_) => Err(Error::input(format!(
-                    "{name}, line {line}: column {column:?} is not a finite number: {cell:?}"
+                    "{name}, line {line}: column \"{column}\" is not a finite number: \"{cell}\""
                 ))),
                 Err(_) => Err(Error::input(format!(
-                    "{name}, line {line}: column {column:?} is not a number: {cell:?}"
+                    "{name}, line {line}: column \"{column}\" is not a number: \"{cell}\""
                 ))),
             }
         };
