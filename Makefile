@@ -8,7 +8,7 @@ FMU    := target/fmu/PneumaticPFC.fmu
 PLANT_FMU := target/fmu/PneumaticIPA.fmu
 CARGO  ?= cargo
 
-.PHONY: all fmu test demo bench lint setup venv clean rust-test python-test
+.PHONY: all fmu test demo bench lint setup venv clean rust-test python-test install
 
 all: fmu
 
@@ -22,8 +22,10 @@ $(VENV)/.installed: python/requirements.txt | setup
 
 venv: $(VENV)/.installed
 
+# One release build for everything a user runs: both FMU libraries and `pfc`.
 fmu: setup
 	$(CARGO) build --release --lib -p pneumatic-pfc -p pneumatic-ipa
+	$(CARGO) build --release -p pfc-cli --bin pfc
 	$(PYTHON) tools/package_fmu.py
 	$(PYTHON) tools/package_fmu.py --library target/release/libpneumatic_ipa.so \
 	    --model-description plant/modelDescription.xml --documentation plant/documentation \
@@ -38,8 +40,18 @@ rust-test: fmu
 	$(CARGO) build -p pneumatic-pfc-core --no-default-features
 	PFC_FMU=$(CURDIR)/$(FMU) IPA_FMU=$(CURDIR)/$(PLANT_FMU) $(CARGO) test --workspace
 
+# The docs test runs the README's `pfc` sessions with the installed layout's pfc on PATH.
 python-test: fmu venv
-	$(VPY) -m pytest -q python/tests
+	$(MAKE) --no-print-directory install PREFIX=$(CURDIR)/target/install
+	PFC_INSTALLED=$(CURDIR)/target/install $(VPY) -m pytest -q python/tests
+
+# `pfc` in $(PREFIX)/bin and both FMUs in $(PREFIX)/share/pneumatic-pfc, where an installed
+# `pfc fmu` finds its base FMU (cli/src/base_fmu.rs).
+PREFIX ?= $(HOME)/.local
+install: fmu
+	install -d $(PREFIX)/bin $(PREFIX)/share/pneumatic-pfc
+	install -m 755 target/release/pfc $(PREFIX)/bin/pfc
+	install -m 644 $(FMU) $(PLANT_FMU) $(PREFIX)/share/pneumatic-pfc/
 
 test: lint rust-test python-test c-test reliability
 

@@ -4,7 +4,8 @@
 //!   refinement) from a logged `time,u,y` CSV, poles, zeros, DC gain and fit;
 //! - [`tune`]: Particle Swarm Optimization of alpha, n1 and the observer pole against a
 //!   closed-loop step on the design model or on the realistic actuator model;
-//! - [`fmu`]: the PneumaticPFC FMU re-packaged with the parameters as start values;
+//! - [`fmu`]: the PneumaticPFC FMU re-packaged with the parameters as start values (the base
+//!   FMU found by [`base_fmu`]);
 //! - [`closed_loop`] and [`plot`]: the step experiment, its figures, CSV and PNG;
 //! - [`prbs`]: a PRBS excitation signal (and simulated logs for trying the tools);
 //! - [`mod@bench`]: simulations per second of the tuner's inner loop.
@@ -13,6 +14,7 @@
 //! [`error::Error`] whose exit status is 2 for bad input, 1 otherwise.
 #![deny(missing_docs)]
 
+pub mod base_fmu;
 pub mod bench;
 pub mod closed_loop;
 pub mod commands;

@@ -3,7 +3,7 @@ every printed excerpt is what its command prints today (conventions: pfc_testing
 
 The Python blocks run through this interpreter (the project's venv) from the repository
 root; the C program is compiled and run with the README's own shell commands; the console
-sessions (`$ pfc …`) run in a scratch directory with the release build of `pfc` on PATH."""
+sessions (`$ pfc …`) run in a scratch directory with an installed `pfc` on PATH."""
 
 from __future__ import annotations
 
@@ -95,10 +95,12 @@ def test_readme_excerpt_is_what_its_command_prints(command, excerpt):
 
 def test_readme_console_sessions_print_their_excerpts(tmp_path):
     """All `console` blocks, in order, in one scratch directory (so `pfc identify` reads the
-    log `pfc prbs` wrote), with the release `pfc` first on PATH; `make` runs in the
-    repository root."""
-    assert (RELEASE / "pfc").exists(), "build pfc first: cargo build --release -p pfc-cli"
-    env = dict(os.environ, PATH=f"{RELEASE}:{os.environ['PATH']}")
+    log `pfc prbs` wrote), with the installed `pfc` (PFC_INSTALLED, as `make python-test`
+    sets it) or else the release build first on PATH; `make` runs in the repository root."""
+    installed = os.environ.get("PFC_INSTALLED")
+    bin_dir = pathlib.Path(installed) / "bin" if installed else RELEASE
+    assert (bin_dir / "pfc").exists(), f"no pfc in {bin_dir}: run `make install` or `make fmu`"
+    env = dict(os.environ, PATH=f"{bin_dir}:{os.environ['PATH']}")
     for block in (b for b in BLOCKS if b.lang == "console"):
         for command, expected in console_steps(block):
             cwd = REPO_ROOT if command.startswith("make ") else tmp_path
