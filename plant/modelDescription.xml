@@ -2,8 +2,8 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PneumaticIPA"
-  guid="{7f069aa4-57b0-6808-938d-b6e82049ed07}"
-  description="The Intelligent Pneumatic Actuator as a sampled plant: the paper's third-order ARX model with optional dead band, stick-slip friction, transport delay, stroke limits and sensor quantization (a model, not the paper's hardware)"
+  guid="{e7bbf9db-bd52-48d5-684c-19811563ed54}"
+  description="The Intelligent Pneumatic Actuator as a sampled plant: the paper's third-order ARX model with optional dead band, input hysteresis (play), stick-slip friction, transport delay, stroke limits and sensor quantization (a model, not the paper's hardware)"
   generationTool="PneumaticPFC"
   version="0.1.0"
   variableNamingConvention="structured"
@@ -184,6 +184,11 @@
     <!-- index 27 -->
     <ScalarVariable name="b[8]" valueReference="27" causality="parameter" variability="fixed" initial="exact"
       description="ARX numerator coefficient b8, multiplies u(k-8) (paper's model by default)">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="hysteresis" valueReference="28" causality="parameter" variability="fixed" initial="exact"
+      description="Input hysteresis: half-width of the play (backlash) on u, units of u; the valve follows u only once u has moved more than this away from it (0 = off)">
       <Real start="0"/>
     </ScalarVariable>
   </ModelVariables>

@@ -9,14 +9,18 @@
 //! Effects, in the order they act on one sample:
 //!
 //! 1. **transport delay**: the command reaches the valve `delay_samples` samples late;
-//! 2. **dead band**: commands with `|u| <= dead_band` do nothing, larger ones lose
+//! 2. **input hysteresis** (play, backlash): the valve follows the command only once the
+//!    command has moved more than `hysteresis` away from it; the valve's position `v` is the
+//!    play operator `v = clamp(v, u - hysteresis, u + hysteresis)`, starting at 0. Reversing
+//!    the command first crosses the play of width `2 hysteresis` before anything moves;
+//! 3. **dead band**: commands with `|u| <= dead_band` do nothing, larger ones lose
 //!    `dead_band` (`u - sign(u) dead_band`);
-//! 3. **friction**, as forces in units of u against the spring of the ARX model (its static
+//! 4. **friction**, as forces in units of u against the spring of the ARX model (its static
 //!    gain `g` maps a held input to a position): at rest the piston sticks while the net
 //!    force `|u - y / g|` stays at most `static_friction`; moving, `coulomb_friction` opposes
 //!    the motion, and when the velocity reverses the piston sticks again;
-//! 4. **stroke**: the position is limited to `0 ..= stroke` mm (end stops);
-//! 5. **quantization**: the measured position is rounded to a multiple of `quantization` mm.
+//! 5. **stroke**: the position is limited to `0 ..= stroke` mm (end stops);
+//! 6. **quantization**: the measured position is rounded to a multiple of `quantization` mm.
 
 use crate::sim::{ArxPlant, Plant};
 use crate::MAX_ORDER;
@@ -35,6 +39,8 @@ pub struct ActuatorEffects {
     pub static_friction: f64,
     /// Transport delay of u, samples (at most [`MAX_DELAY_SAMPLES`]).
     pub delay_samples: usize,
+    /// Input hysteresis: half-width of the play (backlash) on u, units of u (0 = off).
+    pub hysteresis: f64,
     /// Stroke length, mm: the position is limited to `0 ..= stroke` (0 = unlimited).
     pub stroke: f64,
     /// Sensor resolution, mm (0 = exact).
@@ -48,6 +54,7 @@ impl ActuatorEffects {
         coulomb_friction: 0.0,
         static_friction: 0.0,
         delay_samples: 0,
+        hysteresis: 0.0,
         stroke: 0.0,
         quantization: 0.0,
     };
@@ -62,6 +69,7 @@ impl ActuatorEffects {
         coulomb_friction: 4.0,
         static_friction: 6.0,
         delay_samples: 1,
+        hysteresis: 0.0,
         stroke: 200.0,
         quantization: 0.01,
     };
@@ -85,6 +93,8 @@ pub struct ActuatorState {
     pub delay_line: [f64; MAX_DELAY_SAMPLES],
     /// Next slot of the delay line (below `delay_samples`, or 0).
     pub delay_index: usize,
+    /// The valve's side of the play: the last output of the hysteresis operator.
+    pub play_output: f64,
     /// True position now, mm.
     pub position: f64,
     /// True position one sample ago, mm.
@@ -103,6 +113,8 @@ pub struct ActuatorPlant {
     /// Commands on their way to the valve (ring buffer of `delay_samples`).
     delay_line: [f64; MAX_DELAY_SAMPLES],
     delay_index: usize,
+    /// The valve's side of the play (the hysteresis operator's output).
+    play_output: f64,
     /// The true position now and one sample ago, mm.
     position: f64,
     previous: f64,
@@ -124,6 +136,7 @@ impl ActuatorPlant {
             gain: num / den,
             delay_line: [0.0; MAX_DELAY_SAMPLES],
             delay_index: 0,
+            play_output: 0.0,
             position: 0.0,
             previous: 0.0,
             stuck: effects.static_friction > 0.0,
@@ -148,6 +161,7 @@ impl ActuatorPlant {
             u_past,
             delay_line: self.delay_line,
             delay_index: self.delay_index,
+            play_output: self.play_output,
             position: self.position,
             previous: self.previous,
             stuck: self.stuck,
@@ -163,6 +177,7 @@ impl ActuatorPlant {
         self.arx.set_history(state.y_past, state.u_past);
         self.delay_line = state.delay_line;
         self.delay_index = state.delay_index;
+        self.play_output = state.play_output;
         self.position = state.position;
         self.previous = state.previous;
         self.stuck = state.stuck;
@@ -178,6 +193,21 @@ impl ActuatorPlant {
         self.delay_line[self.delay_index] = u;
         self.delay_index = (self.delay_index + 1) % n;
         out
+    }
+
+    fn play(&mut self, u: f64) -> f64 {
+        let h = self.effects.hysteresis;
+        if h > 0.0 {
+            // Not `clamp`: it would panic on a NaN bound.
+            if self.play_output < u - h {
+                self.play_output = u - h;
+            } else if self.play_output > u + h {
+                self.play_output = u + h;
+            }
+            self.play_output
+        } else {
+            u
+        }
     }
 
     fn dead_band(&self, u: f64) -> f64 {
@@ -209,6 +239,7 @@ impl Plant for ActuatorPlant {
 
     fn advance(&mut self, u: f64) {
         let u = self.delayed(u);
+        let u = self.play(u);
         let u = self.dead_band(u);
         let mut next;
         if self.friction_applies() {

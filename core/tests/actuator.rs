@@ -144,3 +144,33 @@ fn realistic_preset_shows_the_pattern_of_table2() {
         );
     }
 }
+
+#[test]
+fn hysteresis_is_a_play_on_the_command() {
+    let play = ActuatorEffects {
+        hysteresis: 5.0,
+        ..ActuatorEffects::NONE
+    };
+    // Within the play nothing reaches the valve.
+    assert!(open_loop(&mut plant(play), 4.9, 300)
+        .iter()
+        .all(|&y| y == 0.0));
+    // Beyond it the valve lags the command by the half-width: u = 60 acts as 55.
+    let mut p = plant(play);
+    let lagging = open_loop(&mut p, 60.0, 300);
+    let reference = open_loop(&mut plant(ActuatorEffects::NONE), 55.0, 300);
+    assert_eq!(lagging, reference);
+    // Reversing by less than the full width (2 x 5) changes nothing: the valve stays at 55,
+    // so the plant goes on exactly as if the command had stayed at 55.
+    let mut held = p;
+    let after_small_reversal = open_loop(&mut p, 50.5, 200);
+    let steady = open_loop(&mut held, 60.0, 200);
+    assert_eq!(after_small_reversal, steady);
+    // Reversing by more moves the valve to command + half-width: u = 40 acts as 45, as on
+    // a plant without play in the same state.
+    let mut without_play = plant(ActuatorEffects::NONE);
+    without_play.restore(&p.state()).expect("same delay");
+    let reversed = open_loop(&mut p, 40.0, 200);
+    assert_ne!(reversed, steady);
+    assert_eq!(reversed, open_loop(&mut without_play, 45.0, 200));
+}

@@ -2,7 +2,7 @@
 //! the PneumaticPFC controller (or any other) against a plant before your own.
 //!
 //! The plant is `pfc_core::actuator::ActuatorPlant`: the paper's ARX model with optional
-//! dead band, stick-slip friction, transport delay, stroke limits and sensor quantization,
+//! dead band, input hysteresis (play), stick-slip friction, transport delay, stroke limits and sensor quantization,
 //! each off when zero; `preset = realistic` selects `ActuatorEffects::REALISTIC`, a model
 //! tuned so that the paper's controller shows the pattern of its Table 2.
 //!
@@ -68,10 +68,11 @@ impl IpaModel {
             ("dead_band", e.dead_band),
             ("coulomb_friction", e.coulomb_friction),
             ("static_friction", e.static_friction),
+            ("hysteresis", e.hysteresis),
             ("stroke", e.stroke),
             ("quantization", e.quantization),
         ] {
-            if v < 0.0 {
+            if v.is_nan() || v < 0.0 {
                 return Err(format!(
                     "parameter {name} = {v} is out of range: allowed is {name} >= 0"
                 ));
@@ -82,7 +83,7 @@ impl IpaModel {
             Preset::Realistic if *e == ActuatorEffects::NONE => Ok(ActuatorEffects::REALISTIC),
             Preset::Realistic => Err(
                 "parameter preset = realistic fixes the effects: set preset = custom (1) \
-                 to choose dead_band, friction, delay_samples, stroke and quantization"
+                 to choose dead_band, friction, hysteresis, delay_samples, stroke and quantization"
                     .into(),
             ),
         }
@@ -91,7 +92,7 @@ impl IpaModel {
 
 impl Model for IpaModel {
     type Table = variables::Table;
-    const STATE_VERSION: u32 = 1;
+    const STATE_VERSION: u32 = 2;
 
     fn new() -> Self {
         let mut a = [0.0; MAX_ORDER];
@@ -124,6 +125,7 @@ impl Model for IpaModel {
             Variable::CoulombFriction => Value::Real(e.coulomb_friction),
             Variable::StaticFriction => Value::Real(e.static_friction),
             Variable::DelaySamples => Value::Integer(e.delay_samples as i32),
+            Variable::Hysteresis => Value::Real(e.hysteresis),
             Variable::Stroke => Value::Real(e.stroke),
             Variable::Quantization => Value::Real(e.quantization),
             Variable::SamplePeriod => Value::Real(self.sample_period),
@@ -163,6 +165,7 @@ impl Model for IpaModel {
             (Variable::CoulombFriction, Value::Real(v)) => e.coulomb_friction = v,
             (Variable::StaticFriction, Value::Real(v)) => e.static_friction = v,
             (Variable::DelaySamples, Value::Integer(n)) => e.delay_samples = n as usize,
+            (Variable::Hysteresis, Value::Real(v)) => e.hysteresis = v,
             (Variable::Stroke, Value::Real(v)) => e.stroke = v,
             (Variable::Quantization, Value::Real(v)) => e.quantization = v,
             (Variable::SamplePeriod, Value::Real(v)) => self.sample_period = v,
@@ -216,7 +219,12 @@ impl Model for IpaModel {
         let e = &self.effects;
         w.f64s(&self.a);
         w.f64s(&self.b);
-        w.f64s(&[e.dead_band, e.coulomb_friction, e.static_friction]);
+        w.f64s(&[
+            e.dead_band,
+            e.coulomb_friction,
+            e.static_friction,
+            e.hysteresis,
+        ]);
         w.u64(e.delay_samples as u64);
         w.f64s(&[e.stroke, e.quantization]);
         w.bool(self.preset == Preset::Realistic);
@@ -235,6 +243,7 @@ impl Model for IpaModel {
                 w.f64s(&s.u_past);
                 w.f64s(&s.delay_line);
                 w.u64(s.delay_index as u64);
+                w.f64s(&[s.play_output]);
                 w.f64s(&[s.position, s.previous]);
                 w.bool(s.stuck);
             }
@@ -244,7 +253,7 @@ impl Model for IpaModel {
     fn decode(r: &mut Reader<'_>) -> Result<Self, String> {
         let a = r.f64s("a[i]")?;
         let b = r.f64s("b[i]")?;
-        let [dead_band, coulomb_friction, static_friction] = r.f64s("friction")?;
+        let [dead_band, coulomb_friction, static_friction, hysteresis] = r.f64s("friction")?;
         let delay_samples = usize::try_from(r.u64()?)
             .ok()
             .filter(|&d| d <= MAX_DELAY_SAMPLES)
@@ -264,6 +273,7 @@ impl Model for IpaModel {
                 coulomb_friction,
                 static_friction,
                 delay_samples,
+                hysteresis,
                 stroke,
                 quantization,
             },
@@ -279,6 +289,7 @@ impl Model for IpaModel {
                 u_past: r.f64s("input history")?,
                 delay_line: r.f64s("delay line")?,
                 delay_index: usize::try_from(r.u64()?).map_err(|_| "invalid delay index")?,
+                play_output: r.f64("play output")?,
                 position: r.f64("position")?,
                 previous: r.f64("previous position")?,
                 stuck: r.bool("stuck")?,
@@ -308,6 +319,10 @@ mod tests {
         for preset in [Preset::Custom, Preset::Realistic] {
             let mut sim = Simulation::new(IpaModel::new());
             sim.model.preset = preset;
+            if preset == Preset::Custom {
+                // The play's state is part of the FMU state.
+                sim.model.effects.hysteresis = 3.0;
+            }
             sim.model.initialize().unwrap();
             for k in 0..60 {
                 sim.model.u = if k < 30 { 200.0 } else { -50.0 };

@@ -67,6 +67,21 @@ def test_realistic_preset_shows_the_table2_pattern(paths):
         assert r < f, f"alpha {a}: reduced-order Sse {r} is not below full-order {f}"
 
 
+def test_hysteresis_is_a_play_on_u(paths):
+    # Half-width 5: a command of 4 never reaches the valve; 60 acts as 55 (the valve lags the
+    # command by the half-width), exactly like the ARX model driven with 55.
+    plant = Fmu(paths[1], {"hysteresis": 5.0})
+    reference = ArxPlant()
+    for k in range(400):
+        u, effective = (4.0, 0.0) if k < 100 else (60.0, 55.0)
+        assert plant.get("position") == pytest.approx(reference.output(), abs=1e-12), f"sample {k}"
+        plant.set("u", u)
+        plant.slave.doStep(k * 0.01, 0.01)
+        reference.advance(effective)
+    assert plant.get("position") > 10.0
+    plant.close()
+
+
 def test_offset_free_controller_removes_the_realistic_offset(paths):
     for code in (1, 2):
         run = closed_loop(*paths, controller={"alpha": 0.95, "observer": code, "offset_free": True},
@@ -75,7 +90,8 @@ def test_offset_free_controller_removes_the_realistic_offset(paths):
         assert abs(100.0 - sum(tail) / len(tail)) <= 0.05
 
 
-@pytest.mark.parametrize("name,value", [("dead_band", -1.0), ("stroke", -5.0), ("quantization", -0.01)])
+@pytest.mark.parametrize("name,value", [("dead_band", -1.0), ("stroke", -5.0), ("quantization", -0.01),
+                                        ("hysteresis", -2.0)])
 def test_negative_effect_parameters_are_refused_at_initialization(paths, name, value):
     with pytest.raises(FMICallException):
         Fmu(paths[1], {name: value})
