@@ -126,15 +126,26 @@ fn offset_free_removes_the_steady_state_error_of_mismatched_plants() {
     }
 }
 
+/// The ARX model's DC gain B(1)/A(1), written out from docs/paper-errata.md §1 (0.596 mm
+/// per unit of u), independently of the crate's model code.
+const PAPER_DC_GAIN: f64 = (0.001269 + 0.0004517 - 0.0003498) / (1.0 - 1.932 + 1.092 - 0.1577);
+
 #[test]
 fn disturbance_estimate_stays_bounded_with_the_input_saturated() {
-    // The stroke ends at 200 mm and the setpoint asks for 250 mm: u sits at u_max for 10 s.
+    // The end stop at 150 mm lies below the 0.596 * 315 = 187.75 mm that u_max can reach, and
+    // the setpoint asks for 250 mm: u sits at u_max while the rod rests on the stop. Seen
+    // through the model, y = G (u + d), so the estimate must settle at
+    // d = 150 / G - u_max = -63.34 (the stop looks like a lost input), and no further: an
+    // observer fed the unclipped u (wind-up) would settle elsewhere or diverge.
+    const STOP: f64 = 150.0;
     let effects = ActuatorEffects {
-        stroke: 200.0,
+        stroke: STOP,
         ..ActuatorEffects::NONE
     };
     for observer in OBSERVERS {
         let cfg = config(0.9, observer, true);
+        let expected_d = STOP / PAPER_DC_GAIN - cfg.u_max;
+        assert!((expected_d + 63.34).abs() < 0.01, "hand value {expected_d}");
         let mut pfc = PfcController::new(&cfg).expect("valid configuration");
         let mut plant = ActuatorPlant::new(&ArxModel::PAPER_A, &ArxModel::PAPER_B, effects);
         let mut d = Vec::new();
@@ -149,9 +160,11 @@ fn disturbance_estimate_stays_bounded_with_the_input_saturated() {
             },
         )
         .expect("finite");
-        // Record the estimate during a second saturated stretch.
+        // Record the estimate during a second saturated stretch, on the stop.
         for _ in 0..1000 {
-            let u = pfc.update(250.0, plant.output()).expect("finite");
+            let y = plant.output();
+            assert_eq!(y, STOP, "{observer:?}: the rod left the end stop");
+            let u = pfc.update(250.0, y).expect("finite");
             plant.advance(u);
             d.push(pfc.disturbance_estimate());
             saturated += usize::from(u == cfg.u_max);
@@ -160,16 +173,11 @@ fn disturbance_estimate_stays_bounded_with_the_input_saturated() {
             saturated > 1900,
             "{observer:?}: the input was saturated {saturated} of 2000 samples"
         );
-        let largest = d.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let worst = d.iter().fold(0.0_f64, |m, v| m.max((v - expected_d).abs()));
         assert!(
-            largest.is_finite() && largest < cfg.u_max - cfg.u_min,
-            "{observer:?}: |d^| reached {largest}"
-        );
-        let spread = d[900..].iter().fold(f64::NEG_INFINITY, |m, &v| m.max(v))
-            - d[900..].iter().fold(f64::INFINITY, |m, &v| m.min(v));
-        assert!(
-            spread < 1e-6,
-            "{observer:?}: d^ still moving by {spread} after 20 s"
+            worst < 0.01,
+            "{observer:?}: d^ strayed {worst} from {expected_d} on the stop (last {})",
+            d[d.len() - 1]
         );
 
         // Back to a reachable setpoint: no wound-up overshoot, settles to it.
@@ -189,6 +197,12 @@ fn disturbance_estimate_stays_bounded_with_the_input_saturated() {
             sse_last_second(&y).abs() < 1e-3,
             "{observer:?}: Sse {}",
             sse_last_second(&y)
+        );
+        // Off the stop the plant is nominal again: the estimate returns to zero.
+        assert!(
+            pfc.disturbance_estimate().abs() < 1e-3,
+            "{observer:?}: d^ {} after leaving the stop",
+            pfc.disturbance_estimate()
         );
     }
 }
