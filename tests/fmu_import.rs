@@ -12,6 +12,10 @@ use pfc_core::sim::ArxPlant;
 use pfc_core::{ArxModel, StepMetrics};
 use std::path::PathBuf;
 
+#[path = "../core/tests/common/table1_reproduced.rs"]
+mod table1_reproduced;
+use table1_reproduced::{PIN_TOLERANCE, REPRODUCED};
+
 fn fmu_path() -> PathBuf {
     let path = std::env::var_os("PFC_FMU")
         .map(PathBuf::from)
@@ -71,14 +75,20 @@ fn closed_loop(import: &Fmi2Import, alpha: f64, observer: i32) -> Vec<f64> {
 fn imported_fmu_reproduces_table1_for_both_observers() {
     let import: Fmi2Import = fmi::import::from_path(fmu_path()).expect("load the FMU");
     assert_eq!(import.model_description().model_name, "PneumaticPFC");
-    for row in TABLE1 {
+    for (row, &(alpha, pin_tr, pin_ts)) in TABLE1.iter().zip(&REPRODUCED) {
+        assert_eq!(row.alpha, alpha);
         for (observer, paper) in [(2, row.reduced), (1, row.full)] {
             let y = closed_loop(&import, row.alpha, observer);
             let m = StepMetrics::from_response(&y, 0.01, 100.0);
             let dtr = (m.rise_time / paper.rise_time - 1.0).abs();
             let dts = (m.settling_time / paper.settling_time - 1.0).abs();
             assert!(
-                dtr < 0.05 && dts < 0.05,
+                (m.rise_time - pin_tr).abs() < PIN_TOLERANCE
+                    && (m.settling_time - pin_ts).abs() < PIN_TOLERANCE,
+                "alpha {alpha} observer {observer}: {m:?}, reproduced before as {pin_tr} {pin_ts}"
+            );
+            assert!(
+                dtr < 0.03 && dts < 0.03,
                 "alpha {} observer {observer}: {m:?}",
                 row.alpha
             );
