@@ -76,3 +76,80 @@ class ReferencePfc:
         self.x_hat = x
         self.u = u
         return u
+
+
+def _observer_gain(A: np.ndarray, c: np.ndarray, pole: float) -> np.ndarray:
+    """Output-injection gain g placing every eigenvalue of A - g c^T at `pole`: Ackermann's
+    formula on the dual system, g = phi(A) O^-1 e_m with phi(z) = (z - pole)^m and the
+    observability matrix O = [c^T; c^T A; ...; c^T A^(m-1)]."""
+    m = A.shape[0]
+    O = np.array([c @ np.linalg.matrix_power(A, i) for i in range(m)])
+    coeffs = _poly_of_repeated_root(pole, m)
+    phi = sum(coeffs[i] * np.linalg.matrix_power(A, m - i) for i in range(m + 1))
+    e = np.zeros(m)
+    e[-1] = 1.0
+    return phi @ np.linalg.solve(O, e)
+
+
+class ReferenceOffsetFreePfc:
+    """The offset-free PFC (docs/paper-errata.md §8, the `offset_free` parameter), written
+    from its equations: the model is augmented with a constant input disturbance,
+
+        x(k+1) = A x(k) + B (u(k) + d(k)),   d(k+1) = d(k),   y = x1,
+
+    the full- or reduced-order observer of §3 is built on the augmented system (order n + 1,
+    every pole at p, gains by Ackermann's formula, not by the companion-form shortcut of
+    ReferencePfc, since the augmented A is not a companion matrix), and the law applies
+    u = [r - (r - y) alpha^n1 - P x^] / H - d^, clipped; the observer sees the clipped u."""
+
+    def __init__(self, a, b, alpha=0.9, n1=8, observer=REDUCED_ORDER, pole=0.5,
+                 u_min=-315.0, u_max=315.0):
+        plain = ReferencePfc(a, b, alpha=alpha, n1=n1, observer=FULL_ORDER, pole=pole,
+                             u_min=u_min, u_max=u_max)
+        n = plain.n
+        self.n = n
+        self.P, self.H, self.alpha_n1 = plain.P, plain.H, plain.alpha_n1
+        self.u_min, self.u_max = u_min, u_max
+        A = np.zeros((n + 1, n + 1))
+        A[:n, :n] = plain.A
+        A[:n, n] = plain.B
+        A[n, n] = 1.0
+        B = np.concatenate((plain.B, [0.0]))
+        C = np.zeros(n + 1)
+        C[0] = 1.0
+        self.A, self.B, self.C = A, B, C
+        self.kind = observer
+        if observer == FULL_ORDER:
+            self.L = _observer_gain(A, C, pole)
+            self.z = np.zeros(n + 1)  # [x^; d^]
+        else:
+            Aaa, Aab = A[0, 0], A[0, 1:]
+            Aba, Abb = A[1:, 0], A[1:, 1:]
+            Ba, Bb = B[0], B[1:]
+            self.K = _observer_gain(Abb, Aab, pole)
+            F = Abb - np.outer(self.K, Aab)
+            self.F = F
+            self.Gy = F @ self.K + Aba - self.K * Aaa
+            self.Gu = Bb - self.K * Ba
+            self.z = np.zeros(n)  # eta for [x2 .. xn, d]
+        self.x_hat = np.zeros(n)
+        self.d_hat = 0.0
+        self.u = 0.0
+
+    def estimate(self, y: float) -> np.ndarray:
+        """[x^; d^] used at this sample."""
+        if self.kind == FULL_ORDER:
+            return self.z.copy()
+        return np.concatenate(([y], self.z + self.K * y))
+
+    def update(self, r: float, y: float) -> float:
+        xd = self.estimate(y)
+        x, d = xd[: self.n], xd[self.n]
+        u = (r - (r - y) * self.alpha_n1 - self.P @ x) / self.H - d
+        u = min(max(u, self.u_min), self.u_max)
+        if self.kind == FULL_ORDER:
+            self.z = self.A @ self.z + self.B * u + self.L * (y - self.C @ self.z)
+        else:
+            self.z = self.F @ self.z + self.Gy * y + self.Gu * u
+        self.x_hat, self.d_hat, self.u = x, d, u
+        return u
