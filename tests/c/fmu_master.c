@@ -125,7 +125,9 @@ typedef struct {
 } Loop;
 
 /* One closed-loop step k: controller, then plant; returns u (NaN on a failed call). */
-static double loop_step(const Fmu *pfc, const Fmu *ipa, const Loop *l, int k, double setpoint) {
+/* One sample of the loop; returns 1 if every call succeeded, and u in *u_out. */
+static int loop_step(const Fmu *pfc, const Fmu *ipa, const Loop *l, int k, double setpoint,
+                     double *u_out) {
     const fmi2ValueReference in[2] = {PFC_SETPOINT, PFC_POSITION};
     const fmi2ValueReference u_vr = PFC_U, ipa_u = IPA_U, ipa_y = IPA_POSITION;
     double values[2], u = 0.0, y = 0.0;
@@ -139,7 +141,8 @@ static double loop_step(const Fmu *pfc, const Fmu *ipa, const Loop *l, int k, do
     ok &= pfc->getReal(l->pfc, &u_vr, 1, &u) == fmi2OK;
     ok &= ipa->setReal(l->ipa, &ipa_u, 1, &u) == fmi2OK;
     ok &= ipa->doStep(l->ipa, t, TS, fmi2True) == fmi2OK;
-    return ok ? u : -1e300;
+    *u_out = u;
+    return ok;
 }
 
 /* Serializes `state` of `c` into a new malloc'd buffer; its size in *size. */
@@ -177,7 +180,7 @@ static void cycle(const Fmu *pfc, const Fmu *ipa, int n) {
     const fmi2ValueReference alpha_vr = PFC_ALPHA, n1_vr = PFC_N1, preset_vr = IPA_PRESET;
     const double alpha = 0.85 + 0.01 * (n % 10);
     const fmi2Integer n1 = n % 3 == 0 ? 0 : 8, preset = 1 + n % 2;
-    int k;
+    int k, steps_ok = 0, replay_ok = 0, moved = 0;
 
     /* Refused instantiations: wrong GUID, other FMU's GUID, model exchange, no callbacks. */
     CHECK(pfc->instantiate("x", fmi2CoSimulation, "{wrong}", NULL, &callbacks, 0, 0) == NULL);
@@ -206,8 +209,12 @@ static void cycle(const Fmu *pfc, const Fmu *ipa, int n) {
             CHECK(pfc->getFMUstate(l.pfc, &pfc_state) == fmi2OK);
             CHECK(ipa->getFMUstate(l.ipa, &ipa_state) == fmi2OK);
         }
-        trace[k] = loop_step(pfc, ipa, &l, k, k < 250 ? 100.0 : 40.0);
+        steps_ok += loop_step(pfc, ipa, &l, k, k < 250 ? 100.0 : 40.0, &trace[k]);
+        moved |= trace[k] != 0.0;
     }
+    /* The replay comparison below means something only if the steps ran. */
+    CHECK(steps_ok == STEPS);
+    CHECK(moved);
     CHECK(pfc->getRealStatus(l.pfc, fmi2LastSuccessfulTime, &t) == fmi2OK);
     CHECK(t > l.t0 + (STEPS - 1) * TS && t < l.t0 + (STEPS + 1) * TS);
 
@@ -224,8 +231,9 @@ static void cycle(const Fmu *pfc, const Fmu *ipa, int n) {
               fmi2OK);
         CHECK(ipa->setFMUstate(l.ipa, ipa_state) == fmi2OK);
         for (k = SAVE_AT; k < STEPS; k++) {
-            replay[k] = loop_step(pfc, ipa, &l, k, k < 250 ? 100.0 : 40.0);
+            replay_ok += loop_step(pfc, ipa, &l, k, k < 250 ? 100.0 : 40.0, &replay[k]);
         }
+        CHECK(replay_ok == STEPS - SAVE_AT);
         CHECK(memcmp(trace + SAVE_AT, replay + SAVE_AT, sizeof(double) * (STEPS - SAVE_AT)) == 0);
 
         /* Each FMU refuses the other's bytes, and truncated or flipped ones. */
@@ -271,7 +279,8 @@ static void cycle(const Fmu *pfc, const Fmu *ipa, int n) {
     CHECK(initialise(pfc, l.pfc, l.t0));
     CHECK(initialise(ipa, l.ipa, l.t0));
     for (k = 0; k < 50; k++) {
-        double u = loop_step(pfc, ipa, &l, k, 100.0);
+        double u = 0.0;
+        CHECK(loop_step(pfc, ipa, &l, k, 100.0, &u));
         CHECK(u > -1e299 && u < 1e299);
     }
     CHECK(pfc->terminate(l.pfc) == fmi2OK && ipa->terminate(l.ipa) == fmi2OK);
