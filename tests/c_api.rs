@@ -120,6 +120,15 @@ fn closed_loop_through_the_c_api_equals_the_core_bit_for_bit() {
             assert_eq!(y_hat, core.position_estimate());
             plant_c.advance(u_c);
             plant_core.advance(u_core);
+            // Independently of the core: at rest at r the model holds u = r / G.
+            if k == 1499 || k == 2000 {
+                assert!(
+                    (y_c - setpoint).abs() < 1e-6,
+                    "{observer:?} k = {k}: y = {y_c}"
+                );
+                let hold = setpoint / PAPER_DC_GAIN;
+                assert!((u_c - hold).abs() < 1e-6, "{observer:?} k = {k}: u = {u_c}");
+            }
         }
     }
 }
@@ -396,22 +405,62 @@ fn automatic_horizon_is_reported() {
     assert!(n1 >= 1);
 }
 
+/// The paper model's DC gain B(1)/A(1) written out from docs/paper-errata.md §1
+/// (0.596 mm per unit of u), independently of the code under test.
+const PAPER_DC_GAIN: f64 = (0.001269 + 0.0004517 - 0.0003498) / (1.0 - 1.932 + 1.092 - 0.1577);
+
+/// Runs `c` for `samples` samples on the paper's plant with its gain scaled by `factor`,
+/// setpoint 100 mm; returns the last position, u and disturbance estimate.
+fn run_on_scaled_plant(c: &Owned, factor: f64, samples: usize) -> (f64, f64, f64) {
+    let b: Vec<f64> = [0.001269, 0.0004517, -0.0003498]
+        .iter()
+        .map(|b| b * factor)
+        .collect();
+    let mut plant = ArxPlant::new(&[-1.932, 1.092, -0.1577], &b);
+    let (mut y, mut u, mut d) = (0.0, 0.0, f64::NAN);
+    for _ in 0..samples {
+        y = plant.output();
+        u = c.step(100.0, y).unwrap();
+        assert_eq!(
+            pfc_controller_disturbance_estimate(c.0, &mut d),
+            PfcStatus::PfcOk
+        );
+        plant.advance(u);
+    }
+    (y, u, d)
+}
+
 #[test]
 fn disturbance_estimate_is_zero_unless_offset_free() {
-    let c = Owned::new(&default_config()).unwrap();
-    c.step(100.0, 0.0).unwrap();
-    let mut d = f64::NAN;
-    assert_eq!(
-        pfc_controller_disturbance_estimate(c.0, &mut d),
-        PfcStatus::PfcOk
+    // The plant's gain is 30 % low. The plain law stops short of 100 mm (a steady-state
+    // error, docs/paper-errata.md §8) and reports d^ = 0. The offset-free law must
+    // reach 100 mm with u = r / (0.7 G) and estimate the input disturbance that makes the
+    // model's y = G (u + d) equal 100 mm: d = r / G - u = (r / G) (1 - 1 / 0.7) = -71.90.
+    let plain = Owned::new(&default_config()).unwrap();
+    let (y, u, d) = run_on_scaled_plant(&plain, 0.7, 3000);
+    assert_eq!(d, 0.0, "plain law reports d^ = {d}");
+    assert!(
+        y < 99.0 && u.is_finite(),
+        "plain law: y = {y}, no offset to remove?"
     );
-    assert_eq!(d, 0.0);
+
     let offset_free = Owned::new(&PfcConfig {
         offset_free: true,
         ..default_config()
     })
     .unwrap();
-    assert!(offset_free.step(100.0, 0.0).is_ok());
+    let (y, u, d) = run_on_scaled_plant(&offset_free, 0.7, 3000);
+    let want_d = 100.0 / PAPER_DC_GAIN * (1.0 - 1.0 / 0.7);
+    assert!((want_d + 71.90).abs() < 0.01, "hand value {want_d}");
+    assert!(
+        (d - want_d).abs() < 1e-6,
+        "offset-free: d^ = {d}, want {want_d}"
+    );
+    assert!((y - 100.0).abs() < 1e-6, "offset-free: y = {y}");
+    assert!(
+        (u - 100.0 / (0.7 * PAPER_DC_GAIN)).abs() < 1e-6,
+        "offset-free: u = {u}"
+    );
 }
 
 #[test]
