@@ -16,7 +16,6 @@ mod support;
 use fmi::fmi2::binding::{self as fmi2, fmi2Component, fmi2FMUstate};
 use pfc_core::{InputError, PfcConfig, PfcController};
 use pneumatic_pfc::fmi2::exports::*;
-use std::time::{Duration, Instant};
 
 type Status = fmi2::fmi2Status;
 const OK: Status = fmi2::fmi2Status_fmi2OK;
@@ -107,6 +106,12 @@ impl Fmu {
         out
     }
 
+    fn real(&self, vr: u32) -> f64 {
+        let mut v = f64::NAN;
+        assert_eq!(fmi2GetReal(self.c, &vr, 1, &mut v), OK);
+        v
+    }
+
     fn integer(&self, vr: u32) -> i32 {
         let mut v = -1;
         assert_eq!(fmi2GetInteger(self.c, &vr, 1, &mut v), OK);
@@ -122,16 +127,31 @@ impl Fmu {
         t
     }
 
-    /// One step of `h` from the current time (which must not take long).
+    /// The index of the next controller update, from the serialized state: the number of
+    /// updates performed since initialisation.
+    fn next_sample(&self) -> u64 {
+        let p = payload(&self.blob());
+        u64::from_le_bytes(p[NEXT_SAMPLE..NEXT_SAMPLE + 8].try_into().unwrap())
+    }
+
+    /// One step of `h` from the current time. It must perform no more controller updates
+    /// than `h` holds sample periods (plus one for rounding), and none when refused: a step
+    /// that loops over far more samples than asked (the regressions below) fails here.
     fn step(&self, h: f64) -> Status {
         let t = self.time();
-        let started = Instant::now();
+        let ts = self.real(20);
+        let before = self.next_sample();
         let s = fmi2DoStep(self.c, t, h, 1);
-        assert!(
-            started.elapsed() < Duration::from_secs(2),
-            "fmi2DoStep({t}, {h}) took {:?}",
-            started.elapsed()
-        );
+        let updates = self.next_sample().wrapping_sub(before);
+        if s == OK {
+            let allowed = (h / ts).ceil() + 1.0;
+            assert!(
+                (updates as f64) <= allowed,
+                "fmi2DoStep({t}, {h}) performed {updates} updates, Ts = {ts}"
+            );
+        } else {
+            assert_eq!(updates, 0, "refused fmi2DoStep({t}, {h}) performed updates");
+        }
         s
     }
 
