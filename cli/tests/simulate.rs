@@ -1,11 +1,17 @@
-//! `pfc simulate`, `pfc prbs` and `pfc bench-tune`: figures agree with the core's own
-//! closed loop, the CSV and the PNG are what they claim, bad inputs are refused.
+//! `pfc simulate`, `pfc prbs` and `pfc bench-tune`: figures agree with Table 1 and the
+//! core's own closed loop, the CSV obeys the plant's difference equation, the PRBS is the
+//! documented shift register, the PNG is what it claims, bad inputs are refused.
 
 mod common;
 
+#[path = "../../core/tests/common/table1_reproduced.rs"]
+mod table1_reproduced;
+
 use common::*;
+use pfc_core::paper::TABLE1;
 use pfc_core::sim::{run_closed_loop, ArxPlant};
 use pfc_core::{PfcConfig, PfcController, StepMetrics};
+use table1_reproduced::REPRODUCED;
 
 fn figure(stdout: &str, name: &str) -> f64 {
     let line = stdout
@@ -59,11 +65,23 @@ fn simulate_prints_the_papers_figures_and_writes_csv_and_png() {
     )
     .unwrap();
     let m = StepMetrics::from_response(&y, 0.01, 100.0);
-    assert!((figure(&stdout, "Tr ") - m.rise_time).abs() < 1e-4, "{m:?}");
+    let (tr, ts) = (figure(&stdout, "Tr "), figure(&stdout, "Ts "));
+    assert!((tr - m.rise_time).abs() < 1e-4, "{m:?}");
+    assert!((ts - m.settling_time).abs() < 1e-4, "{m:?}");
+    // Table 1's alpha = 0.95 row: the paper within 3 %, and this project's pinned
+    // reproduction to the 4 decimals printed.
+    let (row, &(alpha, pin_tr, pin_ts)) = TABLE1.iter().zip(&REPRODUCED).nth(1).unwrap();
+    assert_eq!((row.alpha, alpha), (0.95, 0.95));
+    assert!((tr / row.reduced.rise_time - 1.0).abs() < 0.03, "Tr {tr}");
     assert!(
-        (figure(&stdout, "Ts ") - m.settling_time).abs() < 1e-4,
-        "{m:?}"
+        (ts / row.reduced.settling_time - 1.0).abs() < 0.03,
+        "Ts {ts}"
     );
+    assert!(
+        (tr - pin_tr).abs() < 6e-5 && (ts - pin_ts).abs() < 6e-5,
+        "Tr {tr} Ts {ts}"
+    );
+    assert!(figure(&stdout, "%OS").abs() < 0.5);
 
     let csv = std::fs::read_to_string(dir.path().join("out.csv")).unwrap();
     let mut lines = csv.lines();
@@ -77,7 +95,21 @@ fn simulate_prints_the_papers_figures_and_writes_csv_and_png() {
         assert_eq!(r[1], 100.0);
         assert_eq!(r[2], y[k]);
         assert_eq!(r[3], u[k]);
+        assert!(r[3].abs() <= 315.0, "k = {k}: u = {}", r[3]);
+        // The position column obeys the paper's difference equation (docs/paper-errata.md
+        // §1) driven by the u column, written out here.
+        let past = |i: usize, c: usize| if k >= i { rows[k - i][c] } else { 0.0 };
+        let want = 1.932 * past(1, 2) - 1.092 * past(2, 2)
+            + 0.1577 * past(3, 2)
+            + 0.001269 * past(1, 3)
+            + 0.0004517 * past(2, 3)
+            - 0.0003498 * past(3, 3);
+        assert!((r[2] - want).abs() < 1e-9, "k = {k}: y {} vs {want}", r[2]);
     }
+    // At rest at 100 mm: u = r / G with G = B(1)/A(1) = 0.596.
+    let g = (0.001269 + 0.0004517 - 0.0003498) / (1.0 - 1.932 + 1.092 - 0.1577);
+    let last = &rows[2000];
+    assert!((last[2] - 100.0).abs() < 1e-6 && (last[3] - 100.0 / g).abs() < 1e-6);
 
     let png = std::fs::read(dir.path().join("out.png")).unwrap();
     assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
@@ -148,10 +180,27 @@ fn prbs_writes_an_excitation_and_refuses_bad_options() {
     let csv = std::fs::read_to_string(d.join("u.csv")).unwrap();
     assert!(csv.starts_with("time,u\n"));
     assert_eq!(csv.lines().count(), 101);
-    assert!(csv
+    let u: Vec<f64> = csv
         .lines()
         .skip(1)
-        .all(|l| l.ends_with(",60.0") || l.ends_with(",-40.0")));
+        .map(|l| l.split(',').nth(1).unwrap().parse().unwrap())
+        .collect();
+    // The documented register (`pfc prbs --help`): a 16-bit Galois LFSR with taps 16, 14,
+    // 13, 11 (mask 0xB400), seeded with seed + 1 = 2, bit 1 -> offset + amplitude, each bit
+    // held 5 samples (the default), written out here.
+    let mut state: u16 = 2;
+    let mut want = Vec::new();
+    for _ in 0..20 {
+        let bit = state & 1 == 1;
+        state >>= 1;
+        if bit {
+            state ^= 0xB400;
+        }
+        want.extend([if bit { 60.0 } else { -40.0 }; 5]);
+    }
+    assert_eq!(u, want);
+    let switches = u.windows(2).filter(|w| w[0] != w[1]).count();
+    assert!(switches >= 5, "{switches} switches in 100 samples");
     assert_input_error(d, &["prbs", "-o", "x.csv", "--hold", "0"], &["--hold 0"]);
     assert_input_error(
         d,
