@@ -77,15 +77,34 @@ fn tuned_linear_plant_settles_no_slower_than_the_papers_best_hand_tuning() {
     let y = step(&config, &mut ArxPlant::new(&PAPER_A, &PAPER_B));
     let m = StepMetrics::from_response(&y, 0.01, 100.0);
     println!("independent check: {m:?} (Table 1 best Ts {best_hand} s)");
-    let controller = pfc_core::PfcController::new(&config).expect("tuned configuration");
+    // The figures from their definitions (docs/paper-errata.md §7), not from the metrics
+    // code: overshoot is the largest excess over 100 mm; the 2 % settling time is at or
+    // before the first sample after which |y - 100| stays within 2 mm.
+    let peak = y.iter().fold(f64::NEG_INFINITY, |m, &v| m.max(v));
+    assert!(peak - 100.0 <= 1.0, "overshoot {} %", peak - 100.0);
+    let last_out = y.iter().rposition(|v| (v - 100.0).abs() > 2.0).unwrap();
+    let settled_by = (last_out + 1) as f64 * 0.01;
     assert!(
-        pfc_core::horizon::admissible_dominant_pole(
-            &controller.model().state_space(),
-            controller.law()
-        )
-        .is_some(),
-        "the tuned law must not ring (n1 = {})",
-        config.coincidence_horizon
+        settled_by <= best_hand + 0.01,
+        "settled by {settled_by} s only"
+    );
+    assert!((y[2000] - 100.0).abs() < 1e-6, "y(20 s) = {}", y[2000]);
+    // "Must not ring" (docs/paper-errata.md §4): without input limits, the step input of
+    // the tuned law keeps one sign for 300 samples.
+    let unconstrained = PfcConfig {
+        u_min: -1e12,
+        u_max: 1e12,
+        ..config
+    };
+    let mut pfc = PfcController::new(&unconstrained).expect("tuned configuration");
+    let mut plant = ArxPlant::new(&PAPER_A, &PAPER_B);
+    let mut u = Vec::new();
+    run_closed_loop(&mut pfc, &mut plant, 300, |_| 100.0, |_, _, uk| u.push(uk)).unwrap();
+    assert!(
+        u.iter().all(|&v| v >= 0.0),
+        "the tuned law rings (n1 = {}): unconstrained u changes sign, min {}",
+        config.coincidence_horizon,
+        u.iter().fold(f64::INFINITY, |m, &v| m.min(v))
     );
     assert!(m.overshoot_percent <= 1.0, "{m:?}");
     assert!(m.settling_time <= best_hand, "{m:?}");
