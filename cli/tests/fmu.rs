@@ -1,8 +1,8 @@
 //! `pfc fmu`: the re-packaged FMU has the parameters as start values (in modelDescription.xml
 //! and resources/start_values.txt), the base's binary and GUID, and nothing else changed in the
 //! XML. The base is a stand-in built here from the repository's modelDescription.xml (so the
-//! test does not need the release build); with `PFC_FMU` set to a built FMU (as `make
-//! rust-test` does) the same checks run on it too.
+//! test does not need the release build); the same checks run on the built FMU, `$PFC_FMU`
+//! (set by `make rust-test`) or `target/fmu/PneumaticPFC.fmu`, and fail when it is missing.
 
 mod common;
 
@@ -151,6 +151,14 @@ fn check_repackaged(dir: &Path, base: &Path) {
             assert_eq!(&new[name], bytes, "{name} changed");
         }
     }
+    assert_eq!(
+        new.len(),
+        old.len() + usize::from(!old.contains_key("resources/start_values.txt")),
+        "files added: {:?}",
+        new.keys()
+            .filter(|k| !old.contains_key(*k))
+            .collect::<Vec<_>>()
+    );
     let old_xml = String::from_utf8(old["modelDescription.xml"].clone()).unwrap();
     let xml = String::from_utf8(new["modelDescription.xml"].clone()).unwrap();
     assert_eq!(
@@ -196,9 +204,56 @@ fn check_repackaged(dir: &Path, base: &Path) {
             in_txt[0]
         );
     }
-    if let Some(doc) = new.get("documentation/index.html") {
-        let html = String::from_utf8_lossy(doc);
-        assert!(html.contains("<tr><td>alpha</td><td>parameter</td><td>tunable</td><td>Real</td><td>0.30000000000000004</td>"), "{html}");
+    check_documentation(&old, &new, &expected);
+}
+
+/// The cells of an HTML table row `<tr><td>..</td>..</tr>` (empty for any other line).
+fn cells(line: &str) -> Vec<&str> {
+    line.split("<td>")
+        .skip(1)
+        .map(|c| c.split("</td>").next().unwrap_or(""))
+        .collect()
+}
+
+/// documentation/index.html: present in both, and changed only in the start column of
+/// the rows of the parameters that were set, which show the new values.
+fn check_documentation(
+    old: &HashMap<String, Vec<u8>>,
+    new: &HashMap<String, Vec<u8>>,
+    expected: &[(String, &'static str, String)],
+) {
+    const DOC: &str = "documentation/index.html";
+    assert!(old.contains_key(DOC), "the base has no {DOC}");
+    let new_html = String::from_utf8(new.get(DOC).expect("documentation dropped").clone())
+        .expect("UTF-8 documentation");
+    let old_html = String::from_utf8(old[DOC].clone()).unwrap();
+    assert!(new_html.contains("<tr><td>alpha</td><td>parameter</td><td>tunable</td><td>Real</td><td>0.30000000000000004</td>"), "{new_html}");
+    let (old_lines, new_lines): (Vec<&str>, Vec<&str>) =
+        (old_html.lines().collect(), new_html.lines().collect());
+    assert_eq!(old_lines.len(), new_lines.len(), "lines added or removed");
+    for (was, now) in old_lines.iter().zip(&new_lines) {
+        if was == now {
+            continue;
+        }
+        let (a, b) = (cells(was), cells(now));
+        assert!(
+            a.len() >= 5 && a.len() == b.len(),
+            "changed: {was:?} -> {now:?}"
+        );
+        let (name, ty, want) = expected
+            .iter()
+            .find(|(n, _, _)| n == a[0])
+            .unwrap_or_else(|| panic!("row of {} changed: {now:?}", a[0]));
+        for i in (0..a.len()).filter(|&i| i != 4) {
+            assert_eq!(a[i], b[i], "{name}: column {i} changed");
+        }
+        if *ty == "Real" {
+            assert!(
+                same_value(ty, b[4], want),
+                "{name}: documented start {}",
+                b[4]
+            );
+        }
     }
 }
 
@@ -210,12 +265,17 @@ fn repackaged_fmu_carries_the_parameters_and_the_base_binary() {
 }
 
 #[test]
-fn repackaged_built_fmu_when_available() {
-    let Some(path) = std::env::var_os("PFC_FMU").map(PathBuf::from) else {
-        println!("PFC_FMU not set: skipped (the stand-in test covers the archive logic)");
-        return;
-    };
-    assert!(path.exists(), "PFC_FMU={} does not exist", path.display());
+fn repackaged_built_fmu_carries_the_parameters_and_its_binary() {
+    let path = std::env::var_os("PFC_FMU")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| {
+            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu/PneumaticPFC.fmu")
+        });
+    assert!(
+        path.exists(),
+        "{} is missing: build it with `make fmu` (or set PFC_FMU)",
+        path.display()
+    );
     let dir = tempfile::tempdir().unwrap();
     check_repackaged(dir.path(), &path);
 }
