@@ -216,10 +216,105 @@ mod tests {
         ]
     }
 
+    /// Every [`Call`] variant, at the index [`index`] gives it.
+    const EVERY_CALL: [Call; 30] = [
+        Call::SetDebugLogging,
+        Call::SetupExperiment,
+        Call::EnterInitializationMode,
+        Call::ExitInitializationMode,
+        Call::Terminate,
+        Call::Reset,
+        Call::GetReal,
+        Call::GetInteger,
+        Call::GetBoolean,
+        Call::GetString,
+        Call::SetReal,
+        Call::SetInteger,
+        Call::SetBoolean,
+        Call::SetString,
+        Call::GetFmuState,
+        Call::SetFmuState,
+        Call::FreeFmuState,
+        Call::SerializedFmuStateSize,
+        Call::SerializeFmuState,
+        Call::DeSerializeFmuState,
+        Call::GetDirectionalDerivative,
+        Call::SetRealInputDerivatives,
+        Call::GetRealOutputDerivatives,
+        Call::DoStep,
+        Call::CancelStep,
+        Call::GetStatus,
+        Call::GetRealStatus,
+        Call::GetIntegerStatus,
+        Call::GetBooleanStatus,
+        Call::GetStringStatus,
+    ];
+
+    /// The position of `call` in [`EVERY_CALL`]. The match has no wildcard arm, so a new
+    /// variant does not compile until it is listed here (and then in the table).
+    fn index(call: Call) -> usize {
+        match call {
+            Call::SetDebugLogging => 0,
+            Call::SetupExperiment => 1,
+            Call::EnterInitializationMode => 2,
+            Call::ExitInitializationMode => 3,
+            Call::Terminate => 4,
+            Call::Reset => 5,
+            Call::GetReal => 6,
+            Call::GetInteger => 7,
+            Call::GetBoolean => 8,
+            Call::GetString => 9,
+            Call::SetReal => 10,
+            Call::SetInteger => 11,
+            Call::SetBoolean => 12,
+            Call::SetString => 13,
+            Call::GetFmuState => 14,
+            Call::SetFmuState => 15,
+            Call::FreeFmuState => 16,
+            Call::SerializedFmuStateSize => 17,
+            Call::SerializeFmuState => 18,
+            Call::DeSerializeFmuState => 19,
+            Call::GetDirectionalDerivative => 20,
+            Call::SetRealInputDerivatives => 21,
+            Call::GetRealOutputDerivatives => 22,
+            Call::DoStep => 23,
+            Call::CancelStep => 24,
+            Call::GetStatus => 25,
+            Call::GetRealStatus => 26,
+            Call::GetIntegerStatus => 27,
+            Call::GetBooleanStatus => 28,
+            Call::GetStringStatus => 29,
+        }
+    }
+
+    #[test]
+    fn every_call_is_in_the_table_exactly_once_with_its_own_fmi_name() {
+        for (i, call) in EVERY_CALL.iter().enumerate() {
+            assert_eq!(index(*call), i, "{call:?} listed out of place or twice");
+        }
+        let mut seen = [0usize; 30];
+        for (call, _) in table() {
+            seen[index(call)] += 1;
+        }
+        for (call, n) in EVERY_CALL.iter().zip(seen) {
+            assert_eq!(n, 1, "{call:?} is in the table {n} times");
+        }
+        let mut names: Vec<&str> = EVERY_CALL.iter().map(|c| c.name()).collect();
+        for (call, name) in EVERY_CALL.iter().zip(&names) {
+            let variant = format!("{call:?}").to_lowercase();
+            assert_eq!(
+                name.strip_prefix("fmi2").map(str::to_lowercase),
+                Some(variant)
+            );
+        }
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), 30, "two calls share an FMI name");
+    }
+
     #[test]
     fn allowed_matches_the_state_table_for_every_call_and_state() {
         let table = table();
-        assert_eq!(table.len(), 30, "every Call variant is in the table once");
         for (call, legal) in &table {
             for state in STATES {
                 assert_eq!(
