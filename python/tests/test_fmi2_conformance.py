@@ -300,12 +300,22 @@ def test_tunable_parameters_can_be_set_after_initialization(fmu):
     tunable = [v for v in fmu.variables if v.causality == "parameter" and v.variability == "tunable"]
     if not tunable:
         pytest.skip("the FMU has no tunable parameters")
-    with initialized(fmu) as s:
-        run(s, 0, 3)
-        for v in tunable:
+    for v in tunable:
+        with initialized(fmu, name="tuned") as s, initialized(fmu, name="twin") as twin:
+            assert_same_run(run(s, 0, 3), run(twin, 0, 3), "before tuning")
             value = s.get(v)
-            s.put(v, value)  # its own value is always valid
-            assert s.get(v) == value
+            assert v.type == "Real" and value != 0, v.name
+            # A different valid value: 1 % of the current one (alpha 0.009 lies in (0, 1],
+            # u_min = -3.15 and u_max = 3.15 keep u_min < u_max and make the limit bite).
+            new = value * 0.01
+            s.put(v, new)
+            assert s.errors() == [], s.log_text()
+            assert s.get(v) == new, v.name
+            assert twin.get(v) == value, v.name
+            tuned, untouched = run(s, 3, 20), run(twin, 3, 20)
+            assert_varies(untouched, v.name)
+            assert first_difference(flat(tuned), flat(untouched)) is not None, \
+                f"{v.name} = {new} read back but changed nothing"
 
 
 def test_terminate_then_do_step_is_refused(fmu):

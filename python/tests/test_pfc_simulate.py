@@ -5,6 +5,8 @@ import numpy as np
 import pytest
 
 from pfc_testing.fmus import pfc_fmu_path
+from pfc_testing.plant import PAPER_A, PAPER_B
+from pfc_testing.reference import ReferencePfc
 
 NAMES = ["u", "position_estimate"] + [f"x_hat[{i}]" for i in range(1, 9)]
 
@@ -44,11 +46,20 @@ def test_simulate_with_alpha_one_holds_the_actuator_at_rest(pfc):
 
 def test_simulate_with_fmpys_default_interval_of_two_samples(pfc):
     """Over the default 20 s, fmpy's default output interval is 0.02 s = 2 Ts: two updates
-    per step, so the step at t = 0 already uses the held inputs twice."""
-    result = fmpy.simulate_fmu(str(pfc.path), input=_step_input())
+    per step, so the step at t = 0 already uses the held inputs twice. Without input limits
+    (so that u is not stuck at u_max) each update changes u; output row k must then equal
+    the NumPy reference's u after exactly 2k updates with the same held inputs, not after
+    k or 3k."""
+    limits = {"u_min": -1e9, "u_max": 1e9}
+    result = fmpy.simulate_fmu(str(pfc.path), input=_step_input(), start_values=limits)
     t = result["time"]
     assert np.allclose(np.diff(t), 0.02)
-    assert result["u"][1] == 315.0
+    ref = ReferencePfc(PAPER_A, PAPER_B, u_min=-1e9, u_max=1e9)
+    after = [0.0] + [ref.update(100.0, 0.0) for _ in range(120)]  # u after j updates
+    assert after[1] != after[2] != after[3], after[:4]
+    got = result["u"][:60]
+    want = np.array([after[2 * k] for k in range(60)])
+    assert np.allclose(got, want, rtol=1e-9, atol=1e-9), (got[:4], want[:4], after[:6])
 
 
 def test_default_path_is_in_the_repository(monkeypatch):

@@ -49,9 +49,11 @@ echo "ok"
 step "the header compiles alone as C99 and as C++11"
 printf '#include "pneumatic_pfc.h"\nint main(void) { return PFC_OK; }\n' > "$out/header_only.c"
 "$CC" "${CFLAGS[@]}" -Iinclude -c "$out/header_only.c" -o "$out/header_only.o"
-if command -v g++ >/dev/null; then
-    g++ -std=c++11 -Wall -Wextra -Wpedantic -Werror -Iinclude -x c++ -fsyntax-only "$out/header_only.c"
-fi
+command -v g++ >/dev/null || {
+    echo "g++ is missing: run tools/ensure-system-packages.sh (make setup)" >&2
+    exit 1
+}
+g++ -std=c++11 -Wall -Wextra -Wpedantic -Werror -Iinclude -x c++ -fsyntax-only "$out/header_only.c"
 echo "ok"
 
 step "fmi2* exports vs the official fmi2Functions.h ($fmi_headers)"
