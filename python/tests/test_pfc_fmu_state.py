@@ -2,6 +2,7 @@
 FMU's defences against states that are not its own."""
 
 import copy
+import ctypes
 
 import fmpy.fmi2 as fmi2
 
@@ -124,13 +125,54 @@ def test_freed_state_and_foreign_state_are_refused(pfc):
         closed_loop(a, 5)
 
 
+class _MallInfo2(ctypes.Structure):
+    _fields_ = [(n, ctypes.c_size_t) for n in
+                "arena ordblks smblks hblks hblkhd usmblks fsmblks uordblks fordblks keepcost".split()]
+
+
+def _heap_in_use() -> int:
+    """Bytes in use in the C heap of this process (glibc's mallinfo2), where the FMU's
+    Rust code allocates its instances and FMU states."""
+    libc = ctypes.CDLL(None)
+    libc.mallinfo2.restype = _MallInfo2
+    return libc.mallinfo2().uordblks
+
+
 def test_states_still_held_are_freed_with_the_instance(pfc):
-    """No crash, no error: fmi2FreeInstance frees the states the master did not free."""
-    for _ in range(3):
-        with Slave(pfc) as s:
-            s.init()
-            states = [s.s.getFMUstate() for _ in range(5)]
-            assert len({st.value for st in states}) == 5
+    """fmi2FreeInstance frees the states the master did not free: instantiating, taking 50
+    states and freeing only the instance, 20 times over, leaves the C heap where it was,
+    while the same states held with their instances (the positive control) take
+    measurable memory. A leak of the states would show as the control's growth."""
+    cycles, per_cycle = 20, 50
+
+    def cycle(free):
+        s = Slave(pfc, name="held_states")
+        s.init()
+        states = [s.s.getFMUstate() for _ in range(per_cycle)]
+        assert len({st.value for st in states}) == per_cycle
+        assert s.errors() == []
+        if free:
+            s.free()
+            return None
+        return s
+
+    for _ in range(3):  # warm up the allocator and fmpy's caches
+        cycle(free=True)
+    before = _heap_in_use()
+    for _ in range(cycles):
+        cycle(free=True)
+    freed_growth = _heap_in_use() - before
+
+    before = _heap_in_use()
+    held = [cycle(free=False) for _ in range(cycles)]
+    held_growth = _heap_in_use() - before
+    for s in held:
+        s.free()
+    state_bytes = held_growth / (cycles * per_cycle)
+    assert state_bytes > 100, f"control: {held_growth} bytes for {cycles * per_cycle} states"
+    assert freed_growth < 0.1 * held_growth, (
+        f"the heap grew by {freed_growth} bytes over {cycles} freed instances "
+        f"(a held state takes about {state_bytes:.0f} bytes)")
 
 
 def test_every_single_byte_change_is_refused(pfc):
