@@ -75,20 +75,33 @@ def test_offset_free_controller_removes_the_realistic_offset(paths):
         assert abs(100.0 - sum(tail) / len(tail)) <= 0.05
 
 
-@pytest.mark.parametrize("name,value", [("dead_band", -1.0), ("stroke", -5.0), ("quantization", -0.01)])
-def test_negative_effect_parameters_are_refused_at_initialization(paths, name, value):
-    with pytest.raises(FMICallException):
-        Fmu(paths[1], {name: value})
+def refusing_function(path, parameters):
+    """Instantiates the plant with `parameters` (as examples/cosim.Fmu does); returns the
+    name of the FMI function that refused, or None when every call succeeded."""
+    try:
+        Fmu(path, parameters).close()
+    except FMICallException as e:
+        return e.function
+    return None
+
+
+@pytest.mark.parametrize("name,value,accepted", [("dead_band", -1.0, 0.0), ("stroke", -5.0, 150.0),
+                                                 ("quantization", -0.01, 0.01)])
+def test_negative_effect_parameters_are_refused_at_initialization(paths, name, value, accepted):
+    """The setter takes the value (it is checked with the others when initialisation
+    ends); fmi2ExitInitializationMode refuses it, and accepts a valid value."""
+    assert refusing_function(paths[1], {name: value}) == "fmi2ExitInitializationMode"
+    assert refusing_function(paths[1], {name: accepted}) is None
 
 
 def test_realistic_preset_refuses_effect_parameters_set_beside_it(paths):
-    with pytest.raises(FMICallException):
-        Fmu(paths[1], {"preset": 2, "dead_band": 5.0})
-    plant = Fmu(paths[1], {"preset": 1, "dead_band": 5.0})  # custom takes them
-    plant.close()
+    assert refusing_function(paths[1], {"preset": 2, "dead_band": 5.0}) == "fmi2ExitInitializationMode"
+    assert refusing_function(paths[1], {"preset": 2}) is None
+    assert refusing_function(paths[1], {"preset": 1, "dead_band": 5.0}) is None  # custom takes them
 
 
-def test_out_of_range_integer_parameters_are_refused_when_set(paths):
-    for name, value in (("delay_samples", 65), ("delay_samples", -1), ("preset", 3)):
-        with pytest.raises(FMICallException):
-            Fmu(paths[1], {name: value})
+@pytest.mark.parametrize("name,value,accepted", [("delay_samples", 65, 64), ("delay_samples", -1, 0),
+                                                 ("preset", 3, 2)])
+def test_out_of_range_integer_parameters_are_refused_when_set(paths, name, value, accepted):
+    assert refusing_function(paths[1], {name: value}) == "fmi2SetInteger"
+    assert refusing_function(paths[1], {name: accepted}) is None
