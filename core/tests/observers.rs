@@ -9,8 +9,8 @@
 mod common;
 
 use common::step_response;
-use pfc_core::model::{StateSpace, Vector};
-use pfc_core::{ArxModel, DynamicState, ObserverKind, PfcConfig, PfcController};
+use pfc_core::model::Vector;
+use pfc_core::{DynamicState, ObserverKind, PfcConfig, PfcController};
 
 const KINDS: [ObserverKind; 2] = [ObserverKind::ReducedOrder, ObserverKind::FullOrder];
 
@@ -20,28 +20,35 @@ const PLANT_START: [f64; 3] = [20.0, -15.0, 4.0];
 /// A wrong initial observer state (`x^` or `eta`), different from the plant's.
 const OBSERVER_START: [f64; 3] = [31.0, 9.0, -6.0];
 
-/// The paper's plant in its canonical state space, with the true state.
+/// The paper's plant in its observable canonical state space (docs/paper-errata.md §1),
+/// with the true state. The matrices are written out here from the transfer function, not
+/// taken from the controller's own model, so a wrong realisation in the crate (the paper's
+/// misprinted signs, say) cannot agree with itself:
+/// `A = [1.932 1 0; -1.092 0 1; 0.1577 0 0]`, `B = [0.001269; 0.0004517; -0.0003498]`.
 struct Plant {
-    ss: StateSpace,
     x: Vector,
 }
+
+const PLANT_A: [[f64; 3]; 3] = [[1.932, 1.0, 0.0], [-1.092, 0.0, 1.0], [0.1577, 0.0, 0.0]];
+const PLANT_B: [f64; 3] = [0.001269, 0.0004517, -0.0003498];
 
 impl Plant {
     fn paper(x0: &[f64]) -> Self {
         let mut x = Vector::zeros();
         x.as_mut_slice()[..x0.len()].copy_from_slice(x0);
-        Plant {
-            ss: ArxModel::paper().state_space(),
-            x,
-        }
+        Plant { x }
     }
 
     fn output(&self) -> f64 {
-        (self.ss.c().transpose() * self.x)[0]
+        self.x[0]
     }
 
     fn advance(&mut self, u: f64) {
-        self.x = self.ss.a * self.x + self.ss.b * u;
+        let mut next = Vector::zeros();
+        for i in 0..3 {
+            next[i] = (0..3).map(|j| PLANT_A[i][j] * self.x[j]).sum::<f64>() + PLANT_B[i] * u;
+        }
+        self.x = next;
     }
 }
 
