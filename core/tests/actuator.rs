@@ -94,7 +94,10 @@ fn static_friction_holds_the_piston_until_the_force_exceeds_it() {
         .all(|&y| y == 0.0));
     let moving = open_loop(&mut plant(fx), 50.0, 1000);
     // Moving, Coulomb friction costs 4 units: it settles where 46 units would hold it.
-    let expected = 46.0 * ArxModel::paper().dc_gain();
+    // G = B(1)/A(1) = 0.596 mm per unit (docs/paper-errata.md §1), written out here.
+    let dc_gain: f64 = (0.001269 + 0.0004517 - 0.0003498) / (1.0 - 1.932 + 1.092 - 0.1577);
+    assert!((dc_gain - 0.596).abs() < 5e-4);
+    let expected = 46.0 * dc_gain;
     assert!(
         (moving.last().unwrap() - expected).abs() < 0.05,
         "{} vs {expected}",

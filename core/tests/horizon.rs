@@ -99,8 +99,11 @@ fn automatic_horizon_closed_loop_is_stable_and_reaches_the_setpoint() {
             (y_end - SETPOINT).abs() <= 1e-6 * SETPOINT,
             "alpha {alpha}: y ends at {y_end}"
         );
-        // Holding the setpoint takes u = r / (DC gain).
-        let u_hold = SETPOINT / pfc.model().dc_gain();
+        // Holding the setpoint takes u = r / G, G = B(1)/A(1) = 0.596 (docs/paper-errata.md
+        // §1), written out here rather than taken from the model under test.
+        let dc_gain: f64 = (0.001269 + 0.0004517 - 0.0003498) / (1.0 - 1.932 + 1.092 - 0.1577);
+        assert!((dc_gain - 0.596).abs() < 5e-4);
+        let u_hold = SETPOINT / dc_gain;
         assert!(
             (u_end - u_hold).abs() <= 1e-6 * u_hold,
             "alpha {alpha}: u ends at {u_end}, holding takes {u_hold}"
