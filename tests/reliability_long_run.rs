@@ -87,8 +87,11 @@ fn ten_million_steps_keep_exact_sample_instants_finite_outputs_and_flat_memory()
         .map(|n| support::vr(n))
         .chain((1..=8).map(|i| support::vr(&format!("x_hat[{i}]"))))
         .collect();
-    // The plant: the paper's ARX model (position in mm).
-    let (a, b) = (pfc_core::ArxModel::PAPER_A, pfc_core::ArxModel::PAPER_B);
+    // The plant: the paper's ARX model (position in mm), written out from
+    // docs/paper-errata.md §1, with its DC gain G = B(1)/A(1) = 0.596.
+    let (a, b) = ([-1.932, 1.092, -0.1577], [0.001269, 0.0004517, -0.0003498]);
+    let dc_gain = (b[0] + b[1] + b[2]) / (1.0 + a[0] + a[1] + a[2]);
+    let mut settled_segments = 0u64;
     let (mut y, mut u_past) = ([0.0f64; 3], [0.0f64; 3]);
 
     let rss_before = rss_pages();
@@ -120,6 +123,14 @@ fn ten_million_steps_keep_exact_sample_instants_finite_outputs_and_flat_memory()
             + b[2] * u_past[1];
         y = [next, y[0], y[1]];
         u_past = [u, u_past[0], u_past[1]];
+        // Independently of the reference controller: 10 s after each setpoint change the
+        // loop rests at the setpoint, where the plant holds it with u = r / G.
+        if k % 1000 == 999 {
+            if (position - setpoint).abs() > 1e-6 || (u - setpoint / dc_gain).abs() > 1e-6 {
+                panic!("step {k}: at rest y = {position}, u = {u}, for r = {setpoint}");
+            }
+            settled_segments += 1;
+        }
         if k % 100_000 == 0 {
             let mut out = [0.0; 11];
             assert_eq!(fmi2GetReal(c, outputs.as_ptr(), 11, out.as_mut_ptr()), OK);
@@ -168,6 +179,7 @@ fn ten_million_steps_keep_exact_sample_instants_finite_outputs_and_flat_memory()
         started.elapsed().as_secs_f64()
     );
     assert_eq!(allocations, 0, "allocations during {n} FMI cycles");
+    assert_eq!(settled_segments, n / 1000);
     assert_eq!(live_after, live_before);
     if let (Some(before), Some(after)) = (rss_before, rss_after) {
         assert!(
