@@ -41,7 +41,7 @@ rust-test: fmu
 python-test: fmu venv
 	$(VPY) -m pytest -q python/tests
 
-test: lint rust-test python-test c-test reliability
+test: lint rust-test python-test c-test reliability fuzz-build
 
 demo: fmu venv
 	$(VPY) examples/demo.py
@@ -73,7 +73,7 @@ c-test: setup
 # in a target directory of its own so that it never reaches the packaged FMU; the C master
 # tests/c/fmu_master.c under valgrind and ASan/UBSan. `make fuzz` runs each cargo-fuzz
 # target for FUZZ_SECONDS (not part of `make test`; installs cargo-fuzz when missing).
-.PHONY: reliability fuzz
+.PHONY: reliability fuzz fuzz-build
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := deserialize deserialize_resealed parameters plant_deserialize
 
@@ -84,6 +84,11 @@ reliability: setup
 	CARGO_TARGET_DIR="$(CURDIR)/target/fault-injection" $(CARGO) test -p pneumatic-pfc \
 	    --features fault-injection --test reliability_panic
 	CARGO="$(CARGO)" PYTHON="$(PYTHON)" bash tests/c/reliability.sh
+
+# The fuzz targets compiled (not run) with plain cargo, so that `make test` catches them
+# rotting without cargo-fuzz or a nightly compiler; their own workspace, target/fuzz.
+fuzz-build: setup
+	$(CARGO) build --manifest-path fuzz/Cargo.toml --target-dir target/fuzz --bins
 
 fuzz: setup
 	@command -v cargo-fuzz >/dev/null || $(CARGO) install cargo-fuzz --locked
