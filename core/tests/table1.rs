@@ -4,7 +4,7 @@
 mod common;
 use common::{paper_metrics, paper_step};
 use pfc_core::paper::TABLE1;
-use pfc_core::sim::{run_closed_loop, ArxPlant};
+use pfc_core::sim::ArxPlant;
 use pfc_core::{ArxModel, DynamicState, ObserverKind, PfcConfig, PfcController};
 
 #[path = "common/table1_reproduced.rs"]
@@ -144,15 +144,17 @@ fn started_off_rest_the_estimation_error_decays_with_the_observer_pole() {
             };
             let n = c.len();
             for k in 0..200 {
-                for i in 0..3 {
-                    let predicted: f64 = (0..n).map(|j| c[j] * errors[k + n - 1 - j][i]).sum();
-                    let residual = errors[k + n][i] - predicted;
+                for (i, &now) in errors[k + n].iter().enumerate() {
+                    let predicted: f64 = c
+                        .iter()
+                        .enumerate()
+                        .map(|(j, cj)| cj * errors[k + n - 1 - j][i])
+                        .sum();
                     assert!(
-                        residual.abs() < 1e-9 * scale,
-                        "{kind:?} pole {pole}: e{}({}) = {}, (z - p)^{n} predicts {predicted}",
+                        (now - predicted).abs() < 1e-9 * scale,
+                        "{kind:?} pole {pole}: e{}({}) = {now}, (z - p)^{n} predicts {predicted}",
                         i + 1,
-                        k + n,
-                        errors[k + n][i]
+                        k + n
                     );
                 }
             }

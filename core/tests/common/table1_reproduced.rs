@@ -1,5 +1,6 @@
-//! Table 1 as this project reproduces it, pinned for `core/tests/table1.rs` and
-//! `tests/fmu_import.rs` (included with `#[path]`).
+//! Table 1 as this project reproduces it, pinned for `core/tests/table1.rs`,
+//! `tests/fmu_import.rs` and `cli/tests/simulate.rs` (included with `#[path]`).
+#![allow(dead_code)]
 
 /// The reproduction of each row, (alpha, Tr s, Ts s), printed by
 /// `cargo test -p pneumatic-pfc-core --test table1 -- --nocapture` with the defaults
