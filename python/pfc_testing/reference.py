@@ -153,3 +153,27 @@ class ReferenceOffsetFreePfc:
             self.z = self.F @ self.z + self.Gy * y + self.Gu * u
         self.x_hat, self.d_hat, self.u = x, d, u
         return u
+
+
+def run_loop(ref, samples: int, r: float = 100.0, plant=None, outputs=None):
+    """Closes the loop of pfc_testing.loop.closed_loop with the reference controller `ref`
+    instead of the FMU: returns (ys, {name: [values]}) for the FMU's output names (u,
+    position_estimate, x_hat[1..8], and disturbance_estimate for the offset-free one)."""
+    from .loop import OUTPUTS
+    from .plant import ArxPlant
+
+    plant = ArxPlant() if plant is None else plant
+    names = OUTPUTS if outputs is None else outputs
+    ys, rec = [], {n: [] for n in names}
+    for _ in range(samples):
+        y = plant.output()
+        ys.append(y)
+        u = ref.update(r, y)
+        values = {"u": u, "position_estimate": ref.x_hat[0],
+                  "disturbance_estimate": getattr(ref, "d_hat", 0.0)}
+        for i in range(8):
+            values[f"x_hat[{i+1}]"] = ref.x_hat[i] if i < len(ref.x_hat) else 0.0
+        for n in names:
+            rec[n].append(values[n])
+        plant.advance(u)
+    return ys, rec

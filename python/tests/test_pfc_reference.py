@@ -7,25 +7,14 @@ import pytest
 from pfc_testing.fmi import Slave
 from pfc_testing.loop import OUTPUTS, closed_loop
 from pfc_testing.plant import PAPER_A, PAPER_B, ArxPlant
-from pfc_testing.reference import FULL_ORDER, REDUCED_ORDER, ReferenceOffsetFreePfc, ReferencePfc
+from pfc_testing.reference import (FULL_ORDER, REDUCED_ORDER, ReferenceOffsetFreePfc, ReferencePfc,
+                                    run_loop)
 
 ATOL = 1e-8  # on u (|u| <= 315) and on the estimates; float rounding only
 
 
 def reference_loop(samples, r=100.0, **kw):
-    ref = ReferencePfc(PAPER_A, PAPER_B, **kw)
-    plant = ArxPlant()
-    ys, rec = [], {n: [] for n in OUTPUTS}
-    for _ in range(samples):
-        y = plant.output()
-        ys.append(y)
-        u = ref.update(r, y)
-        rec["u"].append(u)
-        rec["position_estimate"].append(ref.x_hat[0])
-        for i in range(8):
-            rec[f"x_hat[{i+1}]"].append(ref.x_hat[i] if i < len(ref.x_hat) else 0.0)
-        plant.advance(u)
-    return ys, rec
+    return run_loop(ReferencePfc(PAPER_A, PAPER_B, **kw), samples, r)
 
 
 CASES = [
@@ -88,19 +77,8 @@ OFFSET_FREE_CASES = [
 
 
 def offset_free_reference_loop(samples, plant, r=100.0, **kw):
-    ref = ReferenceOffsetFreePfc(PAPER_A, PAPER_B, **kw)
-    ys, rec = [], {n: [] for n in OFFSET_FREE_OUTPUTS}
-    for _ in range(samples):
-        y = plant.output()
-        ys.append(y)
-        u = ref.update(r, y)
-        rec["u"].append(u)
-        rec["disturbance_estimate"].append(ref.d_hat)
-        rec["position_estimate"].append(ref.x_hat[0])
-        for i in range(8):
-            rec[f"x_hat[{i+1}]"].append(ref.x_hat[i] if i < len(ref.x_hat) else 0.0)
-        plant.advance(u)
-    return ys, rec
+    return run_loop(ReferenceOffsetFreePfc(PAPER_A, PAPER_B, **kw), samples, r, plant,
+                    OFFSET_FREE_OUTPUTS)
 
 
 @pytest.mark.parametrize("case", OFFSET_FREE_CASES, ids=[c[0] for c in OFFSET_FREE_CASES])

@@ -12,7 +12,7 @@ from pfc_testing.fmi import Slave
 from pfc_testing.loop import OUTPUTS, closed_loop
 from pfc_testing.metrics import step_info
 from pfc_testing.plant import PAPER_A, PAPER_B, TS, ArxPlant
-from pfc_testing.reference import ReferencePfc
+from pfc_testing.reference import ReferencePfc, run_loop
 
 FULL, REDUCED = 1, 2
 
@@ -27,18 +27,7 @@ PIN = 2e-6  # s, on Tr and Ts against the NumPy reference's run of the same row
 def reference_step(alpha, observer, samples=SAMPLES, plant=None, pole=0.5):
     """The same loop with the NumPy controller (n1 = 8, |u| <= 315, the FMU's defaults)."""
     ref = ReferencePfc(PAPER_A, PAPER_B, alpha=alpha, observer=observer, pole=pole)
-    plant = ArxPlant() if plant is None else plant
-    ys, rec = [], {n: [] for n in OUTPUTS}
-    for _ in range(samples):
-        y = plant.output()
-        ys.append(y)
-        u = ref.update(R, y)
-        rec["u"].append(u)
-        rec["position_estimate"].append(ref.x_hat[0])
-        for i in range(8):
-            rec[f"x_hat[{i+1}]"].append(ref.x_hat[i] if i < len(ref.x_hat) else 0.0)
-        plant.advance(u)
-    return ys, rec
+    return run_loop(ref, samples, R, plant)
 
 
 def step_response(pfc, alpha, observer):
