@@ -91,7 +91,7 @@ def _observer_gain(A: np.ndarray, c: np.ndarray, pole: float) -> np.ndarray:
     return phi @ np.linalg.solve(O, e)
 
 
-class ReferenceOffsetFreePfc:
+class ReferenceOffsetFreePfc(ReferencePfc):
     """The offset-free PFC (docs/paper-errata.md §8, the `offset_free` parameter), written
     from its equations: the model is augmented with a constant input disturbance,
 
@@ -100,7 +100,8 @@ class ReferenceOffsetFreePfc:
     the full- or reduced-order observer of §3 is built on the augmented system (order n + 1,
     every pole at p, gains by Ackermann's formula, not by the companion-form shortcut of
     ReferencePfc, since the augmented A is not a companion matrix), and the law applies
-    u = [r - (r - y) alpha^n1 - P x^] / H - d^, clipped; the observer sees the clipped u."""
+    u = [r - (r - y) alpha^n1 - P x^] / H - d^, clipped; the observer sees the clipped u.
+    `estimate` (inherited) returns [x^; d^]."""
 
     def __init__(self, a, b, alpha=0.9, n1=8, observer=REDUCED_ORDER, pole=0.5,
                  u_min=-315.0, u_max=315.0):
@@ -135,12 +136,6 @@ class ReferenceOffsetFreePfc:
         self.x_hat = np.zeros(n)
         self.d_hat = 0.0
         self.u = 0.0
-
-    def estimate(self, y: float) -> np.ndarray:
-        """[x^; d^] used at this sample."""
-        if self.kind == FULL_ORDER:
-            return self.z.copy()
-        return np.concatenate(([y], self.z + self.K * y))
 
     def update(self, r: float, y: float) -> float:
         xd = self.estimate(y)
