@@ -114,12 +114,12 @@
     <!-- index 13 -->
     <ScalarVariable name="alpha" valueReference="13" causality="parameter" variability="tunable" initial="exact"
       description="Reference-trajectory pole, 0 &lt; alpha &lt;= 1 (1 holds the actuator at rest)">
-      <Real start="0.9"/>
+      <Real min="0" max="1" start="0.9"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="coincidence_horizon" valueReference="14" causality="parameter" variability="fixed" initial="exact"
-      description="Coincidence horizon n1 in samples; 0 = automatic (Rossiter's search with the no-ringing rule)">
-      <Integer start="8"/>
+      description="Coincidence horizon n1 in samples, 0 (automatic) or 1 &lt;= n1 &lt;= 1000; 0 = Rossiter's search with the no-ringing rule">
+      <Integer min="0" max="1000" start="8"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="coincidence_horizon_used" valueReference="15" causality="calculatedParameter" variability="fixed" initial="calculated"
@@ -128,112 +128,112 @@
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="observer" valueReference="16" causality="parameter" variability="fixed" initial="exact"
-      description="State observer: 1 = full order (prediction observer), 2 = reduced order">
-      <Enumeration declaredType="ObserverKind" start="2"/>
+      description="State observer: 1 (full order) or 2 (reduced order)">
+      <Enumeration min="1" max="2" declaredType="ObserverKind" start="2"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="observer_pole" valueReference="17" causality="parameter" variability="fixed" initial="exact"
-      description="Every observer pole p, 0 &lt;= p &lt; 1 (0 = deadbeat)">
-      <Real start="0.5"/>
+      description="Every observer pole, 0 &lt;= observer_pole &lt; 1 (0 = deadbeat)">
+      <Real min="0" max="1" start="0.5"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="u_min" valueReference="18" causality="parameter" variability="tunable" initial="exact"
-      description="Lower input limit (inferred default, see documentation)">
+      description="Lower input limit, finite u_min &lt; u_max (inferred default, see documentation)">
       <Real start="-315"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="u_max" valueReference="19" causality="parameter" variability="tunable" initial="exact"
-      description="Upper input limit (inferred default, see documentation)">
+      description="Upper input limit, finite u_min &lt; u_max (inferred default, see documentation)">
       <Real start="315"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="sample_period" valueReference="20" causality="parameter" variability="fixed" initial="exact"
-      description="Controller sample period Ts">
-      <Real unit="s" start="0.01"/>
+      description="Controller sample period Ts, sample_period &gt; 0 s">
+      <Real min="0" unit="s" start="0.01"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="a[1]" valueReference="21" causality="parameter" variability="fixed" initial="exact"
-      description="ARX denominator coefficient a1 of A = 1 + a1 z^-1 + ... (paper's model by default)">
+      description="ARX denominator coefficient a1 of A = 1 + a1 z^-1 + ..., a finite number (0 for an unused coefficient); paper's model by default">
       <Real start="-1.932"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="a[2]" valueReference="22" causality="parameter" variability="fixed" initial="exact"
-      description="ARX denominator coefficient a2 of A = 1 + a1 z^-1 + ... (paper's model by default)">
+      description="ARX denominator coefficient a2 of A = 1 + a1 z^-1 + ..., a finite number (0 for an unused coefficient); paper's model by default">
       <Real start="1.092"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="a[3]" valueReference="23" causality="parameter" variability="fixed" initial="exact"
-      description="ARX denominator coefficient a3 of A = 1 + a1 z^-1 + ... (paper's model by default)">
+      description="ARX denominator coefficient a3 of A = 1 + a1 z^-1 + ..., a finite number (0 for an unused coefficient); paper's model by default">
       <Real start="-0.1577"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="a[4]" valueReference="24" causality="parameter" variability="fixed" initial="exact"
-      description="ARX denominator coefficient a4 of A = 1 + a1 z^-1 + ... (paper's model by default)">
+      description="ARX denominator coefficient a4 of A = 1 + a1 z^-1 + ..., a finite number (0 for an unused coefficient); paper's model by default">
       <Real start="0"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="a[5]" valueReference="25" causality="parameter" variability="fixed" initial="exact"
-      description="ARX denominator coefficient a5 of A = 1 + a1 z^-1 + ... (paper's model by default)">
+      description="ARX denominator coefficient a5 of A = 1 + a1 z^-1 + ..., a finite number (0 for an unused coefficient); paper's model by default">
       <Real start="0"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="a[6]" valueReference="26" causality="parameter" variability="fixed" initial="exact"
-      description="ARX denominator coefficient a6 of A = 1 + a1 z^-1 + ... (paper's model by default)">
+      description="ARX denominator coefficient a6 of A = 1 + a1 z^-1 + ..., a finite number (0 for an unused coefficient); paper's model by default">
       <Real start="0"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="a[7]" valueReference="27" causality="parameter" variability="fixed" initial="exact"
-      description="ARX denominator coefficient a7 of A = 1 + a1 z^-1 + ... (paper's model by default)">
+      description="ARX denominator coefficient a7 of A = 1 + a1 z^-1 + ..., a finite number (0 for an unused coefficient); paper's model by default">
       <Real start="0"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="a[8]" valueReference="28" causality="parameter" variability="fixed" initial="exact"
-      description="ARX denominator coefficient a8 of A = 1 + a1 z^-1 + ... (paper's model by default)">
+      description="ARX denominator coefficient a8 of A = 1 + a1 z^-1 + ..., a finite number (0 for an unused coefficient); paper's model by default">
       <Real start="0"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="b[1]" valueReference="29" causality="parameter" variability="fixed" initial="exact"
-      description="ARX numerator coefficient b1, multiplies u(k-1) (paper's model by default)">
+      description="ARX numerator coefficient b1, multiplies u(k-1), a finite number (0 for an unused coefficient); paper's model by default">
       <Real start="0.001269"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="b[2]" valueReference="30" causality="parameter" variability="fixed" initial="exact"
-      description="ARX numerator coefficient b2, multiplies u(k-2) (paper's model by default)">
+      description="ARX numerator coefficient b2, multiplies u(k-2), a finite number (0 for an unused coefficient); paper's model by default">
       <Real start="0.0004517"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="b[3]" valueReference="31" causality="parameter" variability="fixed" initial="exact"
-      description="ARX numerator coefficient b3, multiplies u(k-3) (paper's model by default)">
+      description="ARX numerator coefficient b3, multiplies u(k-3), a finite number (0 for an unused coefficient); paper's model by default">
       <Real start="-0.0003498"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="b[4]" valueReference="32" causality="parameter" variability="fixed" initial="exact"
-      description="ARX numerator coefficient b4, multiplies u(k-4) (paper's model by default)">
+      description="ARX numerator coefficient b4, multiplies u(k-4), a finite number (0 for an unused coefficient); paper's model by default">
       <Real start="0"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="b[5]" valueReference="33" causality="parameter" variability="fixed" initial="exact"
-      description="ARX numerator coefficient b5, multiplies u(k-5) (paper's model by default)">
+      description="ARX numerator coefficient b5, multiplies u(k-5), a finite number (0 for an unused coefficient); paper's model by default">
       <Real start="0"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="b[6]" valueReference="34" causality="parameter" variability="fixed" initial="exact"
-      description="ARX numerator coefficient b6, multiplies u(k-6) (paper's model by default)">
+      description="ARX numerator coefficient b6, multiplies u(k-6), a finite number (0 for an unused coefficient); paper's model by default">
       <Real start="0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="b[7]" valueReference="35" causality="parameter" variability="fixed" initial="exact"
-      description="ARX numerator coefficient b7, multiplies u(k-7) (paper's model by default)">
+      description="ARX numerator coefficient b7, multiplies u(k-7), a finite number (0 for an unused coefficient); paper's model by default">
       <Real start="0"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="b[8]" valueReference="36" causality="parameter" variability="fixed" initial="exact"
-      description="ARX numerator coefficient b8, multiplies u(k-8) (paper's model by default)">
+      description="ARX numerator coefficient b8, multiplies u(k-8), a finite number (0 for an unused coefficient); paper's model by default">
       <Real start="0"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="offset_free" valueReference="37" causality="parameter" variability="fixed" initial="exact"
-      description="Offset-free control: estimate a constant input disturbance (dead band, friction, gain error) with the observer and compensate it; false reproduces the paper">
+      description="Offset-free control, false or true: estimate a constant input disturbance (dead band, friction, gain error) with the observer and compensate it; false reproduces the paper">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 38 -->

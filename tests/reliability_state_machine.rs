@@ -463,8 +463,14 @@ impl Sim {
             }
             match (vr, v) {
                 (_, Val::Real(x)) if !x.is_finite() => return Exp::Refused,
-                (14, Val::Int(n)) if n < 0 => return Exp::Refused,
+                // A value invalid on its own is refused at the setter: alpha in (0, 1],
+                // 0 <= coincidence_horizon <= 1000, observer 1 or 2, observer_pole in
+                // [0, 1), sample_period > 0.
+                (13, Val::Real(x)) if !(x > 0.0 && x <= 1.0) => return Exp::Refused,
+                (14, Val::Int(n)) if !(0..=1000).contains(&n) => return Exp::Refused,
                 (16, Val::Int(n)) if !(1..=2).contains(&n) => return Exp::Refused,
+                (17, Val::Real(x)) if !(0.0..1.0).contains(&x) => return Exp::Refused,
+                (20, Val::Real(x)) if x <= 0.0 => return Exp::Refused,
                 _ => {}
             }
         }

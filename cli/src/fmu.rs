@@ -17,7 +17,8 @@
 //! binary are the base's.
 
 use crate::error::{Error, Result};
-use pfc_core::{ObserverKind, PfcConfig, MAX_ORDER};
+use pfc_core::params::{ParamType, ParamValue, PARAMETERS};
+use pfc_core::PfcConfig;
 use std::fs::File;
 use std::io::{Read, Write};
 use std::path::Path;
@@ -83,43 +84,29 @@ impl StartValue {
 }
 
 /// Every parameter of `config` under its FMU variable name, in the order of
-/// `modelDescription.xml`.
+/// `pfc_core::PARAMETERS` (that of `modelDescription.xml`).
 pub fn start_values(config: &PfcConfig) -> Vec<(String, StartValue)> {
-    let mut v = vec![
-        ("alpha".to_string(), StartValue::Real(config.alpha)),
-        (
-            "coincidence_horizon".to_string(),
-            StartValue::Integer(config.coincidence_horizon as i64),
-        ),
-        (
-            "observer".to_string(),
-            StartValue::Enumeration(match config.observer {
-                ObserverKind::FullOrder => 1,
-                ObserverKind::ReducedOrder => 2,
-            }),
-        ),
-        (
-            "observer_pole".to_string(),
-            StartValue::Real(config.observer_pole),
-        ),
-        ("u_min".to_string(), StartValue::Real(config.u_min)),
-        ("u_max".to_string(), StartValue::Real(config.u_max)),
-        (
-            "sample_period".to_string(),
-            StartValue::Real(config.sample_period),
-        ),
-    ];
-    for i in 0..MAX_ORDER {
-        v.push((format!("a[{}]", i + 1), StartValue::Real(config.a[i])));
+    PARAMETERS
+        .iter()
+        .flat_map(|p| {
+            p.fmu_names
+                .iter()
+                .enumerate()
+                .map(move |(i, name)| (name.to_string(), start_value(p.ty, p.get(config, i))))
+        })
+        .collect()
+}
+
+/// A table value as the start value of a variable of type `ty`.
+fn start_value(ty: ParamType, value: ParamValue) -> StartValue {
+    match value {
+        ParamValue::Real(v) => StartValue::Real(v),
+        ParamValue::Integer(n) if ty == ParamType::Enumeration => {
+            StartValue::Enumeration(i64::from(n))
+        }
+        ParamValue::Integer(n) => StartValue::Integer(i64::from(n)),
+        ParamValue::Boolean(b) => StartValue::Boolean(b),
     }
-    for i in 0..MAX_ORDER {
-        v.push((format!("b[{}]", i + 1), StartValue::Real(config.b[i])));
-    }
-    v.push((
-        "offset_free".to_string(),
-        StartValue::Boolean(config.offset_free),
-    ));
-    v
 }
 
 /// Where a variable's start value sits in the XML text.

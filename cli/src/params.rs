@@ -18,26 +18,12 @@
 //! otherwise be silently ignored). Every error names the file and the line.
 
 use crate::error::{read_input, Error, Result};
+use pfc_core::params::{self, InFile, ParamType, ParamValue, Parameter, PARAMETERS};
 use pfc_core::{ConfigError, ObserverKind, PfcConfig, PfcController, MAX_ORDER};
-use serde::Deserialize;
+use std::collections::BTreeMap;
 use std::ops::Range;
 use std::path::Path;
 use toml::Spanned;
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawParams {
-    sample_period: Spanned<f64>,
-    a: Spanned<Vec<f64>>,
-    b: Spanned<Vec<f64>>,
-    alpha: Option<Spanned<f64>>,
-    coincidence_horizon: Option<Spanned<i64>>,
-    observer: Option<Spanned<String>>,
-    observer_pole: Option<Spanned<f64>>,
-    u_min: Option<Spanned<f64>>,
-    u_max: Option<Spanned<f64>>,
-    offset_free: Option<Spanned<bool>>,
-}
 
 /// 1-based line of byte offset `at` in `text`.
 pub fn line_of(text: &str, at: usize) -> usize {
@@ -71,18 +57,13 @@ fn keys_of(error: &ConfigError) -> Vec<&'static str> {
     }
 }
 
-/// The name of a `ConfigError`'s parameter as a key of the file (`a[2]` is in `a`).
+/// The key of the file a `ConfigError` is about (`a[2]` is in `a`).
 fn key_of(error: &ConfigError) -> &'static str {
+    let by_name = |parameter: &str| params::find(parameter).map_or("a", |(p, _)| p.toml_key);
     match error {
-        ConfigError::NotFinite { parameter, .. } | ConfigError::OutOfRange { parameter, .. } => {
-            if parameter.starts_with("a[") {
-                "a"
-            } else if parameter.starts_with("b[") {
-                "b"
-            } else {
-                parameter
-            }
-        }
+        ConfigError::NotFinite { parameter, .. }
+        | ConfigError::OutOfRange { parameter, .. }
+        | ConfigError::WrongType { parameter, .. } => by_name(parameter),
         ConfigError::InputLimitsEmpty { .. } => "u_min",
         ConfigError::OrderTooHigh { .. } | ConfigError::EmptyModel | ConfigError::Unobservable => {
             "a"
@@ -94,82 +75,126 @@ fn key_of(error: &ConfigError) -> &'static str {
     }
 }
 
-/// Parses a parameter file's text; `name` is used in messages. The configuration is checked
-/// by designing the controller, so a file that loads is one the FMU accepts.
-pub fn parse_params(text: &str, name: &str) -> Result<PfcConfig> {
-    let raw: RawParams = toml::from_str(text).map_err(|e| {
-        let line = e.span().map(|s| line_of(text, s.start));
-        let message = e.message().trim().to_string();
-        match line {
-            Some(l) => Error::input(format!("{name}, line {l}: {message}")),
-            None => Error::input(format!("{name}: {message}")),
-        }
-    })?;
-    let mut spans: Vec<(&'static str, Range<usize>)> = vec![
-        ("sample_period", raw.sample_period.span()),
-        ("a", raw.a.span()),
-        ("b", raw.b.span()),
-    ];
-    let mut config = PfcConfig::paper();
-    config.a = [0.0; MAX_ORDER];
-    config.b = [0.0; MAX_ORDER];
-    let at = |r: &Range<usize>| line_of(text, r.start);
-    for (key, v, dst) in [("a", &raw.a, &mut config.a), ("b", &raw.b, &mut config.b)] {
-        if v.get_ref().len() > MAX_ORDER {
-            return Err(Error::input(format!(
-                "{name}, line {}: {key} has {} coefficients: at most {MAX_ORDER} are supported",
-                at(&v.span()),
-                v.get_ref().len()
-            )));
-        }
-        dst[..v.get_ref().len()].copy_from_slice(v.get_ref());
-    }
-    config.sample_period = *raw.sample_period.get_ref();
-    if let Some(v) = &raw.alpha {
-        spans.push(("alpha", v.span()));
-        config.alpha = *v.get_ref();
-    }
-    if let Some(v) = &raw.coincidence_horizon {
-        spans.push(("coincidence_horizon", v.span()));
-        let n1 = *v.get_ref();
-        if !(0..=1000).contains(&n1) {
-            return Err(Error::input(format!(
-                "{name}, line {}: coincidence_horizon = {n1} is out of range: allowed is \
-                 0 (automatic) to 1000 samples",
-                at(&v.span())
-            )));
-        }
-        config.coincidence_horizon = n1 as usize;
-    }
-    if let Some(v) = &raw.observer {
-        spans.push(("observer", v.span()));
-        config.observer = match v.get_ref().as_str() {
-            "full" => ObserverKind::FullOrder,
-            "reduced" => ObserverKind::ReducedOrder,
-            other => {
-                return Err(Error::input(format!(
-                    "{name}, line {}: observer = {other:?} is not an observer: allowed are \
-                     \"full\" and \"reduced\"",
-                    at(&v.span())
-                )))
+/// The value of one entry of parameter `p` given in the file, typed as the table says.
+fn value_of(p: &Parameter, v: &toml::Value) -> std::result::Result<ParamValue, String> {
+    let key = p.toml_key;
+    match (p.ty, v) {
+        (ParamType::Real, toml::Value::Float(x)) => Ok(ParamValue::Real(*x)),
+        (ParamType::Real, toml::Value::Integer(n)) => Ok(ParamValue::Real(*n as f64)),
+        (ParamType::Real, _) => Err(format!("{key} must be a number")),
+        (ParamType::Integer, toml::Value::Integer(n)) => {
+            // Out of i32: out of every integer range of the table too.
+            let clamped = (*n).clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32;
+            if i64::from(clamped) == *n {
+                Ok(ParamValue::Integer(clamped))
+            } else {
+                Err(ConfigError::OutOfRange {
+                    parameter: p.fmu_names[0],
+                    value: *n as f64,
+                    allowed: p.range.allowed,
+                }
+                .to_string())
             }
+        }
+        (ParamType::Integer, _) => Err(format!("{key} must be an integer")),
+        (ParamType::Enumeration, toml::Value::String(s)) => p
+            .items
+            .iter()
+            .find(|item| item.toml_name == s)
+            .map(|item| ParamValue::Integer(item.code))
+            .ok_or_else(|| {
+                let names: Vec<String> = p
+                    .items
+                    .iter()
+                    .map(|i| format!("\"{}\"", i.toml_name))
+                    .collect();
+                format!(
+                    "{key} = \"{s}\" is not a valid {key}: allowed are {}",
+                    names.join(" and ")
+                )
+            }),
+        (ParamType::Enumeration, _) => Err(format!("{key} must be a string")),
+        (ParamType::Boolean, toml::Value::Boolean(b)) => Ok(ParamValue::Boolean(*b)),
+        (ParamType::Boolean, _) => Err(format!("{key} must be true or false")),
+    }
+}
+
+/// The value of an entry an array in the file leaves out (an unused ARX coefficient).
+fn zero(ty: ParamType) -> ParamValue {
+    match ty {
+        ParamType::Real => ParamValue::Real(0.0),
+        ParamType::Integer | ParamType::Enumeration => ParamValue::Integer(0),
+        ParamType::Boolean => ParamValue::Boolean(false),
+    }
+}
+
+/// Parses a parameter file's text; `name` is used in messages. The keys and their types
+/// come from `pfc_core::PARAMETERS`; each value is checked on its own as it is read, and the
+/// whole configuration by designing the controller, so a file that loads is one the FMU
+/// accepts.
+pub fn parse_params(text: &str, name: &str) -> Result<PfcConfig> {
+    let raw: BTreeMap<Spanned<String>, Spanned<toml::Value>> =
+        toml::from_str(text).map_err(|e| {
+            let line = e.span().map(|s| line_of(text, s.start));
+            let message = e.message().trim().to_string();
+            match line {
+                Some(l) => Error::input(format!("{name}, line {l}: {message}")),
+                None => Error::input(format!("{name}: {message}")),
+            }
+        })?;
+    let at = |r: &Range<usize>| line_of(text, r.start);
+    for key in raw.keys() {
+        if params::find_toml_key(key.get_ref()).is_none() {
+            let known: Vec<&str> = PARAMETERS.iter().map(|p| p.toml_key).collect();
+            return Err(Error::input(format!(
+                "{name}, line {}: unknown key `{}`: allowed are {}",
+                at(&key.span()),
+                key.get_ref(),
+                known.join(", ")
+            )));
+        }
+    }
+    let given = |key: &str| raw.iter().find(|(k, _)| k.get_ref() == key).map(|(_, v)| v);
+    if let Some(p) = PARAMETERS
+        .iter()
+        .find(|p| p.in_file == InFile::Required && given(p.toml_key).is_none())
+    {
+        return Err(Error::input(format!(
+            "{name}: missing field `{}`",
+            p.toml_key
+        )));
+    }
+    let mut spans: Vec<(&'static str, Range<usize>)> = Vec::new();
+    let mut config = PfcConfig::paper();
+    for p in &PARAMETERS {
+        let Some(v) = given(p.toml_key) else {
+            continue;
         };
-    }
-    if let Some(v) = &raw.observer_pole {
-        spans.push(("observer_pole", v.span()));
-        config.observer_pole = *v.get_ref();
-    }
-    if let Some(v) = &raw.u_min {
-        spans.push(("u_min", v.span()));
-        config.u_min = *v.get_ref();
-    }
-    if let Some(v) = &raw.u_max {
-        spans.push(("u_max", v.span()));
-        config.u_max = *v.get_ref();
-    }
-    if let Some(v) = &raw.offset_free {
-        spans.push(("offset_free", v.span()));
-        config.offset_free = *v.get_ref();
+        let line = at(&v.span());
+        let fail = |m: String| Error::input(format!("{name}, line {line}: {m}"));
+        spans.push((p.toml_key, v.span()));
+        let entries: Vec<&toml::Value> = match (p.len(), v.get_ref()) {
+            (1, value) => vec![value],
+            (_, toml::Value::Array(values)) => values.iter().collect(),
+            _ => return Err(fail(format!("{} must be an array", p.toml_key))),
+        };
+        if entries.len() > p.len() {
+            return Err(fail(format!(
+                "{} has {} coefficients: at most {} are supported",
+                p.toml_key,
+                entries.len(),
+                p.len()
+            )));
+        }
+        // An array given in the file replaces the default entirely; missing entries are 0.
+        for i in 0..p.len() {
+            let value = match entries.get(i) {
+                Some(e) => value_of(p, e).map_err(&fail)?,
+                None => zero(p.ty),
+            };
+            p.set(&mut config, i, value)
+                .map_err(|e| fail(e.to_string()))?;
+        }
     }
     let lines = Lines { text, spans };
     check_config(&config).map_err(|e| match keys_of(&e).iter().find_map(|k| lines.of(k)) {
@@ -200,10 +225,12 @@ pub fn model_order(config: &PfcConfig) -> usize {
 
 /// The file's name for an observer.
 pub fn observer_name(kind: ObserverKind) -> &'static str {
-    match kind {
-        ObserverKind::FullOrder => "full",
-        ObserverKind::ReducedOrder => "reduced",
-    }
+    let (observer, _) = params::find("observer").expect("the table has the observer");
+    observer
+        .items
+        .iter()
+        .find(|item| item.code == kind.code())
+        .map_or("?", |item| item.toml_name)
 }
 
 fn list(v: &[f64]) -> String {

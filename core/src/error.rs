@@ -25,6 +25,13 @@ pub enum ConfigError {
         /// The allowed range, written for people (`0 < alpha <= 1`).
         allowed: &'static str,
     },
+    /// A parameter was given a value of another type (a boolean for a real, ...).
+    WrongType {
+        /// The parameter's name.
+        parameter: &'static str,
+        /// The type it has (`Real`, `Integer`, `Enumeration`, `Boolean`).
+        expected: &'static str,
+    },
     /// `u_min` is not below `u_max`.
     InputLimitsEmpty {
         /// The lower limit given.
@@ -69,6 +76,13 @@ impl fmt::Display for ConfigError {
             } => write!(
                 f,
                 "parameter {parameter} = {value} is out of range: allowed is {allowed}"
+            ),
+            ConfigError::WrongType {
+                parameter,
+                expected,
+            } => write!(
+                f,
+                "parameter {parameter} is given a value of another type: allowed is a {expected}"
             ),
             ConfigError::InputLimitsEmpty { u_min, u_max } => write!(
                 f,

@@ -16,6 +16,8 @@ use crate::{MAX_ORDER, MAX_STATES};
 
 /// Longest explicit coincidence horizon accepted (samples).
 pub const MAX_COINCIDENCE_HORIZON: usize = 1000;
+/// The allowed coincidence horizons, as error messages state them.
+pub const COINCIDENCE_HORIZON_RANGE: &str = "0 (automatic) or 1 <= n1 <= 1000";
 
 /// The precomputed PFC law for one model, `alpha` and `n1`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -37,7 +39,7 @@ impl PfcLaw {
             return Err(ConfigError::OutOfRange {
                 parameter: "coincidence_horizon",
                 value: n1 as f64,
-                allowed: "0 (automatic) or 1 <= n1 <= 1000",
+                allowed: COINCIDENCE_HORIZON_RANGE,
             });
         }
         // row = C A^i, accumulated for i = 0 .. n1-1; afterwards row = C A^n1 = P.

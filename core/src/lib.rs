@@ -28,6 +28,7 @@ pub mod metrics;
 pub mod model;
 pub mod observer;
 pub mod paper;
+pub mod params;
 pub mod placement;
 pub mod sim;
 
@@ -39,8 +40,9 @@ pub const MAX_STATES: usize = MAX_ORDER + 1;
 /// Longest coincidence horizon the automatic search (`coincidence_horizon = 0`) tries.
 pub const MAX_SEARCHED_HORIZON: usize = 50;
 
-pub use controller::{DynamicState, PfcConfig, PfcController};
+pub use controller::{DynamicState, PfcController};
 pub use error::{ConfigError, InputError};
 pub use metrics::StepMetrics;
 pub use model::ArxModel;
 pub use observer::ObserverKind;
+pub use params::{ParamValue, Parameter, PfcConfig, PARAMETERS};

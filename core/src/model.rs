@@ -15,13 +15,16 @@ pub type Mat = SMatrix<f64, MAX_STATES, MAX_STATES>;
 pub type Vector = SVector<f64, MAX_STATES>;
 
 /// Names of the ARX coefficients, used in error messages (`a[1]` .. `a[8]`).
-const A_NAMES: [&str; MAX_ORDER] = [
+pub(crate) const A_NAMES: [&str; MAX_ORDER] = [
     "a[1]", "a[2]", "a[3]", "a[4]", "a[5]", "a[6]", "a[7]", "a[8]",
 ];
 /// Names of the ARX coefficients, used in error messages (`b[1]` .. `b[8]`).
-const B_NAMES: [&str; MAX_ORDER] = [
+pub(crate) const B_NAMES: [&str; MAX_ORDER] = [
     "b[1]", "b[2]", "b[3]", "b[4]", "b[5]", "b[6]", "b[7]", "b[8]",
 ];
+
+/// The allowed values of an ARX coefficient, as error messages state them.
+pub(crate) const COEFFICIENT_RANGE: &str = "a finite number (0 for an unused coefficient)";
 
 /// A validated ARX model of order 1 to [`MAX_ORDER`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -59,7 +62,7 @@ impl ArxModel {
                 if !c.is_finite() {
                     return Err(ConfigError::NotFinite {
                         parameter: names.get(i).copied().unwrap_or("ARX coefficient"),
-                        allowed: "a finite number (0 for an unused coefficient)",
+                        allowed: COEFFICIENT_RANGE,
                     });
                 }
                 if c != 0.0 {

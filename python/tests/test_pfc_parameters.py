@@ -111,15 +111,11 @@ def test_refused_tunable_change_also_drops_the_inputs_of_the_same_call(pfc):
 
 
 INVALID_CONFIGS = [
-    # (what is set, names that must appear in the message, the fix)
-    ({"alpha": 1.5}, ["alpha"], {"alpha": 0.95}),
-    ({"alpha": 0.0}, ["alpha"], {"alpha": 0.95}),
+    # (what is set, names that must appear in the message, the fix). Only combinations: a
+    # value invalid on its own is refused by the setter (test_pfc_setter_ranges.py).
     ({"u_min": 315.0}, ["u_min", "u_max"], {"u_min": -315.0}),
     ({"u_min": 400.0}, ["u_min", "u_max"], {"u_min": -315.0}),
     ({"u_max": -400.0}, ["u_min", "u_max"], {"u_max": 315.0}),
-    ({"observer_pole": 1.0}, ["observer_pole"], {"observer_pole": 0.5}),
-    ({"observer_pole": -0.5}, ["observer_pole"], {"observer_pole": 0.5}),
-    ({"sample_period": 0.0}, ["sample_period"], {"sample_period": 0.01}),
     ({f"a[{i}]": 0.0 for i in (1, 2, 3)} | {f"b[{i}]": 0.0 for i in (1, 2, 3)}, ["a[", "b["],
      {"a[1]": -1.932, "a[2]": 1.092, "a[3]": -0.1577, "b[1]": 0.001269, "b[2]": 0.0004517,
       "b[3]": -0.0003498}),
@@ -127,13 +123,12 @@ INVALID_CONFIGS = [
 
 
 @pytest.mark.parametrize("bad,names,fix", INVALID_CONFIGS,
-                         ids=["alpha=1.5", "alpha=0", "u_min=u_max", "u_min>u_max", "u_max<u_min",
-                              "observer_pole=1", "observer_pole<0", "Ts=0", "empty model"])
+                         ids=["u_min=u_max", "u_min>u_max", "u_max<u_min", "empty model"])
 def test_invalid_configuration_is_refused_at_exit_and_can_be_corrected(pfc, bad, names, fix):
     with Slave(pfc) as s:
         s.s.setupExperiment(startTime=0.0)
         s.s.enterInitializationMode()
-        s.set(reals=bad)  # accepted: the configuration is checked as a whole at exit
+        s.set(reals=bad)  # accepted: the combination is checked as a whole at exit
         errors = assert_refused(s, "fmi2ExitInitializationMode", s.s.exitInitializationMode)
         for n in names:
             assert any(n in m.message for m in errors), f"message does not name {n}:\n{s.log_text()}"
@@ -148,12 +143,12 @@ def test_invalid_configuration_is_refused_at_exit_and_can_be_corrected(pfc, bad,
 def test_invalid_configuration_set_before_initialization_mode(pfc):
     """Set while instantiated (before fmi2EnterInitializationMode)."""
     with Slave(pfc) as s:
-        s.set(reals={"alpha": 1.5})
+        s.set(reals={"u_min": 400.0})
         s.s.setupExperiment(startTime=0.0)
         s.s.enterInitializationMode()
         errors = assert_refused(s, "fmi2ExitInitializationMode", s.s.exitInitializationMode)
-        assert any("alpha" in m.message for m in errors)
-        s.set(reals={"alpha": 0.9})
+        assert any("u_min" in m.message for m in errors)
+        s.set(reals={"u_min": -315.0})
         s.s.exitInitializationMode()
 
 
