@@ -186,11 +186,6 @@ impl PfcController {
         &self.law
     }
 
-    /// The designed observer.
-    pub fn observer(&self) -> &Observer {
-        &self.observer
-    }
-
     /// The coincidence horizon in force (the automatic choice when configured with 0).
     pub fn coincidence_horizon(&self) -> usize {
         self.law.coincidence_horizon()

@@ -23,7 +23,6 @@ pub const COINCIDENCE_HORIZON_RANGE: &str = "0 (automatic) or 1 <= n1 <= 1000";
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PfcLaw {
     p: [f64; MAX_ORDER],
-    h: f64,
     inv_h: f64,
     alpha: f64,
     alpha_pow: f64,
@@ -68,7 +67,6 @@ impl PfcLaw {
         p.copy_from_slice(&row.as_slice()[..MAX_ORDER]);
         Ok(PfcLaw {
             p,
-            h,
             inv_h: 1.0 / h,
             alpha,
             // Through `ComplexField` so that it also builds without `std` (same result with `std`).
@@ -97,16 +95,6 @@ impl PfcLaw {
     /// The reference-trajectory pole.
     pub fn alpha(&self) -> f64 {
         self.alpha
-    }
-
-    /// `P = C A^n1` (zero past the order).
-    pub fn p(&self) -> &[f64; MAX_ORDER] {
-        &self.p
-    }
-
-    /// `H = sum_{i<n1} C A^i B`.
-    pub fn h(&self) -> f64 {
-        self.h
     }
 
     /// The state matrix of the nominal unconstrained closed loop with exact state,

@@ -48,8 +48,6 @@ pub struct Observer {
     g_u: [f64; MAX_STATES],
     /// Reduced order only: `K`, so that `xb^ = eta + K y`.
     k: [f64; MAX_STATES],
-    /// Observer gain as designed (`L` or `K`), kept for inspection.
-    gain: [f64; MAX_STATES],
     /// The running state `z` (`x^` or `eta`).
     z: [f64; MAX_STATES],
 }
@@ -67,7 +65,6 @@ impl Observer {
             g_y: [0.0; MAX_STATES],
             g_u: [0.0; MAX_STATES],
             k: [0.0; MAX_STATES],
-            gain: [0.0; MAX_STATES],
             z: [0.0; MAX_STATES],
         };
         match kind {
@@ -76,7 +73,6 @@ impl Observer {
                 let m = ss.a - l * ss.c().transpose();
                 obs.dim = n;
                 obs.fill(&m, &l, &ss.b);
-                obs.gain = to_array(&l);
             }
             ObserverKind::ReducedOrder => {
                 let d = n - 1;
@@ -101,7 +97,6 @@ impl Observer {
                 obs.dim = d;
                 obs.fill(&f, &g_y, &g_u);
                 obs.k = to_array(&k);
-                obs.gain = obs.k;
             }
         }
         Ok(obs)
@@ -115,17 +110,6 @@ impl Observer {
         }
         self.g_y = to_array(g_y);
         self.g_u = to_array(g_u);
-    }
-
-    /// The kind of this observer.
-    pub fn kind(&self) -> ObserverKind {
-        self.kind
-    }
-
-    /// The designed gain: `L` (n entries) for the full-order observer, `K` (n - 1 entries)
-    /// for the reduced-order one; zero past them.
-    pub fn gain(&self) -> &[f64; MAX_STATES] {
-        &self.gain
     }
 
     /// The state estimate `x^(k)` given the measurement `y(k)` (entries past the order are 0).
