@@ -115,16 +115,22 @@ def initialized(fmu, **kw) -> Slave:
 
 def other_value(v, current):
     """A value different from `current` that a setter accepts (not necessarily one
-    that exitInitializationMode would accept)."""
+    that exitInitializationMode would accept): inside the variable's min/max, whose ends
+    are avoided because a description may make them exclusive."""
+    lo = float(v.min) if getattr(v, "min", None) is not None else -math.inf
+    hi = float(v.max) if getattr(v, "max", None) is not None else math.inf
     if v.type == "Real":
-        return current * 1.25 + 0.5 if current != 0 else 0.375
+        new = current * 1.25 + 0.5 if current != 0 else 0.375
+        if not lo < new < hi:
+            new = (current + hi) / 2 if current < hi else (current + lo) / 2
+        return new
     if v.type == "Enumeration":
         items = [int(i.value) for i in v.declaredType.items]
         others = [i for i in items if i != current]
         assert others, f"{v.name}: enumeration with a single item"
         return others[0]
     if v.type == "Integer":
-        return current + 1
+        return current + 1 if current + 1 <= hi else current - 1
     if v.type == "Boolean":
         return not current
     return str(current) + "x"

@@ -10,7 +10,7 @@ import pathlib
 
 import pytest
 
-from pfc_testing.fmi import Slave, assert_refused
+from pfc_testing.fmi import Slave, assert_refused, start_value
 
 README = pathlib.Path(__file__).resolve().parents[2] / "README.md"
 
@@ -44,27 +44,43 @@ def _enter_init(s):
     s.s.enterInitializationMode()
 
 
+def _assert_refused_naming_the_range(s, function, setter, vr, value, name, allowed):
+    errors = assert_refused(s, function, setter, [vr], [value])
+    assert any(name in m.message and allowed in m.message for m in errors), (
+        f"{name} = {value}: the message does not name the parameter and the range "
+        f"{allowed!r}:\n{s.log_text()}"
+    )
+
+
 @pytest.mark.parametrize("name,allowed,bad,good", RANGES, ids=[r[0] for r in RANGES])
-@pytest.mark.parametrize("phase", ["instantiated", "initializationMode"])
-def test_value_invalid_on_its_own_is_refused_by_the_setter(pfc, name, allowed, bad, good, phase):
+def test_value_invalid_on_its_own_is_refused_in_initialization_mode(pfc, name, allowed, bad, good):
     with Slave(pfc) as s:
-        if phase == "initializationMode":
-            _enter_init(s)
+        _enter_init(s)
         function, setter = _setter(pfc, s, name)
         vr = pfc.vr(name)
         for value in bad:
             before = s.get(pfc.var(name))
-            errors = assert_refused(s, function, setter, [vr], [value])
-            assert any(name in m.message and allowed in m.message for m in errors), (
-                f"{name} = {value}: the message does not name the parameter and the range "
-                f"{allowed!r}:\n{s.log_text()}"
-            )
+            _assert_refused_naming_the_range(s, function, setter, vr, value, name, allowed)
             assert s.get(pfc.var(name)) == before, f"{name} = {value} changed the value"
         for value in good:
             s.clear_log()
             setter([vr], [value])
             assert s.get(pfc.var(name)) == value
             assert not s.errors(), s.log_text()
+
+
+@pytest.mark.parametrize("name,allowed,bad,good", RANGES, ids=[r[0] for r in RANGES])
+def test_value_invalid_on_its_own_is_refused_before_initialization_mode(pfc, name, allowed, bad,
+                                                                         good):
+    """Instantiated (getting is illegal there): the value is still the start value once the
+    instance is in initialization mode."""
+    with Slave(pfc) as s:
+        function, setter = _setter(pfc, s, name)
+        for value in bad:
+            _assert_refused_naming_the_range(s, function, setter, pfc.vr(name), value, name,
+                                             allowed)
+        _enter_init(s)
+        assert s.get(pfc.var(name)) == start_value(pfc.var(name))
 
 
 def test_refused_value_leaves_a_configuration_that_initializes(pfc):
