@@ -233,15 +233,52 @@ pub fn observer_name(kind: ObserverKind) -> &'static str {
         .map_or("?", |item| item.toml_name)
 }
 
-fn list(v: &[f64]) -> String {
-    v.iter()
-        .map(|x| format!("{x:?}"))
-        .collect::<Vec<_>>()
-        .join(", ")
+/// The TOML text of a parameter's value in `config` (an array: its first `n` entries).
+fn toml_value(p: &Parameter, config: &PfcConfig, n: usize) -> String {
+    let text = |v: ParamValue| match v {
+        ParamValue::Integer(code) if p.ty == ParamType::Enumeration => {
+            p.items.iter().find(|item| item.code == code).map_or_else(
+                || code.to_string(),
+                |item| format!("\"{}\"", item.toml_name),
+            )
+        }
+        ParamValue::Real(x) => format!("{x:?}"),
+        ParamValue::Integer(k) => k.to_string(),
+        ParamValue::Boolean(b) => b.to_string(),
+    };
+    if p.len() > 1 {
+        let entries: Vec<String> = (0..n.min(p.len()))
+            .map(|i| text(p.get(config, i)))
+            .collect();
+        format!("[{}]", entries.join(", "))
+    } else {
+        text(p.get(config, 0))
+    }
 }
 
-/// The TOML text of a configuration, with `header` lines as comments on top. Every real is
-/// written with Rust's shortest round-trip representation, so reading the file back gives
+/// One `key = value # comment` line of a parameter.
+fn toml_line(p: &Parameter, config: &PfcConfig, n: usize) -> String {
+    let items: Vec<String> = p
+        .items
+        .iter()
+        .map(|item| format!("\"{}\"", item.toml_name))
+        .collect();
+    let comment = if p.toml_comment.is_empty() {
+        items.join(" or ")
+    } else {
+        p.toml_comment.to_string()
+    };
+    let value = toml_value(p, config, n);
+    if comment.is_empty() {
+        format!("{} = {value}\n", p.toml_key)
+    } else {
+        format!("{} = {value} # {comment}\n", p.toml_key)
+    }
+}
+
+/// The TOML text of a configuration, with `header` lines as comments on top: the model (the
+/// required keys), then the controller, each key of `pfc_core::PARAMETERS` once. Every real
+/// is written with Rust's shortest round-trip representation, so reading the file back gives
 /// the same bits.
 pub fn to_toml(config: &PfcConfig, header: &[String]) -> String {
     let n = model_order(config);
@@ -254,35 +291,13 @@ pub fn to_toml(config: &PfcConfig, header: &[String]) -> String {
         "\n# Model A(q^-1) y = B(q^-1) u: A = 1 + a1 q^-1 + ..., B = b1 q^-1 + ...,\n\
          # b[i] multiplies u(k-i); y in mm, u in valve-command units.\n",
     );
-    s.push_str(&format!("sample_period = {:?} # s\n", config.sample_period));
-    s.push_str(&format!("a = [{}]\n", list(&config.a[..n])));
-    s.push_str(&format!("b = [{}]\n", list(&config.b[..n])));
+    for p in PARAMETERS.iter().filter(|p| p.in_file == InFile::Required) {
+        s.push_str(&toml_line(p, config, n));
+    }
     s.push_str("\n# Controller\n");
-    s.push_str(&format!(
-        "alpha = {:?} # reference-trajectory pole, 0 < alpha <= 1\n",
-        config.alpha
-    ));
-    s.push_str(&format!(
-        "coincidence_horizon = {} # n1 in samples, 0 = automatic\n",
-        config.coincidence_horizon
-    ));
-    s.push_str(&format!(
-        "observer = \"{}\" # \"full\" or \"reduced\"\n",
-        observer_name(config.observer)
-    ));
-    s.push_str(&format!(
-        "observer_pole = {:?} # every observer pole, 0 <= p < 1\n",
-        config.observer_pole
-    ));
-    s.push_str(&format!(
-        "u_min = {:?} # input limits: set your valve's command range\n",
-        config.u_min
-    ));
-    s.push_str(&format!("u_max = {:?}\n", config.u_max));
-    s.push_str(&format!(
-        "offset_free = {} # estimate and cancel a constant input disturbance\n",
-        config.offset_free
-    ));
+    for p in PARAMETERS.iter().filter(|p| p.in_file == InFile::Optional) {
+        s.push_str(&toml_line(p, config, n));
+    }
     s
 }
 

@@ -264,6 +264,9 @@ pub struct Parameter {
     pub toml_key: &'static str,
     /// Whether the parameter file must give it.
     pub in_file: InFile,
+    /// The comment after the key in a written parameter file (empty: none; an
+    /// enumeration's lists its values).
+    pub toml_comment: &'static str,
     /// The FMU variable names of the values: one for a scalar, one per entry of an array.
     pub fmu_names: &'static [&'static str],
     /// The type.
@@ -422,6 +425,7 @@ pub static PARAMETERS: [Parameter; 10] = [
         c_field: "alpha",
         toml_key: "alpha",
         in_file: InFile::Optional,
+        toml_comment: "reference-trajectory pole, 0 < alpha <= 1",
         fmu_names: &["alpha"],
         ty: ParamType::Real,
         range: Range {
@@ -441,6 +445,7 @@ pub static PARAMETERS: [Parameter; 10] = [
         c_field: "coincidence_horizon",
         toml_key: "coincidence_horizon",
         in_file: InFile::Optional,
+        toml_comment: "n1 in samples, 0 = automatic",
         fmu_names: &["coincidence_horizon"],
         ty: ParamType::Integer,
         range: Range {
@@ -462,6 +467,7 @@ pub static PARAMETERS: [Parameter; 10] = [
         c_field: "observer",
         toml_key: "observer",
         in_file: InFile::Optional,
+        toml_comment: "",
         fmu_names: &["observer"],
         ty: ParamType::Enumeration,
         range: Range {
@@ -485,6 +491,7 @@ pub static PARAMETERS: [Parameter; 10] = [
         c_field: "observer_pole",
         toml_key: "observer_pole",
         in_file: InFile::Optional,
+        toml_comment: "every observer pole, 0 <= p < 1",
         fmu_names: &["observer_pole"],
         ty: ParamType::Real,
         range: Range {
@@ -504,6 +511,7 @@ pub static PARAMETERS: [Parameter; 10] = [
         c_field: "u_min",
         toml_key: "u_min",
         in_file: InFile::Optional,
+        toml_comment: "input limits: set your valve's command range",
         fmu_names: &["u_min"],
         ty: ParamType::Real,
         range: INPUT_LIMIT,
@@ -520,6 +528,7 @@ pub static PARAMETERS: [Parameter; 10] = [
         c_field: "u_max",
         toml_key: "u_max",
         in_file: InFile::Optional,
+        toml_comment: "",
         fmu_names: &["u_max"],
         ty: ParamType::Real,
         range: INPUT_LIMIT,
@@ -536,6 +545,7 @@ pub static PARAMETERS: [Parameter; 10] = [
         c_field: "sample_period",
         toml_key: "sample_period",
         in_file: InFile::Required,
+        toml_comment: "s",
         fmu_names: &["sample_period"],
         ty: ParamType::Real,
         range: Range {
@@ -555,6 +565,7 @@ pub static PARAMETERS: [Parameter; 10] = [
         c_field: "a",
         toml_key: "a",
         in_file: InFile::Required,
+        toml_comment: "",
         fmu_names: &A_NAMES,
         ty: ParamType::Real,
         range: ALL_REALS,
@@ -571,6 +582,7 @@ pub static PARAMETERS: [Parameter; 10] = [
         c_field: "b",
         toml_key: "b",
         in_file: InFile::Required,
+        toml_comment: "",
         fmu_names: &B_NAMES,
         ty: ParamType::Real,
         range: ALL_REALS,
@@ -587,6 +599,7 @@ pub static PARAMETERS: [Parameter; 10] = [
         c_field: "offset_free",
         toml_key: "offset_free",
         in_file: InFile::Optional,
+        toml_comment: "estimate and cancel a constant input disturbance",
         fmu_names: &["offset_free"],
         ty: ParamType::Boolean,
         range: Range {
