@@ -4,144 +4,10 @@ use crate::error::{ConfigError, InputError};
 use crate::horizon::automatic_horizon;
 use crate::law::PfcLaw;
 use crate::model::{ArxModel, StateSpace};
-use crate::observer::{Observer, ObserverKind};
+use crate::observer::Observer;
+pub use crate::params::PfcConfig;
+use crate::params::{check_alpha, check_limits};
 use crate::{MAX_ORDER, MAX_STATES};
-
-/// Every parameter of the controller. [`PfcConfig::default`] is the paper's set-up.
-///
-/// The paper states neither its input limits nor its coincidence horizon. The defaults
-/// `u_min = -315`, `u_max = 315` and `coincidence_horizon = 8` are **inferred**: they are the
-/// values for which the closed loop on the paper's model reproduces its Table 1 (rise and
-/// settling times within 3 % for alpha 0.90..0.99; see `tests/table1.rs`). The observer pole
-/// 0.5 is this crate's choice; the paper does not give its observer gains, and in the
-/// linear simulation from rest the estimate is exact whatever the pole.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PfcConfig {
-    /// ARX denominator `a[1..=8]` (`A = 1 + a1 z^-1 + ...`).
-    pub a: [f64; MAX_ORDER],
-    /// ARX numerator `b[1..=8]` (`b[i]` multiplies `u(k-i)`).
-    pub b: [f64; MAX_ORDER],
-    /// Reference-trajectory pole, `0 < alpha <= 1`.
-    pub alpha: f64,
-    /// Coincidence horizon `n1` in samples; 0 chooses it automatically
-    /// (see [`crate::horizon`]).
-    pub coincidence_horizon: usize,
-    /// Which observer estimates the state.
-    pub observer: ObserverKind,
-    /// Every observer pole, `0 <= p < 1` (0 = deadbeat).
-    pub observer_pole: f64,
-    /// Lower input limit.
-    pub u_min: f64,
-    /// Upper input limit.
-    pub u_max: f64,
-    /// Sample period Ts in seconds (> 0). The law itself is discrete; this records the
-    /// period the model was identified at.
-    pub sample_period: f64,
-    /// Offset-free control: the observer also estimates a constant input disturbance `d`
-    /// (what a dead band, friction or a gain error look like to the controller) and the law
-    /// applies `u - d^`, so the steady-state error vanishes under such mismatch. The
-    /// disturbance pole is placed at `observer_pole` with the others. Off by default, so the
-    /// paper's results stay reproducible.
-    pub offset_free: bool,
-}
-
-impl PfcConfig {
-    /// Inferred default input limit magnitude (see the type's docs).
-    pub const DEFAULT_U_LIMIT: f64 = 315.0;
-    /// Inferred default coincidence horizon (see the type's docs).
-    pub const DEFAULT_COINCIDENCE_HORIZON: usize = 8;
-
-    /// The paper's set-up: its model, alpha = 0.9, reduced-order observer, inferred limits
-    /// and horizon, Ts = 0.01 s.
-    pub const fn paper() -> Self {
-        let mut a = [0.0; MAX_ORDER];
-        let mut b = [0.0; MAX_ORDER];
-        let mut i = 0;
-        while i < 3 {
-            a[i] = ArxModel::PAPER_A[i];
-            b[i] = ArxModel::PAPER_B[i];
-            i += 1;
-        }
-        PfcConfig {
-            a,
-            b,
-            alpha: 0.9,
-            coincidence_horizon: Self::DEFAULT_COINCIDENCE_HORIZON,
-            observer: ObserverKind::ReducedOrder,
-            observer_pole: 0.5,
-            u_min: -Self::DEFAULT_U_LIMIT,
-            u_max: Self::DEFAULT_U_LIMIT,
-            sample_period: 0.01,
-            offset_free: false,
-        }
-    }
-
-    /// Checks every parameter and returns the model they describe.
-    pub fn validate(&self) -> Result<ArxModel, ConfigError> {
-        check_alpha(self.alpha)?;
-        finite("observer_pole", self.observer_pole, OBSERVER_POLE_RANGE)?;
-        if !(0.0..1.0).contains(&self.observer_pole) {
-            return Err(ConfigError::OutOfRange {
-                parameter: "observer_pole",
-                value: self.observer_pole,
-                allowed: OBSERVER_POLE_RANGE,
-            });
-        }
-        check_limits(self.u_min, self.u_max)?;
-        finite("sample_period", self.sample_period, SAMPLE_PERIOD_RANGE)?;
-        if self.sample_period <= 0.0 {
-            return Err(ConfigError::OutOfRange {
-                parameter: "sample_period",
-                value: self.sample_period,
-                allowed: SAMPLE_PERIOD_RANGE,
-            });
-        }
-        ArxModel::new(&self.a, &self.b)
-    }
-}
-
-impl Default for PfcConfig {
-    fn default() -> Self {
-        Self::paper()
-    }
-}
-
-/// Allowed ranges, as the error messages state them.
-const ALPHA_RANGE: &str = "0 < alpha <= 1";
-const OBSERVER_POLE_RANGE: &str = "0 <= observer_pole < 1";
-const SAMPLE_PERIOD_RANGE: &str = "sample_period > 0 s";
-const INPUT_LIMITS_RANGE: &str = "finite u_min < u_max";
-
-fn finite(parameter: &'static str, value: f64, allowed: &'static str) -> Result<(), ConfigError> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        Err(ConfigError::NotFinite { parameter, allowed })
-    }
-}
-
-fn check_alpha(alpha: f64) -> Result<(), ConfigError> {
-    finite("alpha", alpha, ALPHA_RANGE)?;
-    if alpha > 0.0 && alpha <= 1.0 {
-        Ok(())
-    } else {
-        Err(ConfigError::OutOfRange {
-            parameter: "alpha",
-            value: alpha,
-            allowed: ALPHA_RANGE,
-        })
-    }
-}
-
-fn check_limits(u_min: f64, u_max: f64) -> Result<(), ConfigError> {
-    finite("u_min", u_min, INPUT_LIMITS_RANGE)?;
-    finite("u_max", u_max, INPUT_LIMITS_RANGE)?;
-    if u_min < u_max {
-        Ok(())
-    } else {
-        Err(ConfigError::InputLimitsEmpty { u_min, u_max })
-    }
-}
 
 fn design_law(ss: &StateSpace, alpha: f64, n1: usize) -> Result<PfcLaw, ConfigError> {
     if n1 == 0 {
@@ -318,11 +184,6 @@ impl PfcController {
     /// The designed law.
     pub fn law(&self) -> &PfcLaw {
         &self.law
-    }
-
-    /// The designed observer.
-    pub fn observer(&self) -> &Observer {
-        &self.observer
     }
 
     /// The coincidence horizon in force (the automatic choice when configured with 0).

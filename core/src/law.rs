@@ -16,12 +16,13 @@ use crate::{MAX_ORDER, MAX_STATES};
 
 /// Longest explicit coincidence horizon accepted (samples).
 pub const MAX_COINCIDENCE_HORIZON: usize = 1000;
+/// The allowed coincidence horizons, as error messages state them.
+pub const COINCIDENCE_HORIZON_RANGE: &str = "0 (automatic) or 1 <= n1 <= 1000";
 
 /// The precomputed PFC law for one model, `alpha` and `n1`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PfcLaw {
     p: [f64; MAX_ORDER],
-    h: f64,
     inv_h: f64,
     alpha: f64,
     alpha_pow: f64,
@@ -37,7 +38,7 @@ impl PfcLaw {
             return Err(ConfigError::OutOfRange {
                 parameter: "coincidence_horizon",
                 value: n1 as f64,
-                allowed: "0 (automatic) or 1 <= n1 <= 1000",
+                allowed: COINCIDENCE_HORIZON_RANGE,
             });
         }
         // row = C A^i, accumulated for i = 0 .. n1-1; afterwards row = C A^n1 = P.
@@ -66,7 +67,6 @@ impl PfcLaw {
         p.copy_from_slice(&row.as_slice()[..MAX_ORDER]);
         Ok(PfcLaw {
             p,
-            h,
             inv_h: 1.0 / h,
             alpha,
             // Through `ComplexField` so that it also builds without `std` (same result with `std`).
@@ -95,16 +95,6 @@ impl PfcLaw {
     /// The reference-trajectory pole.
     pub fn alpha(&self) -> f64 {
         self.alpha
-    }
-
-    /// `P = C A^n1` (zero past the order).
-    pub fn p(&self) -> &[f64; MAX_ORDER] {
-        &self.p
-    }
-
-    /// `H = sum_{i<n1} C A^i B`.
-    pub fn h(&self) -> f64 {
-        self.h
     }
 
     /// The state matrix of the nominal unconstrained closed loop with exact state,

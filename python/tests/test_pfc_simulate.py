@@ -18,8 +18,8 @@ def test_simulate_with_defaults_returns_the_controller_outputs(pfc):
     assert names[1:] == [v.name for v in pfc.variables if v.causality == "output"]
     for n in NAMES:
         assert n in names
-    assert len(result) == 2001
-    assert result["time"][0] == 0.0 and result["time"][-1] == pytest.approx(20.0, abs=1e-9)
+    assert len(result) == 1001  # DefaultExperiment: 0 .. 10 s
+    assert result["time"][0] == 0.0 and result["time"][-1] == pytest.approx(10.0, abs=1e-9)
     for n in NAMES:  # inputs at their start values 0: nothing to do
         assert np.all(result[n] == 0.0), n
 
