@@ -34,7 +34,10 @@ pub fn search(explicit: Option<&Path>, env: Option<&str>, places: &[PathBuf]) ->
     if let Some(found) = places.iter().find(|p| p.is_file()) {
         return Ok(found.clone());
     }
-    let looked: Vec<String> = places.iter().map(|p| format!("  {}", p.display())).collect();
+    let looked: Vec<String> = places
+        .iter()
+        .map(|p| format!("  {}", p.display()))
+        .collect();
     Err(Error::input(format!(
         "no base FMU found; looked in:\n{}\nbuild it with `make fmu` (or install with `make \
          install`), or name it with --base PATH or {ENV}=PATH",
@@ -55,7 +58,12 @@ pub fn places(exe: Option<&Path>) -> Vec<PathBuf> {
     let mut places = Vec::new();
     if let Some(bin) = exe.and_then(Path::parent) {
         places.push(bin.join(FILE_NAME));
-        places.push(bin.join("..").join("share").join("pneumatic-pfc").join(FILE_NAME));
+        places.push(
+            bin.join("..")
+                .join("share")
+                .join("pneumatic-pfc")
+                .join(FILE_NAME),
+        );
     }
     let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     places.push(workspace.join("target").join("fmu").join(FILE_NAME));
@@ -67,7 +75,7 @@ fn existing(path: &Path, source: &str) -> Result<PathBuf> {
         Ok(path.to_path_buf())
     } else {
         Err(Error::input(format!(
-            "base FMU {} (from {source}) does not exist: build it with `make fmu`",
+            "base FMU {} (from {source}) cannot be opened: no such file (build it with `make fmu`)",
             path.display()
         )))
     }
@@ -85,12 +93,18 @@ mod tests {
         let other = dir.path().join("other.fmu");
         std::fs::write(&other, b"").unwrap();
         let places = [other.clone()];
-        assert_eq!(search(Some(&fmu), Some("/nonexistent"), &places).unwrap(), fmu);
+        assert_eq!(
+            search(Some(&fmu), Some("/nonexistent"), &places).unwrap(),
+            fmu
+        );
         assert_eq!(search(None, fmu.to_str(), &places).unwrap(), fmu);
         assert_eq!(search(None, Some(""), &places).unwrap(), other);
         let missing = dir.path().join("missing.fmu");
         let err = search(None, missing.to_str(), &places).unwrap_err();
-        assert!(err.message().contains(ENV) && err.message().contains("missing.fmu"), "{err}");
+        assert!(
+            err.message().contains(ENV) && err.message().contains("missing.fmu"),
+            "{err}"
+        );
         let err = search(Some(&missing), None, &places).unwrap_err();
         assert!(err.message().contains("--base"), "{err}");
     }
@@ -105,7 +119,10 @@ mod tests {
         std::fs::write(share.join(FILE_NAME), b"").unwrap();
         let places = places(Some(&bin.join("pfc")));
         let found = search(None, None, &places).unwrap();
-        assert_eq!(found.canonicalize().unwrap(), share.join(FILE_NAME).canonicalize().unwrap());
+        assert_eq!(
+            found.canonicalize().unwrap(),
+            share.join(FILE_NAME).canonicalize().unwrap()
+        );
         // Beside the executable comes first.
         std::fs::write(bin.join(FILE_NAME), b"").unwrap();
         assert_eq!(search(None, None, &places).unwrap(), bin.join(FILE_NAME));
@@ -114,7 +131,10 @@ mod tests {
     #[test]
     fn the_error_lists_every_place_looked_at() {
         let dir = tempfile::tempdir().unwrap();
-        let places = [dir.path().join("a").join(FILE_NAME), dir.path().join("b").join(FILE_NAME)];
+        let places = [
+            dir.path().join("a").join(FILE_NAME),
+            dir.path().join("b").join(FILE_NAME),
+        ];
         let err = search(None, None, &places).unwrap_err();
         assert_eq!(err.exit_code(), 2);
         for p in &places {

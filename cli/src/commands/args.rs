@@ -94,9 +94,11 @@ pub struct FmuArgs {
     /// The FMU to write.
     #[arg(short, long)]
     pub output: PathBuf,
-    /// The PneumaticPFC FMU to start from (`make fmu` builds it).
-    #[arg(long, default_value = "target/fmu/PneumaticPFC.fmu")]
-    pub base: PathBuf,
+    /// The PneumaticPFC FMU to start from (`make fmu` builds it). Without it: the
+    /// environment variable PFC_BASE_FMU, then beside the pfc executable, then the
+    /// checkout pfc was built in (see `pfc_cli::base_fmu`).
+    #[arg(long)]
+    pub base: Option<PathBuf>,
 }
 
 /// Arguments of `pfc simulate`.

@@ -8,11 +8,12 @@ use crate::params::load_params;
 pub fn fmu_command(a: &FmuArgs) -> Result<()> {
     let config = load_params(&a.params)?;
     let source = a.params.display().to_string();
-    let report = crate::fmu::package(&a.base, &a.output, &config, &source)?;
+    let base = crate::base_fmu::locate(a.base.as_deref())?;
+    let report = crate::fmu::package(&base, &a.output, &config, &source)?;
     println!(
         "wrote {} from {} (GUID {} unchanged, binary unchanged)",
         a.output.display(),
-        a.base.display(),
+        base.display(),
         report.guid
     );
     println!(
