@@ -37,6 +37,13 @@ def _run(cmd, cwd, timeout=600, env=None, shell=False):
                           env=env, shell=shell)
 
 
+def _run_merged(cmd, cwd, env):
+    """A shell command with stderr merged into stdout in the order they were written, as a
+    terminal shows them."""
+    return subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True, timeout=600, env=env, shell=True)
+
+
 def _python(code: str, cwd: pathlib.Path):
     return _run([sys.executable, "-c", code], cwd)
 
@@ -87,9 +94,9 @@ def test_readme_c_program_builds_with_its_commands_and_runs(tmp_path):
                          ids=lambda x: x if isinstance(x, str) else x.id)
 def test_readme_excerpt_is_what_its_command_prints(command, excerpt):
     env = dict(os.environ, PATH=f"{pathlib.Path(sys.executable).parent}:{os.environ['PATH']}")
-    res = _run(command, REPO_ROOT, env=env, shell=True)
-    assert res.returncode == 0, f"`{command}` failed:\n{res.stdout}\n{res.stderr}"
-    problem = excerpt_mismatch(excerpt.text.splitlines(), res.stdout + res.stderr)
+    res = _run_merged(command, REPO_ROOT, env)
+    assert res.returncode == 0, f"`{command}` failed:\n{res.stdout}"
+    problem = excerpt_mismatch(excerpt.text.splitlines(), res.stdout)
     assert problem is None, f"README.md line {excerpt.line}, `{command}`: {problem}"
 
 
@@ -104,9 +111,9 @@ def test_readme_console_sessions_print_their_excerpts(tmp_path):
     for block in (b for b in BLOCKS if b.lang == "console"):
         for command, expected in console_steps(block):
             cwd = REPO_ROOT if command.startswith("make ") else tmp_path
-            res = _run(command, cwd, env=env, shell=True)
-            assert res.returncode == 0, f"`{command}` failed:\n{res.stdout}\n{res.stderr}"
-            problem = excerpt_mismatch(expected, res.stdout + res.stderr)
+            res = _run_merged(command, cwd, env)
+            assert res.returncode == 0, f"`{command}` failed:\n{res.stdout}"
+            problem = excerpt_mismatch(expected, res.stdout)
             assert problem is None, f"README.md line {block.line}, `{command}`: {problem}"
 
 
