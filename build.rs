@@ -17,8 +17,16 @@ fn main() {
     generate_c_headers(&manifest, &out_dir);
 }
 
-/// Runs cbindgen on `src/capi.rs` alone, so that only the `pfc_*` API and none of the `fmi2*`
-/// exports is in the header, with `cbindgen.toml`, and writes `$OUT_DIR/pneumatic_pfc.h`;
+/// The files of the C API that cbindgen reads, in header order: the C types, the opaque
+/// handle, the functions.
+const C_API_SOURCES: [&str; 3] = [
+    "src/capi/types.rs",
+    "src/capi/handle.rs",
+    "src/capi/exports.rs",
+];
+
+/// Runs cbindgen on the C API's files alone ([`C_API_SOURCES`]), so that only the `pfc_*`
+/// API and none of the `fmi2*` exports is in the header, with `cbindgen.toml`, and writes `$OUT_DIR/pneumatic_pfc.h`;
 /// with `PFC_WRITE_HEADER=1` also the checked-in `include/pneumatic_pfc.h` (`make header`).
 /// `tests/c_header.rs` fails when the two differ.
 ///
@@ -27,18 +35,20 @@ fn main() {
 /// `make c-test` compiles after the official `fmi2Functions.h`: a prototype that differs
 /// from the standard's is a C compile error.
 fn generate_c_headers(manifest: &std::path::Path, out_dir: &std::path::Path) {
-    for input in ["cbindgen.toml", "src/capi.rs"] {
+    for input in std::iter::once("cbindgen.toml").chain(C_API_SOURCES) {
         println!("cargo:rerun-if-changed={}", manifest.join(input).display());
     }
     println!("cargo:rerun-if-env-changed=PFC_WRITE_HEADER");
 
     let config = cbindgen::Config::from_file(manifest.join("cbindgen.toml"))
         .unwrap_or_else(|e| panic!("cbindgen.toml: {e}"));
-    let header = cbindgen::Builder::new()
-        .with_config(config)
-        .with_src(manifest.join("src/capi.rs"))
+    let header = C_API_SOURCES
+        .iter()
+        .fold(cbindgen::Builder::new().with_config(config), |b, src| {
+            b.with_src(manifest.join(src))
+        })
         .generate()
-        .unwrap_or_else(|e| panic!("cbindgen on src/capi.rs: {e}"));
+        .unwrap_or_else(|e| panic!("cbindgen on src/capi/: {e}"));
     header.write_to_file(out_dir.join("pneumatic_pfc.h"));
     if env::var("PFC_WRITE_HEADER").as_deref() == Ok("1") {
         header.write_to_file(manifest.join("include").join("pneumatic_pfc.h"));

@@ -6,13 +6,16 @@
 use pfc_core::sim::ArxPlant;
 use pfc_core::{PfcConfig as CoreConfig, PfcController as CoreController};
 use pneumatic_pfc::capi::*;
-use pneumatic_pfc::core as pfc_core;
+use pneumatic_pfc::pfc_core;
 use std::ffi::CStr;
 use std::ptr::{null, null_mut};
 
 fn default_config() -> PfcConfig {
     let mut cfg = std::mem::MaybeUninit::<PfcConfig>::uninit();
-    assert_eq!(pfc_config_default(cfg.as_mut_ptr()), PfcStatus::PfcOk);
+    assert_eq!(
+        unsafe { pfc_config_default(cfg.as_mut_ptr()) },
+        PfcStatus::PfcOk
+    );
     // SAFETY: pfc_config_default wrote the whole struct.
     unsafe { cfg.assume_init() }
 }
@@ -23,7 +26,7 @@ struct Owned(*mut PfcController);
 impl Owned {
     fn new(cfg: &PfcConfig) -> Result<Self, Box<PfcError>> {
         let mut err = Box::new(PfcError::new());
-        let c = pfc_controller_new(cfg, &mut *err);
+        let c = unsafe { pfc_controller_new(cfg, &mut *err) };
         if c.is_null() {
             Err(err)
         } else {
@@ -35,7 +38,7 @@ impl Owned {
 
     fn step(&self, setpoint: f64, position: f64) -> Result<f64, PfcStatus> {
         let mut u = f64::NAN;
-        match pfc_controller_step(self.0, setpoint, position, &mut u) {
+        match unsafe { pfc_controller_step(self.0, setpoint, position, &mut u) } {
             PfcStatus::PfcOk => Ok(u),
             status => Err(status),
         }
@@ -44,7 +47,7 @@ impl Owned {
     fn estimate(&self) -> ([f64; PFC_MAX_ORDER], f64) {
         let (mut x, mut y) = ([f64::NAN; PFC_MAX_ORDER], f64::NAN);
         assert_eq!(
-            pfc_controller_state_estimate(self.0, x.as_mut_ptr(), &mut y),
+            unsafe { pfc_controller_state_estimate(self.0, x.as_mut_ptr(), &mut y) },
             PfcStatus::PfcOk
         );
         (x, y)
@@ -53,7 +56,7 @@ impl Owned {
 
 impl Drop for Owned {
     fn drop(&mut self) {
-        pfc_controller_free(self.0);
+        unsafe { pfc_controller_free(self.0) };
     }
 }
 
@@ -105,7 +108,7 @@ fn closed_loop_through_the_c_api_equals_the_core_bit_for_bit() {
             if k == 1000 {
                 // Online retuning through both APIs at the same sample.
                 assert_eq!(
-                    pfc_controller_set_alpha(c.0, 0.95, null_mut()),
+                    unsafe { pfc_controller_set_alpha(c.0, 0.95, null_mut()) },
                     PfcStatus::PfcOk
                 );
                 core.set_alpha(0.95).unwrap();
@@ -236,7 +239,7 @@ fn an_observer_value_that_is_no_observer_kind_is_refused_not_undefined_behaviour
     for value in [0, 3, -1, 7] {
         let raw = with_raw_observer(&default_config(), value);
         let mut err = PfcError::new();
-        let c = pfc_controller_new(raw.as_ptr(), &mut err);
+        let c = unsafe { pfc_controller_new(raw.as_ptr(), &mut err) };
         assert!(c.is_null());
         assert_eq!(err.code, PfcStatus::PfcErrorInvalidConfig);
         assert!(
@@ -247,9 +250,9 @@ fn an_observer_value_that_is_no_observer_kind_is_refused_not_undefined_behaviour
         );
     }
     let raw = with_raw_observer(&default_config(), 1);
-    let c = pfc_controller_new(raw.as_ptr(), null_mut());
+    let c = unsafe { pfc_controller_new(raw.as_ptr(), null_mut()) };
     assert!(!c.is_null());
-    pfc_controller_free(c);
+    unsafe { pfc_controller_free(c) };
 }
 
 #[test]
@@ -262,7 +265,7 @@ fn offset_free_byte_other_than_0_or_1_is_refused() {
             .write(2)
     };
     let mut err = PfcError::new();
-    assert!(pfc_controller_new(raw.as_ptr(), &mut err).is_null());
+    assert!(unsafe { pfc_controller_new(raw.as_ptr(), &mut err) }.is_null());
     assert_eq!(err.code, PfcStatus::PfcErrorInvalidConfig);
     assert!(err.message().contains("offset_free"), "{}", err.message());
 }
@@ -275,34 +278,58 @@ fn null_arguments_return_an_error_code_and_change_nothing() {
     let mut err = PfcError::new();
     use PfcStatus::PfcErrorNullArgument as Null;
 
-    assert_eq!(pfc_config_default(null_mut()), Null);
-    assert!(pfc_controller_new(null(), &mut err).is_null());
+    assert_eq!(unsafe { pfc_config_default(null_mut()) }, Null);
+    assert!(unsafe { pfc_controller_new(null(), &mut err) }.is_null());
     assert_eq!(err.code, Null);
     assert_eq!(err.message(), "argument cfg is NULL");
-    assert!(pfc_controller_new(null(), null_mut()).is_null());
-    assert_eq!(pfc_controller_step(null_mut(), 1.0, 0.0, &mut u), Null);
-    assert_eq!(pfc_controller_step(c.0, 1.0, 0.0, null_mut()), Null);
-    assert_eq!(pfc_controller_reset(null_mut()), Null);
-    assert_eq!(pfc_controller_set_alpha(null_mut(), 0.9, &mut err), Null);
+    assert!(unsafe { pfc_controller_new(null(), null_mut()) }.is_null());
+    assert_eq!(
+        unsafe { pfc_controller_step(null_mut(), 1.0, 0.0, &mut u) },
+        Null
+    );
+    assert_eq!(
+        unsafe { pfc_controller_step(c.0, 1.0, 0.0, null_mut()) },
+        Null
+    );
+    assert_eq!(unsafe { pfc_controller_reset(null_mut()) }, Null);
+    assert_eq!(
+        unsafe { pfc_controller_set_alpha(null_mut(), 0.9, &mut err) },
+        Null
+    );
     assert_eq!(err.code, Null);
     assert_eq!(
-        pfc_controller_set_input_limits(null_mut(), -1.0, 1.0, null_mut()),
+        unsafe { pfc_controller_set_input_limits(null_mut(), -1.0, 1.0, null_mut()) },
         Null
     );
     assert_eq!(
-        pfc_controller_state_estimate(null(), x.as_mut_ptr(), &mut y),
+        unsafe { pfc_controller_state_estimate(null(), x.as_mut_ptr(), &mut y) },
         Null
     );
-    assert_eq!(pfc_controller_state_estimate(c.0, null_mut(), &mut y), Null);
     assert_eq!(
-        pfc_controller_state_estimate(c.0, x.as_mut_ptr(), null_mut()),
+        unsafe { pfc_controller_state_estimate(c.0, null_mut(), &mut y) },
         Null
     );
-    assert_eq!(pfc_controller_disturbance_estimate(null(), &mut d), Null);
-    assert_eq!(pfc_controller_disturbance_estimate(c.0, null_mut()), Null);
-    assert_eq!(pfc_controller_coincidence_horizon(null(), &mut n1), Null);
-    assert_eq!(pfc_controller_coincidence_horizon(c.0, null_mut()), Null);
-    pfc_controller_free(null_mut());
+    assert_eq!(
+        unsafe { pfc_controller_state_estimate(c.0, x.as_mut_ptr(), null_mut()) },
+        Null
+    );
+    assert_eq!(
+        unsafe { pfc_controller_disturbance_estimate(null(), &mut d) },
+        Null
+    );
+    assert_eq!(
+        unsafe { pfc_controller_disturbance_estimate(c.0, null_mut()) },
+        Null
+    );
+    assert_eq!(
+        unsafe { pfc_controller_coincidence_horizon(null(), &mut n1) },
+        Null
+    );
+    assert_eq!(
+        unsafe { pfc_controller_coincidence_horizon(c.0, null_mut()) },
+        Null
+    );
+    unsafe { pfc_controller_free(null_mut()) };
 
     // The controller is still at rest: its first step is the saturated one.
     assert_eq!(c.step(100.0, 0.0), Ok(315.0));
@@ -320,11 +347,11 @@ fn non_finite_inputs_are_refused_and_leave_the_state_unchanged() {
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         let mut u = -1.0;
         assert_eq!(
-            pfc_controller_step(c.0, bad, 30.0, &mut u),
+            unsafe { pfc_controller_step(c.0, bad, 30.0, &mut u) },
             PfcStatus::PfcErrorInvalidInput
         );
         assert_eq!(
-            pfc_controller_step(c.0, 100.0, bad, &mut u),
+            unsafe { pfc_controller_step(c.0, 100.0, bad, &mut u) },
             PfcStatus::PfcErrorInvalidInput
         );
         assert_eq!(u, -1.0, "the output must not be written");
@@ -340,13 +367,13 @@ fn a_refused_retuning_changes_nothing_and_a_valid_one_reports_ok() {
     let twin = Owned::new(&default_config()).unwrap();
     let mut err = PfcError::new();
     assert_eq!(
-        pfc_controller_set_alpha(c.0, 1.5, &mut err),
+        unsafe { pfc_controller_set_alpha(c.0, 1.5, &mut err) },
         PfcStatus::PfcErrorInvalidConfig
     );
     assert_eq!(err.code, PfcStatus::PfcErrorInvalidConfig);
     assert!(err.message().contains("alpha"), "{}", err.message());
     assert_eq!(
-        pfc_controller_set_input_limits(c.0, f64::NAN, 1.0, &mut err),
+        unsafe { pfc_controller_set_input_limits(c.0, f64::NAN, 1.0, &mut err) },
         PfcStatus::PfcErrorInvalidConfig
     );
     assert!(err.message().contains("u_min"), "{}", err.message());
@@ -354,7 +381,7 @@ fn a_refused_retuning_changes_nothing_and_a_valid_one_reports_ok() {
         assert_eq!(c.step(100.0, k as f64), twin.step(100.0, k as f64));
     }
     assert_eq!(
-        pfc_controller_set_alpha(c.0, 0.97, &mut err),
+        unsafe { pfc_controller_set_alpha(c.0, 0.97, &mut err) },
         PfcStatus::PfcOk
     );
     assert_eq!((err.code, err.message().as_str()), (PfcStatus::PfcOk, ""));
@@ -367,10 +394,10 @@ fn reset_returns_to_rest_and_keeps_the_retuned_limits() {
     c.step(100.0, 0.0).unwrap();
     c.step(100.0, 3.0).unwrap();
     assert_eq!(
-        pfc_controller_set_input_limits(c.0, -50.0, 50.0, null_mut()),
+        unsafe { pfc_controller_set_input_limits(c.0, -50.0, 50.0, null_mut()) },
         PfcStatus::PfcOk
     );
-    assert_eq!(pfc_controller_reset(c.0), PfcStatus::PfcOk);
+    assert_eq!(unsafe { pfc_controller_reset(c.0) }, PfcStatus::PfcOk);
     assert_eq!(c.estimate(), ([0.0; PFC_MAX_ORDER], 0.0));
     assert_eq!(c.step(100.0, 0.0), Ok(50.0));
 }
@@ -384,7 +411,7 @@ fn automatic_horizon_is_reported() {
     .unwrap();
     let mut n1 = 0;
     assert_eq!(
-        pfc_controller_coincidence_horizon(c.0, &mut n1),
+        unsafe { pfc_controller_coincidence_horizon(c.0, &mut n1) },
         PfcStatus::PfcOk
     );
     let core = CoreController::new(&CoreConfig {
@@ -402,7 +429,7 @@ fn disturbance_estimate_is_zero_unless_offset_free() {
     c.step(100.0, 0.0).unwrap();
     let mut d = f64::NAN;
     assert_eq!(
-        pfc_controller_disturbance_estimate(c.0, &mut d),
+        unsafe { pfc_controller_disturbance_estimate(c.0, &mut d) },
         PfcStatus::PfcOk
     );
     assert_eq!(d, 0.0);

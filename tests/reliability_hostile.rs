@@ -65,15 +65,17 @@ impl Fmu {
     fn new() -> Self {
         let callbacks = support::callbacks();
         let guid = std::ffi::CString::new(pneumatic_pfc::fmi2::variables::GUID).unwrap();
-        let c = fmi2Instantiate(
-            c"hostile".as_ptr(),
-            fmi2::fmi2Type_fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &*callbacks,
-            0,
-            0,
-        );
+        let c = unsafe {
+            fmi2Instantiate(
+                c"hostile".as_ptr(),
+                fmi2::fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &*callbacks,
+                0,
+                0,
+            )
+        };
         assert!(!c.is_null());
         Fmu {
             c,
@@ -84,24 +86,24 @@ impl Fmu {
     /// Instantiated, set up at t = 0 and initialised with the default parameters.
     fn running() -> Self {
         let f = Fmu::new();
-        assert_eq!(fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0), OK);
-        assert_eq!(fmi2EnterInitializationMode(f.c), OK);
-        assert_eq!(fmi2ExitInitializationMode(f.c), OK);
+        assert_eq!(unsafe { fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0) }, OK);
+        assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+        assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
         f
     }
 
     fn set_real(&self, vr: u32, v: f64) -> Status {
-        fmi2SetReal(self.c, &vr, 1, &v)
+        unsafe { fmi2SetReal(self.c, &vr, 1, &v) }
     }
 
     fn set_integer(&self, vr: u32, v: i32) -> Status {
-        fmi2SetInteger(self.c, &vr, 1, &v)
+        unsafe { fmi2SetInteger(self.c, &vr, 1, &v) }
     }
 
     fn outputs(&self) -> [f64; 11] {
         let mut out = [f64::NAN; 11];
         assert_eq!(
-            fmi2GetReal(self.c, OUTPUTS.as_ptr(), OUTPUTS.len(), out.as_mut_ptr()),
+            unsafe { fmi2GetReal(self.c, OUTPUTS.as_ptr(), OUTPUTS.len(), out.as_mut_ptr()) },
             OK
         );
         out
@@ -109,14 +111,16 @@ impl Fmu {
 
     fn integer(&self, vr: u32) -> i32 {
         let mut v = -1;
-        assert_eq!(fmi2GetInteger(self.c, &vr, 1, &mut v), OK);
+        assert_eq!(unsafe { fmi2GetInteger(self.c, &vr, 1, &mut v) }, OK);
         v
     }
 
     fn time(&self) -> f64 {
         let mut t = f64::NAN;
         assert_eq!(
-            fmi2GetRealStatus(self.c, fmi2::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t),
+            unsafe {
+                fmi2GetRealStatus(self.c, fmi2::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t)
+            },
             OK
         );
         t
@@ -126,7 +130,7 @@ impl Fmu {
     fn step(&self, h: f64) -> Status {
         let t = self.time();
         let started = Instant::now();
-        let s = fmi2DoStep(self.c, t, h, 1);
+        let s = unsafe { fmi2DoStep(self.c, t, h, 1) };
         assert!(
             started.elapsed() < Duration::from_secs(2),
             "fmi2DoStep({t}, {h}) took {:?}",
@@ -137,16 +141,19 @@ impl Fmu {
 
     fn get_state(&self) -> fmi2FMUstate {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(fmi2GetFMUstate(self.c, &mut s), OK);
+        assert_eq!(unsafe { fmi2GetFMUstate(self.c, &mut s) }, OK);
         s
     }
 
     fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
         let mut size = 0usize;
-        assert_eq!(fmi2SerializedFMUstateSize(self.c, s, &mut size), OK);
+        assert_eq!(
+            unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut size) },
+            OK
+        );
         let mut bytes = vec![0u8; size];
         assert_eq!(
-            fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr().cast(), size),
+            unsafe { fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr().cast(), size) },
             OK
         );
         bytes
@@ -156,14 +163,15 @@ impl Fmu {
     fn blob(&self) -> Vec<u8> {
         let mut s = self.get_state();
         let bytes = self.serialize(s);
-        assert_eq!(fmi2FreeFMUstate(self.c, &mut s), OK);
+        assert_eq!(unsafe { fmi2FreeFMUstate(self.c, &mut s) }, OK);
         bytes
     }
 
     /// Deserializes `bytes` into a new state: its status, and the state when OK.
     fn deserialize(&self, bytes: &[u8]) -> (Status, fmi2FMUstate) {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
-        let status = fmi2DeSerializeFMUstate(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s);
+        let status =
+            unsafe { fmi2DeSerializeFMUstate(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s) };
         assert!(status == OK || status == ERROR, "status {status}");
         assert_eq!(status == OK, !s.is_null(), "*FMUstate set iff OK");
         (status, s)
@@ -175,15 +183,15 @@ impl Fmu {
         if status != OK {
             return false;
         }
-        assert_eq!(fmi2SetFMUstate(self.c, s), OK);
-        assert_eq!(fmi2FreeFMUstate(self.c, &mut s), OK);
+        assert_eq!(unsafe { fmi2SetFMUstate(self.c, s) }, OK);
+        assert_eq!(unsafe { fmi2FreeFMUstate(self.c, &mut s) }, OK);
         true
     }
 }
 
 impl Drop for Fmu {
     fn drop(&mut self) {
-        fmi2FreeInstance(self.c);
+        unsafe { fmi2FreeInstance(self.c) };
     }
 }
 
@@ -200,20 +208,23 @@ fn sample_blobs() -> Vec<Vec<u8>> {
     let mut blobs = Vec::new();
     let fresh = Fmu::new();
     blobs.push(fresh.blob());
-    assert_eq!(fmi2EnterInitializationMode(fresh.c), OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(fresh.c) }, OK);
     blobs.push(fresh.blob());
     for offset_free in [false, true] {
         let f = Fmu::new();
-        assert_eq!(fmi2SetBoolean(f.c, &37, 1, &i32::from(offset_free)), OK);
-        assert_eq!(fmi2EnterInitializationMode(f.c), OK);
-        assert_eq!(fmi2ExitInitializationMode(f.c), OK);
+        assert_eq!(
+            unsafe { fmi2SetBoolean(f.c, &37, 1, &i32::from(offset_free)) },
+            OK
+        );
+        assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+        assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
         assert_eq!(f.set_real(1, 100.0), OK);
         for k in 0..100 {
             assert_eq!(f.set_real(2, k as f64 * 0.7), OK);
             assert_eq!(f.step(0.01), OK);
         }
         blobs.push(f.blob());
-        assert_eq!(fmi2Terminate(f.c), OK);
+        assert_eq!(unsafe { fmi2Terminate(f.c) }, OK);
         blobs.push(f.blob());
     }
     blobs
@@ -294,7 +305,7 @@ fn deserialize_refuses_random_truncated_bit_flipped_and_oversized_bytes() {
     let mut s: fmi2FMUstate = std::ptr::null_mut();
     for size in [0usize, 1, 100, usize::MAX] {
         assert_eq!(
-            fmi2DeSerializeFMUstate(f.c, std::ptr::null(), size, &mut s),
+            unsafe { fmi2DeSerializeFMUstate(f.c, std::ptr::null(), size, &mut s) },
             ERROR
         );
         assert!(s.is_null());
@@ -388,7 +399,8 @@ fn resealed_payload_mutations_give_an_error_or_a_finite_controller_whose_steps_e
         let context = || format!("mutation {n} accepted: {p:?}");
         let mut t = f64::NAN;
         let stepping =
-            fmi2GetRealStatus(f.c, fmi2::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) == OK;
+            unsafe { fmi2GetRealStatus(f.c, fmi2::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) }
+                == OK;
         if stepping {
             assert_finite(&f.outputs(), &context);
             for k in 0..20 {
@@ -400,7 +412,7 @@ fn resealed_payload_mutations_give_an_error_or_a_finite_controller_whose_steps_e
             }
         }
         // Back to a known state for the next mutation.
-        assert_eq!(fmi2Reset(f.c), OK);
+        assert_eq!(unsafe { fmi2Reset(f.c) }, OK);
     }
     println!(
         "resealed mutations: {accepted} accepted (stepped, outputs finite), {refused} refused"
@@ -449,8 +461,12 @@ fn a_step_that_ends_beyond_sample_index_2_pow_53_is_refused_at_once() {
     assert_eq!(f.step(1.0), OK);
     let tiny = Fmu::new();
     assert_eq!(tiny.set_real(20, 5e-324), OK);
-    assert_eq!(fmi2EnterInitializationMode(tiny.c), OK);
-    assert_eq!(fmi2ExitInitializationMode(tiny.c), OK, "Ts > 0 is valid");
+    assert_eq!(unsafe { fmi2EnterInitializationMode(tiny.c) }, OK);
+    assert_eq!(
+        unsafe { fmi2ExitInitializationMode(tiny.c) },
+        OK,
+        "Ts > 0 is valid"
+    );
     assert_eq!(
         tiny.step(0.01),
         ERROR,
@@ -466,8 +482,8 @@ fn a_step_that_ends_beyond_sample_index_2_pow_53_is_refused_at_once() {
 fn a_serialized_state_keeps_the_automatic_horizon_in_force_after_alpha_was_retuned() {
     let f = Fmu::new();
     assert_eq!(f.set_integer(14, 0), OK);
-    assert_eq!(fmi2EnterInitializationMode(f.c), OK);
-    assert_eq!(fmi2ExitInitializationMode(f.c), OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
     let n1 = f.integer(15);
     assert_eq!(f.set_real(13, 0.5), OK);
     assert_eq!(f.integer(15), n1, "retuning keeps the horizon in force");
@@ -514,8 +530,8 @@ fn an_update_that_would_overflow_the_state_estimate_is_refused_and_changes_nothi
     assert!(matches!(pfc.update(1e308, 1.0), Ok(u) if u.abs() == 315.0));
     let f = Fmu::new();
     assert_eq!(f.set_real(21, 0.01), OK);
-    assert_eq!(fmi2EnterInitializationMode(f.c), OK);
-    assert_eq!(fmi2ExitInitializationMode(f.c), OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, OK);
     assert_eq!(f.set_real(1, 100.0), OK);
     assert_eq!(f.step(0.01), OK);
     let held = f.outputs();
@@ -588,22 +604,32 @@ fn extreme_parameter_sets_give_an_error_or_a_controller_whose_outputs_stay_finit
         let (reals, integers) = extreme_parameters(&mut rng);
         let f = Fmu::new();
         let offset_free = i32::from(rng.below(2) == 0);
-        assert_eq!(fmi2SetBoolean(f.c, &37, 1, &offset_free), OK);
+        assert_eq!(unsafe { fmi2SetBoolean(f.c, &37, 1, &offset_free) }, OK);
         for &(vr, v) in &reals {
             assert_eq!(f.set_real(vr, v), OK);
         }
         for &(vr, v) in &integers {
             assert_eq!(f.set_integer(vr, v), OK);
         }
-        assert_eq!(fmi2EnterInitializationMode(f.c), OK);
+        assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
         let context = || format!("set {n}: {reals:?} {integers:?} offset_free {offset_free}");
-        match fmi2ExitInitializationMode(f.c) {
+        match unsafe { fmi2ExitInitializationMode(f.c) } {
             ERROR => {
                 refused += 1;
                 // Still in initialization mode, the parameters readable and refused again.
                 let mut v = 0.0;
-                assert_eq!(fmi2GetReal(f.c, &13, 1, &mut v), OK, "{}", context());
-                assert_eq!(fmi2ExitInitializationMode(f.c), ERROR, "{}", context());
+                assert_eq!(
+                    unsafe { fmi2GetReal(f.c, &13, 1, &mut v) },
+                    OK,
+                    "{}",
+                    context()
+                );
+                assert_eq!(
+                    unsafe { fmi2ExitInitializationMode(f.c) },
+                    ERROR,
+                    "{}",
+                    context()
+                );
                 continue;
             }
             OK => designed += 1,
@@ -617,7 +643,7 @@ fn extreme_parameter_sets_give_an_error_or_a_controller_whose_outputs_stay_finit
                 assert!(s == OK || s == ERROR);
                 let limits = [18u32, 19];
                 let v = rng.pick(&[[-1e308, 1e308], [-5e-324, 5e-324], [-315.0, 315.0]]);
-                let s = fmi2SetReal(f.c, limits.as_ptr(), 2, v.as_ptr());
+                let s = unsafe { fmi2SetReal(f.c, limits.as_ptr(), 2, v.as_ptr()) };
                 assert!(s == OK || s == ERROR);
             }
             assert_eq!(f.set_real(1, rng.pick(&inputs)), OK);

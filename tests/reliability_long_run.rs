@@ -74,10 +74,10 @@ fn ten_million_steps_keep_exact_sample_instants_finite_outputs_and_flat_memory()
     let fmu = support::Running::new();
     let c = fmu.c;
     // Support::Running set up at t = 0; this run starts at START: a fresh instance.
-    assert_eq!(fmi2Reset(c), OK);
-    assert_eq!(fmi2SetupExperiment(c, 0, 0.0, START, 0, 0.0), OK);
-    assert_eq!(fmi2EnterInitializationMode(c), OK);
-    assert_eq!(fmi2ExitInitializationMode(c), OK);
+    assert_eq!(unsafe { fmi2Reset(c) }, OK);
+    assert_eq!(unsafe { fmi2SetupExperiment(c, 0, 0.0, START, 0, 0.0) }, OK);
+    assert_eq!(unsafe { fmi2EnterInitializationMode(c) }, OK);
+    assert_eq!(unsafe { fmi2ExitInitializationMode(c) }, OK);
     let mut reference = PfcController::new(&PfcConfig::paper()).unwrap();
 
     let inputs = [support::vr("setpoint"), support::vr("position")];
@@ -106,10 +106,10 @@ fn ten_million_steps_keep_exact_sample_instants_finite_outputs_and_flat_memory()
         let values = [setpoint, position];
         let mut u = f64::NAN;
         let t = point(k);
-        let s1 = fmi2SetReal(c, inputs.as_ptr(), 2, values.as_ptr());
+        let s1 = unsafe { fmi2SetReal(c, inputs.as_ptr(), 2, values.as_ptr()) };
         // The step ends exactly at the next point (Sterbenz: the difference is exact).
-        let s2 = fmi2DoStep(c, t, point(k + 1) - t, 1);
-        let s3 = fmi2GetReal(c, &u_vr, 1, &mut u);
+        let s2 = unsafe { fmi2DoStep(c, t, point(k + 1) - t, 1) };
+        let s3 = unsafe { fmi2GetReal(c, &u_vr, 1, &mut u) };
         let expected = reference.update(setpoint, position).unwrap();
         if (s1, s2, s3) != (OK, OK, OK) || u.to_bits() != expected.to_bits() {
             panic!("step {k}: statuses {s1} {s2} {s3}, u = {u}, the reference's {expected}");
@@ -122,7 +122,10 @@ fn ten_million_steps_keep_exact_sample_instants_finite_outputs_and_flat_memory()
         u_past = [u, u_past[0], u_past[1]];
         if k % 100_000 == 0 {
             let mut out = [0.0; 11];
-            assert_eq!(fmi2GetReal(c, outputs.as_ptr(), 11, out.as_mut_ptr()), OK);
+            assert_eq!(
+                unsafe { fmi2GetReal(c, outputs.as_ptr(), 11, out.as_mut_ptr()) },
+                OK
+            );
             assert!(out.iter().all(|v| v.is_finite()), "step {k}: {out:?}");
         }
     }
@@ -133,17 +136,20 @@ fn ten_million_steps_keep_exact_sample_instants_finite_outputs_and_flat_memory()
     // Exactly START + n Ts, bit for bit.
     let mut t = f64::NAN;
     assert_eq!(
-        fmi2GetRealStatus(c, fmi2::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t),
+        unsafe { fmi2GetRealStatus(c, fmi2::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) },
         OK
     );
     assert_eq!(t.to_bits(), point(n).to_bits(), "{t} vs {}", point(n));
     // The next sample is due exactly at START + n Ts: [t, t + Ts/2) contains it...
     let values = [50.0, y[0]];
-    assert_eq!(fmi2SetReal(c, inputs.as_ptr(), 2, values.as_ptr()), OK);
+    assert_eq!(
+        unsafe { fmi2SetReal(c, inputs.as_ptr(), 2, values.as_ptr()) },
+        OK
+    );
     let half = TS / 2.0;
     let mut u = f64::NAN;
-    assert_eq!(fmi2DoStep(c, t, half, 1), OK);
-    assert_eq!(fmi2GetReal(c, &u_vr, 1, &mut u), OK);
+    assert_eq!(unsafe { fmi2DoStep(c, t, half, 1) }, OK);
+    assert_eq!(unsafe { fmi2GetReal(c, &u_vr, 1, &mut u) }, OK);
     let expected = reference.update(50.0, y[0]).unwrap();
     assert_eq!(
         u.to_bits(),
@@ -152,8 +158,8 @@ fn ten_million_steps_keep_exact_sample_instants_finite_outputs_and_flat_memory()
     );
     // ... and [t + Ts/2, t + Ts) does not contain the one after.
     let mut u_later = f64::NAN;
-    assert_eq!(fmi2DoStep(c, t + half, half, 1), OK);
-    assert_eq!(fmi2GetReal(c, &u_vr, 1, &mut u_later), OK);
+    assert_eq!(unsafe { fmi2DoStep(c, t + half, half, 1) }, OK);
+    assert_eq!(unsafe { fmi2GetReal(c, &u_vr, 1, &mut u_later) }, OK);
     assert_eq!(
         u_later.to_bits(),
         u.to_bits(),

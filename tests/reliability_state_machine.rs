@@ -802,41 +802,49 @@ impl Other {
     fn new() -> Self {
         let callbacks = callbacks(true);
         let name = c"other";
-        let c = x::fmi2Instantiate(
-            name.as_ptr(),
-            fmi2::fmi2Type_fmi2CoSimulation,
-            guid().as_ptr(),
-            std::ptr::null(),
-            &*callbacks,
-            0,
-            0,
-        );
+        let c = unsafe {
+            x::fmi2Instantiate(
+                name.as_ptr(),
+                fmi2::fmi2Type_fmi2CoSimulation,
+                guid().as_ptr(),
+                std::ptr::null(),
+                &*callbacks,
+                0,
+                0,
+            )
+        };
         assert!(!c.is_null());
         let mut sim = Sim::fresh();
-        assert_eq!(x::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
-        assert_eq!(x::fmi2EnterInitializationMode(c), 0);
-        assert_eq!(x::fmi2ExitInitializationMode(c), 0);
+        assert_eq!(unsafe { x::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) }, 0);
+        assert_eq!(unsafe { x::fmi2EnterInitializationMode(c) }, 0);
+        assert_eq!(unsafe { x::fmi2ExitInitializationMode(c) }, 0);
         sim.st = St::StepComplete;
         sim.ctrl = Some(PfcController::new(&sim.cfg).unwrap());
         let vrs = [1u32, 2];
         let values = [50.0, 3.0];
-        assert_eq!(x::fmi2SetReal(c, vrs.as_ptr(), 2, values.as_ptr()), 0);
+        assert_eq!(
+            unsafe { x::fmi2SetReal(c, vrs.as_ptr(), 2, values.as_ptr()) },
+            0
+        );
         assert_eq!(
             sim.set(Access::Real, &[(1, Val::Real(50.0)), (2, Val::Real(3.0))]),
             Exp::Ok
         );
         for _ in 0..3 {
             let t = sim.time;
-            assert_eq!(x::fmi2DoStep(c, t, 0.01, 1), 0);
+            assert_eq!(unsafe { x::fmi2DoStep(c, t, 0.01, 1) }, 0);
             assert_eq!(sim.do_step(t, 0.01), Exp::Ok);
         }
         let mut state: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(x::fmi2GetFMUstate(c, &mut state), 0);
+        assert_eq!(unsafe { x::fmi2GetFMUstate(c, &mut state) }, 0);
         let mut size = 0usize;
-        assert_eq!(x::fmi2SerializedFMUstateSize(c, state, &mut size), 0);
+        assert_eq!(
+            unsafe { x::fmi2SerializedFMUstateSize(c, state, &mut size) },
+            0
+        );
         let mut blob = vec![0u8; size];
         assert_eq!(
-            x::fmi2SerializeFMUstate(c, state, blob.as_mut_ptr().cast(), size),
+            unsafe { x::fmi2SerializeFMUstate(c, state, blob.as_mut_ptr().cast(), size) },
             0
         );
         Other {
@@ -851,7 +859,7 @@ impl Other {
 
 impl Drop for Other {
     fn drop(&mut self) {
-        x::fmi2FreeInstance(self.c);
+        unsafe { x::fmi2FreeInstance(self.c) };
     }
 }
 
@@ -880,15 +888,17 @@ struct Harness {
 impl Harness {
     fn new() -> Self {
         let good_callbacks = callbacks(true);
-        let c = x::fmi2Instantiate(
-            c"under test".as_ptr(),
-            fmi2::fmi2Type_fmi2CoSimulation,
-            guid().as_ptr(),
-            std::ptr::null(),
-            &*good_callbacks,
-            0,
-            0,
-        );
+        let c = unsafe {
+            x::fmi2Instantiate(
+                c"under test".as_ptr(),
+                fmi2::fmi2Type_fmi2CoSimulation,
+                guid().as_ptr(),
+                std::ptr::null(),
+                &*good_callbacks,
+                0,
+                0,
+            )
+        };
         assert!(!c.is_null());
         Harness {
             c,
@@ -1041,7 +1051,7 @@ impl Harness {
                 logging_on,
             } => {
                 if !self.c.is_null() {
-                    call!(x::fmi2FreeInstance(self.c));
+                    call!(unsafe { x::fmi2FreeInstance(self.c) });
                     self.forget_all_states();
                 }
                 let names: [Option<&CStr>; 4] = [Some(c"pfc"), Some(c""), Some(c" \t"), None];
@@ -1071,15 +1081,17 @@ impl Harness {
                     && k == fmi2::fmi2Type_fmi2CoSimulation
                     && *g as usize % 3 == 0
                     && *callbacks <= 1;
-                let new = call!(x::fmi2Instantiate(
-                    ptr(n),
-                    k,
-                    ptr(gd),
-                    ptr(resources[*resource as usize % 4]),
-                    functions,
-                    0,
-                    i32::from(*logging_on),
-                ));
+                let new = call!(unsafe {
+                    x::fmi2Instantiate(
+                        ptr(n),
+                        k,
+                        ptr(gd),
+                        ptr(resources[*resource as usize % 4]),
+                        functions,
+                        0,
+                        i32::from(*logging_on),
+                    )
+                });
                 take_errors();
                 self.c = new;
                 if new.is_null() == expected {
@@ -1093,7 +1105,7 @@ impl Harness {
                 Ok(())
             }
             Call::FreeInstance => {
-                call!(x::fmi2FreeInstance(c));
+                call!(unsafe { x::fmi2FreeInstance(c) });
                 if !c.is_null() {
                     self.forget_all_states();
                     self.c = std::ptr::null_mut();
@@ -1119,7 +1131,8 @@ impl Harness {
                 } else {
                     ptrs.as_ptr()
                 };
-                let status = call!(x::fmi2SetDebugLogging(c, i32::from(*on), ptrs.len(), array));
+                let status =
+                    call!(unsafe { x::fmi2SetDebugLogging(c, i32::from(*on), ptrs.len(), array) });
                 let known = |s: &CStr| CATEGORIES[..5].iter().any(|k| k.is_some_and(|k| k == s));
                 let expected = if names.is_empty() {
                     self.error_log_after(*on, &[]);
@@ -1139,14 +1152,9 @@ impl Harness {
                 stop_defined,
             } => {
                 let s = STARTS[*start as usize % STARTS.len()];
-                let status = call!(x::fmi2SetupExperiment(
-                    c,
-                    1,
-                    1e-6,
-                    s,
-                    i32::from(*stop_defined),
-                    s - 1.0
-                ));
+                let status = call!(unsafe {
+                    x::fmi2SetupExperiment(c, 1, 1e-6, s, i32::from(*stop_defined), s - 1.0)
+                });
                 let expected = if s.is_finite() { Exp::Ok } else { Exp::Refused };
                 self.check(F::SetupExperiment, "fmi2SetupExperiment", status, expected)?;
                 if self.legal_ok(F::SetupExperiment, status) {
@@ -1156,7 +1164,7 @@ impl Harness {
                 Ok(())
             }
             Call::EnterInitializationMode => {
-                let status = call!(x::fmi2EnterInitializationMode(c));
+                let status = call!(unsafe { x::fmi2EnterInitializationMode(c) });
                 self.check(
                     F::EnterInitializationMode,
                     "fmi2EnterInitializationMode",
@@ -1169,7 +1177,7 @@ impl Harness {
                 Ok(())
             }
             Call::ExitInitializationMode => {
-                let status = call!(x::fmi2ExitInitializationMode(c));
+                let status = call!(unsafe { x::fmi2ExitInitializationMode(c) });
                 let designed = PfcController::new(&self.sim.cfg).ok();
                 let expected = if designed.is_some() {
                     Exp::Ok
@@ -1191,7 +1199,7 @@ impl Harness {
                 Ok(())
             }
             Call::Terminate => {
-                let status = call!(x::fmi2Terminate(c));
+                let status = call!(unsafe { x::fmi2Terminate(c) });
                 self.check(F::Terminate, "fmi2Terminate", status, Exp::Ok)?;
                 if self.legal_ok(F::Terminate, status) {
                     self.sim.st = St::Terminated;
@@ -1199,7 +1207,7 @@ impl Harness {
                 Ok(())
             }
             Call::Reset => {
-                let status = call!(x::fmi2Reset(c));
+                let status = call!(unsafe { x::fmi2Reset(c) });
                 self.check(F::Reset, "fmi2Reset", status, Exp::Ok)?;
                 if self.legal_ok(F::Reset, status) {
                     self.sim = Sim::fresh();
@@ -1221,7 +1229,7 @@ impl Harness {
                     &mut slot
                 };
                 let before = slot;
-                let status = call!(x::fmi2GetFMUstate(c, ptr));
+                let status = call!(unsafe { x::fmi2GetFMUstate(c, ptr) });
                 let expected = match pick {
                     Pick::NullPointer => Exp::Refused,
                     _ if before.is_null() || self.own(before).is_some() => Exp::Ok,
@@ -1248,7 +1256,7 @@ impl Harness {
             }
             Call::SetFmuState(pick) => {
                 let state = self.state_of(*pick);
-                let status = call!(x::fmi2SetFMUstate(c, state));
+                let status = call!(unsafe { x::fmi2SetFMUstate(c, state) });
                 let own = self.own(state);
                 let expected = if own.is_some() { Exp::Ok } else { Exp::Refused };
                 self.check(F::SetFmuState, "fmi2SetFMUstate", status, expected)?;
@@ -1265,7 +1273,7 @@ impl Harness {
                 } else {
                     &mut slot
                 };
-                let status = call!(x::fmi2FreeFMUstate(c, ptr));
+                let status = call!(unsafe { x::fmi2FreeFMUstate(c, ptr) });
                 let own = self.own(before);
                 let expected = match pick {
                     Pick::NullPointer => Exp::Refused,
@@ -1292,7 +1300,7 @@ impl Harness {
                 } else {
                     &mut size
                 };
-                let status = call!(x::fmi2SerializedFMUstateSize(c, state, ptr));
+                let status = call!(unsafe { x::fmi2SerializedFMUstateSize(c, state, ptr) });
                 let expected = if self.own(state).is_some() && !null_size {
                     Exp::Ok
                 } else {
@@ -1315,7 +1323,7 @@ impl Harness {
                 // The size as a master gets it (only for a state the FMU knows).
                 let mut needed = 0usize;
                 if own.is_some() && legal(F::SerializedFmuStateSize, self.sim.st) {
-                    let s = call!(x::fmi2SerializedFMUstateSize(c, state, &mut needed));
+                    let s = call!(unsafe { x::fmi2SerializedFMUstateSize(c, state, &mut needed) });
                     self.check(
                         F::SerializedFmuStateSize,
                         "fmi2SerializedFMUstateSize",
@@ -1334,7 +1342,7 @@ impl Harness {
                 } else {
                     buffer.as_mut_ptr().cast()
                 };
-                let status = call!(x::fmi2SerializeFMUstate(c, state, ptr, size));
+                let status = call!(unsafe { x::fmi2SerializeFMUstate(c, state, ptr, size) });
                 let fits = own.is_some() && size >= needed && needed > 0;
                 let expected = if fits && !null_bytes {
                     Exp::Ok
@@ -1366,45 +1374,55 @@ impl Harness {
                     0 => (
                         F::GetDirectionalDerivative,
                         "fmi2GetDirectionalDerivative",
-                        call!(x::fmi2GetDirectionalDerivative(
-                            c,
-                            std::ptr::null(),
-                            0,
-                            std::ptr::null(),
-                            0,
-                            std::ptr::null(),
-                            std::ptr::null_mut()
-                        )),
+                        call!(unsafe {
+                            x::fmi2GetDirectionalDerivative(
+                                c,
+                                std::ptr::null(),
+                                0,
+                                std::ptr::null(),
+                                0,
+                                std::ptr::null(),
+                                std::ptr::null_mut(),
+                            )
+                        }),
                     ),
                     1 => (
                         F::SetRealInputDerivatives,
                         "fmi2SetRealInputDerivatives",
-                        call!(x::fmi2SetRealInputDerivatives(
-                            c,
-                            [1u32].as_ptr(),
-                            1,
-                            [1i32].as_ptr(),
-                            [1.0f64].as_ptr()
-                        )),
+                        call!(unsafe {
+                            x::fmi2SetRealInputDerivatives(
+                                c,
+                                [1u32].as_ptr(),
+                                1,
+                                [1i32].as_ptr(),
+                                [1.0f64].as_ptr(),
+                            )
+                        }),
                     ),
                     2 => (
                         F::GetRealOutputDerivatives,
                         "fmi2GetRealOutputDerivatives",
-                        call!(x::fmi2GetRealOutputDerivatives(
-                            c,
-                            [3u32].as_ptr(),
-                            1,
-                            [1i32].as_ptr(),
-                            [0.0f64; 1].as_mut_ptr()
-                        )),
+                        call!(unsafe {
+                            x::fmi2GetRealOutputDerivatives(
+                                c,
+                                [3u32].as_ptr(),
+                                1,
+                                [1i32].as_ptr(),
+                                [0.0f64; 1].as_mut_ptr(),
+                            )
+                        }),
                     ),
-                    3 => (F::CancelStep, "fmi2CancelStep", call!(x::fmi2CancelStep(c))),
+                    3 => (
+                        F::CancelStep,
+                        "fmi2CancelStep",
+                        call!(unsafe { x::fmi2CancelStep(c) }),
+                    ),
                     4 => {
                         let mut v = 0;
                         (
                             F::GetStatus,
                             "fmi2GetStatus",
-                            call!(x::fmi2GetStatus(c, 0, &mut v)),
+                            call!(unsafe { x::fmi2GetStatus(c, 0, &mut v) }),
                         )
                     }
                     5 => {
@@ -1412,7 +1430,7 @@ impl Harness {
                         (
                             F::GetIntegerStatus,
                             "fmi2GetIntegerStatus",
-                            call!(x::fmi2GetIntegerStatus(c, 0, &mut v)),
+                            call!(unsafe { x::fmi2GetIntegerStatus(c, 0, &mut v) }),
                         )
                     }
                     _ => {
@@ -1420,7 +1438,7 @@ impl Harness {
                         (
                             F::GetStringStatus,
                             "fmi2GetStringStatus",
-                            call!(x::fmi2GetStringStatus(c, 1, &mut v)),
+                            call!(unsafe { x::fmi2GetStringStatus(c, 1, &mut v) }),
                         )
                     }
                 };
@@ -1440,7 +1458,7 @@ impl Harness {
                     7 => f64::NEG_INFINITY,
                     _ => now - 1e-3,
                 };
-                let status = call!(x::fmi2DoStep(c, t, h, 1));
+                let status = call!(unsafe { x::fmi2DoStep(c, t, h, 1) });
                 let mut after = self.sim.clone();
                 let expected = if legal(F::DoStep, self.sim.st) {
                     after.do_step(t, h)
@@ -1457,7 +1475,7 @@ impl Harness {
                 let kind = STATUS_KINDS[*kind as usize % STATUS_KINDS.len()];
                 let mut v = f64::NAN;
                 let ptr: *mut f64 = if *null { std::ptr::null_mut() } else { &mut v };
-                let status = call!(x::fmi2GetRealStatus(c, kind, ptr));
+                let status = call!(unsafe { x::fmi2GetRealStatus(c, kind, ptr) });
                 let expected = if kind == fmi2::fmi2StatusKind_fmi2LastSuccessfulTime && !null {
                     Exp::Ok
                 } else {
@@ -1476,7 +1494,7 @@ impl Harness {
                 let kind = STATUS_KINDS[*kind as usize % STATUS_KINDS.len()];
                 let mut v = 7;
                 let ptr: *mut i32 = if *null { std::ptr::null_mut() } else { &mut v };
-                let status = call!(x::fmi2GetBooleanStatus(c, kind, ptr));
+                let status = call!(unsafe { x::fmi2GetBooleanStatus(c, kind, ptr) });
                 let expected = if kind == fmi2::fmi2StatusKind_fmi2Terminated && !null {
                     Exp::Ok
                 } else {
@@ -1580,7 +1598,7 @@ impl Harness {
                 } else {
                     out.as_mut_ptr()
                 };
-                let s = call!(x::fmi2GetReal(c, vr_ptr, n, p));
+                let s = call!(unsafe { x::fmi2GetReal(c, vr_ptr, n, p) });
                 (s, out.into_iter().map(Val::Real).collect())
             }
             Access::Integer => {
@@ -1590,7 +1608,7 @@ impl Harness {
                 } else {
                     out.as_mut_ptr()
                 };
-                let s = call!(x::fmi2GetInteger(c, vr_ptr, n, p));
+                let s = call!(unsafe { x::fmi2GetInteger(c, vr_ptr, n, p) });
                 (s, out.into_iter().map(Val::Int).collect())
             }
             Access::Boolean => {
@@ -1600,7 +1618,7 @@ impl Harness {
                 } else {
                     out.as_mut_ptr()
                 };
-                let s = call!(x::fmi2GetBoolean(c, vr_ptr, n, p));
+                let s = call!(unsafe { x::fmi2GetBoolean(c, vr_ptr, n, p) });
                 (s, out.into_iter().map(|b| Val::Bool(b != 0)).collect())
             }
             Access::String => {
@@ -1610,7 +1628,7 @@ impl Harness {
                 } else {
                     out.as_mut_ptr()
                 };
-                let s = call!(x::fmi2GetString(c, vr_ptr, n, p));
+                let s = call!(unsafe { x::fmi2GetString(c, vr_ptr, n, p) });
                 (s, Vec::new())
             }
         };
@@ -1681,46 +1699,54 @@ impl Harness {
         };
         let strings: Vec<*const c_char> = vec![c"text".as_ptr(); n];
         let status = match access {
-            Access::Real => call!(x::fmi2SetReal(
-                c,
-                vr_ptr,
-                n,
-                if null_values {
-                    std::ptr::null()
-                } else {
-                    reals.as_ptr()
-                }
-            )),
-            Access::Integer => call!(x::fmi2SetInteger(
-                c,
-                vr_ptr,
-                n,
-                if null_values {
-                    std::ptr::null()
-                } else {
-                    integers.as_ptr()
-                }
-            )),
-            Access::Boolean => call!(x::fmi2SetBoolean(
-                c,
-                vr_ptr,
-                n,
-                if null_values {
-                    std::ptr::null()
-                } else {
-                    booleans.as_ptr()
-                }
-            )),
-            Access::String => call!(x::fmi2SetString(
-                c,
-                vr_ptr,
-                n,
-                if null_values {
-                    std::ptr::null()
-                } else {
-                    strings.as_ptr()
-                }
-            )),
+            Access::Real => call!(unsafe {
+                x::fmi2SetReal(
+                    c,
+                    vr_ptr,
+                    n,
+                    if null_values {
+                        std::ptr::null()
+                    } else {
+                        reals.as_ptr()
+                    },
+                )
+            }),
+            Access::Integer => call!(unsafe {
+                x::fmi2SetInteger(
+                    c,
+                    vr_ptr,
+                    n,
+                    if null_values {
+                        std::ptr::null()
+                    } else {
+                        integers.as_ptr()
+                    },
+                )
+            }),
+            Access::Boolean => call!(unsafe {
+                x::fmi2SetBoolean(
+                    c,
+                    vr_ptr,
+                    n,
+                    if null_values {
+                        std::ptr::null()
+                    } else {
+                        booleans.as_ptr()
+                    },
+                )
+            }),
+            Access::String => call!(unsafe {
+                x::fmi2SetString(
+                    c,
+                    vr_ptr,
+                    n,
+                    if null_values {
+                        std::ptr::null()
+                    } else {
+                        strings.as_ptr()
+                    },
+                )
+            }),
         };
         let (f, name) = match access {
             Access::Real => (F::SetReal, "fmi2SetReal"),
@@ -1804,7 +1830,7 @@ impl Harness {
         } else {
             &mut slot
         };
-        let status = call!(x::fmi2DeSerializeFMUstate(c, ptr.cast(), size, slot_ptr));
+        let status = call!(unsafe { x::fmi2DeSerializeFMUstate(c, ptr.cast(), size, slot_ptr) });
         let expected = if content.is_some() && !matches!(pick, Pick::NullPointer) {
             Exp::Ok
         } else {
@@ -1843,7 +1869,7 @@ impl Harness {
 
 impl Drop for Harness {
     fn drop(&mut self) {
-        x::fmi2FreeInstance(self.c);
+        unsafe { x::fmi2FreeInstance(self.c) };
     }
 }
 
@@ -1913,21 +1939,23 @@ fn errors_of(
 ) -> (fmi2::fmi2Status, Vec<String>) {
     install_capture();
     let callbacks = callbacks(true);
-    let c = x::fmi2Instantiate(
-        c"regression".as_ptr(),
-        fmi2::fmi2Type_fmi2CoSimulation,
-        guid().as_ptr(),
-        std::ptr::null(),
-        &*callbacks,
-        0,
-        0,
-    );
+    let c = unsafe {
+        x::fmi2Instantiate(
+            c"regression".as_ptr(),
+            fmi2::fmi2Type_fmi2CoSimulation,
+            guid().as_ptr(),
+            std::ptr::null(),
+            &*callbacks,
+            0,
+            0,
+        )
+    };
     assert!(!c.is_null());
     setup(c);
     take_errors();
     let status = call(c);
     let errors = take_errors();
-    x::fmi2FreeInstance(c);
+    unsafe { x::fmi2FreeInstance(c) };
     (status, errors)
 }
 
@@ -1937,18 +1965,18 @@ fn errors_of(
 #[test]
 fn an_illegal_call_is_refused_as_illegal_even_with_null_arguments() {
     let terminated = |c: fmi2Component| {
-        assert_eq!(x::fmi2EnterInitializationMode(c), 0);
-        assert_eq!(x::fmi2ExitInitializationMode(c), 0);
-        assert_eq!(x::fmi2Terminate(c), 0);
+        assert_eq!(unsafe { x::fmi2EnterInitializationMode(c) }, 0);
+        assert_eq!(unsafe { x::fmi2ExitInitializationMode(c) }, 0);
+        assert_eq!(unsafe { x::fmi2Terminate(c) }, 0);
     };
     let cases: [(&str, &dyn Fn(fmi2Component) -> fmi2::fmi2Status); 3] = [
-        ("fmi2GetReal", &|c| {
+        ("fmi2GetReal", &|c| unsafe {
             x::fmi2GetReal(c, std::ptr::null(), 1, std::ptr::null_mut())
         }),
-        ("fmi2GetInteger", &|c| {
+        ("fmi2GetInteger", &|c| unsafe {
             x::fmi2GetInteger(c, std::ptr::null(), 2, std::ptr::null_mut())
         }),
-        ("fmi2GetBoolean", &|c| {
+        ("fmi2GetBoolean", &|c| unsafe {
             x::fmi2GetBoolean(c, std::ptr::null(), 1, std::ptr::null_mut())
         }),
     ];
@@ -1962,7 +1990,7 @@ fn an_illegal_call_is_refused_as_illegal_even_with_null_arguments() {
             "{name} in instantiated: {errors:?}"
         );
     }
-    let (status, errors) = errors_of(terminated, |c| {
+    let (status, errors) = errors_of(terminated, |c| unsafe {
         x::fmi2SetReal(c, std::ptr::null(), 1, std::ptr::null())
     });
     assert_eq!(status, fmi2::fmi2Status_fmi2Error);
@@ -1978,13 +2006,13 @@ fn an_illegal_call_is_refused_as_illegal_even_with_null_arguments() {
 #[test]
 fn output_derivatives_after_terminate_are_unsupported_not_illegal() {
     let terminated = |c: fmi2Component| {
-        assert_eq!(x::fmi2EnterInitializationMode(c), 0);
-        assert_eq!(x::fmi2ExitInitializationMode(c), 0);
-        assert_eq!(x::fmi2Terminate(c), 0);
+        assert_eq!(unsafe { x::fmi2EnterInitializationMode(c) }, 0);
+        assert_eq!(unsafe { x::fmi2ExitInitializationMode(c) }, 0);
+        assert_eq!(unsafe { x::fmi2Terminate(c) }, 0);
     };
     let (status, errors) = errors_of(terminated, |c| {
         let mut v = [0.0];
-        x::fmi2GetRealOutputDerivatives(c, [3].as_ptr(), 1, [1].as_ptr(), v.as_mut_ptr())
+        unsafe { x::fmi2GetRealOutputDerivatives(c, [3].as_ptr(), 1, [1].as_ptr(), v.as_mut_ptr()) }
     });
     assert_eq!(status, fmi2::fmi2Status_fmi2Error);
     assert!(

@@ -45,29 +45,37 @@ impl Run {
         let callbacks = support::callbacks();
         let guid = std::ffi::CString::new(pneumatic_pfc::fmi2::variables::GUID).unwrap();
         let name = std::ffi::CString::new(format!("run {id}")).unwrap();
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            fmi2::fmi2Type_fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &*callbacks,
-            0,
-            0,
-        );
+        let c = unsafe {
+            fmi2Instantiate(
+                name.as_ptr(),
+                fmi2::fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &*callbacks,
+                0,
+                0,
+            )
+        };
         assert!(!c.is_null());
         let ok = fmi2::fmi2Status_fmi2OK;
         let observer = [1 + (id % 2) as i32];
         let offset_free = [((id / 2) % 2) as i32];
         let alpha = [0.85 + 0.002 * id as f64];
-        assert_eq!(fmi2SetInteger(c, [16].as_ptr(), 1, observer.as_ptr()), ok);
         assert_eq!(
-            fmi2SetBoolean(c, [37].as_ptr(), 1, offset_free.as_ptr()),
+            unsafe { fmi2SetInteger(c, [16].as_ptr(), 1, observer.as_ptr()) },
             ok
         );
-        assert_eq!(fmi2SetReal(c, [13].as_ptr(), 1, alpha.as_ptr()), ok);
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), ok);
-        assert_eq!(fmi2EnterInitializationMode(c), ok);
-        assert_eq!(fmi2ExitInitializationMode(c), ok);
+        assert_eq!(
+            unsafe { fmi2SetBoolean(c, [37].as_ptr(), 1, offset_free.as_ptr()) },
+            ok
+        );
+        assert_eq!(
+            unsafe { fmi2SetReal(c, [13].as_ptr(), 1, alpha.as_ptr()) },
+            ok
+        );
+        assert_eq!(unsafe { fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) }, ok);
+        assert_eq!(unsafe { fmi2EnterInitializationMode(c) }, ok);
+        assert_eq!(unsafe { fmi2ExitInitializationMode(c) }, ok);
         Run {
             c,
             _callbacks: callbacks,
@@ -90,13 +98,13 @@ impl Run {
         let values = [setpoint, self.y];
         let ok = fmi2::fmi2Status_fmi2OK;
         assert_eq!(
-            fmi2SetReal(self.c, [SETPOINT, POSITION].as_ptr(), 2, values.as_ptr()),
+            unsafe { fmi2SetReal(self.c, [SETPOINT, POSITION].as_ptr(), 2, values.as_ptr()) },
             ok
         );
-        assert_eq!(fmi2DoStep(self.c, k as f64 * ts, ts, 1), ok);
+        assert_eq!(unsafe { fmi2DoStep(self.c, k as f64 * ts, ts, 1) }, ok);
         let mut out = [0.0; 11];
         assert_eq!(
-            fmi2GetReal(self.c, OUTPUTS.as_ptr(), out.len(), out.as_mut_ptr()),
+            unsafe { fmi2GetReal(self.c, OUTPUTS.as_ptr(), out.len(), out.as_mut_ptr()) },
             ok
         );
         for v in out {
@@ -111,7 +119,7 @@ impl Run {
 
 impl Drop for Run {
     fn drop(&mut self) {
-        fmi2FreeInstance(self.c);
+        unsafe { fmi2FreeInstance(self.c) };
     }
 }
 

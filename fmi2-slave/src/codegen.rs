@@ -6,10 +6,11 @@
 //! matches on `Variable` exhaustively, so a variable added to the XML does not compile until
 //! the code handles it, and the code cannot name a variable the XML does not have.
 //!
-//! [`exports`] writes the `#[no_mangle] extern "C"` fmi2* functions for one model type: each
-//! a one-line call of the generic body in [`crate::exports`], with the official prototype
-//! (checked against the bindgen types of the FMI 2 headers, and by `make c-test` against the
-//! headers themselves).
+//! [`exports`] writes the `#[no_mangle] unsafe extern "C"` fmi2* functions for one model
+//! type: each a one-line call of the generic body in [`crate::exports`], with the official
+//! prototype (checked against the bindgen types of the FMI 2 headers, and by `make c-test`
+//! against the headers themselves). They are `unsafe` so that a Rust caller must write
+//! `unsafe` to pass them pointers.
 
 use fmi_schema::fmi2::{Causality, Fmi2ModelDescription, ScalarVariableElement, Variability};
 use std::fmt::Write as _;
@@ -17,7 +18,9 @@ use std::str::FromStr;
 
 /// The variable table of `xml` (a modelDescription.xml) as Rust source.
 ///
-/// Refuses a description whose `guid` is not [`interface_guid`]: the GUID identifies the
+/// Refuses a description with a String variable (the glue has no String storage), one that
+/// does not declare every log category the glue logs in (`logger::Category`, and
+/// `logAll`), and one whose `guid` is not [`interface_guid`]: the GUID identifies the
 /// interface (model name and identifier, and every variable's name, value reference, type,
 /// causality, variability and initial), so it changes exactly when the interface does, and
 /// a binary can never meet a description of another interface under the same GUID. Start
@@ -26,6 +29,31 @@ use std::str::FromStr;
 pub fn variables(xml: &str) -> Result<String, String> {
     let md = Fmi2ModelDescription::from_str(xml)
         .map_err(|e| format!("modelDescription.xml does not parse: {e}"))?;
+    if let Some(sv) = md
+        .get_model_variables()
+        .find(|sv| matches!(sv.elem, ScalarVariableElement::String))
+    {
+        return Err(format!(
+            "modelDescription.xml: {} is a String variable; String variables are not supported",
+            sv.name
+        ));
+    }
+    let declared = log_categories(&md);
+    let required = crate::logger::Category::ALL.map(crate::logger::Category::name);
+    for name in required.iter().chain(&[crate::logger::LOG_ALL]) {
+        if !declared.iter().any(|d| d == name) {
+            return Err(format!(
+                "modelDescription.xml: LogCategories must declare {name:?}, a category the glue logs in"
+            ));
+        }
+    }
+    if declared.len() > crate::logger::MAX_CATEGORIES {
+        return Err(format!(
+            "modelDescription.xml: {} log categories, at most {} are supported",
+            declared.len(),
+            crate::logger::MAX_CATEGORIES
+        ));
+    }
     let guid = interface_guid(&md);
     if md.guid != guid {
         return Err(format!(
@@ -34,6 +62,14 @@ pub fn variables(xml: &str) -> Result<String, String> {
         ));
     }
     Ok(generate_variables(&md))
+}
+
+/// The names of the log categories of `md`, in its order.
+fn log_categories(md: &Fmi2ModelDescription) -> Vec<String> {
+    md.log_categories
+        .as_ref()
+        .map(|lc| lc.categories.iter().map(|c| c.name.clone()).collect())
+        .unwrap_or_default()
 }
 
 /// The FMI type name of a variable (`Real`, `Integer`, ...).
@@ -156,11 +192,17 @@ pub fn exports(model: &str) -> String {
             format!(" -> {ret}")
         };
         writeln!(code, "/// `{name}`: see [`::fmi2_slave::exports::{name}`].").unwrap();
-        writeln!(code, "#[no_mangle]").unwrap();
-        writeln!(code, "pub extern \"C\" fn {name}({params}){ret} {{").unwrap();
         writeln!(
             code,
-            "    ::fmi2_slave::exports::{name}::<{model}>({})",
+            "///\n/// # Safety\n///\n/// Every pointer argument is NULL or valid as the FMI 2.0 standard says for `{name}`."
+        )
+        .unwrap();
+        writeln!(code, "#[no_mangle]").unwrap();
+        writeln!(code, "pub unsafe extern \"C\" fn {name}({params}){ret} {{").unwrap();
+        writeln!(
+            code,
+            "    // SAFETY: the caller's contract is the FMI one, as the generic body requires.\n    \
+             unsafe {{ ::fmi2_slave::exports::{name}::<{model}>({}) }}",
             args.join(", ")
         )
         .unwrap();
@@ -268,6 +310,17 @@ fn generate_variables(md: &Fmi2ModelDescription) -> String {
         cs.model_identifier
     )
     .unwrap();
+    writeln!(
+        code,
+        "/// The log categories, in modelDescription.xml order."
+    )
+    .unwrap();
+    writeln!(
+        code,
+        "pub const LOG_CATEGORIES: &[&str] = &{:?};",
+        log_categories(md)
+    )
+    .unwrap();
     code.push_str(
         "\n/// Every variable of modelDescription.xml; arrays carry their 0-based index.\n",
     );
@@ -289,6 +342,8 @@ fn generate_variables(md: &Fmi2ModelDescription) -> String {
         "/// This FMU's variable table for the glue.\n#[derive(Debug)]\npub struct Table;\n\n\
          impl ::fmi2_slave::VariableTable for Table {\n    type Variable = Variable;\n    \
          const GUID: &'static str = GUID;\n    \
+         const MODEL_IDENTIFIER: &'static str = MODEL_IDENTIFIER;\n    \
+         const LOG_CATEGORIES: &'static [&'static str] = LOG_CATEGORIES;\n    \
          fn lookup(vr: u32) -> Option<&'static VariableInfo> {\n        lookup(vr)\n    }\n    \
          fn all() -> &'static [VariableInfo] {\n        &VARIABLES\n    }\n}\n\n",
     );

@@ -8,7 +8,7 @@
 //! the model refuse anything that does not make a valid model: truncated, oversized,
 //! corrupted or foreign bytes give an error, never a half-restored instance.
 
-use crate::instance::Simulation;
+use crate::fmu_state::{FmuState, MAX_SAMPLE_INDEX};
 use crate::state::FmiState;
 use crate::{Model, VariableTable};
 
@@ -16,10 +16,16 @@ const MAGIC: &[u8; 8] = b"FMI2SLV1";
 /// Version of the glue's part of the layout.
 pub const FORMAT_VERSION: u32 = 1;
 
-fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
-    })
+/// FNV-1a 64 of `bytes` (the FMU-state checksum; `const` so that it can also mark an
+/// instance of a model at compile time).
+pub(crate) const fn fnv1a(bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut i = 0;
+    while i < bytes.len() {
+        h = (h ^ bytes[i] as u64).wrapping_mul(0x0000_0100_0000_01b3);
+        i += 1;
+    }
+    h
 }
 
 /// Appends little-endian values to a byte buffer.
@@ -130,7 +136,7 @@ fn header<M: Model>(payload_len: usize) -> Vec<u8> {
 }
 
 /// Encodes `sim`.
-pub fn encode<M: Model>(sim: &Simulation<M>) -> Vec<u8> {
+pub fn encode<M: Model>(sim: &FmuState<M>) -> Vec<u8> {
     let mut w = Writer::default();
     w.u8(match sim.phase {
         FmiState::Instantiated => 0,
@@ -150,7 +156,7 @@ pub fn encode<M: Model>(sim: &Simulation<M>) -> Vec<u8> {
 }
 
 /// Decodes bytes made by [`encode`] for the same model into a valid simulation state.
-pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
+pub fn decode<M: Model>(bytes: &[u8]) -> Result<FmuState<M>, String> {
     let expected = header::<M>(0);
     let head_len = expected.len();
     if bytes.len() < head_len + 8 {
@@ -215,7 +221,7 @@ pub fn decode<M: Model>(bytes: &[u8]) -> Result<Simulation<M>, String> {
             model.sample_period()
         ));
     }
-    Ok(Simulation {
+    Ok(FmuState {
         phase,
         start_time,
         time,
@@ -233,10 +239,7 @@ fn sampling_consistent(initialised: bool, start: f64, time: f64, next: u64, ts: 
     if !initialised {
         return time == start && next == 0;
     }
-    if !(ts > 0.0 && ts.is_finite())
-        || next as f64 > crate::instance::MAX_SAMPLE_INDEX
-        || time < start
-    {
+    if !(ts > 0.0 && ts.is_finite()) || next as f64 > MAX_SAMPLE_INDEX || time < start {
         return false;
     }
     // fmi2DoStep's tolerance (1e-6 of the period, 1e-12 of the time), doubled.
@@ -248,7 +251,7 @@ fn sampling_consistent(initialised: bool, start: f64, time: f64, next: u64, ts: 
 /// Checks, for the tests of a model, that `sim` survives serialization exactly and that
 /// every truncation, every single-bit flip and one extra byte of its bytes are refused.
 /// Panics with the failing case otherwise.
-pub fn assert_round_trip_and_corruption<M: Model>(sim: &Simulation<M>) {
+pub fn assert_round_trip_and_corruption<M: Model>(sim: &FmuState<M>) {
     let bytes = encode(sim);
     assert_eq!(&decode::<M>(&bytes).expect("decode"), sim, "round trip");
     for len in 0..bytes.len() {

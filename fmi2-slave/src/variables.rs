@@ -1,5 +1,6 @@
 //! Descriptions of an FMU's variables. Each FMU's table of [`VariableInfo`] is generated
-//! from its `modelDescription.xml` by `codegen::variables` (feature `codegen`) (in its build script).
+//! from its `modelDescription.xml` by `codegen::variables` (feature `codegen`) in its build
+//! script. String variables are not supported: codegen refuses a model that declares one.
 
 /// FMI base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -12,8 +13,6 @@ pub enum Kind {
     Boolean,
     /// An enumeration, accessed as `fmi2Integer`.
     Enumeration,
-    /// `fmi2String`.
-    String,
 }
 
 impl Kind {
@@ -70,4 +69,15 @@ pub struct VariableInfo<V: 'static> {
     pub causality: Causality,
     /// Its variability.
     pub variability: Variability,
+}
+
+/// A variable's value, typed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Value {
+    /// `fmi2Real`.
+    Real(f64),
+    /// `fmi2Integer` or enumeration.
+    Integer(i32),
+    /// `fmi2Boolean`.
+    Boolean(bool),
 }

@@ -83,7 +83,7 @@ macro_rules! fmu_driver {
             pub fn new() -> Self {
                 let callbacks = common::callbacks();
                 let guid = std::ffi::CString::new($guid).unwrap();
-                let c = x::fmi2Instantiate(
+                let c = unsafe { x::fmi2Instantiate(
                     c"fuzz".as_ptr(),
                     fmi::fmi2::binding::fmi2Type_fmi2CoSimulation,
                     guid.as_ptr(),
@@ -91,7 +91,7 @@ macro_rules! fmu_driver {
                     &*callbacks,
                     0,
                     0,
-                );
+                ) };
                 assert!(!c.is_null());
                 Fmu {
                     c,
@@ -107,28 +107,28 @@ macro_rules! fmu_driver {
 
             pub fn init(&self) -> fmi::fmi2::binding::fmi2Status {
                 assert_eq!(
-                    x::fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0),
+                    unsafe { x::fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0) },
                     common::OK
                 );
-                assert_eq!(x::fmi2EnterInitializationMode(self.c), common::OK);
-                x::fmi2ExitInitializationMode(self.c)
+                assert_eq!(unsafe { x::fmi2EnterInitializationMode(self.c) }, common::OK);
+                unsafe { x::fmi2ExitInitializationMode(self.c) }
             }
 
             /// The current state as bytes.
             pub fn blob(&self) -> Vec<u8> {
                 let mut s: fmi::fmi2::binding::fmi2FMUstate = std::ptr::null_mut();
-                assert_eq!(x::fmi2GetFMUstate(self.c, &mut s), common::OK);
+                assert_eq!(unsafe { x::fmi2GetFMUstate(self.c, &mut s) }, common::OK);
                 let mut size = 0usize;
                 assert_eq!(
-                    x::fmi2SerializedFMUstateSize(self.c, s, &mut size),
+                    unsafe { x::fmi2SerializedFMUstateSize(self.c, s, &mut size) },
                     common::OK
                 );
                 let mut bytes = vec![0u8; size];
                 assert_eq!(
-                    x::fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr().cast(), size),
+                    unsafe { x::fmi2SerializeFMUstate(self.c, s, bytes.as_mut_ptr().cast(), size) },
                     common::OK
                 );
-                assert_eq!(x::fmi2FreeFMUstate(self.c, &mut s), common::OK);
+                assert_eq!(unsafe { x::fmi2FreeFMUstate(self.c, &mut s) }, common::OK);
                 bytes
             }
 
@@ -136,14 +136,14 @@ macro_rules! fmu_driver {
             pub fn restore(&self, bytes: &[u8]) -> bool {
                 let mut s: fmi::fmi2::binding::fmi2FMUstate = std::ptr::null_mut();
                 let status =
-                    x::fmi2DeSerializeFMUstate(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s);
+                    unsafe { x::fmi2DeSerializeFMUstate(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s) };
                 if status != common::OK {
                     assert_eq!(status, common::ERROR);
                     assert!(s.is_null());
                     return false;
                 }
-                assert_eq!(x::fmi2SetFMUstate(self.c, s), common::OK);
-                assert_eq!(x::fmi2FreeFMUstate(self.c, &mut s), common::OK);
+                assert_eq!(unsafe { x::fmi2SetFMUstate(self.c, s) }, common::OK);
+                assert_eq!(unsafe { x::fmi2FreeFMUstate(self.c, &mut s) }, common::OK);
                 true
             }
 
@@ -152,18 +152,18 @@ macro_rules! fmu_driver {
             pub fn step_and_check(&self, steps: usize, h: f64, outputs: &[u32]) {
                 let mut t = 0.0;
                 let kind = fmi::fmi2::binding::fmi2StatusKind_fmi2LastSuccessfulTime;
-                if x::fmi2GetRealStatus(self.c, kind, &mut t) != common::OK {
+                if unsafe { x::fmi2GetRealStatus(self.c, kind, &mut t) } != common::OK {
                     return;
                 }
                 let mut out = vec![0.0; outputs.len()];
                 for _ in 0..steps {
-                    let s = x::fmi2DoStep(self.c, t, h, 1);
+                    let s = unsafe { x::fmi2DoStep(self.c, t, h, 1) };
                     assert!(s == common::OK || s == common::ERROR, "fmi2DoStep: {s}");
                     if s == common::OK {
                         t += h;
                     }
                     let s =
-                        x::fmi2GetReal(self.c, outputs.as_ptr(), outputs.len(), out.as_mut_ptr());
+                        unsafe { x::fmi2GetReal(self.c, outputs.as_ptr(), outputs.len(), out.as_mut_ptr()) };
                     assert_eq!(s, common::OK);
                     assert!(out.iter().all(|v| v.is_finite()), "outputs {out:?}");
                 }
@@ -172,7 +172,7 @@ macro_rules! fmu_driver {
 
         impl Drop for Fmu {
             fn drop(&mut self) {
-                x::fmi2FreeInstance(self.c);
+                unsafe { x::fmi2FreeInstance(self.c) };
             }
         }
     };

@@ -28,16 +28,16 @@ fn bases() -> &'static [Vec<u8>] {
         let mut out = vec![pfc::Fmu::new().blob()];
         for offset_free in [0, 1] {
             let f = pfc::Fmu::new();
-            assert_eq!(fmi2SetBoolean(f.c, &37, 1, &offset_free), common::OK);
+            assert_eq!(unsafe { fmi2SetBoolean(f.c, &37, 1, &offset_free) }, common::OK);
             assert_eq!(f.init(), common::OK);
             let vrs = [1u32, 2];
             for k in 0..30 {
                 let v = [100.0, k as f64];
-                assert_eq!(fmi2SetReal(f.c, vrs.as_ptr(), 2, v.as_ptr()), common::OK);
-                assert_eq!(fmi2DoStep(f.c, k as f64 * 0.01, 0.01, 1), common::OK);
+                assert_eq!(unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, v.as_ptr()) }, common::OK);
+                assert_eq!(unsafe { fmi2DoStep(f.c, k as f64 * 0.01, 0.01, 1) }, common::OK);
             }
             out.push(f.blob());
-            assert_eq!(fmi2Terminate(f.c), common::OK);
+            assert_eq!(unsafe { fmi2Terminate(f.c) }, common::OK);
             out.push(f.blob());
         }
         out

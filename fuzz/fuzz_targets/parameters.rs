@@ -36,15 +36,15 @@ fuzz_target!(|data: &[u8]| {
     let mask = d.u64();
     for (i, &vr) in REAL_PARAMETERS.iter().enumerate() {
         if mask & (1 << i) != 0 {
-            refused_or_ok(fmi2SetReal(f.c, &vr, 1, &d.f64()));
+            refused_or_ok(unsafe { fmi2SetReal(f.c, &vr, 1, &d.f64()) });
         }
     }
     if mask & (1 << 40) != 0 {
         let n1 = (d.u64() as i32) % 1100;
-        refused_or_ok(fmi2SetInteger(f.c, &14, 1, &n1));
+        refused_or_ok(unsafe { fmi2SetInteger(f.c, &14, 1, &n1) });
     }
-    refused_or_ok(fmi2SetInteger(f.c, &16, 1, &(1 + i32::from(d.u8() & 1))));
-    refused_or_ok(fmi2SetBoolean(f.c, &37, 1, &i32::from(d.u8() & 1)));
+    refused_or_ok(unsafe { fmi2SetInteger(f.c, &16, 1, &(1 + i32::from(d.u8() & 1))) });
+    refused_or_ok(unsafe { fmi2SetBoolean(f.c, &37, 1, &i32::from(d.u8() & 1)) });
     let status = f.init();
     refused_or_ok(status);
     if status != common::OK {
@@ -54,7 +54,7 @@ fuzz_target!(|data: &[u8]| {
     // one update per sample (a period of 1e-12 s makes a 0.01 s step 10^10 updates long,
     // which is what the master asked for, not a hang).
     let mut ts = 0.0;
-    assert_eq!(fmi2GetReal(f.c, &20, 1, &mut ts), common::OK);
+    assert_eq!(unsafe { fmi2GetReal(f.c, &20, 1, &mut ts) }, common::OK);
     let h = (100.0 * ts).min(0.01);
     let vrs = [1u32, 2];
     let mut out = [0.0; 11];
@@ -64,14 +64,14 @@ fuzz_target!(|data: &[u8]| {
             break;
         }
         let inputs = [d.f64(), d.f64()];
-        refused_or_ok(fmi2SetReal(f.c, vrs.as_ptr(), 2, inputs.as_ptr()));
-        let s = fmi2DoStep(f.c, t, h, 1);
+        refused_or_ok(unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, inputs.as_ptr()) });
+        let s = unsafe { fmi2DoStep(f.c, t, h, 1) };
         refused_or_ok(s);
         if s == common::OK {
             t += h;
         }
         assert_eq!(
-            fmi2GetReal(f.c, OUTPUTS.as_ptr(), 11, out.as_mut_ptr()),
+            unsafe { fmi2GetReal(f.c, OUTPUTS.as_ptr(), 11, out.as_mut_ptr()) },
             common::OK
         );
         assert!(out.iter().all(|v| v.is_finite()), "outputs {out:?}");

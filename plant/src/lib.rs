@@ -298,15 +298,15 @@ impl Model for IpaModel {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi2_slave::instance::Simulation;
     use fmi2_slave::serialize::assert_round_trip_and_corruption;
     use fmi2_slave::state::FmiState;
+    use fmi2_slave::FmuState;
 
     #[test]
     fn fmu_state_round_trips_and_refuses_corruption() {
-        assert_round_trip_and_corruption(&Simulation::new(IpaModel::new()));
+        assert_round_trip_and_corruption(&FmuState::new(IpaModel::new()));
         for preset in [Preset::Custom, Preset::Realistic] {
-            let mut sim = Simulation::new(IpaModel::new());
+            let mut sim = FmuState::new(IpaModel::new());
             sim.model.preset = preset;
             sim.model.initialize().unwrap();
             for k in 0..60 {

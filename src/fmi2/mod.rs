@@ -254,15 +254,15 @@ impl Model for PfcModel {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi2_slave::instance::Simulation;
     use fmi2_slave::serialize::assert_round_trip_and_corruption;
     use fmi2_slave::state::FmiState;
+    use fmi2_slave::FmuState;
 
     #[test]
     fn fmu_state_round_trips_and_refuses_corruption() {
-        assert_round_trip_and_corruption(&Simulation::new(PfcModel::new()));
+        assert_round_trip_and_corruption(&FmuState::new(PfcModel::new()));
         for offset_free in [false, true] {
-            let mut sim = Simulation::new(PfcModel::new());
+            let mut sim = FmuState::new(PfcModel::new());
             sim.model.config.offset_free = offset_free;
             sim.model.initialize().unwrap();
             sim.model.setpoint = 100.0;

@@ -37,22 +37,30 @@ impl Running {
         let callbacks = callbacks();
         let name = CString::new("bench").unwrap();
         let guid = CString::new(pneumatic_pfc::fmi2::variables::GUID).unwrap();
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            fmi2::fmi2Type_fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &*callbacks,
-            0,
-            0,
-        );
+        let c = unsafe {
+            fmi2Instantiate(
+                name.as_ptr(),
+                fmi2::fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &*callbacks,
+                0,
+                0,
+            )
+        };
         assert!(!c.is_null());
         assert_eq!(
-            fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+            unsafe { fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) },
             fmi2::fmi2Status_fmi2OK
         );
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2::fmi2Status_fmi2OK);
-        assert_eq!(fmi2ExitInitializationMode(c), fmi2::fmi2Status_fmi2OK);
+        assert_eq!(
+            unsafe { fmi2EnterInitializationMode(c) },
+            fmi2::fmi2Status_fmi2OK
+        );
+        assert_eq!(
+            unsafe { fmi2ExitInitializationMode(c) },
+            fmi2::fmi2Status_fmi2OK
+        );
         Running {
             c,
             _callbacks: callbacks,
@@ -72,9 +80,9 @@ impl Running {
     ) -> f64 {
         let values = [setpoint, position];
         let mut out = 0.0;
-        let s1 = fmi2SetReal(self.c, inputs.as_ptr(), 2, values.as_ptr());
-        let s2 = fmi2DoStep(self.c, t, h, 1);
-        let s3 = fmi2GetReal(self.c, &u, 1, &mut out);
+        let s1 = unsafe { fmi2SetReal(self.c, inputs.as_ptr(), 2, values.as_ptr()) };
+        let s2 = unsafe { fmi2DoStep(self.c, t, h, 1) };
+        let s3 = unsafe { fmi2GetReal(self.c, &u, 1, &mut out) };
         debug_assert_eq!((s1, s2, s3), (0, 0, 0));
         if s1 | s2 | s3 != 0 {
             return f64::NAN;
@@ -85,6 +93,6 @@ impl Running {
 
 impl Drop for Running {
     fn drop(&mut self) {
-        fmi2FreeInstance(self.c);
+        unsafe { fmi2FreeInstance(self.c) };
     }
 }

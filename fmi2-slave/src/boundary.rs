@@ -1,0 +1,75 @@
+//! What every C boundary of the workspace needs, and nothing FMI-specific: the panic catch
+//! and the raw-pointer conversions (NULL-checked arrays, out-pointer writes, C strings).
+//! Used by this crate's fmi2* exports and by the controller's `pfc_*` C API, so each
+//! conversion and its safety argument exist once.
+//!
+//! The functions take pointers as the C caller passed them. Their contract is the one of
+//! every C interface that uses them: a non-NULL pointer points to what the C prototype says
+//! (`n` readable or writable elements, a NUL-terminated string) for the duration of the call.
+//! NULL and misaligned pointers are refused here. They are meant to be called only from the
+//! bodies of `unsafe extern "C"` functions with the pointers those received, whose callers
+//! took on that contract by writing `unsafe`; that is why they are not `unsafe` themselves.
+#![allow(unsafe_code, clippy::not_unsafe_ptr_arg_deref)]
+
+use std::ffi::{c_char, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+/// Runs `f`, returning `on_panic` if it panics: the panic is caught here and never unwinds
+/// into C.
+#[inline]
+pub fn catch_panic<T>(on_panic: impl FnOnce() -> T, f: impl FnOnce() -> T) -> T {
+    catch_unwind(AssertUnwindSafe(f)).unwrap_or_else(|_| on_panic())
+}
+
+/// A C array of `n` elements as a slice; `None` when `ptr` is NULL (or misaligned) and
+/// `n > 0`.
+#[inline]
+pub fn slice<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        return Some(&[]);
+    }
+    if ptr.is_null() || !ptr.is_aligned() {
+        return None;
+    }
+    // SAFETY: the C contract makes a non-NULL `ptr` point to `n` readable elements that
+    // live for the call; NULL and misalignment were excluded above.
+    Some(unsafe { std::slice::from_raw_parts(ptr, n) })
+}
+
+/// A writable C array of `n` elements as a slice; `None` when `ptr` is NULL (or
+/// misaligned) and `n > 0`.
+#[inline]
+pub fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        return Some(&mut []);
+    }
+    if ptr.is_null() || !ptr.is_aligned() {
+        return None;
+    }
+    // SAFETY: the C contract makes a non-NULL `ptr` point to `n` writable elements,
+    // borrowed for the call only; NULL and misalignment were excluded above.
+    Some(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
+}
+
+/// Writes `value` through an out-pointer; false (nothing written) when it is NULL or
+/// misaligned.
+#[inline]
+pub fn write<T>(ptr: *mut T, value: T) -> bool {
+    if ptr.is_null() || !ptr.is_aligned() {
+        return false;
+    }
+    // SAFETY: the C contract makes a non-NULL out-pointer point to writable storage of
+    // type `T`; NULL and misalignment were excluded above.
+    unsafe { ptr.write(value) };
+    true
+}
+
+/// A C string as UTF-8; `None` for NULL or invalid UTF-8.
+#[inline]
+pub fn c_str<'a>(ptr: *const c_char) -> Option<&'a str> {
+    if ptr.is_null() {
+        return None;
+    }
+    // SAFETY: the C contract makes a non-NULL string NUL-terminated and alive for the call.
+    unsafe { CStr::from_ptr(ptr) }.to_str().ok()
+}

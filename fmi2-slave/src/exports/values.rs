@@ -1,0 +1,202 @@
+//! The variable exports: fmi2Get* and fmi2Set* for every base type.
+#![allow(non_snake_case)]
+
+use super::{illegal, null_argument};
+use crate::boundary;
+use crate::state::Call;
+use crate::variables::Kind;
+use crate::{ffi, Model, Value};
+use fmi::fmi2::binding::*;
+
+fn real_of(v: Value) -> Option<fmi2Real> {
+    match v {
+        Value::Real(x) => Some(x),
+        _ => None,
+    }
+}
+
+fn integer_of(v: Value) -> Option<fmi2Integer> {
+    match v {
+        Value::Integer(x) => Some(x),
+        _ => None,
+    }
+}
+
+fn boolean_of(v: Value) -> Option<fmi2Boolean> {
+    match v {
+        Value::Boolean(x) => Some(fmi2Boolean::from(x)),
+        _ => None,
+    }
+}
+
+fn is_real(k: Kind) -> bool {
+    k == Kind::Real
+}
+
+fn is_boolean(k: Kind) -> bool {
+    k == Kind::Boolean
+}
+
+/// Shared body of the fmi2Get* exports.
+fn get<M: Model, T>(
+    call: Call,
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    accepts: impl Fn(Kind) -> bool + Copy,
+    convert: impl Fn(Value) -> Option<T>,
+) -> fmi2Status {
+    ffi::with_instance::<M>(c, call.name(), |inst| {
+        if let Some(refused) = illegal(inst, call) {
+            return refused;
+        }
+        match (boundary::slice(vr, nvr), boundary::slice_mut(value, nvr)) {
+            (Some(vrs), Some(out)) => inst.get(call, vrs, out, accepts, convert),
+            _ => null_argument(inst, call, "vr or value"),
+        }
+    })
+}
+
+/// Shared body of the fmi2Set* exports.
+fn set<M: Model, T: Copy>(
+    call: Call,
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    accepts: impl Fn(Kind) -> bool + Copy,
+    wrap: impl Fn(T) -> Value + Copy,
+) -> fmi2Status {
+    ffi::with_instance::<M>(c, call.name(), |inst| {
+        if let Some(refused) = illegal(inst, call) {
+            return refused;
+        }
+        match (boundary::slice(vr, nvr), boundary::slice(value, nvr)) {
+            (Some(vrs), Some(values)) => inst.set(call, vrs, values, accepts, wrap),
+            _ => null_argument(inst, call, "vr or value"),
+        }
+    })
+}
+
+/// `fmi2GetReal`.
+pub unsafe fn fmi2GetReal<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    get::<M, _>(Call::GetReal, c, vr, nvr, value, is_real, real_of)
+}
+
+/// `fmi2GetInteger` (integers and enumerations).
+pub unsafe fn fmi2GetInteger<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    get::<M, _>(
+        Call::GetInteger,
+        c,
+        vr,
+        nvr,
+        value,
+        Kind::is_integer,
+        integer_of,
+    )
+}
+
+/// `fmi2GetBoolean`.
+pub unsafe fn fmi2GetBoolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    get::<M, _>(Call::GetBoolean, c, vr, nvr, value, is_boolean, boolean_of)
+}
+
+/// `fmi2GetString`: codegen refuses models with String variables, so any value
+/// reference is refused.
+pub unsafe fn fmi2GetString<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    let value_ok = boundary::slice_mut(value, nvr).is_some();
+    strings::<M>(Call::GetString, c, vr, nvr, value_ok)
+}
+
+/// `fmi2SetReal`: inputs, and parameters where FMI allows; non-finite values are refused.
+pub unsafe fn fmi2SetReal<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    set::<M, _>(Call::SetReal, c, vr, nvr, value, is_real, Value::Real)
+}
+
+/// `fmi2SetInteger` (integers and enumerations).
+pub unsafe fn fmi2SetInteger<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    set::<M, _>(
+        Call::SetInteger,
+        c,
+        vr,
+        nvr,
+        value,
+        Kind::is_integer,
+        Value::Integer,
+    )
+}
+
+/// `fmi2SetBoolean`.
+pub unsafe fn fmi2SetBoolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    set::<M, _>(Call::SetBoolean, c, vr, nvr, value, is_boolean, |b| {
+        Value::Boolean(b != 0)
+    })
+}
+
+/// `fmi2SetString`: codegen refuses models with String variables, so any value
+/// reference is refused.
+pub unsafe fn fmi2SetString<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    let value_ok = boundary::slice(value, nvr).is_some();
+    strings::<M>(Call::SetString, c, vr, nvr, value_ok)
+}
+
+/// Shared body of fmi2GetString and fmi2SetString (`value_ok`: the value array is not
+/// NULL, or empty).
+fn strings<M: Model>(
+    call: Call,
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value_ok: bool,
+) -> fmi2Status {
+    ffi::with_instance::<M>(c, call.name(), |inst| {
+        if let Some(refused) = illegal(inst, call) {
+            return refused;
+        }
+        match boundary::slice(vr, nvr) {
+            Some(vrs) if value_ok => inst.refuse_strings(call, vrs),
+            _ => null_argument(inst, call, "vr or value"),
+        }
+    })
+}
