@@ -23,7 +23,7 @@ const OK: Status = fmi2::fmi2Status_fmi2OK;
 const ERROR: Status = fmi2::fmi2Status_fmi2Error;
 
 /// The outputs: u, position_estimate, x_hat[1..8], disturbance_estimate.
-const OUTPUTS: [u32; 11] = [3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 38];
+use support::OUTPUTS;
 
 /// A deterministic pseudo-random sequence (xorshift64*).
 struct Rng(u64);
@@ -100,8 +100,8 @@ impl Fmu {
         unsafe { fmi2SetInteger(self.c, &vr, 1, &v) }
     }
 
-    fn outputs(&self) -> [f64; 11] {
-        let mut out = [f64::NAN; 11];
+    fn outputs(&self) -> [f64; OUTPUTS.len()] {
+        let mut out = [f64::NAN; OUTPUTS.len()];
         assert_eq!(
             unsafe { fmi2GetReal(self.c, OUTPUTS.as_ptr(), OUTPUTS.len(), out.as_mut_ptr()) },
             OK

@@ -8,7 +8,7 @@
 //!   the next sample instant is exactly there too (a half step from it updates the
 //!   controller once, the next half step does not);
 //! - the outputs stay finite, and memory does not grow: no allocation in 10^7 cycles (a
-//!   counting global allocator), and the resident set size is the same before and after.
+//!   counting global allocator, on the thread of the cycles), and the resident set size is the same before and after.
 //!
 //! Release only (about 10 s): `cargo test --release --test reliability_long_run`; a debug
 //! build runs 10^5 steps.
@@ -18,34 +18,9 @@ mod support;
 use fmi::fmi2::binding as fmi2;
 use pfc_core::{PfcConfig, PfcController};
 use pneumatic_pfc::fmi2::exports::*;
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
 
-struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-static LIVE_BYTES: AtomicUsize = AtomicUsize::new(0);
-
-// SAFETY: forwards to the system allocator, only counting.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        LIVE_BYTES.fetch_add(layout.size(), Ordering::Relaxed);
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        LIVE_BYTES.fetch_sub(layout.size(), Ordering::Relaxed);
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        LIVE_BYTES.fetch_add(size, Ordering::Relaxed);
-        LIVE_BYTES.fetch_sub(layout.size(), Ordering::Relaxed);
-        unsafe { System.realloc(ptr, layout, size) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
+#[path = "../core/tests/common/counting_alloc.rs"]
+mod counting_alloc;
 
 /// Resident set size, pages (Linux).
 fn rss_pages() -> Option<u64> {
@@ -92,45 +67,43 @@ fn ten_million_steps_keep_exact_sample_instants_finite_outputs_and_flat_memory()
     let (mut y, mut u_past) = ([0.0f64; 3], [0.0f64; 3]);
 
     let rss_before = rss_pages();
-    let allocations_before = ALLOCATIONS.load(Ordering::Relaxed);
-    let live_before = LIVE_BYTES.load(Ordering::Relaxed);
-    for k in 0..n {
-        // A setpoint that changes every 10 s, so the loop never settles for long.
-        let setpoint = match (k / 1000) % 4 {
-            0 => 100.0,
-            1 => 20.0,
-            2 => 60.0,
-            _ => 0.0,
-        };
-        let position = y[0];
-        let values = [setpoint, position];
-        let mut u = f64::NAN;
-        let t = point(k);
-        let s1 = unsafe { fmi2SetReal(c, inputs.as_ptr(), 2, values.as_ptr()) };
-        // The step ends exactly at the next point (Sterbenz: the difference is exact).
-        let s2 = unsafe { fmi2DoStep(c, t, point(k + 1) - t, 1) };
-        let s3 = unsafe { fmi2GetReal(c, &u_vr, 1, &mut u) };
-        let expected = reference.update(setpoint, position).unwrap();
-        if (s1, s2, s3) != (OK, OK, OK) || u.to_bits() != expected.to_bits() {
-            panic!("step {k}: statuses {s1} {s2} {s3}, u = {u}, the reference's {expected}");
+    let ((), allocations, net_bytes) = counting_alloc::heap_during(|| {
+        for k in 0..n {
+            // A setpoint that changes every 10 s, so the loop never settles for long.
+            let setpoint = match (k / 1000) % 4 {
+                0 => 100.0,
+                1 => 20.0,
+                2 => 60.0,
+                _ => 0.0,
+            };
+            let position = y[0];
+            let values = [setpoint, position];
+            let mut u = f64::NAN;
+            let t = point(k);
+            let s1 = unsafe { fmi2SetReal(c, inputs.as_ptr(), 2, values.as_ptr()) };
+            // The step ends exactly at the next point (Sterbenz: the difference is exact).
+            let s2 = unsafe { fmi2DoStep(c, t, point(k + 1) - t, 1) };
+            let s3 = unsafe { fmi2GetReal(c, &u_vr, 1, &mut u) };
+            let expected = reference.update(setpoint, position).unwrap();
+            if (s1, s2, s3) != (OK, OK, OK) || u.to_bits() != expected.to_bits() {
+                panic!("step {k}: statuses {s1} {s2} {s3}, u = {u}, the reference's {expected}");
+            }
+            let next = -a[0] * y[0] - a[1] * y[1] - a[2] * y[2]
+                + b[0] * u
+                + b[1] * u_past[0]
+                + b[2] * u_past[1];
+            y = [next, y[0], y[1]];
+            u_past = [u, u_past[0], u_past[1]];
+            if k % 100_000 == 0 {
+                let mut out = [0.0; 11];
+                assert_eq!(
+                    unsafe { fmi2GetReal(c, outputs.as_ptr(), 11, out.as_mut_ptr()) },
+                    OK
+                );
+                assert!(out.iter().all(|v| v.is_finite()), "step {k}: {out:?}");
+            }
         }
-        let next = -a[0] * y[0] - a[1] * y[1] - a[2] * y[2]
-            + b[0] * u
-            + b[1] * u_past[0]
-            + b[2] * u_past[1];
-        y = [next, y[0], y[1]];
-        u_past = [u, u_past[0], u_past[1]];
-        if k % 100_000 == 0 {
-            let mut out = [0.0; 11];
-            assert_eq!(
-                unsafe { fmi2GetReal(c, outputs.as_ptr(), 11, out.as_mut_ptr()) },
-                OK
-            );
-            assert!(out.iter().all(|v| v.is_finite()), "step {k}: {out:?}");
-        }
-    }
-    let allocations = ALLOCATIONS.load(Ordering::Relaxed) - allocations_before;
-    let live_after = LIVE_BYTES.load(Ordering::Relaxed);
+    });
     let rss_after = rss_pages();
 
     // Exactly START + n Ts, bit for bit.
@@ -168,13 +141,16 @@ fn ten_million_steps_keep_exact_sample_instants_finite_outputs_and_flat_memory()
 
     println!(
         "long run: {n} steps of {TS} s ({:.1} h simulated) in {:.1} s; LastSuccessfulTime = {t} \
-         = {START} + {n} * {TS} exactly; {allocations} allocations, live heap {live_before} -> \
-         {live_after} bytes, RSS {rss_before:?} -> {rss_after:?} pages",
+         = {START} + {n} * {TS} exactly; {allocations} allocations, live heap {net_bytes:+} \
+         bytes, RSS {rss_before:?} -> {rss_after:?} pages",
         n as f64 * TS / 3600.0,
         started.elapsed().as_secs_f64()
     );
     assert_eq!(allocations, 0, "allocations during {n} FMI cycles");
-    assert_eq!(live_after, live_before);
+    assert_eq!(
+        net_bytes, 0,
+        "bytes allocated minus bytes freed during the cycles"
+    );
     if let (Some(before), Some(after)) = (rss_before, rss_after) {
         assert!(
             after <= before + 16,

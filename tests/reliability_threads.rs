@@ -37,25 +37,13 @@ struct Run {
 
 const SETPOINT: u32 = 1;
 const POSITION: u32 = 2;
-const OUTPUTS: [u32; 11] = [3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 38];
+use support::OUTPUTS;
 
 impl Run {
     /// Instance `id` of 64: observer, offset-free control and alpha vary with it.
     fn new(id: usize) -> Self {
         let callbacks = support::callbacks();
-        let guid = std::ffi::CString::new(pneumatic_pfc::fmi2::variables::GUID).unwrap();
-        let name = std::ffi::CString::new(format!("run {id}")).unwrap();
-        let c = unsafe {
-            fmi2Instantiate(
-                name.as_ptr(),
-                fmi2::fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &*callbacks,
-                0,
-                0,
-            )
-        };
+        let c = support::instantiate(&format!("run {id}"), &callbacks);
         assert!(!c.is_null());
         let ok = fmi2::fmi2Status_fmi2OK;
         let observer = [1 + (id % 2) as i32];
@@ -102,7 +90,7 @@ impl Run {
             ok
         );
         assert_eq!(unsafe { fmi2DoStep(self.c, k as f64 * ts, ts, 1) }, ok);
-        let mut out = [0.0; 11];
+        let mut out = [0.0; OUTPUTS.len()];
         assert_eq!(
             unsafe { fmi2GetReal(self.c, OUTPUTS.as_ptr(), out.len(), out.as_mut_ptr()) },
             ok

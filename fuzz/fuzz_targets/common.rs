@@ -3,20 +3,15 @@
 
 use fmi::fmi2::binding as fmi2;
 
+/// The controller's test support (instantiation, callbacks, the output value references
+/// from the generated variable table), shared with the tests and benches.
+#[path = "../../tests/support/mod.rs"]
+pub mod support;
+
+pub use support::callbacks;
+
 pub const OK: fmi2::fmi2Status = fmi2::fmi2Status_fmi2OK;
 pub const ERROR: fmi2::fmi2Status = fmi2::fmi2Status_fmi2Error;
-
-/// Callbacks with a C logger that drops the messages (the fmi crate's, forwarding to `log`
-/// with no logger installed).
-pub fn callbacks() -> Box<fmi2::fmi2CallbackFunctions> {
-    Box::new(fmi2::fmi2CallbackFunctions {
-        logger: Some(fmi2::logger::callback_logger_handler),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    })
-}
 
 /// Reads little-endian values off the fuzzer's bytes (zeros when they run out).
 pub struct Bytes<'a>(pub &'a [u8]);
@@ -83,15 +78,17 @@ macro_rules! fmu_driver {
             pub fn new() -> Self {
                 let callbacks = common::callbacks();
                 let guid = std::ffi::CString::new($guid).unwrap();
-                let c = unsafe { x::fmi2Instantiate(
-                    c"fuzz".as_ptr(),
-                    fmi::fmi2::binding::fmi2Type_fmi2CoSimulation,
-                    guid.as_ptr(),
-                    std::ptr::null(),
-                    &*callbacks,
-                    0,
-                    0,
-                ) };
+                let c = unsafe {
+                    x::fmi2Instantiate(
+                        c"fuzz".as_ptr(),
+                        fmi::fmi2::binding::fmi2Type_fmi2CoSimulation,
+                        guid.as_ptr(),
+                        std::ptr::null(),
+                        &*callbacks,
+                        0,
+                        0,
+                    )
+                };
                 assert!(!c.is_null());
                 Fmu {
                     c,
@@ -110,7 +107,10 @@ macro_rules! fmu_driver {
                     unsafe { x::fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0) },
                     common::OK
                 );
-                assert_eq!(unsafe { x::fmi2EnterInitializationMode(self.c) }, common::OK);
+                assert_eq!(
+                    unsafe { x::fmi2EnterInitializationMode(self.c) },
+                    common::OK
+                );
                 unsafe { x::fmi2ExitInitializationMode(self.c) }
             }
 
@@ -135,8 +135,9 @@ macro_rules! fmu_driver {
             /// Restores `bytes`; false if refused (then `*FMUstate` must stay NULL).
             pub fn restore(&self, bytes: &[u8]) -> bool {
                 let mut s: fmi::fmi2::binding::fmi2FMUstate = std::ptr::null_mut();
-                let status =
-                    unsafe { x::fmi2DeSerializeFMUstate(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s) };
+                let status = unsafe {
+                    x::fmi2DeSerializeFMUstate(self.c, bytes.as_ptr().cast(), bytes.len(), &mut s)
+                };
                 if status != common::OK {
                     assert_eq!(status, common::ERROR);
                     assert!(s.is_null());
@@ -162,8 +163,9 @@ macro_rules! fmu_driver {
                     if s == common::OK {
                         t += h;
                     }
-                    let s =
-                        unsafe { x::fmi2GetReal(self.c, outputs.as_ptr(), outputs.len(), out.as_mut_ptr()) };
+                    let s = unsafe {
+                        x::fmi2GetReal(self.c, outputs.as_ptr(), outputs.len(), out.as_mut_ptr())
+                    };
                     assert_eq!(s, common::OK);
                     assert!(out.iter().all(|v| v.is_finite()), "outputs {out:?}");
                 }

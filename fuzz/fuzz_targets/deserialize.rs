@@ -16,7 +16,7 @@ mod pfc {
 }
 
 /// u, position_estimate, x_hat[1..8], disturbance_estimate.
-const OUTPUTS: [u32; 11] = [3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 38];
+use common::support::OUTPUTS;
 
 fuzz_target!(|data: &[u8]| {
     let f = pfc::Fmu::running();

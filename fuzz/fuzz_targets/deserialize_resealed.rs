@@ -18,7 +18,7 @@ mod pfc {
     );
 }
 
-const OUTPUTS: [u32; 11] = [3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 38];
+use common::support::OUTPUTS;
 
 /// Valid states: instantiated, stepping (plain and offset-free), terminated.
 fn bases() -> &'static [Vec<u8>] {
@@ -28,13 +28,22 @@ fn bases() -> &'static [Vec<u8>] {
         let mut out = vec![pfc::Fmu::new().blob()];
         for offset_free in [0, 1] {
             let f = pfc::Fmu::new();
-            assert_eq!(unsafe { fmi2SetBoolean(f.c, &37, 1, &offset_free) }, common::OK);
+            assert_eq!(
+                unsafe { fmi2SetBoolean(f.c, &37, 1, &offset_free) },
+                common::OK
+            );
             assert_eq!(f.init(), common::OK);
             let vrs = [1u32, 2];
             for k in 0..30 {
                 let v = [100.0, k as f64];
-                assert_eq!(unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, v.as_ptr()) }, common::OK);
-                assert_eq!(unsafe { fmi2DoStep(f.c, k as f64 * 0.01, 0.01, 1) }, common::OK);
+                assert_eq!(
+                    unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, v.as_ptr()) },
+                    common::OK
+                );
+                assert_eq!(
+                    unsafe { fmi2DoStep(f.c, k as f64 * 0.01, 0.01, 1) },
+                    common::OK
+                );
             }
             out.push(f.blob());
             assert_eq!(unsafe { fmi2Terminate(f.c) }, common::OK);

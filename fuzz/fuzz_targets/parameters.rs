@@ -19,7 +19,7 @@ mod pfc {
     );
 }
 
-const OUTPUTS: [u32; 11] = [3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 38];
+use common::support::OUTPUTS;
 /// Real parameters: alpha, observer_pole, u_min, u_max, sample_period, a[1..8], b[1..8].
 const REAL_PARAMETERS: [u32; 21] = [
     13, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36,
@@ -57,7 +57,7 @@ fuzz_target!(|data: &[u8]| {
     assert_eq!(unsafe { fmi2GetReal(f.c, &20, 1, &mut ts) }, common::OK);
     let h = (100.0 * ts).min(0.01);
     let vrs = [1u32, 2];
-    let mut out = [0.0; 11];
+    let mut out = [0.0; OUTPUTS.len()];
     let mut t = 0.0;
     for _ in 0..50 {
         if d.is_empty() {
@@ -71,7 +71,7 @@ fuzz_target!(|data: &[u8]| {
             t += h;
         }
         assert_eq!(
-            unsafe { fmi2GetReal(f.c, OUTPUTS.as_ptr(), 11, out.as_mut_ptr()) },
+            unsafe { fmi2GetReal(f.c, OUTPUTS.as_ptr(), OUTPUTS.len(), out.as_mut_ptr()) },
             common::OK
         );
         assert!(out.iter().all(|v| v.is_finite()), "outputs {out:?}");

@@ -20,11 +20,11 @@ fn base() -> &'static [u8] {
         let u = [50.0];
         for k in 0..30 {
             assert_eq!(
-                pneumatic_ipa::exports::fmi2SetReal(f.c, &1, 1, u.as_ptr()),
+                unsafe { pneumatic_ipa::exports::fmi2SetReal(f.c, &1, 1, u.as_ptr()) },
                 common::OK
             );
             assert_eq!(
-                pneumatic_ipa::exports::fmi2DoStep(f.c, k as f64 * 0.01, 0.01, 1),
+                unsafe { pneumatic_ipa::exports::fmi2DoStep(f.c, k as f64 * 0.01, 0.01, 1) },
                 common::OK
             );
         }
@@ -54,9 +54,9 @@ fuzz_target!(|data: &[u8]| {
         f.step_and_check(0, 0.01, &[2, 3]);
         let mut t = 0.0;
         let kind = fmi::fmi2::binding::fmi2StatusKind_fmi2LastSuccessfulTime;
-        if pneumatic_ipa::exports::fmi2GetRealStatus(f.c, kind, &mut t) == common::OK {
+        if unsafe { pneumatic_ipa::exports::fmi2GetRealStatus(f.c, kind, &mut t) } == common::OK {
             for _ in 0..10 {
-                let s = pneumatic_ipa::exports::fmi2DoStep(f.c, t, 0.01, 1);
+                let s = unsafe { pneumatic_ipa::exports::fmi2DoStep(f.c, t, 0.01, 1) };
                 assert!(s == common::OK || s == common::ERROR);
                 t += 0.01;
             }

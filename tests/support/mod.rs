@@ -1,10 +1,60 @@
-//! Drives the FMU's C exports in-process, as a C master would after dlopen.
+//! Drives the controller FMU's C exports in-process, as a C master would after dlopen:
+//! the test support shared by `tests/`, the benches (`benches/`, `bench/rust/`) and the
+//! fuzz targets (`fuzz/`), each including this file with `#[path]`.
 #![allow(dead_code, unsafe_code)]
 
 use fmi::fmi2::binding::{self as fmi2, fmi2CallbackFunctions, fmi2Component};
+use fmi2_slave::Causality;
 use pneumatic_pfc::fmi2::exports::*;
 use pneumatic_pfc::fmi2::variables::{lookup, VARIABLES};
 use std::ffi::CString;
+
+/// How many outputs modelDescription.xml declares.
+pub const OUTPUT_COUNT: usize = {
+    let mut n = 0;
+    let mut i = 0;
+    while i < VARIABLES.len() {
+        if matches!(VARIABLES[i].causality, Causality::Output) {
+            n += 1;
+        }
+        i += 1;
+    }
+    n
+};
+
+/// The value references of every output, in modelDescription.xml order, from the generated
+/// variable table.
+pub const OUTPUTS: [u32; OUTPUT_COUNT] = {
+    let mut out = [0; OUTPUT_COUNT];
+    let (mut i, mut n) = (0, 0);
+    while i < VARIABLES.len() {
+        if matches!(VARIABLES[i].causality, Causality::Output) {
+            out[n] = VARIABLES[i].value_reference;
+            n += 1;
+        }
+        i += 1;
+    }
+    out
+};
+
+/// fmi2Instantiate of a co-simulation instance `name` with this FMU's GUID, no resource
+/// folder, and logging off; NULL if refused.
+pub fn instantiate(name: &str, callbacks: &fmi2CallbackFunctions) -> fmi2Component {
+    let name = CString::new(name).unwrap();
+    let guid = CString::new(pneumatic_pfc::fmi2::variables::GUID).unwrap();
+    // SAFETY: NUL-terminated strings and a callback struct that outlive the call.
+    unsafe {
+        fmi2Instantiate(
+            name.as_ptr(),
+            fmi2::fmi2Type_fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            callbacks,
+            0,
+            0,
+        )
+    }
+}
 
 /// Callbacks with a C logger (the fmi crate's, which forwards to the `log` crate).
 pub fn callbacks() -> Box<fmi2CallbackFunctions> {
@@ -35,19 +85,7 @@ impl Running {
     /// Instantiates and initialises with default parameters.
     pub fn new() -> Self {
         let callbacks = callbacks();
-        let name = CString::new("bench").unwrap();
-        let guid = CString::new(pneumatic_pfc::fmi2::variables::GUID).unwrap();
-        let c = unsafe {
-            fmi2Instantiate(
-                name.as_ptr(),
-                fmi2::fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &*callbacks,
-                0,
-                0,
-            )
-        };
+        let c = instantiate("bench", &callbacks);
         assert!(!c.is_null());
         assert_eq!(
             unsafe { fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) },
