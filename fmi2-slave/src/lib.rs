@@ -16,7 +16,7 @@
 //!   model; `codegen::exports` writes the one-line `#[no_mangle]` wrappers for a model type;
 //! - [`ffi`]: the FMU's handles (component, FMU state) and the panic boundary of a call;
 //! - [`boundary`]: the generic C-boundary helpers (panic catch, NULL-checked arrays,
-//!   out-pointers, C strings), shared with the controller's C API;
+//!   out-pointers, C strings), shared with any C API of a model crate;
 //! - `fault` (feature `fault-injection`, test-only): forces a panic inside the boundary.
 #![deny(missing_docs, unsafe_op_in_unsafe_fn)]
 

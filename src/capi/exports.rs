@@ -17,7 +17,7 @@ use super::handle::{free_handle, into_handle, with_controller, PfcController};
 use super::message::{report, report_status, status_text};
 use super::types::{PfcConfig, PfcError, PfcStatus, PFC_MAX_ORDER};
 use fmi2_slave::boundary;
-use pfc_core::InputError;
+use pfc_core::{ConfigError, InputError};
 use std::ffi::{c_char, c_int, CStr};
 
 /// Writes the paper's configuration into `*out`: alpha 0.9, coincidence horizon 8,
@@ -178,16 +178,7 @@ pub unsafe extern "C" fn pfc_controller_set_alpha(
     err: *mut PfcError,
 ) -> PfcStatus {
     panic_boundary("pfc_controller_set_alpha", err, || {
-        let mut refusal = None;
-        let status = with_controller(c, |controller| match controller.set_alpha(alpha) {
-            Ok(()) => PfcStatus::PfcOk,
-            Err(e) => {
-                refusal = Some(e);
-                PfcStatus::PfcErrorInvalidConfig
-            }
-        });
-        report_status(err, status, refusal);
-        status
+        retune(c, err, |controller| controller.set_alpha(alpha))
     })
 }
 
@@ -206,19 +197,29 @@ pub unsafe extern "C" fn pfc_controller_set_input_limits(
     err: *mut PfcError,
 ) -> PfcStatus {
     panic_boundary("pfc_controller_set_input_limits", err, || {
-        let mut refusal = None;
-        let status = with_controller(c, |controller| {
-            match controller.set_input_limits(u_min, u_max) {
-                Ok(()) => PfcStatus::PfcOk,
-                Err(e) => {
-                    refusal = Some(e);
-                    PfcStatus::PfcErrorInvalidConfig
-                }
-            }
-        });
-        report_status(err, status, refusal);
-        status
+        retune(c, err, |controller| {
+            controller.set_input_limits(u_min, u_max)
+        })
     })
+}
+
+/// Shared body of the online changes: applies `change` to the controller behind `c` and
+/// fills `*err` (unless NULL) with the outcome; a refused change changes nothing.
+fn retune(
+    c: *mut PfcController,
+    err: *mut PfcError,
+    change: impl FnOnce(&mut pfc_core::PfcController) -> Result<(), ConfigError>,
+) -> PfcStatus {
+    let mut refusal = None;
+    let status = with_controller(c, |controller| match change(controller) {
+        Ok(()) => PfcStatus::PfcOk,
+        Err(e) => {
+            refusal = Some(e);
+            PfcStatus::PfcErrorInvalidConfig
+        }
+    });
+    report_status(err, status, refusal);
+    status
 }
 
 /// Copies out the state estimate `x^(k)` and the position estimate `y^(k) = C x^(k)` (mm)

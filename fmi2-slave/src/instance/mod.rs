@@ -219,7 +219,7 @@ impl<M: Model> Instance<M> {
         }
         // The end of the step must be a finite time at a countable sample index: past 2^53
         // the instants `start + k * Ts` are no longer exact and `k` itself would overflow (a
-        // step of 1e300 s, or a subnormal sample period, used to loop without end).
+        // step of 1e300 s, or a subnormal sample period, would loop without end).
         let samples_to_end = (t + h - self.sim.start_time) / self.sim.model.sample_period();
         if !(t + h).is_finite() || samples_to_end > MAX_SAMPLE_INDEX {
             return self.refuse(
