@@ -1,5 +1,5 @@
 //! The FMU's own handles: an `fmi2Component` is a boxed [`Instance`], an `fmi2FMUstate` a
-//! boxed [`Snapshot`] registered with its instance, and [`with_instance`] runs a call on an
+//! boxed [`Snapshot`] registered with its instance, and `with_instance` runs a call on an
 //! instance inside the panic boundary. The generic pointer conversions are in
 //! [`crate::boundary`], the master's callbacks in [`crate::callback`].
 #![allow(unsafe_code)]

@@ -1,5 +1,5 @@
-//! The panic boundary of every `pfc_*` function: [`panic_boundary`] runs the body and turns
-//! a panic into the function's panic value ([`OnPanic`]), reporting it in the error record
+//! The panic boundary of every `pfc_*` function: `panic_boundary` runs the body and turns
+//! a panic into the function's panic value (`OnPanic`), reporting it in the error record
 //! when the function has one. The controller is poisoned on the way (see
 //! `handle::with_controller`), so no panic crosses into C and a controller that panicked
 //! stays unusable.

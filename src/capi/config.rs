@@ -85,7 +85,7 @@ pub(crate) fn build(cfg: &PfcConfig) -> Result<pfc_core::PfcController, Refusal>
     pfc_core::PfcController::new(&core).map_err(Refusal::Core)
 }
 
-/// Why [`read_config`] refused a configuration pointer.
+/// Why `read_config` refused a configuration pointer.
 pub(crate) enum ConfigReadError {
     /// The pointer is NULL (or misaligned).
     Null,

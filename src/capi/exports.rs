@@ -1,5 +1,5 @@
 //! The `pfc_*` functions. Each one runs inside the C API's one panic boundary
-//! ([`panic_boundary`]) and reaches the controller only through [`with_controller`];
+//! (`panic_boundary`) and reaches the controller only through `with_controller`;
 //! none contains `unsafe` code.
 //!
 //! # Safety

@@ -1,5 +1,5 @@
 //! The controller handle: a boxed controller with a live marker and the poison flag, the
-//! conversions between it and the C pointer, and [`with_controller`], the one way an export
+//! conversions between it and the C pointer, and `with_controller`, the one way an export
 //! reaches the controller.
 #![allow(unsafe_code)]
 
@@ -17,7 +17,7 @@ pub struct PfcController {
 const MAGIC: u64 = 0x5046_435f_4341_5049;
 
 /// Moves `controller` to the heap and returns it as an owning pointer for C;
-/// [`free_handle`] takes it back.
+/// `free_handle` takes it back.
 pub(crate) fn into_handle(controller: pfc_core::PfcController) -> *mut PfcController {
     Box::into_raw(Box::new(PfcController {
         magic: MAGIC,
@@ -38,7 +38,7 @@ fn handle_mut<'a>(ptr: *mut PfcController) -> Option<&'a mut PfcController> {
     (handle.magic == MAGIC).then_some(handle)
 }
 
-/// Frees a handle made by [`into_handle`]; false (and nothing done) for NULL or a pointer
+/// Frees a handle made by `into_handle`; false (and nothing done) for NULL or a pointer
 /// that is not a live handle.
 pub(crate) fn free_handle(ptr: *mut PfcController) -> bool {
     let Some(handle) = handle_mut(ptr) else {
@@ -51,7 +51,7 @@ pub(crate) fn free_handle(ptr: *mut PfcController) -> bool {
     true
 }
 
-/// Sets the poison flag if it is dropped while a panic unwinds through [`with_controller`].
+/// Sets the poison flag if it is dropped while a panic unwinds through `with_controller`.
 struct PoisonOnUnwind<'a>(&'a mut bool);
 
 impl Drop for PoisonOnUnwind<'_> {

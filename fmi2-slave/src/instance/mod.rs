@@ -1,6 +1,6 @@
 //! One FMU instance, in safe Rust: its life cycle through the state machine, sampling and
-//! FMU state. Variable access with FMI's causality and variability rules is in [`access`],
-//! start values given by name in [`start_values`]. The C exports in [`crate::exports`] only
+//! FMU state. Variable access with FMI's causality and variability rules is in `access.rs`,
+//! start values given by name in `start_values.rs`. The C exports in [`crate::exports`] only
 //! convert pointers and call these methods; nothing here touches a raw pointer.
 
 mod access;
