@@ -1,10 +1,60 @@
-//! Drives the FMU's C exports in-process, as a C master would after dlopen.
+//! Drives the controller FMU's C exports in-process, as a C master would after dlopen:
+//! the test support shared by `tests/`, the benches (`benches/`, `bench/rust/`) and the
+//! fuzz targets (`fuzz/`), each including this file with `#[path]`.
 #![allow(dead_code, unsafe_code)]
 
 use fmi::fmi2::binding::{self as fmi2, fmi2CallbackFunctions, fmi2Component};
+use fmi2_slave::Causality;
 use pneumatic_pfc::fmi2::exports::*;
 use pneumatic_pfc::fmi2::variables::{lookup, VARIABLES};
 use std::ffi::CString;
+
+/// How many outputs modelDescription.xml declares.
+pub const OUTPUT_COUNT: usize = {
+    let mut n = 0;
+    let mut i = 0;
+    while i < VARIABLES.len() {
+        if matches!(VARIABLES[i].causality, Causality::Output) {
+            n += 1;
+        }
+        i += 1;
+    }
+    n
+};
+
+/// The value references of every output, in modelDescription.xml order, from the generated
+/// variable table.
+pub const OUTPUTS: [u32; OUTPUT_COUNT] = {
+    let mut out = [0; OUTPUT_COUNT];
+    let (mut i, mut n) = (0, 0);
+    while i < VARIABLES.len() {
+        if matches!(VARIABLES[i].causality, Causality::Output) {
+            out[n] = VARIABLES[i].value_reference;
+            n += 1;
+        }
+        i += 1;
+    }
+    out
+};
+
+/// fmi2Instantiate of a co-simulation instance `name` with this FMU's GUID, no resource
+/// folder, and logging off; NULL if refused.
+pub fn instantiate(name: &str, callbacks: &fmi2CallbackFunctions) -> fmi2Component {
+    let name = CString::new(name).unwrap();
+    let guid = CString::new(pneumatic_pfc::fmi2::variables::GUID).unwrap();
+    // SAFETY: NUL-terminated strings and a callback struct that outlive the call.
+    unsafe {
+        fmi2Instantiate(
+            name.as_ptr(),
+            fmi2::fmi2Type_fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            callbacks,
+            0,
+            0,
+        )
+    }
+}
 
 /// Callbacks with a C logger (the fmi crate's, which forwards to the `log` crate).
 pub fn callbacks() -> Box<fmi2CallbackFunctions> {
@@ -35,24 +85,20 @@ impl Running {
     /// Instantiates and initialises with default parameters.
     pub fn new() -> Self {
         let callbacks = callbacks();
-        let name = CString::new("bench").unwrap();
-        let guid = CString::new(pneumatic_pfc::fmi2::variables::GUID).unwrap();
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            fmi2::fmi2Type_fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &*callbacks,
-            0,
-            0,
-        );
+        let c = instantiate("bench", &callbacks);
         assert!(!c.is_null());
         assert_eq!(
-            fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+            unsafe { fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) },
             fmi2::fmi2Status_fmi2OK
         );
-        assert_eq!(fmi2EnterInitializationMode(c), fmi2::fmi2Status_fmi2OK);
-        assert_eq!(fmi2ExitInitializationMode(c), fmi2::fmi2Status_fmi2OK);
+        assert_eq!(
+            unsafe { fmi2EnterInitializationMode(c) },
+            fmi2::fmi2Status_fmi2OK
+        );
+        assert_eq!(
+            unsafe { fmi2ExitInitializationMode(c) },
+            fmi2::fmi2Status_fmi2OK
+        );
         Running {
             c,
             _callbacks: callbacks,
@@ -72,9 +118,9 @@ impl Running {
     ) -> f64 {
         let values = [setpoint, position];
         let mut out = 0.0;
-        let s1 = fmi2SetReal(self.c, inputs.as_ptr(), 2, values.as_ptr());
-        let s2 = fmi2DoStep(self.c, t, h, 1);
-        let s3 = fmi2GetReal(self.c, &u, 1, &mut out);
+        let s1 = unsafe { fmi2SetReal(self.c, inputs.as_ptr(), 2, values.as_ptr()) };
+        let s2 = unsafe { fmi2DoStep(self.c, t, h, 1) };
+        let s3 = unsafe { fmi2GetReal(self.c, &u, 1, &mut out) };
         debug_assert_eq!((s1, s2, s3), (0, 0, 0));
         if s1 | s2 | s3 != 0 {
             return f64::NAN;
@@ -85,6 +131,6 @@ impl Running {
 
 impl Drop for Running {
     fn drop(&mut self) {
-        fmi2FreeInstance(self.c);
+        unsafe { fmi2FreeInstance(self.c) };
     }
 }
