@@ -3,25 +3,86 @@
 //! core's `PfcConfig` with the C API's own `order` check.
 #![allow(unsafe_code)]
 
-use super::types::{PfcConfig, PfcObserverKind};
+use super::types::{PfcConfig, PfcObserverKind, PFC_MAX_ORDER};
+use pfc_core::params::{ParamValue, PARAMETERS};
 use pfc_core::{ConfigError, ObserverKind};
 use std::fmt;
 
-/// The default configuration, as a Rust value: `pfc_core::PfcConfig::paper()` in C form.
+/// The default configuration, as a Rust value: every parameter of the table at its default
+/// (`pfc_core::PfcConfig::paper()`), and `order`, which only the C API has, at the paper
+/// model's 3.
 pub(crate) fn default_config() -> PfcConfig {
-    let paper = pfc_core::PfcConfig::paper();
-    PfcConfig {
-        alpha: paper.alpha,
-        coincidence_horizon: u32::try_from(paper.coincidence_horizon).unwrap_or(0),
-        observer: observer_to_c(paper.observer),
-        observer_pole: paper.observer_pole,
-        u_min: paper.u_min,
-        u_max: paper.u_max,
-        sample_period: paper.sample_period,
-        offset_free: paper.offset_free,
+    let mut cfg = PfcConfig {
+        alpha: 0.0,
+        coincidence_horizon: 0,
+        observer: PfcObserverKind::PfcObserverReducedOrder,
+        observer_pole: 0.0,
+        u_min: 0.0,
+        u_max: 0.0,
+        sample_period: 0.0,
+        offset_free: false,
         order: 3,
-        a: paper.a,
-        b: paper.b,
+        a: [0.0; PFC_MAX_ORDER],
+        b: [0.0; PFC_MAX_ORDER],
+    };
+    for p in &PARAMETERS {
+        for i in 0..p.len() {
+            put_c_value(&mut cfg, p.c_field, i, p.default_value(i));
+        }
+    }
+    cfg
+}
+
+// The C enum's values are the table's observer codes.
+const _: () = assert!(
+    PfcObserverKind::PfcObserverFullOrder as i32 == ObserverKind::FullOrder.code()
+        && PfcObserverKind::PfcObserverReducedOrder as i32 == ObserverKind::ReducedOrder.code()
+);
+
+/// Entry `index` of the C struct's field `c_field` (a [`Parameter::c_field`] of the table)
+/// as the table's value type; `None` for a name the C struct does not have.
+///
+/// [`Parameter::c_field`]: pfc_core::params::Parameter::c_field
+pub(crate) fn c_value(cfg: &PfcConfig, c_field: &str, index: usize) -> Option<ParamValue> {
+    let real = |v: f64| Some(ParamValue::Real(v));
+    match c_field {
+        "alpha" => real(cfg.alpha),
+        "coincidence_horizon" => Some(ParamValue::Integer(
+            i32::try_from(cfg.coincidence_horizon).unwrap_or(i32::MAX),
+        )),
+        "observer" => Some(ParamValue::Integer(cfg.observer as i32)),
+        "observer_pole" => real(cfg.observer_pole),
+        "u_min" => real(cfg.u_min),
+        "u_max" => real(cfg.u_max),
+        "sample_period" => real(cfg.sample_period),
+        "offset_free" => Some(ParamValue::Boolean(cfg.offset_free)),
+        "a" => cfg.a.get(index).copied().and_then(real),
+        "b" => cfg.b.get(index).copied().and_then(real),
+        _ => None,
+    }
+}
+
+/// Stores `value` (a default of the table, so of the field's type and range) in the C
+/// struct's field `c_field`.
+fn put_c_value(cfg: &mut PfcConfig, c_field: &str, index: usize, value: ParamValue) {
+    match (c_field, value) {
+        ("alpha", ParamValue::Real(v)) => cfg.alpha = v,
+        ("coincidence_horizon", ParamValue::Integer(n)) => {
+            cfg.coincidence_horizon = u32::try_from(n).unwrap_or(0)
+        }
+        ("observer", ParamValue::Integer(code)) => {
+            if let Some(kind) = ObserverKind::from_code(code) {
+                cfg.observer = observer_to_c(kind);
+            }
+        }
+        ("observer_pole", ParamValue::Real(v)) => cfg.observer_pole = v,
+        ("u_min", ParamValue::Real(v)) => cfg.u_min = v,
+        ("u_max", ParamValue::Real(v)) => cfg.u_max = v,
+        ("sample_period", ParamValue::Real(v)) => cfg.sample_period = v,
+        ("offset_free", ParamValue::Boolean(v)) => cfg.offset_free = v,
+        ("a", ParamValue::Real(v)) => cfg.a[index] = v,
+        ("b", ParamValue::Real(v)) => cfg.b[index] = v,
+        _ => {}
     }
 }
 
@@ -32,11 +93,21 @@ fn observer_to_c(kind: ObserverKind) -> PfcObserverKind {
     }
 }
 
-pub(crate) fn observer_from_c(kind: PfcObserverKind) -> ObserverKind {
-    match kind {
-        PfcObserverKind::PfcObserverFullOrder => ObserverKind::FullOrder,
-        PfcObserverKind::PfcObserverReducedOrder => ObserverKind::ReducedOrder,
+/// The core's `PfcConfig` of a C configuration: every parameter of the table read from its
+/// C field and stored through the table, which checks it on its own (the first value out
+/// of its range is the error, naming the parameter and its range, as
+/// `pfc_core::PfcConfig::validate` words it).
+pub(crate) fn to_core(cfg: &PfcConfig) -> Result<pfc_core::PfcConfig, ConfigError> {
+    let mut core = pfc_core::PfcConfig::paper();
+    for p in &PARAMETERS {
+        for i in 0..p.len() {
+            // Every c_field of the table is a field of the C struct (tested below).
+            if let Some(value) = c_value(cfg, p.c_field, i) {
+                p.set(&mut core, i, value)?;
+            }
+        }
     }
+    Ok(core)
 }
 
 /// Why a C configuration was refused, with the text for `PfcError::message`.
@@ -63,18 +134,7 @@ pub(crate) fn build(cfg: &PfcConfig) -> Result<pfc_core::PfcController, Refusal>
     // Inside pfc_controller_new's panic boundary.
     #[cfg(feature = "fault-injection")]
     fmi2_slave::fault::trip("pfc_controller_new");
-    let core = pfc_core::PfcConfig {
-        a: cfg.a,
-        b: cfg.b,
-        alpha: cfg.alpha,
-        coincidence_horizon: usize::try_from(cfg.coincidence_horizon).unwrap_or(usize::MAX),
-        observer: observer_from_c(cfg.observer),
-        observer_pole: cfg.observer_pole,
-        u_min: cfg.u_min,
-        u_max: cfg.u_max,
-        sample_period: cfg.sample_period,
-        offset_free: cfg.offset_free,
-    };
+    let core = to_core(cfg).map_err(Refusal::Core)?;
     let model = core.validate().map_err(Refusal::Core)?;
     if cfg.order != 0 && usize::try_from(cfg.order).ok() != Some(model.order()) {
         return Err(Refusal::OrderMismatch {
@@ -126,4 +186,30 @@ pub(crate) fn read_config(ptr: *const PfcConfig) -> Result<PfcConfig, ConfigRead
     }
     // SAFETY: as above, and every field now holds a valid value of its Rust type.
     Ok(unsafe { ptr.read() })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_parameter_of_the_table_has_its_c_field() {
+        let cfg = default_config();
+        for p in &PARAMETERS {
+            for i in 0..p.len() {
+                assert_eq!(
+                    c_value(&cfg, p.c_field, i),
+                    Some(p.default_value(i)),
+                    "C field {} [{i}] of {}",
+                    p.c_field,
+                    p.name
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_default_c_configuration_converts_to_the_papers() {
+        assert_eq!(to_core(&default_config()), Ok(pfc_core::PfcConfig::paper()));
+    }
 }

@@ -47,7 +47,7 @@ pub use types::*;
 #[cfg(test)]
 mod tests {
     use super::boundary::panic_boundary;
-    use super::config::{default_config, observer_from_c};
+    use super::config::default_config;
     use super::handle::with_controller;
     use super::message::{error_record, status_text};
     use super::*;
@@ -59,7 +59,7 @@ mod tests {
         let paper = pfc_core::PfcConfig::paper();
         assert_eq!(cfg.alpha, paper.alpha);
         assert_eq!(cfg.coincidence_horizon as usize, paper.coincidence_horizon);
-        assert_eq!(observer_from_c(cfg.observer), paper.observer);
+        assert_eq!(cfg.observer as c_int, paper.observer.code());
         assert_eq!(cfg.a, paper.a);
         assert_eq!(cfg.b, paper.b);
         assert_eq!(cfg.order as usize, pfc_core::ArxModel::paper().order());
