@@ -10,9 +10,21 @@ if ! ldconfig -p 2>/dev/null | grep -q 'libclang\(-[0-9.]*\)\?\.so' \
 fi
 command -v valgrind >/dev/null || need+=(valgrind)
 python3 -c 'import venv, ensurepip' 2>/dev/null || need+=(python3-venv)
+# --- make embedded (embedded/, examples/embedded/): the no_std library for Cortex-M and its
+# firmware example in an emulator. Debian's rustc-web/cargo-web/rust-web-src give a
+# /usr/bin/rustc with the core sources for -Zbuild-std=core (rustup here has the host std
+# only); gcc-arm-none-eabi and newlib build the firmware; qemu-system-arm runs it.
+[ -x /usr/bin/rustc ] || need+=(rustc-web)
+[ -x /usr/bin/cargo ] || need+=(cargo-web)
+[ -d /usr/lib/rustlib/src/rust/library/core ] || need+=(rust-web-src)
+command -v arm-none-eabi-gcc >/dev/null || need+=(gcc-arm-none-eabi binutils-arm-none-eabi)
+[ -f /usr/lib/arm-none-eabi/newlib/libc.a ] || need+=(libnewlib-arm-none-eabi)
+command -v qemu-system-arm >/dev/null || need+=(qemu-system-arm)
+# --- end make embedded
 [ ${#need[@]} -eq 0 ] && exit 0
 echo "installing: ${need[*]}" >&2
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
-$SUDO apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${need[@]}" >/dev/null
+$SUDO apt-get -o DPkg::Lock::Timeout=900 update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get -o DPkg::Lock::Timeout=900 install -y -qq \
+    --no-install-recommends "${need[@]}" >/dev/null
