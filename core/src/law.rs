@@ -17,6 +17,24 @@ use crate::{MAX_ORDER, MAX_STATES};
 /// Longest explicit coincidence horizon accepted (samples).
 pub const MAX_COINCIDENCE_HORIZON: usize = 1000;
 
+/// `x^n` by binary exponentiation, the algorithm of compiler-rt's `__powidf2`, which
+/// `f64::powi` calls: the same value, bit for bit, with `std` and without it (there
+/// `ComplexField::powi` is libm's `pow`, which differs in the last bit for `0.9^8`), so a
+/// microcontroller build computes the same law as the host.
+pub(crate) fn powi(mut x: f64, mut n: usize) -> f64 {
+    let mut r = 1.0;
+    loop {
+        if n & 1 == 1 {
+            r *= x;
+        }
+        n >>= 1;
+        if n == 0 {
+            return r;
+        }
+        x *= x;
+    }
+}
+
 /// The precomputed PFC law for one model, `alpha` and `n1`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PfcLaw {
@@ -69,8 +87,7 @@ impl PfcLaw {
             h,
             inv_h: 1.0 / h,
             alpha,
-            // Through `ComplexField` so that it also builds without `std` (same result with `std`).
-            alpha_pow: <f64 as nalgebra::ComplexField>::powi(alpha, n1 as i32),
+            alpha_pow: powi(alpha, n1),
             n1,
             order: ss.order,
         })
@@ -113,5 +130,22 @@ impl PfcLaw {
         let mut k = Vector::from_fn(|i, _| if i < MAX_ORDER { self.p[i] } else { 0.0 });
         k[0] -= self.alpha_pow;
         ss.a - ss.b * (k * self.inv_h).transpose()
+    }
+}
+
+#[cfg(all(test, feature = "std"))]
+mod powi_tests {
+    #[test]
+    fn powi_is_the_bits_of_std_powi() {
+        for alpha in [0.5, 0.9, 0.95, 0.97, 0.99, 0.999, 1.0, 0.123_456_789] {
+            for n in 0..=super::MAX_COINCIDENCE_HORIZON {
+                let std = f64::powi(alpha, n as i32);
+                assert_eq!(
+                    super::powi(alpha, n).to_bits(),
+                    std.to_bits(),
+                    "{alpha}^{n}"
+                );
+            }
+        }
     }
 }

@@ -78,8 +78,8 @@ pub fn place_observer_poles(
     let closed = a - gain * c.transpose();
     let residual = pole_polynomial(&closed, m, pole).amax();
     let size = closed.amax() + pole.abs() + 1.0;
-    // `powi` through `ComplexField` so that it also builds without `std`.
-    let bound = PLACEMENT_TOLERANCE * <f64 as nalgebra::ComplexField>::powi(size, m as i32);
+    // The same power with and without `std` (see `law::powi`).
+    let bound = PLACEMENT_TOLERANCE * crate::law::powi(size, m);
     if !gain.iter().all(|g| g.is_finite()) || residual > bound {
         return Err(ConfigError::IllConditionedPlacement);
     }
