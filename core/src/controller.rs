@@ -143,6 +143,19 @@ fn check_limits(u_min: f64, u_max: f64) -> Result<(), ConfigError> {
     }
 }
 
+/// `x.clamp(lo, hi)` without its panic for `lo > hi` (the limits are validated `lo < hi`), so
+/// the update path has no panic at all (`make embedded` checks it on the built library).
+#[inline]
+fn clip(x: f64, lo: f64, hi: f64) -> f64 {
+    if x < lo {
+        lo
+    } else if x > hi {
+        hi
+    } else {
+        x
+    }
+}
+
 fn design_law(ss: &StateSpace, alpha: f64, n1: usize) -> Result<PfcLaw, ConfigError> {
     if n1 == 0 {
         automatic_horizon(ss, alpha)
@@ -247,8 +260,9 @@ impl PfcController {
         let estimate = self.observer.estimate(position);
         // With offset-free control the entry after the model's states is d^; the law then
         // cancels it (the prediction with u held is P x + H (u + d)).
+        // (`order < MAX_STATES` always; the `min` lets the compiler see it: no bounds check.)
         let disturbance = if self.config.offset_free {
-            estimate[self.ss.order]
+            estimate[self.ss.order.min(MAX_STATES - 1)]
         } else {
             0.0
         };
@@ -257,7 +271,7 @@ impl PfcController {
         let u = if unconstrained.is_nan() {
             self.last.u
         } else {
-            unconstrained.clamp(self.config.u_min, self.config.u_max)
+            clip(unconstrained, self.config.u_min, self.config.u_max)
         };
         let next = self.observer.next_internal_state(position, u);
         // `v * 0` is 0 for a finite v and NaN otherwise; summing without an early exit keeps

@@ -132,12 +132,19 @@ impl Observer {
     #[inline]
     pub fn estimate(&self, y: f64) -> [f64; MAX_STATES] {
         let mut x = [0.0; MAX_STATES];
+        // Iterators over the fixed-length arrays, not indices of run-time value: the update
+        // path has no bounds check, so it provably cannot panic (`make embedded` checks it).
         match self.kind {
-            ObserverKind::FullOrder => x[..self.order].copy_from_slice(&self.z[..self.order]),
+            ObserverKind::FullOrder => {
+                for (x, z) in x.iter_mut().zip(&self.z).take(self.order) {
+                    *x = *z;
+                }
+            }
             ObserverKind::ReducedOrder => {
                 x[0] = y;
-                for i in 0..self.dim {
-                    x[i + 1] = self.z[i] + self.k[i] * y;
+                let unmeasured = x.iter_mut().skip(1).zip(&self.z).zip(&self.k);
+                for ((x, z), k) in unmeasured.take(self.dim) {
+                    *x = z + k * y;
                 }
             }
         }
@@ -176,7 +183,9 @@ impl Observer {
     /// Replaces the running state (entries past the observer's dimension are ignored).
     pub fn set_internal_state(&mut self, z: &[f64; MAX_STATES]) {
         self.z = [0.0; MAX_STATES];
-        self.z[..self.dim].copy_from_slice(&z[..self.dim]);
+        for (mine, given) in self.z.iter_mut().zip(z).take(self.dim) {
+            *mine = *given;
+        }
     }
 }
 
