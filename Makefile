@@ -41,7 +41,7 @@ rust-test: fmu
 python-test: fmu venv
 	$(VPY) -m pytest -q python/tests
 
-test: lint rust-test python-test c-test reliability
+test: lint rust-test python-test c-test reliability embedded
 
 demo: fmu venv
 	$(VPY) examples/demo.py
@@ -91,3 +91,16 @@ fuzz: setup
 	    RUSTC_BOOTSTRAP=1 $(CARGO) fuzz run $$t -- -max_total_time=$(FUZZ_SECONDS) \
 	        -print_final_stats=1 || exit 1; \
 	done
+
+# On a microcontroller (README): the no_std C library embedded/ for thumbv7em-none-eabihf
+# and thumbv6m-none-eabi, the firmware example examples/embedded/ on emulated Cortex-M
+# boards (QEMU), its u checksums compared bit for bit with the host's, the panic-path check,
+# and the flash/RAM sizes and instructions per update (examples/embedded/run.sh).
+# `make embedded-header` rewrites the checked-in embedded/include/pneumatic_pfc_embedded.h.
+.PHONY: embedded embedded-header
+
+embedded: setup
+	CARGO="$(CARGO)" bash examples/embedded/run.sh
+
+embedded-header:
+	PFC_WRITE_HEADER=1 $(CARGO) test -p pneumatic-pfc-embedded --test header

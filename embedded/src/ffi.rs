@@ -1,0 +1,143 @@
+//! Every raw-pointer operation of the microcontroller C API: out-pointers, C arrays, the
+//! controller storage and reading the C configuration struct. The rest of the crate is safe
+//! Rust.
+
+use crate::{PfcConfig, PfcController, PfcObserverKind};
+use core::ffi::c_int;
+use core::mem::{align_of, size_of};
+
+/// Writes `value` through an out-pointer; false (nothing written) when it is NULL or
+/// misaligned.
+pub(crate) fn write<T>(ptr: *mut T, value: T) -> bool {
+    if ptr.is_null() || !ptr.is_aligned() {
+        return false;
+    }
+    // SAFETY: the C API requires out-pointers to point to writable storage of the type.
+    unsafe { ptr.write(value) };
+    true
+}
+
+/// A writable C array of `N` elements; `None` when `ptr` is NULL or misaligned.
+pub(crate) fn array_mut<'a, T, const N: usize>(ptr: *mut T) -> Option<&'a mut [T; N]> {
+    if ptr.is_null() || !ptr.is_aligned() {
+        return None;
+    }
+    // SAFETY: the C API requires `ptr` to point to `N` writable elements.
+    Some(unsafe { &mut *ptr.cast::<[T; N]>() })
+}
+
+/// The live controller behind `ptr`; `None` for NULL, a misaligned pointer or storage that
+/// holds no initialised controller (its marker is checked).
+pub(crate) fn controller_mut<'a>(ptr: *mut PfcController) -> Option<&'a mut PfcController> {
+    if ptr.is_null() || !ptr.is_aligned() {
+        return None;
+    }
+    // SAFETY: the C API requires a pointer returned by `pfc_controller_init` (or, for the
+    // marker check to refuse it, storage of PFC_CONTROLLER_STORAGE_SIZE readable bytes).
+    let controller = unsafe { &mut *ptr };
+    controller.is_live().then_some(controller)
+}
+
+/// Read-only [`controller_mut`], for `const` controller arguments.
+pub(crate) fn controller_ref<'a>(ptr: *const PfcController) -> Option<&'a PfcController> {
+    if ptr.is_null() || !ptr.is_aligned() {
+        return None;
+    }
+    // SAFETY: as in `controller_mut`; only shared access is taken.
+    let controller = unsafe { &*ptr };
+    controller.is_live().then_some(controller)
+}
+
+/// Why [`place_controller`] refused the storage.
+pub(crate) enum StorageError {
+    /// The pointer is NULL.
+    Null,
+    /// Fewer than `size_of::<PfcController>()` bytes, or not aligned for it.
+    Unusable,
+}
+
+/// Moves `controller` into the caller's `size` bytes at `storage` and returns the pointer
+/// to it; the storage is untouched on error.
+pub(crate) fn place_controller(
+    storage: *mut core::ffi::c_void,
+    size: usize,
+    controller: PfcController,
+) -> Result<*mut PfcController, StorageError> {
+    if storage.is_null() {
+        return Err(StorageError::Null);
+    }
+    let ptr = storage.cast::<PfcController>();
+    if size < size_of::<PfcController>() || !ptr.is_aligned() {
+        return Err(StorageError::Unusable);
+    }
+    // SAFETY: `storage` is `size` writable bytes owned by the caller (the C API's
+    // contract), large and aligned enough for a `PfcController` (checked above). Whatever it
+    // held is overwritten without being dropped: `PfcController` has no drop glue.
+    unsafe { ptr.write(controller) };
+    Ok(ptr)
+}
+
+// A controller is plain data: overwriting storage that holds one leaks nothing.
+const _: () = assert!(!core::mem::needs_drop::<PfcController>());
+const _: () = assert!(align_of::<PfcController>() <= crate::PFC_CONTROLLER_STORAGE_ALIGN);
+
+/// Why [`read_config`] refused a configuration pointer.
+pub(crate) enum ConfigReadError {
+    /// The pointer is NULL (or misaligned).
+    Null,
+    /// `observer` holds this value, which is no `PfcObserverKind`.
+    Observer(c_int),
+    /// `offset_free` holds this byte, which is neither 0 nor 1.
+    OffsetFree(u8),
+}
+
+/// Copies a `PfcConfig` out of C memory. C may store any number in the `observer` enum
+/// field and any byte in the `bool` field while a Rust enum or `bool` may only hold its
+/// declared values, so those fields are read as integers and checked before the struct is
+/// read. The enum is as wide as C makes it: an `int` on the host, one byte on the
+/// arm-none-eabi targets (their C ABI has short enums, and rustc follows it).
+pub(crate) fn read_config(ptr: *const PfcConfig) -> Result<PfcConfig, ConfigReadError> {
+    const ENUM_SIZE: usize = size_of::<PfcObserverKind>();
+    const _: () = assert!(ENUM_SIZE == 1 || ENUM_SIZE == size_of::<c_int>());
+    if ptr.is_null() || !ptr.is_aligned() {
+        return Err(ConfigReadError::Null);
+    }
+    // SAFETY: `ptr` points to a readable `PfcConfig` (the C API's contract); the field is
+    // read through a raw pointer as the integer of its size, without making a reference.
+    let observer = unsafe {
+        let field = core::ptr::addr_of!((*ptr).observer);
+        if ENUM_SIZE == 1 {
+            c_int::from(field.cast::<u8>().read())
+        } else {
+            field.cast::<c_int>().read()
+        }
+    };
+    let known = [
+        PfcObserverKind::PfcObserverFullOrder,
+        PfcObserverKind::PfcObserverReducedOrder,
+    ];
+    if !known.iter().any(|&k| k as c_int == observer) {
+        return Err(ConfigReadError::Observer(observer));
+    }
+    // SAFETY: as above; a `bool` is one byte.
+    let offset_free = unsafe { core::ptr::addr_of!((*ptr).offset_free).cast::<u8>().read() };
+    if offset_free > 1 {
+        return Err(ConfigReadError::OffsetFree(offset_free));
+    }
+    // SAFETY: as above, and every field now holds a valid value of its Rust type.
+    Ok(unsafe { ptr.read() })
+}
+
+/// The firmware's panic hook (see the header), then an endless wait for the watchdog.
+#[cfg(target_os = "none")]
+#[panic_handler]
+fn panic(_info: &core::panic::PanicInfo<'_>) -> ! {
+    extern "C" {
+        fn pfc_panic();
+    }
+    // SAFETY: `pfc_panic` is the firmware's `void pfc_panic(void)`, declared in the header.
+    unsafe { pfc_panic() };
+    loop {
+        core::hint::spin_loop();
+    }
+}
