@@ -56,10 +56,9 @@ def call_graph(disassembly):
             if t.group(1) != current:
                 calls[current].add(t.group(1))
         elif op in ("blx", "bx") and not t and args.strip() != "lr":
-            indirect.add(current)
-        elif re.match(r"^(ldr|ldm|pop|mov)", op) and re.search(r"\bpc\b", args) \
-                and not op.startswith("pop") and "pc," in args.replace(" ", "")[:3]:
-            indirect.add(current)
+            indirect.add(current)  # a call or jump through a register
+        elif re.match(r"^(ldr|mov)", op) and args.replace(" ", "").startswith("pc,"):
+            indirect.add(current)  # a jump through a loaded address (pop {.., pc} returns)
     return calls, indirect
 
 

@@ -43,7 +43,7 @@ declare -A BOARD=([m4f]=mps2-an386 [m0plus]=mps2-an385)
 KEEP=()
 for f in "${API[@]}"; do KEEP+=("-Wl,--undefined=$f"); done
 
-echo "== cross builds (opt-level s, LTO)"
+echo "== cross builds (opt-level s, LTO): $(/usr/bin/rustc --version); $(arm-none-eabi-gcc --version | head -1); $(qemu-system-arm --version | head -1)"
 for board in m4f m0plus; do
     # Size before speed, as firmware is usually built; one codegen unit and LTO across core.
     env PATH="/usr/bin:$PATH" RUSTC_BOOTSTRAP=1 \
@@ -86,7 +86,12 @@ for board in m4f m0plus; do
     arm-none-eabi-size "$FW/$board.elf"
     python3 "$SRC/lib_size.py" "$FW/$board.map"
     echo "panic paths:"
-    if python3 "$SRC/panic_paths.py" "$FW/$board.elf" --must-not-panic "${NO_PANIC[@]}"; then
+    python3 "$SRC/panic_paths.py" "$FW/$board.elf" --must-not-panic "${NO_PANIC[@]}" \
+        > "$FW/$board.panic.txt" && proved=1 || proved=0
+    cat "$FW/$board.panic.txt"
+    # The check must see panics where there are some (the design code of init has bounds
+    # checks), or it proves nothing.
+    if [ "$proved" = 1 ] && grep -q 'pfc_controller_init: can panic' "$FW/$board.panic.txt"; then
         passed=$((passed + 1))
     else
         echo "FAILED: a panic is reachable from the update path on $board"; failed=$((failed + 1))
