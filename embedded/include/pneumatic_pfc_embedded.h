@@ -11,7 +11,8 @@
  * Panics: none on the update path (pfc_controller_step and every function that only reads
  * or resets a controller); any other panic calls pfc_panic(), which the firmware defines.
  *
- * Link with -lpneumatic_pfc_embedded.
+ * Link with -lpneumatic_pfc_embedded. Keep the toolchain's enum size (arm-none-eabi: one
+ * byte, short enums; no -fno-short-enums): the library is built for the same ABI.
  */
 
 #ifndef PNEUMATIC_PFC_EMBEDDED_H
