@@ -7,6 +7,12 @@ VPY    := $(VENV)/bin/python
 FMU    := target/fmu/PneumaticPFC.fmu
 PLANT_FMU := target/fmu/PneumaticIPA.fmu
 CARGO  ?= cargo
+# rustup's toolchain (with clippy and rustfmt) builds and tests the project. Debian's
+# rustc-web, which `make setup` installs for the cross builds of `make dist` as /usr/bin/cargo
+# and /usr/bin/rustc, must not shadow it when ~/.cargo/bin comes late on PATH (or not at all).
+ifneq ($(wildcard $(HOME)/.cargo/bin/cargo),)
+export PATH := $(HOME)/.cargo/bin:$(PATH)
+endif
 
 .PHONY: all fmu test demo bench lint setup venv clean rust-test python-test
 
@@ -91,3 +97,18 @@ fuzz: setup
 	    RUSTC_BOOTSTRAP=1 $(CARGO) fuzz run $$t -- -max_total_time=$(FUZZ_SECONDS) \
 	        -print_final_stats=1 || exit 1; \
 	done
+
+# Release FMUs for every desktop: `make dist` writes target/dist/PneumaticPFC.fmu and
+# target/dist/PneumaticIPA.fmu with binaries/linux64 (glibc >= 2.17) and binaries/win64
+# (Windows 10+), cross-built by tools/build-dist.sh in target directories of their own
+# (target/dist-build/), so `make fmu` stays the fast host-only build. `make dist-test`
+# tests what the archives hold (tests/dist/run.sh): contents and exports, the win64 DLLs
+# under Wine, the linux64 ones bit-identical to the host build's and through the whole
+# fmpy suite, and the panic boundary with zig's unwinder.
+.PHONY: dist dist-test
+
+dist: setup
+	PYTHON="$(PYTHON)" bash tools/build-dist.sh
+
+dist-test: fmu dist venv
+	CARGO="$(CARGO)" PYTHON="$(PYTHON)" VPY="$(VPY)" bash tests/dist/run.sh

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# `make dist`: the release FMUs target/dist/PneumaticPFC.fmu and target/dist/PneumaticIPA.fmu,
+# each with
+#   binaries/linux64/<id>.so   x86_64-unknown-linux-gnu, linked by cargo-zigbuild against
+#                              glibc 2.17 stubs (the manylinux2014 baseline), rustup's toolchain;
+#   binaries/win64/<id>.dll    x86_64-pc-windows-gnu, std built from source (-Zbuild-std) by
+#                              Debian's rustc-web, linked by mingw-w64 with libgcc and the C
+#                              runtime's extras inside: it needs only DLLs of Windows 10+;
+# and the modelDescription.xml and documentation of `make fmu` (tools/package_fmu.py).
+# Each target has a target directory of its own under target/dist-build/, so these builds
+# never invalidate the host build's cache, and rebuilds are incremental.
+# The tools come from tools/ensure-system-packages.sh (`make setup`).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PYTHON=${PYTHON:-python3}
+build=target/dist-build
+tools=target/dist-tools
+packages=(-p pneumatic-pfc -p pneumatic-ipa)
+
+step() { printf '\n== %s\n' "$*"; }
+
+for f in "$tools/bin/cargo-zigbuild" /usr/bin/cargo /usr/bin/rustc \
+         /usr/lib/rustlib/src/rust/library/Cargo.lock; do
+    [ -e "$f" ] || { echo "missing $f: run make setup" >&2; exit 1; }
+done
+command -v x86_64-w64-mingw32-gcc >/dev/null || { echo "no mingw-w64: run make setup" >&2; exit 1; }
+
+step "linux64: cargo zigbuild --target x86_64-unknown-linux-gnu.2.17"
+# zig comes from the ziglang package in the tools venv (cargo-zigbuild runs `python3 -m
+# ziglang`), cargo and rustc stay rustup's.
+PATH="$PWD/$tools/bin:$PATH" CARGO_TARGET_DIR="$PWD/$build/linux" \
+    cargo zigbuild --release --lib "${packages[@]}" --target x86_64-unknown-linux-gnu.2.17
+linux_dir="$build/linux/x86_64-unknown-linux-gnu/release"
+
+step "win64: cargo build -Zbuild-std --target x86_64-pc-windows-gnu (Debian's rustc-web)"
+# bindgen (fmi-sys, through the fmi crate) parses the FMI headers for the target with
+# libclang, which does not find its own resource directory (mm_malloc.h) for mingw: pass it.
+resource_dir=$(ls -d /usr/lib/llvm-*/lib/clang/*/ 2>/dev/null | sort -V | tail -n 1)
+[ -n "$resource_dir" ] || { echo "no clang resource directory under /usr/lib/llvm-*" >&2; exit 1; }
+PATH="/usr/bin:$PATH" RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc RUSTC_BOOTSTRAP=1 \
+    CARGO_TARGET_DIR="$PWD/$build/windows" \
+    CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
+    BINDGEN_EXTRA_CLANG_ARGS_x86_64_pc_windows_gnu="-resource-dir=${resource_dir%/}" \
+    /usr/bin/cargo build --release --lib "${packages[@]}" \
+    -Zbuild-std=std,panic_unwind --target x86_64-pc-windows-gnu
+windows_dir="$build/windows/x86_64-pc-windows-gnu/release"
+
+step "strip the symbol tables (the dynamic symbols and the DLL exports stay)"
+# What FMU exporters ship in release archives. Done on copies after the link, so that the
+# builds' caches stay valid.
+stripped="$build/stripped"
+mkdir -p "$stripped"
+for lib in pneumatic_pfc pneumatic_ipa; do
+    strip --strip-all -o "$stripped/lib$lib.so" "$linux_dir/lib$lib.so"
+    x86_64-w64-mingw32-strip --strip-all -o "$stripped/$lib.dll" "$windows_dir/$lib.dll"
+done
+ls -l "$stripped"
+
+step "package target/dist/PneumaticPFC.fmu and target/dist/PneumaticIPA.fmu"
+"$PYTHON" tools/package_fmu.py --out target/dist/PneumaticPFC.fmu \
+    --binary "linux64=$stripped/libpneumatic_pfc.so" --binary "win64=$stripped/pneumatic_pfc.dll"
+"$PYTHON" tools/package_fmu.py --out target/dist/PneumaticIPA.fmu \
+    --model-description plant/modelDescription.xml --documentation plant/documentation \
+    --binary "linux64=$stripped/libpneumatic_ipa.so" --binary "win64=$stripped/pneumatic_ipa.dll"
