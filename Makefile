@@ -47,7 +47,7 @@ rust-test: fmu
 python-test: fmu venv
 	$(VPY) -m pytest -q python/tests
 
-test: lint rust-test python-test c-test reliability
+test: lint rust-test python-test c-test reliability dist-test
 
 demo: fmu venv
 	$(VPY) examples/demo.py
@@ -104,7 +104,7 @@ fuzz: setup
 # (target/dist-build/), so `make fmu` stays the fast host-only build. `make dist-test`
 # tests what the archives hold (tests/dist/run.sh): contents and exports, the win64 DLLs
 # under Wine, the linux64 ones bit-identical to the host build's and through the whole
-# fmpy suite, and the panic boundary with zig's unwinder.
+# fmpy suite.
 .PHONY: dist dist-test
 
 dist: setup

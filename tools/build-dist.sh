@@ -12,6 +12,7 @@
 # The tools come from tools/ensure-system-packages.sh (`make setup`).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+root=$PWD
 
 PYTHON=${PYTHON:-python3}
 build=target/dist-build
@@ -28,9 +29,13 @@ command -v x86_64-w64-mingw32-gcc >/dev/null || { echo "no mingw-w64: run make s
 
 step "linux64: cargo zigbuild --target x86_64-unknown-linux-gnu.2.17"
 # zig comes from the ziglang package in the tools venv (cargo-zigbuild runs `python3 -m
-# ziglang`), cargo and rustc stay rustup's.
-PATH="$PWD/$tools/bin:$PATH" CARGO_TARGET_DIR="$PWD/$build/linux" \
-    cargo zigbuild --release --lib "${packages[@]}" --target x86_64-unknown-linux-gnu.2.17
+# ziglang`), cargo and rustc stay rustup's. Run from $build: cargo-zigbuild passes zig's
+# header directories to bindgen relative to the working directory when they lie below it,
+# and build scripts run elsewhere.
+mkdir -p "$build"
+(cd "$build" && PATH="$root/$tools/bin:$PATH" CARGO_TARGET_DIR="$root/$build/linux" \
+    cargo zigbuild --manifest-path "$root/Cargo.toml" --release --lib "${packages[@]}" \
+    --target x86_64-unknown-linux-gnu.2.17)
 linux_dir="$build/linux/x86_64-unknown-linux-gnu/release"
 
 step "win64: cargo build -Zbuild-std --target x86_64-pc-windows-gnu (Debian's rustc-web)"

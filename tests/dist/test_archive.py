@@ -46,7 +46,8 @@ def header_functions() -> set[str]:
     section, names = "common", {"common": set(), "Model Exchange": set(), "Co-Simulation": set()}
     for line in header.read_text().splitlines():
         heading = re.match(r"^Functions for FMI2 for (Model Exchange|Co-Simulation)\s*$", line)
-        if heading:
+        # (The header's introduction has the same headings, before any declaration.)
+        if heading and names["common"]:
             section = heading.group(1)
         declared = re.match(r"^\s*FMI2_Export\s+fmi2\w+TYPE\s+(fmi2\w+)\s*;", line)
         if declared:
