@@ -104,7 +104,7 @@ fuzz: setup
 # (target/dist-build/), so `make fmu` stays the fast host-only build. `make dist-test`
 # tests what the archives hold (tests/dist/run.sh): contents and exports, the win64 DLLs
 # under Wine, the linux64 ones bit-identical to the host build's and through the whole
-# fmpy suite.
+# fmpy suite, and the panic boundary with zig's unwinder.
 .PHONY: dist dist-test
 
 dist: setup

@@ -9,7 +9,10 @@
 #      tests/dist/fmu_trace.c with u and y bit-identical to the host build's (target/release);
 #   3. win64 under Wine: the same two C masters built with mingw-w64 (LoadLibrary through
 #      tests/dist/windows/dlfcn.h), the traces bit-identical to the host build's;
-#   4. linux64: the whole fmpy suite (python/tests) on the release FMUs.
+#   4. linux64: the whole fmpy suite (python/tests) on the release FMUs;
+#   5. the panic boundary (tests/reliability_panic.rs, feature fault-injection) linked as
+#      the linux64 library is, by cargo-zigbuild against glibc 2.17 with zig's unwinder in
+#      place of libgcc_s, in a target directory of its own (the feature never reaches an FMU).
 # Needs the host build (make fmu), the release FMUs (make dist), the venv (make venv) and
 # the tools of tools/ensure-system-packages.sh. Artifacts go to target/dist-build/test/.
 set -euo pipefail
@@ -89,5 +92,13 @@ echo "win64: $(wc -l < "$out/trace_win64.txt") trace lines bit-identical to the 
 step "linux64: the fmpy suite (python/tests) on target/dist/*.fmu"
 PFC_FMU="$PWD/target/dist/PneumaticPFC.fmu" IPA_FMU="$PWD/target/dist/PneumaticIPA.fmu" \
     "$VPY" -m pytest -q -p no:cacheprovider python/tests
+
+step "the panic boundary with zig's unwinder (cargo-zigbuild test, fault-injection)"
+# (From target/dist-build, as in tools/build-dist.sh: zig's paths must reach bindgen absolute.)
+root=$PWD
+(cd "$target_dir/dist-build" && PATH="$root/target/dist-tools/bin:$PATH" \
+    CARGO_TARGET_DIR="$target_dir/dist-build/linux-fault-injection" \
+    cargo-zigbuild test --manifest-path "$root/Cargo.toml" -p pneumatic-pfc \
+    --features fault-injection --test reliability_panic --target x86_64-unknown-linux-gnu.2.17)
 
 step "dist-test: all checks passed"
