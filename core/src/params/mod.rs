@@ -425,7 +425,7 @@ mod tests {
         }
         assert_eq!(ObserverKind::from_code(0), None);
         assert_eq!(ObserverKind::from_code(3), None);
-        let codes: Vec<i32> = OBSERVER_ITEMS.iter().map(|i| i.code).collect();
+        let codes: Vec<i32> = table::OBSERVER_ITEMS.iter().map(|i| i.code).collect();
         assert_eq!(codes, [1, 2]);
     }
 

@@ -38,7 +38,7 @@ const INPUT_LIMIT: Range = Range {
     max: Bound::Unbounded,
     allowed: "finite u_min < u_max",
 };
-const OBSERVER_ITEMS: [EnumItem; 2] = [
+pub(super) const OBSERVER_ITEMS: [EnumItem; 2] = [
     EnumItem {
         code: ObserverKind::FullOrder.code(),
         xml_name: "full_order",
