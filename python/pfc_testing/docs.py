@@ -9,6 +9,8 @@ Conventions of README.md that this module reads:
 - A fenced block right after `<!-- output of: COMMAND -->` is an excerpt of what COMMAND
   prints when run from the repository root; a line `...` in it stands for any number of
   lines.
+- A fenced block right after `<!-- excerpt of: PATH -->` is a piece of the repository's file
+  PATH, quoted (not run): its lines stand in that file, consecutively (`...` as above).
 - A fenced `console` block is a terminal session: each `$ COMMAND` line is run (in one
   scratch directory shared by all console blocks of the file, in order), and the lines that
   follow it, up to the next `$` line, are an excerpt of what it printed (`...` as above).
@@ -22,6 +24,7 @@ import re
 
 OUTPUT_OF_ABOVE = "<!-- output of the block above -->"
 OUTPUT_OF_COMMAND = re.compile(r"<!-- output of: (.+?) -->")
+EXCERPT_OF_FILE = re.compile(r"<!-- excerpt of: (.+?) -->")
 ELLIPSIS = "..."
 
 
@@ -64,11 +67,17 @@ def fenced_blocks(markdown: str) -> list[Block]:
     return blocks
 
 
+def file_excerpts(blocks: list[Block]) -> list[tuple[str, Block]]:
+    """(PATH, block) for every `<!-- excerpt of: PATH -->` block."""
+    return [(m.group(1), b) for b in blocks if (m := EXCERPT_OF_FILE.fullmatch(b.preceding))]
+
+
 def code_with_output(blocks: list[Block], lang: str) -> list[tuple[Block, Block | None]]:
-    """The blocks of one language, each with its exact-output block if one follows."""
+    """The blocks of one language that are code to run (not file excerpts), each with its
+    exact-output block if one follows."""
     pairs = []
     for k, block in enumerate(blocks):
-        if block.lang != lang:
+        if block.lang != lang or EXCERPT_OF_FILE.fullmatch(block.preceding):
             continue
         nxt = blocks[k + 1] if k + 1 < len(blocks) else None
         out = nxt if nxt is not None and nxt.lang == "" and nxt.preceding == OUTPUT_OF_ABOVE else None

@@ -23,6 +23,7 @@ from pfc_testing.docs import (
     console_steps,
     excerpt_mismatch,
     fenced_blocks,
+    file_excerpts,
     html_pre_blocks,
 )
 from pfc_testing.fmus import REPO_ROOT, ipa_fmu_path, pfc_fmu_path
@@ -50,7 +51,8 @@ def _python(code: str, cwd: pathlib.Path):
 
 def test_readme_has_the_blocks_this_module_runs():
     langs = [b.lang for b in BLOCKS]
-    assert langs.count("python") >= 2 and langs.count("c") == 1 and "console" in langs, langs
+    assert langs.count("python") >= 2 and "console" in langs, langs
+    assert len(code_with_output(BLOCKS, "c")) == 1, "one C program to build and run"
     assert command_excerpts(BLOCKS), "no `<!-- output of: COMMAND -->` excerpt in README.md"
 
 
@@ -88,6 +90,14 @@ def test_readme_c_program_builds_with_its_commands_and_runs(tmp_path):
         command = ""
     runs = [o for o in outputs if o.startswith("position")]
     assert runs == ["position after 20 s: 100.000 mm\n"] * 2, outputs
+
+
+@pytest.mark.parametrize("path,excerpt", file_excerpts(BLOCKS), ids=lambda x: str(x)[:40])
+def test_readme_file_excerpt_stands_in_its_file(path, excerpt):
+    text = (REPO_ROOT / path).read_text(encoding="utf-8")
+    lines = excerpt.text.splitlines()
+    problem = excerpt_mismatch(lines, text)
+    assert problem is None, f"README.md line {excerpt.line}, excerpt of {path}: {problem}"
 
 
 @pytest.mark.parametrize("command,excerpt", command_excerpts(BLOCKS),
