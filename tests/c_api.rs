@@ -365,6 +365,16 @@ fn non_finite_inputs_are_refused_and_leave_the_state_unchanged() {
         );
         assert_eq!(u, -1.0, "the output must not be written");
     }
+    // Finite but so large that the update overflows: refused the same way.
+    for (r, y) in [(1e308, -1e308), (1e308, 30.0), (100.0, -1e308)] {
+        let mut u = -1.0;
+        assert_eq!(
+            unsafe { pfc_controller_step(c.0, r, y, &mut u) },
+            PfcStatus::PfcErrorInvalidInput,
+            "setpoint {r}, position {y}"
+        );
+        assert_eq!(u, -1.0, "the output must not be written");
+    }
     assert_eq!(c.estimate(), before);
     assert_eq!(c.step(100.0, 30.0), twin.step(100.0, 30.0));
     assert_eq!(c.estimate(), twin.estimate());

@@ -20,6 +20,7 @@ use pneumatic_pfc::fmi2::exports::*;
 type Status = fmi2::fmi2Status;
 const OK: Status = fmi2::fmi2Status_fmi2OK;
 const ERROR: Status = fmi2::fmi2Status_fmi2Error;
+const WARNING: Status = fmi2::fmi2Status_fmi2Warning;
 
 /// The outputs: u, position_estimate, x_hat[1..8], disturbance_estimate.
 use support::OUTPUTS;
@@ -147,7 +148,7 @@ impl Fmu {
         let before = self.next_sample();
         let s = unsafe { fmi2DoStep(self.c, t, h, 1) };
         let updates = self.next_sample().wrapping_sub(before);
-        if s == OK {
+        if s == OK || s == WARNING {
             let allowed = (h / ts).ceil() + 1.0;
             assert!(
                 (updates as f64) <= allowed,
@@ -427,7 +428,8 @@ fn resealed_payload_mutations_give_an_error_or_a_finite_controller_whose_steps_e
                 let s = f.set_real(2, k as f64);
                 assert!(s == OK || s == ERROR, "{s}: {}", context());
                 let s = f.step(rng.pick(&[0.01, 0.005, 0.1]));
-                assert!(s == OK || s == ERROR, "{s}: {}", context());
+                // fmi2Warning: the instance's first step longer than its sample period.
+                assert!(s == OK || s == WARNING || s == ERROR, "{s}: {}", context());
                 assert_finite(&f.outputs(), &context);
             }
         }
@@ -478,7 +480,7 @@ fn a_step_that_ends_beyond_sample_index_2_pow_53_is_refused_at_once() {
         assert_eq!(f.step(h), ERROR, "h = {h}");
         assert_eq!(f.time(), 0.0);
     }
-    assert_eq!(f.step(1.0), OK);
+    assert_eq!(f.step(1.0), WARNING, "the first step longer than Ts warns");
     let tiny = Fmu::new();
     assert_eq!(tiny.set_real(20, 5e-324), OK);
     assert_eq!(unsafe { fmi2EnterInitializationMode(tiny.c) }, OK);
@@ -546,8 +548,11 @@ fn an_update_that_would_overflow_the_state_estimate_is_refused_and_changes_nothi
         );
         assert_eq!(pfc, before);
     }
-    // A huge setpoint only saturates the input.
-    assert!(matches!(pfc.update(1e308, 1.0), Ok(u) if u.abs() == 315.0));
+    // A setpoint so large that the control law overflows is refused too.
+    assert_eq!(pfc.update(1e308, 1.0), Err(InputError::StateOverflow));
+    assert_eq!(pfc, before);
+    // A large one the law can compute only saturates the input.
+    assert!(matches!(pfc.update(1e300, 1.0), Ok(u) if u.abs() == 315.0));
     let f = Fmu::new();
     assert_eq!(f.set_real(21, 0.01), OK);
     assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, OK);
@@ -557,7 +562,7 @@ fn an_update_that_would_overflow_the_state_estimate_is_refused_and_changes_nothi
     let held = f.outputs();
     assert_eq!(f.set_real(2, 1e308), OK);
     for _ in 0..10 {
-        assert_eq!(f.step(0.01), OK);
+        assert_eq!(f.step(0.01), ERROR, "the update is refused");
         assert_eq!(f.outputs(), held, "the controller holds");
     }
     assert!(f.restore(&f.blob()), "its own state round-trips");
@@ -670,7 +675,8 @@ fn extreme_parameter_sets_give_an_error_or_a_controller_whose_outputs_stay_finit
             assert_eq!(f.set_real(2, rng.pick(&inputs)), OK);
             steps += 1;
             match f.step(0.01) {
-                OK => {}
+                // fmi2Warning: the first step, if the sample period is shorter than 0.01 s.
+                OK | WARNING => {}
                 ERROR => steps_refused += 1,
                 s => panic!("fmi2DoStep returned {s}: {}", context()),
             }

@@ -370,6 +370,8 @@ struct Sim {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Exp {
     Ok,
+    /// fmi2Warning: the first step of an instance longer than the sample period.
+    Warning,
     Refused,
 }
 
@@ -511,7 +513,11 @@ impl Sim {
         }
         let ctrl = self.ctrl.as_mut().expect("initialised");
         while self.start + self.next as f64 * ts < end - tol {
-            let _ = ctrl.update(self.setpoint, self.position);
+            // A refused update refuses the step, which changes nothing (the caller keeps
+            // the state before the call).
+            if ctrl.update(self.setpoint, self.position).is_err() {
+                return Exp::Refused;
+            }
             self.next += 1;
         }
         self.time = end;
@@ -880,6 +886,9 @@ struct Harness {
     logging_on: bool,
     /// Whether logStatusError is on (refusals are then explained in the log).
     error_log: bool,
+    /// Whether the instance gave its one warning about a step longer than the sample
+    /// period (an instance's, not an FMU state's: fmi2Reset clears it).
+    long_step_warned: bool,
     /// Live FMU states of the instance under test: address and content.
     states: Vec<(usize, Sim)>,
     /// Addresses of FMU states it freed.
@@ -913,6 +922,7 @@ impl Harness {
             sim: Sim::fresh(),
             logging_on: false,
             error_log: true,
+            long_step_warned: false,
             states: Vec::new(),
             stale: Vec::new(),
             blobs: Vec::new(),
@@ -998,6 +1008,9 @@ impl Harness {
         match expected {
             Exp::Ok if status != fmi2::fmi2Status_fmi2OK => Err(fail(format!(
                 "{name} in {state:?}: expected fmi2OK, got {status}: {errors:?}"
+            ))),
+            Exp::Warning if status != fmi2::fmi2Status_fmi2Warning => Err(fail(format!(
+                "{name} in {state:?}: expected fmi2Warning, got {status}: {errors:?}"
             ))),
             Exp::Refused if status != fmi2::fmi2Status_fmi2Error => Err(fail(format!(
                 "{name} in {state:?}: expected fmi2Error, got {status}"
@@ -1108,6 +1121,7 @@ impl Harness {
                 self.sim = Sim::fresh();
                 self.logging_on = *logging_on;
                 self.error_log = true;
+                self.long_step_warned = false;
                 Ok(())
             }
             Call::FreeInstance => {
@@ -1218,6 +1232,7 @@ impl Harness {
                 if self.legal_ok(F::Reset, status) {
                     self.sim = Sim::fresh();
                     self.error_log = true;
+                    self.long_step_warned = false;
                 }
                 Ok(())
             }
@@ -1467,11 +1482,25 @@ impl Harness {
                 let status = call!(unsafe { x::fmi2DoStep(c, t, h, 1) });
                 let mut after = self.sim.clone();
                 let expected = if legal(F::DoStep, self.sim.st) {
-                    after.do_step(t, h)
+                    match after.do_step(t, h) {
+                        Exp::Ok
+                            if !self.long_step_warned
+                                && h > after.cfg.sample_period + {
+                                    1e-6 * h.min(after.cfg.sample_period)
+                                        + 1e-12 * self.sim.time.abs()
+                                } =>
+                        {
+                            Exp::Warning
+                        }
+                        other => other,
+                    }
                 } else {
                     Exp::Refused
                 };
                 self.check(F::DoStep, "fmi2DoStep", status, expected)?;
+                if expected == Exp::Warning && status == fmi2::fmi2Status_fmi2Warning {
+                    self.long_step_warned = true;
+                }
                 if self.legal_ok(F::DoStep, status) {
                     self.sim = after;
                 }
@@ -1553,7 +1582,13 @@ impl Harness {
 
     /// Whether a call that passed [`Harness::check`] succeeded (so the model applies it).
     fn legal_ok(&self, f: F, status: fmi2::fmi2Status) -> bool {
-        !self.c.is_null() && legal(f, self.sim.st) && status == fmi2::fmi2Status_fmi2OK
+        // fmi2Warning only where `check` expected it (a long first step): it succeeded.
+        !self.c.is_null()
+            && legal(f, self.sim.st)
+            && matches!(
+                status,
+                fmi2::fmi2Status_fmi2OK | fmi2::fmi2Status_fmi2Warning
+            )
     }
 
     /// The logStatusError setting after a successful fmi2SetDebugLogging (only in a state

@@ -99,9 +99,10 @@ impl PfcController {
     /// advances the observer with that applied input.
     ///
     /// Non-finite inputs are refused and leave the controller unchanged, and so is an update
-    /// whose state estimate would not be finite ([`InputError::StateOverflow`]: inputs or
-    /// parameters near the limits of f64), so the controller's state and outputs stay
-    /// finite whatever it is fed.
+    /// whose unconstrained control or state estimate would not be finite
+    /// ([`InputError::StateOverflow`]: inputs or parameters near the limits of f64, such as
+    /// a setpoint of 1e308 mm and a position of -1e308 mm), so the controller's state and
+    /// outputs stay finite and meaningful whatever it is fed.
     #[inline]
     pub fn update(&mut self, setpoint: f64, position: f64) -> Result<f64, InputError> {
         if !setpoint.is_finite() {
@@ -119,19 +120,16 @@ impl PfcController {
             0.0
         };
         let unconstrained = self.law.control(setpoint, position, &estimate) - disturbance;
-        // NaN can only come from overflowing parameters; hold the last input then.
-        let u = if unconstrained.is_nan() {
-            self.last.u
-        } else {
-            unconstrained.clamp(self.config.u_min, self.config.u_max)
-        };
+        // Not finite only when the arithmetic overflowed (inputs or parameters near the
+        // limits of f64): the update is refused below. `clamp` passes NaN through.
+        let u = unconstrained.clamp(self.config.u_min, self.config.u_max);
         let next = self.observer.next_internal_state(position, u);
         // `v * 0` is 0 for a finite v and NaN otherwise; summing without an early exit keeps
         // the check branch-free over fixed-length arrays.
         let overflow = estimate
             .iter()
             .chain(&next)
-            .fold(0.0, |acc, v| acc + v * 0.0);
+            .fold(unconstrained * 0.0, |acc, v| acc + v * 0.0);
         if overflow != 0.0 {
             return Err(InputError::StateOverflow);
         }

@@ -135,8 +135,9 @@ pub enum InputError {
     SetpointNotFinite,
     /// The measured position is NaN or infinite.
     PositionNotFinite,
-    /// The update would leave a non-finite state estimate: the inputs or the parameters are
-    /// so large that the observer overflows (a position of 1e308 mm, say).
+    /// The update's arithmetic overflows: the unconstrained control or the state estimate
+    /// would not be finite, because the inputs or the parameters are too large (a setpoint
+    /// of 1e308 mm and a position of -1e308 mm, say).
     StateOverflow,
 }
 
@@ -147,8 +148,8 @@ impl fmt::Display for InputError {
             InputError::PositionNotFinite => write!(f, "input position must be a finite number"),
             InputError::StateOverflow => write!(
                 f,
-                "inputs setpoint and position are too large: the state estimate would not be \
-                 a finite number"
+                "inputs setpoint and position are too large: the control or the state \
+                 estimate would not be a finite number"
             ),
         }
     }

@@ -43,7 +43,7 @@ pub fn variables(xml: &str) -> Result<String, String> {
     for name in required.iter().chain(&[crate::logger::LOG_ALL]) {
         if !declared.iter().any(|d| d == name) {
             return Err(format!(
-                "modelDescription.xml: LogCategories must declare {name:?}, a category the glue logs in"
+                "modelDescription.xml: LogCategories must declare \"{name}\", a category the glue logs in"
             ));
         }
     }

@@ -121,8 +121,13 @@ pub trait Model: Clone + core::fmt::Debug + PartialEq + Sized + 'static {
     fn retune(&mut self) -> Result<(), String>;
     /// The sample period, s (positive once initialised).
     fn sample_period(&self) -> f64;
-    /// One sample at `t_k`.
-    fn sample(&mut self);
+    /// Why a sample was refused (for a model that never refuses one:
+    /// [`core::convert::Infallible`]). Its text is the log message: it names the inputs and
+    /// their values.
+    type SampleError: core::fmt::Display;
+    /// One sample at `t_k`. A refused sample must leave the model unchanged: the glue
+    /// then refuses the whole fmi2DoStep, which changes nothing.
+    fn sample(&mut self) -> Result<(), Self::SampleError>;
     /// Called at the end of every fmi2DoStep with whether the communication point has
     /// reached the next sample instant. A model whose outputs belong to the next sample
     /// (a plant: y(k+1) after latching u(k)) publishes them here; the default does nothing.

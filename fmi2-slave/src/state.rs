@@ -16,6 +16,19 @@ pub enum FmiState {
     Fatal,
 }
 
+impl FmiState {
+    /// The state's name in the FMI 2.0 standard's state machine, for messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            FmiState::Instantiated => "instantiated",
+            FmiState::InitializationMode => "initializationMode",
+            FmiState::StepComplete => "stepComplete",
+            FmiState::Terminated => "terminated",
+            FmiState::Fatal => "fatal",
+        }
+    }
+}
+
 /// Every FMI 2.0 common and co-simulation function that takes an instance.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[allow(missing_docs)]

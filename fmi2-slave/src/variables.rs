@@ -20,6 +20,16 @@ impl Kind {
     pub fn is_integer(self) -> bool {
         matches!(self, Kind::Integer | Kind::Enumeration)
     }
+
+    /// The type's name in modelDescription.xml, for messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Real => "Real",
+            Kind::Integer => "Integer",
+            Kind::Boolean => "Boolean",
+            Kind::Enumeration => "Enumeration",
+        }
+    }
 }
 
 /// FMI causality.
@@ -37,6 +47,20 @@ pub enum Causality {
     Local,
     /// Time.
     Independent,
+}
+
+impl Causality {
+    /// The causality's name in modelDescription.xml, for messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+            Causality::Independent => "independent",
+        }
+    }
 }
 
 /// FMI variability.

@@ -203,10 +203,14 @@ impl Model for IpaModel {
         self.sample_period
     }
 
-    fn sample(&mut self) {
+    /// The plant never refuses a sample (its input is finite: the glue refuses others).
+    type SampleError = core::convert::Infallible;
+
+    fn sample(&mut self) -> Result<(), Self::SampleError> {
         if let Some(plant) = self.plant.as_mut() {
             plant.advance(self.u);
         }
+        Ok(())
     }
 
     fn end_of_step(&mut self, next_sample_reached: bool) {
@@ -326,7 +330,7 @@ mod tests {
             sim.model.initialize().unwrap();
             for k in 0..60 {
                 sim.model.u = if k < 30 { 200.0 } else { -50.0 };
-                sim.model.sample();
+                sim.model.sample().unwrap();
                 sim.model.end_of_step(true);
             }
             sim.phase = FmiState::StepComplete;
@@ -342,7 +346,7 @@ mod tests {
         let mut m = IpaModel::new();
         m.initialize().unwrap();
         m.u = 100.0;
-        m.sample();
+        m.sample().unwrap();
         m.end_of_step(false);
         assert_eq!(m.published.0, 0.0, "y(1) is not visible before t_1");
         m.end_of_step(true);

@@ -167,6 +167,13 @@ static void non_finite_inputs_leave_the_state_unchanged(void) {
         CHECK(pfc_controller_step(c, 100.0, bad[i], &out) == PFC_ERROR_INVALID_INPUT);
         CHECK(out == -12345.0); /* not written */
     }
+    /* Finite but so large that the update overflows: refused the same way. */
+    {
+        double out = -12345.0;
+        CHECK(pfc_controller_step(c, 1e308, -1e308, &out) == PFC_ERROR_INVALID_INPUT);
+        CHECK(pfc_controller_step(c, 1e308, 10.0, &out) == PFC_ERROR_INVALID_INPUT);
+        CHECK(out == -12345.0);
+    }
     CHECK(estimate_of(c, &after));
     CHECK(same_estimate(&before, &after));
     /* The next step is the one the twin, which never saw a bad input, computes. */

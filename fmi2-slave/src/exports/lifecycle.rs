@@ -46,11 +46,16 @@ pub unsafe fn fmi2Instantiate<M: Model>(
         } else if fmu_type != fmi2Type_fmi2CoSimulation {
             Some("this FMU supports Co-Simulation only".to_string())
         } else if boundary::c_str(fmu_guid) != Some(<M::Table as VariableTable>::GUID) {
-            Some(format!(
-                "fmuGUID {:?} does not match this FMU's {}",
-                boundary::c_str(fmu_guid),
-                <M::Table as VariableTable>::GUID
-            ))
+            Some(match boundary::c_str(fmu_guid) {
+                Some(guid) => format!(
+                    "fmuGUID \"{guid}\" does not match this FMU's {}",
+                    <M::Table as VariableTable>::GUID
+                ),
+                None => format!(
+                    "fmuGUID is NULL or not UTF-8; this FMU's is {}",
+                    <M::Table as VariableTable>::GUID
+                ),
+            })
         } else {
             resources::start_values(boundary::c_str(fmu_resource_location))
                 .and_then(|text| match text {

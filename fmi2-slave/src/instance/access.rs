@@ -22,7 +22,7 @@ impl<M: Model> Instance<M> {
                     "{} is a fixed parameter and cannot be set after initialization",
                     info.name
                 ),
-                _ => format!("{} ({:?}) cannot be set", info.name, info.causality),
+                _ => format!("{} ({}) cannot be set", info.name, info.causality.name()),
             });
         }
         if let Value::Real(v) = value {
@@ -155,7 +155,9 @@ fn unknown(vr: u32) -> String {
 /// The refusal of a variable accessed with a function of another type.
 fn wrong_type<V>(info: &VariableInfo<V>) -> String {
     format!(
-        "value reference {} ({}) is of type {:?}, not accessible with this function",
-        info.value_reference, info.name, info.kind
+        "value reference {} ({}) is of type {}, not accessible with this function",
+        info.value_reference,
+        info.name,
+        info.kind.name()
     )
 }

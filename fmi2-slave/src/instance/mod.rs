@@ -22,6 +22,9 @@ pub struct Instance<M: Model> {
     sim: FmuState<M>,
     /// The FMU states this instance handed out and has not freed.
     snapshots: SnapshotRegistry,
+    /// Whether the warning about a step longer than the sample period was given (once per
+    /// instance; fmi2Reset clears it).
+    long_step_warned: bool,
 }
 
 impl<M: Model> Instance<M> {
@@ -39,6 +42,7 @@ impl<M: Model> Instance<M> {
             start: start.clone(),
             sim: FmuState::new(start),
             snapshots: SnapshotRegistry::default(),
+            long_step_warned: false,
         }
     }
 
@@ -88,8 +92,8 @@ impl<M: Model> Instance<M> {
         self.refuse(
             call,
             format_args!(
-                "illegal call sequence: not allowed in state {:?}",
-                self.sim.phase
+                "illegal call sequence: not allowed in state {}",
+                self.sim.phase.name()
             ),
         )
     }
@@ -113,7 +117,7 @@ impl<M: Model> Instance<M> {
             Ok(()) => Status::Ok,
             Err(name) => self.refuse(
                 Call::SetDebugLogging,
-                format_args!("unknown log category {name:?}"),
+                format_args!("unknown log category \"{name}\""),
             ),
         }
     }
@@ -184,6 +188,7 @@ impl<M: Model> Instance<M> {
         }
         self.sim = FmuState::new(self.start.clone());
         self.logger.reset(self.logging_on);
+        self.long_step_warned = false;
         Status::Ok
     }
 
@@ -195,6 +200,12 @@ impl<M: Model> Instance<M> {
 
     /// fmi2DoStep: performs every sample whose instant `t_k = start + k * sample_period`
     /// lies in `[t, t + h)`, with the inputs as set before this call.
+    ///
+    /// A sample the model refuses refuses the step (fmi2Error, logged with the model's
+    /// message): the model, the sample index and the communication point stay as before
+    /// the call, so the master can set valid inputs and repeat the step. The first step of
+    /// an instance that is longer than the sample period returns fmi2Warning and logs how
+    /// many samples it performed with held inputs.
     #[inline]
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
         if let Err(s) = self.check_call(Call::DoStep) {
@@ -236,17 +247,70 @@ impl<M: Model> Instance<M> {
         let sim = &mut self.sim;
         let ts = sim.model.sample_period();
         let end = t + h - tol;
+        let first = sim.next_sample;
         // The instant of sample `next_sample`, computed once per sample.
-        let mut t_next = sim.start_time + sim.next_sample as f64 * ts;
+        let mut t_next = sim.start_time + first as f64 * ts;
+        // A step of more than one sample keeps the model as it was, so that a refused
+        // sample undoes the samples before it too (a step of one sample needs no copy: a
+        // refused sample leaves the model unchanged).
+        let before = if sim.start_time + (first + 1) as f64 * ts < end {
+            Some(sim.model.clone())
+        } else {
+            None
+        };
         while t_next < end {
-            sim.model.sample();
+            if let Err(e) = sim.model.sample() {
+                if let Some(model) = before {
+                    sim.model = model;
+                }
+                sim.next_sample = first;
+                return self.refuse_sample(t, t_next, &e);
+            }
             sim.next_sample += 1;
             t_next = sim.start_time + sim.next_sample as f64 * ts;
         }
         let next_reached = t_next <= t + h + tol;
         sim.model.end_of_step(next_reached);
         sim.time = t + h;
+        if h > ts + tol && !self.long_step_warned {
+            let updates = self.sim.next_sample - first;
+            return self.warn_long_step(t, h, updates);
+        }
         Status::Ok
+    }
+
+    /// Refuses the fmi2DoStep from `t` whose sample at `t_k` the model refused (`error`);
+    /// the step changed nothing.
+    #[cold]
+    #[inline(never)]
+    fn refuse_sample(&self, t: f64, t_k: f64, error: &M::SampleError) -> Status {
+        self.refuse(
+            Call::DoStep,
+            format_args!(
+                "the sample at t = {t_k} s was refused: {error}. The step changed nothing: \
+                 the communication point is still t = {t} s; set valid inputs and repeat it"
+            ),
+        )
+    }
+
+    /// The one warning of an instance about a step longer than the sample period: the
+    /// model performed `updates` samples in it with the inputs held.
+    #[cold]
+    #[inline(never)]
+    fn warn_long_step(&mut self, t: f64, h: f64, updates: u64) -> Status {
+        self.long_step_warned = true;
+        let ts = self.sim.model.sample_period();
+        self.logger.log(
+            Status::Warning,
+            Category::Warning,
+            format_args!(
+                "fmi2DoStep: communicationStepSize = {h} s is longer than sample_period = {ts} s: \
+                 this step performed {updates} updates with the inputs held at their values of \
+                 t = {t} s, so the model did not see a new input at every sample; step at most \
+                 sample_period (this warning is given once per instance)"
+            ),
+        );
+        Status::Warning
     }
 
     /// The current communication point, for fmi2GetRealStatus(fmi2LastSuccessfulTime) and

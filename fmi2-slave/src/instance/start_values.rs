@@ -19,12 +19,12 @@ impl<M: Model> Instance<M> {
             let at = |msg: String| format!("start values, line {}: {msg}", number + 1);
             let (name, value) = line
                 .split_once('=')
-                .ok_or_else(|| at(format!("expected `name = value`, found {line:?}")))?;
+                .ok_or_else(|| at(format!("expected `name = value`, found \"{line}\"")))?;
             let (name, value) = (name.trim(), value.trim());
             let info = M::Table::all()
                 .iter()
                 .find(|v| v.name == name)
-                .ok_or_else(|| at(format!("unknown variable {name:?}")))?;
+                .ok_or_else(|| at(format!("unknown variable \"{name}\"")))?;
             if info.causality != Causality::Parameter {
                 return Err(at(format!("{name} is not a parameter")));
             }
@@ -39,8 +39,8 @@ impl<M: Model> Instance<M> {
             }
             .ok_or_else(|| {
                 at(format!(
-                    "{value:?} is not a valid {:?} for {name}",
-                    info.kind
+                    "\"{value}\" is not a valid {} for {name}",
+                    info.kind.name()
                 ))
             })?;
             if let Value::Real(v) = parsed {
