@@ -79,6 +79,7 @@ header: setup
 
 c-test: setup
 	CARGO="$(CARGO)" PYTHON="$(PYTHON)" bash tests/c/run.sh
+	CARGO="$(CARGO)" PYTHON="$(PYTHON)" bash tests/c/instructions.sh --check
 
 # Reliability (RELIABILITY.md): the state-machine model test, hostile bytes, threads and the
 # long run in release; the panic boundary with the test-only feature fault-injection, built

@@ -326,6 +326,9 @@ def main() -> int:
 
     tune, tune_cmd = tune_throughput(args.quick)
 
+    icount_cmd = ["bash", "tests/c/instructions.sh", "--json"]
+    icount = json.loads(run(icount_cmd).strip().splitlines()[-1])
+
     alloc_cmd = [CARGO, "bench", "-q", "-p", "pneumatic-pfc", "--bench", "alloc_per_step"]
     alloc = json_lines(run(alloc_cmd))
     probe = [r for r in alloc if r["what"].startswith("probe")]
@@ -361,6 +364,21 @@ def main() -> int:
         f"≤ {CYCLE_TARGET_RATIO:.0f}× floor: {verdict(c_ratio <= CYCLE_TARGET_RATIO)}",
         f"`{shown(cycle_cmd)}`",
     ])
+    for key, label in (("pfc_reduced", "PneumaticPFC, reduced-order observer"),
+                       ("pfc_full", "PneumaticPFC, full-order observer"),
+                       ("ipa", "PneumaticIPA (plant)")):
+        floor_key = "floor_full" if key == "pfc_full" else "floor_reduced"
+        rows.append([
+            f"instructions per FMI cycle (callgrind, C master through dlopen, loop "
+            f"included), {label}",
+            f"{icount[key]} instructions",
+            f"bare C arithmetic of one update (floor.c, "
+            f"{floor_key.removeprefix('floor_')}): {icount[floor_key]} instructions; "
+            f"wall clock of the cycle above: {fmt_ns(c_ns)}",
+            f"{icount[key] / icount[floor_key]:.2f}× floor",
+            "budget: tests/c/instruction_budget.txt (make c-test)",
+            f"`{shown(icount_cmd)}`",
+        ])
     ip = inproc[cycle_id]
     rows.append([
         "FMI cycle, in-process Rust caller of the exports (criterion)",

@@ -511,15 +511,19 @@ int main(int argc, char **argv) {
     long steps = 0;
     int batches = 15, do_trace = 0, i, b;
     size_t v;
+    const char *only = NULL;
     for (i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--trace") == 0) {
             do_trace = 1;
+        } else if (strcmp(argv[i], "--only") == 0 && i + 1 < argc) {
+            only = argv[++i];
         } else if (strcmp(argv[i], "--steps") == 0 && i + 1 < argc) {
             steps = strtol(argv[++i], NULL, 10);
         } else if (strcmp(argv[i], "--batches") == 0 && i + 1 < argc) {
             batches = (int)strtol(argv[++i], NULL, 10);
         } else {
-            fprintf(stderr, "usage: %s [--trace] [--steps N] [--batches B]\n", argv[0]);
+            fprintf(stderr, "usage: %s [--trace] [--steps N] [--batches B] [--only VARIANT]\n",
+                    argv[0]);
             return 2;
         }
     }
@@ -529,6 +533,20 @@ int main(int argc, char **argv) {
     }
     if (steps <= 0) {
         steps = 1000000;
+    }
+    /* --only: one untimed-in-effect run of `steps` sawtooth updates of one variant, for
+     * counting instructions (tests/c/instructions.sh). */
+    if (only != NULL) {
+        for (v = 0; v < N_VARIANTS; v++) {
+            if (strcmp(VARIANTS[v].name, only) == 0) {
+                Floor f;
+                design_variant(&f, &VARIANTS[v]);
+                printf("%.3f\n", time_sawtooth(&f, steps));
+                return 0;
+            }
+        }
+        fprintf(stderr, "floor: unknown variant %s\n", only);
+        return 2;
     }
     if (batches < 1 || batches > MAX_BATCHES) {
         fprintf(stderr, "floor: --batches must be 1 .. %d\n", MAX_BATCHES);

@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# Instructions per FMI co-simulation cycle (fmi2SetReal + fmi2DoStep + fmi2GetReal, the C
+# master's loop included), counted by valgrind --tool=callgrind with the C master
+# bench/c/fmi_instructions.c through dlopen: (I(2N cycles) - I(N cycles)) / N, so startup
+# and initialisation cancel out. Instruction counts do not depend on machine load.
+#
+#   bash tests/c/instructions.sh           prints one line per FMU and observer
+#   bash tests/c/instructions.sh --check   also fails when a count exceeds its budget
+#                                          (tests/c/instruction_budget.txt)
+#   bash tests/c/instructions.sh --json    prints a JSON object (bench/report.py)
+#
+# Needs gcc, valgrind and python3. Callgrind files go to $TARGET/c/instructions/, where
+# `callgrind_annotate FILE` shows the per-function costs.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+
+CARGO=${CARGO:-cargo}
+CC=${PFC_CC:-gcc}
+PYTHON=${PYTHON:-python3}
+N=${PFC_ICOUNT_CYCLES:-100000}
+mode=${1:-}
+
+"$CARGO" build --release --lib -p pneumatic-pfc -p pneumatic-ipa >&2
+. tests/c/cargo_paths.sh
+lib_dir="$target_dir/release"
+out="$target_dir/c/instructions"
+mkdir -p "$out"
+"$CC" -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror -isystem "$fmi_headers" \
+    bench/c/fmi_instructions.c -ldl -o "$out/fmi_instructions"
+"$CC" -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror bench/c/floor.c -lm -o "$out/floor"
+
+guid_of() { sed -n 's/.*guid="\([^"]*\)".*/\1/p' "$1" | head -n 1; }
+vr_of() { sed -n "s/.*name=\"$2\" valueReference=\"\([0-9]*\)\".*/\1/p" "$1" | head -n 1; }
+pfc_md=modelDescription.xml
+ipa_md=plant/modelDescription.xml
+
+# Total instructions of one run: name, cycles, command (CYCLES in it is replaced).
+count() {
+    local name=$1 cycles=$2
+    shift 2
+    local file="$out/$name.$cycles.callgrind" args=("$@")
+    args=("${args[@]/#CYCLES/$cycles}")
+    valgrind --tool=callgrind --callgrind-out-file="$file" "${args[@]}" \
+        > /dev/null 2> "$out/$name.$cycles.log" || { cat "$out/$name.$cycles.log" >&2; exit 1; }
+    sed -n 's/^totals: *\([0-9]*\).*/\1/p; s/^summary: *\([0-9]*\).*/\1/p' "$file" | head -n 1
+}
+
+# Instructions per cycle of a command: name, command with CYCLES for the count.
+per_cycle() {
+    local name=$1
+    shift
+    local one two
+    one=$(count "$name" "$N" "$@")
+    two=$(count "$name" $((2 * N)) "$@")
+    echo $(( (two - one + N / 2) / N ))
+}
+
+master="$out/fmi_instructions"
+pfc=("$master" "$lib_dir/libpneumatic_pfc.so" "$(guid_of $pfc_md)" CYCLES 0.01 "$(vr_of $pfc_md u)"
+     "$(vr_of $pfc_md setpoint)" "$(vr_of $pfc_md position)")
+ipa=("$master" "$lib_dir/libpneumatic_ipa.so" "$(guid_of $ipa_md)" CYCLES 0.01 "$(vr_of $ipa_md position)"
+     "$(vr_of $ipa_md u)")
+observer=$(vr_of $pfc_md observer)
+declare -A counts
+counts[pfc_reduced]=$(per_cycle pfc_reduced "${pfc[@]}" --int "$observer=2")
+counts[pfc_full]=$(per_cycle pfc_full "${pfc[@]}" --int "$observer=1")
+counts[ipa]=$(per_cycle ipa "${ipa[@]}")
+# The bare C arithmetic of one update (bench/c/floor.c, sawtooth position), for comparison.
+counts[floor_reduced]=$(per_cycle floor_reduced "$out/floor" --only reduced --steps CYCLES)
+counts[floor_full]=$(per_cycle floor_full "$out/floor" --only full --steps CYCLES)
+names=(pfc_reduced pfc_full ipa floor_reduced floor_full)
+
+if [ "$mode" = "--json" ]; then
+    sep='{'
+    for n in "${names[@]}"; do
+        printf '%s"%s": %s' "$sep" "$n" "${counts[$n]}"
+        sep=', '
+    done
+    printf '}\n'
+    exit 0
+fi
+for n in "${names[@]}"; do
+    case "$n" in
+        floor_*) echo "instructions per update, bare C arithmetic ${n#floor_}: ${counts[$n]}" ;;
+        *) echo "instructions per FMI cycle, $n: ${counts[$n]}" ;;
+    esac
+done
+if [ "$mode" = "--check" ]; then
+    status=0
+    while read -r n budget; do
+        case "$n" in ''|'#'*) continue ;; esac
+        if [ "${counts[$n]}" -gt "$budget" ]; then
+            echo "FAIL: $n takes ${counts[$n]} instructions per cycle, budget $budget" \
+                 "(tests/c/instruction_budget.txt)" >&2
+            status=1
+        fi
+    done < tests/c/instruction_budget.txt
+    [ "$status" = 0 ] && echo "ok: within tests/c/instruction_budget.txt"
+    exit "$status"
+fi
