@@ -81,6 +81,32 @@ fn parameter(variable: Variable) -> Option<(&'static Parameter, usize)> {
     params::find(info.name)
 }
 
+/// [`Model::check`] of a variable that is not an input: its range in the table, if it is
+/// a parameter (out of line: not on the hot path of the inputs).
+#[inline(never)]
+fn check_parameter(variable: Variable, value: Value) -> Result<(), String> {
+    match parameter(variable) {
+        Some((p, i)) => p.check(i, to_param(value)).map_err(|e| e.to_string()),
+        None => Ok(()),
+    }
+}
+
+impl PfcModel {
+    /// The value of a controller parameter (out of line: not on the hot path of the
+    /// outputs); an error for a variable that is neither a parameter nor handled by `get`.
+    #[inline(never)]
+    fn parameter_value(&self, variable: Variable) -> Result<Value, String> {
+        let (p, i) = parameter(variable).ok_or_else(|| {
+            let name = variables::VARIABLES
+                .iter()
+                .find(|v| v.variable == variable)
+                .map_or("?", |v| v.name);
+            format!("variable {name} is neither a parameter nor handled by the model")
+        })?;
+        Ok(from_param(p.get(&self.config, i)))
+    }
+}
+
 fn to_param(value: Value) -> ParamValue {
     match value {
         Value::Real(v) => ParamValue::Real(v),
@@ -113,7 +139,7 @@ impl Model for PfcModel {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn get(&self, variable: Variable) -> Result<Value, String> {
         let ctrl = self.controller.as_ref();
         Ok(match variable {
@@ -136,29 +162,17 @@ impl Model for PfcModel {
                 Value::Integer(n1 as i32)
             }
             // Every controller parameter, from the table.
-            other => {
-                let (p, i) = parameter(other).ok_or_else(|| {
-                    let name = variables::VARIABLES
-                        .iter()
-                        .find(|v| v.variable == other)
-                        .map_or("?", |v| v.name);
-                    format!("variable {name} is neither a parameter nor handled by the model")
-                })?;
-                from_param(p.get(&self.config, i))
-            }
+            other => self.parameter_value(other)?,
         })
     }
 
     /// Refuses a parameter value that is invalid on its own (its range in the table), with
     /// the message naming the parameter and its range; inputs are checked by the glue.
-    #[inline]
+    #[inline(always)]
     fn check(&self, variable: Variable, value: Value) -> Result<(), String> {
         match variable {
             Variable::Setpoint | Variable::Position => Ok(()),
-            other => match parameter(other) {
-                Some((p, i)) => p.check(i, to_param(value)).map_err(|e| e.to_string()),
-                None => Ok(()),
-            },
+            other => check_parameter(other, value),
         }
     }
 

@@ -40,10 +40,20 @@ fn null_argument<M: Model>(instance: &Instance<M>, call: Call, what: &str) -> St
 /// Refuses `call` when the state machine forbids it now, before any argument is looked at,
 /// so that an illegal call is reported as one even when its arguments are wrong too (the
 /// instance methods check the state again; this only decides which refusal is reported).
+///
+/// On the hot path of fmi2Get*/fmi2Set*: inlined, the refusal out of line.
+#[inline(always)]
 fn illegal<M: Model>(instance: &Instance<M>, call: Call) -> Option<Status> {
     if crate::state::allowed(call, instance.fmu_state().phase) {
         None
     } else {
-        instance.check_call(call).err()
+        refuse_illegal(instance, call)
     }
+}
+
+/// The refusal of [`illegal`], with its message.
+#[cold]
+#[inline(never)]
+fn refuse_illegal<M: Model>(instance: &Instance<M>, call: Call) -> Option<Status> {
+    instance.check_call(call).err()
 }
