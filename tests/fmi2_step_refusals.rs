@@ -10,41 +10,19 @@ mod support;
 
 use fmi::fmi2::binding::{self as fmi2, fmi2Component, fmi2FMUstate};
 use pneumatic_pfc::fmi2::exports::*;
-use std::cell::RefCell;
 use support::{vr, OUTPUTS};
 
 const OK: fmi2::fmi2Status = fmi2::fmi2Status_fmi2OK;
 const WARNING: fmi2::fmi2Status = fmi2::fmi2Status_fmi2Warning;
 const ERROR: fmi2::fmi2Status = fmi2::fmi2Status_fmi2Error;
 
-// The fmi crate's C logger forwards the FMU's messages to `log`; they are captured per
-// thread.
-struct Capture;
-
-thread_local! {
-    static LOG: RefCell<Vec<(log::Level, String)>> = const { RefCell::new(Vec::new()) };
-}
-
-impl log::Log for Capture {
-    fn enabled(&self, _: &log::Metadata<'_>) -> bool {
-        true
-    }
-    fn log(&self, record: &log::Record<'_>) {
-        LOG.with(|l| {
-            l.borrow_mut()
-                .push((record.level(), record.args().to_string()))
-        });
-    }
-    fn flush(&self) {}
-}
-
-static CAPTURE: Capture = Capture;
+#[path = "support/log_capture.rs"]
+mod log_capture;
 
 /// The messages logged since the last call, with their level.
 fn take_log() -> Vec<(log::Level, String)> {
-    let _ = log::set_logger(&CAPTURE);
-    log::set_max_level(log::LevelFilter::Trace);
-    LOG.with(|l| l.borrow_mut().drain(..).collect())
+    log_capture::install_capture();
+    log_capture::take_log()
 }
 
 struct Fmu {

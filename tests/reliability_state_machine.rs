@@ -32,48 +32,23 @@ use pneumatic_pfc::fmi2::exports as x;
 use pneumatic_pfc::fmi2::variables::GUID;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
-use std::cell::RefCell;
 use std::ffi::{c_char, CStr, CString};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 // ---------------------------------------------------------------------------------------
 // Capturing the FMU's log messages: the fmi crate's C logger forwards them to `log`.
 
-struct Capture;
-
-thread_local! {
-    static LOG: RefCell<Vec<(log::Level, String)>> = const { RefCell::new(Vec::new()) };
-}
-
-impl log::Log for Capture {
-    fn enabled(&self, _: &log::Metadata<'_>) -> bool {
-        true
-    }
-    fn log(&self, record: &log::Record<'_>) {
-        LOG.with(|l| {
-            l.borrow_mut()
-                .push((record.level(), record.args().to_string()))
-        });
-    }
-    fn flush(&self) {}
-}
-
-static CAPTURE: Capture = Capture;
-
-fn install_capture() {
-    let _ = log::set_logger(&CAPTURE);
-    log::set_max_level(log::LevelFilter::Trace);
-}
+#[path = "support/log_capture.rs"]
+mod log_capture;
+use log_capture::install_capture;
 
 /// The error messages logged since the last call.
 fn take_errors() -> Vec<String> {
-    LOG.with(|l| {
-        l.borrow_mut()
-            .drain(..)
-            .filter(|(level, _)| *level == log::Level::Error)
-            .map(|(_, m)| m)
-            .collect()
-    })
+    log_capture::take_log()
+        .into_iter()
+        .filter(|(level, _)| *level == log::Level::Error)
+        .map(|(_, m)| m)
+        .collect()
 }
 
 // ---------------------------------------------------------------------------------------
