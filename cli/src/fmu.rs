@@ -159,13 +159,13 @@ pub fn rewrite_model_description(
     for (var, value) in values {
         let loc = locate_start(&doc, xml, var).ok_or_else(|| {
             Error::input(format!(
-                "{name}: modelDescription.xml has no ScalarVariable named {var:?} with a type \
+                "{name}: modelDescription.xml has no ScalarVariable named \"{var}\" with a type \
                  element: this base FMU is not a PneumaticPFC FMU of a compatible version"
             ))
         })?;
         if loc.element != value.element() {
             return Err(Error::input(format!(
-                "{name}: modelDescription.xml, line {}: variable {var:?} is <{}>, expected \
+                "{name}: modelDescription.xml, line {}: variable \"{var}\" is <{}>, expected \
                  <{}>: this base FMU is not a PneumaticPFC FMU of a compatible version",
                 loc.line,
                 loc.element,
@@ -435,7 +435,7 @@ pub fn validate(fmu: &Path, base: &Path, config: &PfcConfig) -> Result<()> {
         let text = loc.current.unwrap_or_default();
         if value.parse_like(&text) != Some(*value) {
             return Err(fail(format!(
-                "{name} has start {text:?} in modelDescription.xml, expected {}",
+                "{name} has start \"{text}\" in modelDescription.xml, expected {}",
                 value.text()
             )));
         }

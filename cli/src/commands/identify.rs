@@ -15,7 +15,7 @@ fn line_range(lines: &[usize], from: usize, to: usize) -> String {
 fn identify_error(name: &str, range: &str, e: IdentError) -> Error {
     match e {
         IdentError::Constant { signal, value } => Error::input(format!(
-            "{name}, {range}: column {signal:?} is constant ({value}) over the estimation data: \
+            "{name}, {range}: column \"{signal}\" is constant ({value}) over the estimation data: \
              there is no excitation to identify a model from (drive the actuator with e.g. a PRBS, \
              see `pfc prbs`)"
         )),
