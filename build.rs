@@ -17,41 +17,66 @@ fn main() {
     generate_c_headers(&manifest, &out_dir);
 }
 
-/// The files of the C API that cbindgen reads, in header order: the C types, the opaque
-/// handle, the functions.
-const C_API_SOURCES: [&str; 3] = [
+/// The files of the C API that cbindgen reads, in header order: the C types shared with the
+/// microcontroller library, the host's own, the opaque handle, the functions.
+const C_API_SOURCES: [&str; 4] = [
+    "capi-common/src/lib.rs",
     "src/capi/types.rs",
     "src/capi/handle.rs",
     "src/capi/exports.rs",
 ];
 
-/// Runs cbindgen on the C API's files alone ([`C_API_SOURCES`]), so that only the `pfc_*`
-/// API and none of the `fmi2*` exports is in the header, with `cbindgen.toml`, and writes `$OUT_DIR/pneumatic_pfc.h`;
-/// with `PFC_WRITE_HEADER=1` also the checked-in `include/pneumatic_pfc.h` (`make header`).
-/// `tests/c_header.rs` fails when the two differ.
+/// The files of the microcontroller library's C API (crate `embedded/`), likewise.
+const EMBEDDED_API_SOURCES: [&str; 2] = ["capi-common/src/lib.rs", "embedded/src/lib.rs"];
+
+/// Writes both C API headers with cbindgen, each from its own files only (so no `fmi2*`
+/// export is in them): `$OUT_DIR/pneumatic_pfc.h` from [`C_API_SOURCES`] with
+/// `cbindgen.toml`, and `$OUT_DIR/pneumatic_pfc_embedded.h` from [`EMBEDDED_API_SOURCES`]
+/// with `embedded/cbindgen.toml`. With `PFC_WRITE_HEADER=1` (`make header`) also the
+/// checked-in copies `include/pneumatic_pfc.h` and
+/// `embedded/include/pneumatic_pfc_embedded.h`. `tests/c_header.rs` fails when a generated
+/// header and its checked-in copy differ. (The microcontroller library's own build needs
+/// no cbindgen: its cross builds stay free of build scripts.)
 ///
 /// Also writes `$OUT_DIR/fmi2_exports.h`: the prototypes of the `fmi2*` exports as cbindgen
 /// reads them from the generated `$OUT_DIR/exports.rs` (the FMI type names are left as they are), which
 /// `make c-test` compiles after the official `fmi2Functions.h`: a prototype that differs
 /// from the standard's is a C compile error.
 fn generate_c_headers(manifest: &std::path::Path, out_dir: &std::path::Path) {
-    for input in std::iter::once("cbindgen.toml").chain(C_API_SOURCES) {
-        println!("cargo:rerun-if-changed={}", manifest.join(input).display());
-    }
     println!("cargo:rerun-if-env-changed=PFC_WRITE_HEADER");
-
-    let config = cbindgen::Config::from_file(manifest.join("cbindgen.toml"))
-        .unwrap_or_else(|e| panic!("cbindgen.toml: {e}"));
-    let header = C_API_SOURCES
-        .iter()
-        .fold(cbindgen::Builder::new().with_config(config), |b, src| {
-            b.with_src(manifest.join(src))
-        })
-        .generate()
-        .unwrap_or_else(|e| panic!("cbindgen on src/capi/: {e}"));
-    header.write_to_file(out_dir.join("pneumatic_pfc.h"));
-    if env::var("PFC_WRITE_HEADER").as_deref() == Ok("1") {
-        header.write_to_file(manifest.join("include").join("pneumatic_pfc.h"));
+    let write_checked_in = env::var("PFC_WRITE_HEADER").as_deref() == Ok("1");
+    for (config, sources, checked_in) in [
+        (
+            "cbindgen.toml",
+            &C_API_SOURCES[..],
+            "include/pneumatic_pfc.h",
+        ),
+        (
+            "embedded/cbindgen.toml",
+            &EMBEDDED_API_SOURCES[..],
+            "embedded/include/pneumatic_pfc_embedded.h",
+        ),
+    ] {
+        for input in std::iter::once(&config).chain(sources) {
+            println!("cargo:rerun-if-changed={}", manifest.join(input).display());
+        }
+        let cbindgen_config = cbindgen::Config::from_file(manifest.join(config))
+            .unwrap_or_else(|e| panic!("{config}: {e}"));
+        let header = sources
+            .iter()
+            .fold(
+                cbindgen::Builder::new().with_config(cbindgen_config),
+                |b, src| b.with_src(manifest.join(src)),
+            )
+            .generate()
+            .unwrap_or_else(|e| panic!("cbindgen on {sources:?}: {e}"));
+        let name = std::path::Path::new(checked_in)
+            .file_name()
+            .expect("a header file name");
+        header.write_to_file(out_dir.join(name));
+        if write_checked_in {
+            header.write_to_file(manifest.join(checked_in));
+        }
     }
 
     let mut fmi2 = cbindgen::Config {

@@ -92,7 +92,8 @@ typedef struct PfcController PfcController;
  * Every parameter of a controller: the same set as the FMU's parameters, plus `order`.
  *
  * Fill it with `pfc_config_default` (the paper's set-up) and change what you need. The
- * struct is plain data owned by the caller; `pfc_controller_new` copies it.
+ * struct is plain data owned by the caller; `pfc_controller_new` (the host library) or
+ * `pfc_controller_init` (the microcontroller library) copies it.
  */
 typedef struct PfcConfig {
     /**

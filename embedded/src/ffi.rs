@@ -2,9 +2,9 @@
 //! controller storage and reading the C configuration struct. The rest of the crate is safe
 //! Rust.
 
-use crate::{PfcConfig, PfcController, PfcObserverKind};
-use core::ffi::c_int;
+use crate::{PfcConfig, PfcController};
 use core::mem::{align_of, size_of};
+use pfc_capi_common::DesignError;
 
 /// Writes `value` through an out-pointer; false (nothing written) when it is NULL or
 /// misaligned.
@@ -81,51 +81,12 @@ pub(crate) fn place_controller(
 const _: () = assert!(!core::mem::needs_drop::<PfcController>());
 const _: () = assert!(align_of::<PfcController>() <= crate::PFC_CONTROLLER_STORAGE_ALIGN);
 
-/// Why [`read_config`] refused a configuration pointer.
-pub(crate) enum ConfigReadError {
-    /// The pointer is NULL (or misaligned).
-    Null,
-    /// `observer` holds this value, which is no `PfcObserverKind`.
-    Observer(c_int),
-    /// `offset_free` holds this byte, which is neither 0 nor 1.
-    OffsetFree(u8),
-}
-
-/// Copies a `PfcConfig` out of C memory. C may store any number in the `observer` enum
-/// field and any byte in the `bool` field while a Rust enum or `bool` may only hold its
-/// declared values, so those fields are read as integers and checked before the struct is
-/// read. The enum is as wide as C makes it: an `int` on the host, one byte on the
-/// arm-none-eabi targets (their C ABI has short enums, and rustc follows it).
-pub(crate) fn read_config(ptr: *const PfcConfig) -> Result<PfcConfig, ConfigReadError> {
-    const ENUM_SIZE: usize = size_of::<PfcObserverKind>();
-    const _: () = assert!(ENUM_SIZE == 1 || ENUM_SIZE == size_of::<c_int>());
-    if ptr.is_null() || !ptr.is_aligned() {
-        return Err(ConfigReadError::Null);
-    }
-    // SAFETY: `ptr` points to a readable `PfcConfig` (the C API's contract); the field is
-    // read through a raw pointer as the integer of its size, without making a reference.
-    let observer = unsafe {
-        let field = core::ptr::addr_of!((*ptr).observer);
-        if ENUM_SIZE == 1 {
-            c_int::from(field.cast::<u8>().read())
-        } else {
-            field.cast::<c_int>().read()
-        }
-    };
-    let known = [
-        PfcObserverKind::PfcObserverFullOrder,
-        PfcObserverKind::PfcObserverReducedOrder,
-    ];
-    if !known.iter().any(|&k| k as c_int == observer) {
-        return Err(ConfigReadError::Observer(observer));
-    }
-    // SAFETY: as above; a `bool` is one byte.
-    let offset_free = unsafe { core::ptr::addr_of!((*ptr).offset_free).cast::<u8>().read() };
-    if offset_free > 1 {
-        return Err(ConfigReadError::OffsetFree(offset_free));
-    }
-    // SAFETY: as above, and every field now holds a valid value of its Rust type.
-    Ok(unsafe { ptr.read() })
+/// Reads the C configuration at `cfg` (NULL refused), checks it and designs the controller:
+/// [`pfc_capi_common::design`].
+pub(crate) fn design(cfg: *const PfcConfig) -> Result<pfc_core::PfcController, DesignError> {
+    // SAFETY: the C API requires `cfg` to be NULL or to point to a readable `PfcConfig`;
+    // `design` reads its enum and bool fields as integers before the struct.
+    unsafe { pfc_capi_common::design(cfg) }
 }
 
 /// The firmware's panic hook (see the header), then an endless wait for the watchdog.

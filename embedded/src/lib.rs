@@ -1,7 +1,10 @@
 //! The PneumaticPFC C API for microcontrollers: the `pfc_*` functions of the host library
 //! (`include/pneumatic_pfc.h`) over the same control law, as a `no_std` static library with
 //! no heap, declared in `embedded/include/pneumatic_pfc_embedded.h` (cbindgen, from this file
-//! alone; `tests/header.rs` fails when the checked-in copy differs).
+//! and the shared `capi-common/src/lib.rs`, by the root crate's build script;
+//! `tests/c_header.rs` there fails when the checked-in copy differs). The configuration
+//! struct, its default, its checks and the controller's design are those of the host
+//! library, from the crate `pneumatic-pfc-capi-common`.
 //!
 //! What differs from the host API, and why:
 //!
@@ -30,16 +33,11 @@
 mod ffi;
 
 use core::ffi::{c_char, c_int, c_void, CStr};
-use core::fmt::{self, Write as _};
-use ffi::{ConfigReadError, StorageError};
-use pfc_core::{ConfigError, InputError, ObserverKind};
-
-/// Largest supported ARX model order: the length of `PfcConfig::a`, `PfcConfig::b` and of
-/// the state estimate copied out by `pfc_controller_state_estimate`.
-pub const PFC_MAX_ORDER: usize = 8;
-
-/// Size of `PfcError::message` in bytes, the terminating NUL included.
-pub const PFC_ERROR_MESSAGE_SIZE: usize = 256;
+use core::fmt;
+use ffi::StorageError;
+use pfc_capi_common::{default_config, write_message, DesignError};
+pub use pfc_capi_common::{PfcConfig, PfcObserverKind, PFC_ERROR_MESSAGE_SIZE, PFC_MAX_ORDER};
+use pfc_core::{ConfigError, InputError};
 
 /// Bytes of a `PfcControllerStorage`: enough for one controller on every supported target
 /// (`pfc_controller_size()` is the exact need of this build).
@@ -52,7 +50,6 @@ pub const PFC_CONTROLLER_STORAGE_WORDS: usize = 384;
 pub const PFC_CONTROLLER_STORAGE_ALIGN: usize = 8;
 
 // The C constants are literals (cbindgen copies literals only); they must hold.
-const _: () = assert!(PFC_MAX_ORDER == pfc_core::MAX_ORDER);
 const _: () = assert!(PFC_CONTROLLER_STORAGE_WORDS * 8 == PFC_CONTROLLER_STORAGE_SIZE);
 const _: () = assert!(core::mem::size_of::<PfcController>() <= PFC_CONTROLLER_STORAGE_SIZE);
 const _: () =
@@ -82,60 +79,6 @@ pub enum PfcStatus {
     /// The storage given to `pfc_controller_init` is smaller than `pfc_controller_size()` or
     /// not aligned to `PFC_CONTROLLER_STORAGE_ALIGN`. Nothing was written to it.
     PfcErrorInvalidStorage = 6,
-}
-
-/// Which state observer estimates the state. The values are those of the FMU's `observer`
-/// parameter; 0 is not a valid value, so a zero-filled `PfcConfig` is refused.
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum PfcObserverKind {
-    /// Full-order prediction observer: `x^(k)` is predicted from measurements up to `k - 1`
-    /// (the paper's eq. 18).
-    PfcObserverFullOrder = 1,
-    /// Reduced-order observer of the unmeasured states: `x^1(k)` is the measurement
-    /// itself. The paper's default.
-    PfcObserverReducedOrder = 2,
-}
-
-/// Every parameter of a controller: the same set as the FMU's parameters, plus `order`
-/// (the same struct as the host API's).
-///
-/// Fill it with `pfc_config_default` (the paper's set-up) and change what you need. The
-/// struct is plain data owned by the caller; `pfc_controller_init` copies it.
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PfcConfig {
-    /// Reference-trajectory pole, `0 < alpha <= 1` (1 holds the actuator at rest). Default
-    /// 0.9.
-    pub alpha: f64,
-    /// Coincidence horizon `n1` in samples, `1 <= n1 <= 1000`; 0 chooses it automatically.
-    /// Default 8 (inferred from the paper's Table 1).
-    pub coincidence_horizon: u32,
-    /// The observer. Default `PFC_OBSERVER_REDUCED_ORDER`.
-    pub observer: PfcObserverKind,
-    /// Every observer pole, `0 <= observer_pole < 1` (0 = deadbeat). Default 0.5.
-    pub observer_pole: f64,
-    /// Lower input limit (valve command units), finite and `< u_max`. Default -315.
-    pub u_min: f64,
-    /// Upper input limit (valve command units), finite and `> u_min`. Default 315.
-    pub u_max: f64,
-    /// Sample period Ts in seconds, `> 0`; it records the period the model was identified
-    /// at (the law itself is discrete). Default 0.01 s.
-    pub sample_period: f64,
-    /// Offset-free control (0 = off, the default; 1 = on): the observer also estimates a
-    /// constant input disturbance `d` (dead band, friction, gain error) and the law applies
-    /// `u - d^`, so the steady-state error vanishes under such model mismatch.
-    pub offset_free: bool,
-    /// ARX model order, informational: 0 means "do not check"; any other value must equal
-    /// the order implied by `a` and `b` (the highest index with a non-zero coefficient), or
-    /// the configuration is refused. Default 3.
-    pub order: u32,
-    /// ARX denominator: `a[i]` is `a_{i+1}` of `A = 1 + a_1 z^-1 + ... + a_8 z^-8`; unused
-    /// entries 0. Default the paper's `{-1.932, 1.092, -0.1577}`.
-    pub a: [f64; PFC_MAX_ORDER],
-    /// ARX numerator: `b[i]` multiplies `u(k-i-1)`; unused entries 0. Default the paper's
-    /// `{0.001269, 0.0004517, -0.0003498}`.
-    pub b: [f64; PFC_MAX_ORDER],
 }
 
 /// The details of a refused call: filled by the functions that take a `PfcError *`.
@@ -201,37 +144,6 @@ impl PfcController {
     }
 }
 
-/// Writes into a `PfcError::message`, truncating at a character boundary so that the
-/// terminating NUL always fits.
-struct MessageWriter<'a> {
-    buf: &'a mut [c_char; PFC_ERROR_MESSAGE_SIZE],
-    len: usize,
-    full: bool,
-}
-
-impl fmt::Write for MessageWriter<'_> {
-    fn write_str(&mut self, s: &str) -> fmt::Result {
-        for ch in s.chars() {
-            let mut utf8 = [0u8; 4];
-            let bytes = ch.encode_utf8(&mut utf8).as_bytes();
-            let end = self.len + bytes.len();
-            match self.buf.get_mut(self.len..end) {
-                Some(room) if !self.full && end < PFC_ERROR_MESSAGE_SIZE => {
-                    for (slot, &b) in room.iter_mut().zip(bytes) {
-                        *slot = b as c_char;
-                    }
-                    self.len = end;
-                }
-                _ => {
-                    self.full = true; // truncated: drop the rest
-                    return Ok(());
-                }
-            }
-        }
-        Ok(())
-    }
-}
-
 /// Stores the outcome in `*err` unless `err` is NULL.
 fn report(err: *mut PfcError, code: PfcStatus, message: fmt::Arguments<'_>) {
     if err.is_null() {
@@ -239,81 +151,8 @@ fn report(err: *mut PfcError, code: PfcStatus, message: fmt::Arguments<'_>) {
     }
     let mut record = PfcError::new();
     record.code = code;
-    let mut writer = MessageWriter {
-        buf: &mut record.message,
-        len: 0,
-        full: false,
-    };
-    // MessageWriter never fails; a failing Display impl just leaves the message short.
-    let _ = writer.write_fmt(message);
+    write_message(&mut record.message, message);
     ffi::write(err, record);
-}
-
-/// The default configuration, as a Rust value: `pfc_core::PfcConfig::paper()` in C form.
-fn default_config() -> PfcConfig {
-    let paper = pfc_core::PfcConfig::paper();
-    PfcConfig {
-        alpha: paper.alpha,
-        coincidence_horizon: u32::try_from(paper.coincidence_horizon).unwrap_or(0),
-        observer: match paper.observer {
-            ObserverKind::FullOrder => PfcObserverKind::PfcObserverFullOrder,
-            ObserverKind::ReducedOrder => PfcObserverKind::PfcObserverReducedOrder,
-        },
-        observer_pole: paper.observer_pole,
-        u_min: paper.u_min,
-        u_max: paper.u_max,
-        sample_period: paper.sample_period,
-        offset_free: paper.offset_free,
-        order: 3,
-        a: paper.a,
-        b: paper.b,
-    }
-}
-
-/// Why a C configuration was refused, with the text for `PfcError::message`.
-enum Refusal {
-    Core(ConfigError),
-    OrderMismatch { given: u32, implied: usize },
-}
-
-impl fmt::Display for Refusal {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Refusal::Core(e) => e.fmt(f),
-            Refusal::OrderMismatch { given, implied } => write!(
-                f,
-                "parameter order = {given} does not match the order {implied} implied by \
-                 a[1..8], b[1..8]: allowed is 0 (not checked) or {implied}"
-            ),
-        }
-    }
-}
-
-/// Validates a C configuration and builds the controller.
-fn build(cfg: &PfcConfig) -> Result<pfc_core::PfcController, Refusal> {
-    let core = pfc_core::PfcConfig {
-        a: cfg.a,
-        b: cfg.b,
-        alpha: cfg.alpha,
-        coincidence_horizon: usize::try_from(cfg.coincidence_horizon).unwrap_or(usize::MAX),
-        observer: match cfg.observer {
-            PfcObserverKind::PfcObserverFullOrder => ObserverKind::FullOrder,
-            PfcObserverKind::PfcObserverReducedOrder => ObserverKind::ReducedOrder,
-        },
-        observer_pole: cfg.observer_pole,
-        u_min: cfg.u_min,
-        u_max: cfg.u_max,
-        sample_period: cfg.sample_period,
-        offset_free: cfg.offset_free,
-    };
-    let model = core.validate().map_err(Refusal::Core)?;
-    if cfg.order != 0 && usize::try_from(cfg.order).ok() != Some(model.order()) {
-        return Err(Refusal::OrderMismatch {
-            given: cfg.order,
-            implied: model.order(),
-        });
-    }
-    pfc_core::PfcController::new(&core).map_err(Refusal::Core)
 }
 
 /// Runs `f` on the controller behind `c`; NULL and storage without a controller are refused.
@@ -397,8 +236,9 @@ pub extern "C" fn pfc_controller_init(
         );
         return core::ptr::null_mut();
     }
-    let built = match ffi::read_config(cfg) {
-        Err(ConfigReadError::Null) => {
+    let controller = match ffi::design(cfg) {
+        Ok(controller) => controller,
+        Err(DesignError::NullConfig) => {
             report(
                 err,
                 PfcStatus::PfcErrorNullArgument,
@@ -406,30 +246,7 @@ pub extern "C" fn pfc_controller_init(
             );
             return core::ptr::null_mut();
         }
-        Err(ConfigReadError::Observer(value)) => {
-            report(
-                err,
-                PfcStatus::PfcErrorInvalidConfig,
-                format_args!(
-                    "parameter observer = {value} is out of range: allowed is \
-                     PFC_OBSERVER_FULL_ORDER (1) or PFC_OBSERVER_REDUCED_ORDER (2)"
-                ),
-            );
-            return core::ptr::null_mut();
-        }
-        Err(ConfigReadError::OffsetFree(value)) => {
-            report(
-                err,
-                PfcStatus::PfcErrorInvalidConfig,
-                format_args!("parameter offset_free = {value} is out of range: allowed is 0 or 1"),
-            );
-            return core::ptr::null_mut();
-        }
-        Ok(config) => build(&config),
-    };
-    let controller = match built {
-        Ok(controller) => controller,
-        Err(refusal) => {
+        Err(DesignError::Invalid(refusal)) => {
             report(
                 err,
                 PfcStatus::PfcErrorInvalidConfig,

@@ -12,11 +12,12 @@
 #![allow(clippy::missing_safety_doc)]
 
 use super::boundary::panic_boundary;
-use super::config::{build, default_config, read_config, ConfigReadError};
+use super::config::{build, default_config};
 use super::handle::{free_handle, into_handle, with_controller, PfcController};
 use super::message::{report, report_status, status_text};
 use super::types::{PfcConfig, PfcError, PfcStatus, PFC_MAX_ORDER};
 use fmi2_slave::boundary;
+use pfc_capi_common::DesignError;
 use pfc_core::{ConfigError, InputError};
 use std::ffi::{c_char, c_int, CStr};
 
@@ -53,8 +54,12 @@ pub unsafe extern "C" fn pfc_controller_new(
     cfg: *const PfcConfig,
     err: *mut PfcError,
 ) -> *mut PfcController {
-    panic_boundary("pfc_controller_new", err, || match read_config(cfg) {
-        Err(ConfigReadError::Null) => {
+    panic_boundary("pfc_controller_new", err, || match build(cfg) {
+        Ok(controller) => {
+            report(err, PfcStatus::PfcOk, format_args!(""));
+            into_handle(controller)
+        }
+        Err(DesignError::NullConfig) => {
             report(
                 err,
                 PfcStatus::PfcErrorNullArgument,
@@ -62,39 +67,14 @@ pub unsafe extern "C" fn pfc_controller_new(
             );
             std::ptr::null_mut()
         }
-        Err(ConfigReadError::Observer(value)) => {
+        Err(DesignError::Invalid(refusal)) => {
             report(
                 err,
                 PfcStatus::PfcErrorInvalidConfig,
-                format_args!(
-                    "parameter observer = {value} is out of range: allowed is \
-                     PFC_OBSERVER_FULL_ORDER (1) or PFC_OBSERVER_REDUCED_ORDER (2)"
-                ),
+                format_args!("{refusal}"),
             );
             std::ptr::null_mut()
         }
-        Err(ConfigReadError::OffsetFree(value)) => {
-            report(
-                err,
-                PfcStatus::PfcErrorInvalidConfig,
-                format_args!("parameter offset_free = {value} is out of range: allowed is 0 or 1"),
-            );
-            std::ptr::null_mut()
-        }
-        Ok(config) => match build(&config) {
-            Ok(controller) => {
-                report(err, PfcStatus::PfcOk, format_args!(""));
-                into_handle(controller)
-            }
-            Err(refusal) => {
-                report(
-                    err,
-                    PfcStatus::PfcErrorInvalidConfig,
-                    format_args!("{refusal}"),
-                );
-                std::ptr::null_mut()
-            }
-        },
     })
 }
 

@@ -1,49 +1,17 @@
 //! The text of the C API's answers: the `PfcError` record (message truncated to fit, NUL
-//! always) and the static description of each status.
+//! always, by `pfc_capi_common::write_message`) and the static description of each status.
 
-use super::types::{PfcError, PfcStatus, PFC_ERROR_MESSAGE_SIZE};
+use super::types::{PfcError, PfcStatus};
 use fmi2_slave::boundary;
 use pfc_core::ConfigError;
-use std::ffi::{c_char, c_int, CStr};
-use std::fmt::{self, Write as _};
-
-/// Writes into a `PfcError::message`, truncating at a character boundary so that the
-/// terminating NUL always fits.
-struct MessageWriter<'a> {
-    buf: &'a mut [c_char; PFC_ERROR_MESSAGE_SIZE],
-    len: usize,
-    full: bool,
-}
-
-impl fmt::Write for MessageWriter<'_> {
-    fn write_str(&mut self, s: &str) -> fmt::Result {
-        for ch in s.chars() {
-            let mut utf8 = [0u8; 4];
-            let bytes = ch.encode_utf8(&mut utf8).as_bytes();
-            if self.full || self.len + bytes.len() >= PFC_ERROR_MESSAGE_SIZE {
-                self.full = true; // truncated: drop the rest
-                return Ok(());
-            }
-            for &b in bytes {
-                self.buf[self.len] = b as c_char;
-                self.len += 1;
-            }
-        }
-        Ok(())
-    }
-}
+use std::ffi::{c_int, CStr};
+use std::fmt;
 
 /// A `PfcError` for `code` with `message` (truncated to fit).
 pub(crate) fn error_record(code: PfcStatus, message: fmt::Arguments<'_>) -> PfcError {
     let mut record = PfcError::new();
     record.code = code;
-    let mut writer = MessageWriter {
-        buf: &mut record.message,
-        len: 0,
-        full: false,
-    };
-    // MessageWriter never fails; a failing Display impl just leaves the message short.
-    let _ = writer.write_fmt(message);
+    pfc_capi_common::write_message(&mut record.message, message);
     record
 }
 

@@ -1,15 +1,16 @@
 //! The C API: `pfc_*` functions over the controller core, declared in
 //! `include/pneumatic_pfc.h`.
 //!
-//! cbindgen generates that header from [`types`], [`handle`] and [`exports`] (see `build.rs`
-//! and `cbindgen.toml`), so every public item there is C-facing and every doc comment is
+//! cbindgen generates that header from [`types`], [`handle`] and [`exports`], and from the
+//! types shared with the microcontroller library in `capi-common/` (see `build.rs` and
+//! `cbindgen.toml`), so every public item there is C-facing and every doc comment is
 //! copied into the header. The checked-in header must equal the generated one
 //! (`tests/c_header.rs`). The files, by job:
 //!
 //! - [`types`]: the C types (status, observer kind, configuration, error record);
 //! - [`message`]: the error record's text and each status's description;
-//! - [`config`]: the default configuration, reading one from C memory, and its conversion
-//!   to the core's;
+//! - [`config`]: the default configuration and the design of a controller from one in C
+//!   memory (both from `pfc_capi_common`, shared with the microcontroller library);
 //! - [`handle`]: the controller handle, its live marker and poison flag;
 //! - [`boundary`]: the one panic boundary of every function;
 //! - [`exports`]: the `pfc_*` functions.

@@ -1,19 +1,12 @@
-//! The C-facing types of the C API: constants, `PfcStatus`, `PfcObserverKind`,
-//! `PfcConfig` and `PfcError`. cbindgen copies every item and doc comment of this file into
-//! `include/pneumatic_pfc.h`.
+//! The C-facing types of the C API: `PfcStatus` and `PfcError`, and, shared with the
+//! microcontroller library (crate `pneumatic-pfc-capi-common`), the constants,
+//! `PfcObserverKind` and `PfcConfig`. cbindgen copies every item and doc comment of this
+//! file and of the shared crate's into `include/pneumatic_pfc.h`.
 
 use std::ffi::c_char;
 use std::fmt;
 
-/// Largest supported ARX model order: the length of `PfcConfig::a`, `PfcConfig::b` and of
-/// the state estimate copied out by `pfc_controller_state_estimate`.
-pub const PFC_MAX_ORDER: usize = 8;
-
-/// Size of `PfcError::message` in bytes, the terminating NUL included.
-pub const PFC_ERROR_MESSAGE_SIZE: usize = 256;
-
-// The C constant is a literal (cbindgen copies literals only); it must equal the core's.
-const _: () = assert!(PFC_MAX_ORDER == pfc_core::MAX_ORDER);
+pub use pfc_capi_common::{PfcConfig, PfcObserverKind, PFC_ERROR_MESSAGE_SIZE, PFC_MAX_ORDER};
 
 /// The outcome of a `pfc_*` call. `PFC_OK` is 0; every error is positive.
 /// `pfc_status_message` describes each one.
@@ -37,59 +30,6 @@ pub enum PfcStatus {
     /// A Rust panic was caught (a bug in the library). The controller is unusable: every
     /// later call on it returns `PFC_ERROR_PANIC`, and it must still be freed.
     PfcErrorPanic = 5,
-}
-
-/// Which state observer estimates the state. The values are those of the FMU's `observer`
-/// parameter; 0 is not a valid value, so a zero-filled `PfcConfig` is refused.
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum PfcObserverKind {
-    /// Full-order prediction observer: `x^(k)` is predicted from measurements up to `k - 1`
-    /// (the paper's eq. 18).
-    PfcObserverFullOrder = 1,
-    /// Reduced-order observer of the unmeasured states: `x^1(k)` is the measurement
-    /// itself. The paper's default.
-    PfcObserverReducedOrder = 2,
-}
-
-/// Every parameter of a controller: the same set as the FMU's parameters, plus `order`.
-///
-/// Fill it with `pfc_config_default` (the paper's set-up) and change what you need. The
-/// struct is plain data owned by the caller; `pfc_controller_new` copies it.
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PfcConfig {
-    /// Reference-trajectory pole, `0 < alpha <= 1` (1 holds the actuator at rest). Default
-    /// 0.9.
-    pub alpha: f64,
-    /// Coincidence horizon `n1` in samples, `1 <= n1 <= 1000`; 0 chooses it automatically.
-    /// Default 8 (inferred from the paper's Table 1).
-    pub coincidence_horizon: u32,
-    /// The observer. Default `PFC_OBSERVER_REDUCED_ORDER`.
-    pub observer: PfcObserverKind,
-    /// Every observer pole, `0 <= observer_pole < 1` (0 = deadbeat). Default 0.5.
-    pub observer_pole: f64,
-    /// Lower input limit (valve command units), finite and `< u_max`. Default -315.
-    pub u_min: f64,
-    /// Upper input limit (valve command units), finite and `> u_min`. Default 315.
-    pub u_max: f64,
-    /// Sample period Ts in seconds, `> 0`; it records the period the model was identified
-    /// at (the law itself is discrete). Default 0.01 s.
-    pub sample_period: f64,
-    /// Offset-free control (0 = off, the default; 1 = on): the observer also estimates a
-    /// constant input disturbance `d` (dead band, friction, gain error) and the law applies
-    /// `u - d^`, so the steady-state error vanishes under such model mismatch.
-    pub offset_free: bool,
-    /// ARX model order, informational: 0 means "do not check"; any other value must equal
-    /// the order implied by `a` and `b` (the highest index with a non-zero coefficient), or
-    /// the configuration is refused. Default 3.
-    pub order: u32,
-    /// ARX denominator: `a[i]` is `a_{i+1}` of `A = 1 + a_1 z^-1 + ... + a_8 z^-8`; unused
-    /// entries 0. Default the paper's `{-1.932, 1.092, -0.1577}`.
-    pub a: [f64; PFC_MAX_ORDER],
-    /// ARX numerator: `b[i]` multiplies `u(k-i-1)`; unused entries 0. Default the paper's
-    /// `{0.001269, 0.0004517, -0.0003498}`.
-    pub b: [f64; PFC_MAX_ORDER],
 }
 
 /// The details of a refused call: filled by the functions that take a `PfcError *`.
