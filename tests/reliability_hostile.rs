@@ -64,18 +64,7 @@ struct Fmu {
 impl Fmu {
     fn new() -> Self {
         let callbacks = support::callbacks();
-        let guid = std::ffi::CString::new(pneumatic_pfc::fmi2::variables::GUID).unwrap();
-        let c = unsafe {
-            fmi2Instantiate(
-                c"hostile".as_ptr(),
-                fmi2::fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &*callbacks,
-                0,
-                0,
-            )
-        };
+        let c = support::instantiate("hostile", &callbacks);
         assert!(!c.is_null());
         Fmu {
             c,
