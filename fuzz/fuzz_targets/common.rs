@@ -10,6 +10,15 @@ pub mod support;
 
 pub use support::callbacks;
 
+/// The controller FMU's driver, for every target that fuzzes it.
+pub mod pfc {
+    use super as common;
+    crate::fmu_driver!(
+        pneumatic_pfc::fmi2::exports,
+        pneumatic_pfc::fmi2::variables::GUID
+    );
+}
+
 pub const OK: fmi2::fmi2Status = fmi2::fmi2Status_fmi2OK;
 pub const ERROR: fmi2::fmi2Status = fmi2::fmi2Status_fmi2Error;
 

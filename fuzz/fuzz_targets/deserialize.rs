@@ -7,13 +7,7 @@ mod common;
 
 use libfuzzer_sys::fuzz_target;
 
-mod pfc {
-    use super::common;
-    crate::fmu_driver!(
-        pneumatic_pfc::fmi2::exports,
-        pneumatic_pfc::fmi2::variables::GUID
-    );
-}
+use common::pfc;
 
 /// u, position_estimate, x_hat[1..8], disturbance_estimate.
 use common::support::OUTPUTS;

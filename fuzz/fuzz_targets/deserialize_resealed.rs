@@ -10,13 +10,7 @@ mod common;
 use libfuzzer_sys::fuzz_target;
 use std::sync::OnceLock;
 
-mod pfc {
-    use super::common;
-    crate::fmu_driver!(
-        pneumatic_pfc::fmi2::exports,
-        pneumatic_pfc::fmi2::variables::GUID
-    );
-}
+use common::pfc;
 
 use common::support::OUTPUTS;
 
@@ -29,7 +23,9 @@ fn bases() -> &'static [Vec<u8>] {
         for offset_free in [0, 1] {
             let f = pfc::Fmu::new();
             assert_eq!(
-                unsafe { fmi2SetBoolean(f.c, &37, 1, &offset_free) },
+                unsafe {
+                    fmi2SetBoolean(f.c, &common::support::vr("offset_free"), 1, &offset_free)
+                },
                 common::OK
             );
             assert_eq!(f.init(), common::OK);

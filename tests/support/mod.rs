@@ -67,6 +67,16 @@ pub fn callbacks() -> Box<fmi2CallbackFunctions> {
     })
 }
 
+/// The value references of the parameters of `kind` (causality parameter), in
+/// modelDescription.xml order, from the generated variable table.
+pub fn parameters(kind: fmi2_slave::Kind) -> Vec<u32> {
+    VARIABLES
+        .iter()
+        .filter(|v| matches!(v.causality, Causality::Parameter) && v.kind == kind)
+        .map(|v| v.value_reference)
+        .collect()
+}
+
 /// The value reference of `name`.
 pub fn vr(name: &str) -> u32 {
     let info = VARIABLES.iter().find(|v| v.name == name).expect("variable");
