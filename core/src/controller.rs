@@ -66,23 +66,9 @@ pub struct PfcController {
     ss: StateSpace,
     law: PfcLaw,
     observer: Observer,
-    last: LastUpdate,
-}
-
-/// What the last update computed (the observer's own state lives in `Observer`).
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct LastUpdate {
-    x_hat: [f64; MAX_ORDER],
-    disturbance: f64,
-    u: f64,
-}
-
-impl LastUpdate {
-    const AT_REST: LastUpdate = LastUpdate {
-        x_hat: [0.0; MAX_ORDER],
-        disturbance: 0.0,
-        u: 0.0,
-    };
+    /// Everything the updates change: the observer's running state and what the last
+    /// update computed.
+    state: DynamicState,
 }
 
 impl PfcController {
@@ -103,7 +89,7 @@ impl PfcController {
             ss,
             law,
             observer,
-            last: LastUpdate::AT_REST,
+            state: DynamicState::AT_REST,
         })
     }
 
@@ -124,7 +110,8 @@ impl PfcController {
         if !position.is_finite() {
             return Err(InputError::PositionNotFinite);
         }
-        let estimate = self.observer.estimate(position);
+        let z = &self.state.observer;
+        let estimate = self.observer.estimate(z, position);
         // With offset-free control the entry after the model's states is d^; the law then
         // cancels it (the prediction with u held is P x + H (u + d)).
         // (`order < MAX_STATES` always; the `min` lets the compiler see it: no bounds check.)
@@ -137,25 +124,32 @@ impl PfcController {
         // Not finite only when the arithmetic overflowed (inputs or parameters near the
         // limits of f64): the update is refused below. `clip` passes NaN through.
         let u = clip(unconstrained, self.config.u_min, self.config.u_max);
-        let next = self.observer.next_internal_state(position, u);
+        let next = self.observer.next_state(z, position, u);
         // `v * 0` is 0 for a finite v and NaN otherwise; summing without an early exit keeps
-        // the check branch-free over fixed-length arrays.
+        // the check branch-free. Only the entries the observer computes are summed: the
+        // others are 0 and would add nothing.
+        let (estimated, dim) = self.observer.used_entries();
         let overflow = estimate
             .iter()
-            .chain(&next)
+            .take(estimated)
+            .chain(next.iter().take(dim))
             .fold(unconstrained * 0.0, |acc, v| acc + v * 0.0);
         if overflow != 0.0 {
             return Err(InputError::StateOverflow);
         }
-        self.observer.advance_to(next);
-        // Fixed-length loop (not a slice copy of run-time length, which becomes a memcpy
-        // call on the hot path).
-        let n = self.ss.order;
-        for (i, x) in self.last.x_hat.iter_mut().enumerate() {
-            *x = if i < n { estimate[i] } else { 0.0 };
+        // The model's states of the estimate (not the disturbance after them), zero past the
+        // order. A fixed-length array, not a slice copy of run-time length, which becomes a
+        // memcpy call on the hot path.
+        let mut x_hat = [0.0; MAX_ORDER];
+        for (x, e) in x_hat.iter_mut().zip(&estimate).take(self.ss.order) {
+            *x = *e;
         }
-        self.last.disturbance = disturbance;
-        self.last.u = u;
+        self.state = DynamicState {
+            observer: next,
+            x_hat,
+            disturbance,
+            u,
+        };
         Ok(u)
     }
 
@@ -205,44 +199,38 @@ impl PfcController {
 
     /// The state estimate `x^(k)` used by the last update (zero past the order).
     pub fn state_estimate(&self) -> &[f64; MAX_ORDER] {
-        &self.last.x_hat
+        &self.state.x_hat
     }
 
     /// The position estimate `y^(k) = C x^(k)` of the last update, mm. For the reduced-order
     /// observer this is the measurement itself.
     pub fn position_estimate(&self) -> f64 {
-        self.last.x_hat[0]
+        self.state.x_hat[0]
     }
 
     /// The last applied input.
     pub fn last_input(&self) -> f64 {
-        self.last.u
+        self.state.u
     }
 
     /// The input-disturbance estimate `d^` of the last update (0 unless offset-free), in
     /// units of u.
     pub fn disturbance_estimate(&self) -> f64 {
-        self.last.disturbance
+        self.state.disturbance
     }
 
     /// A copy of the running state.
     pub fn dynamic_state(&self) -> DynamicState {
-        DynamicState {
-            observer: *self.observer.internal_state(),
-            x_hat: self.last.x_hat,
-            disturbance: self.last.disturbance,
-            u: self.last.u,
-        }
+        self.state
     }
 
     /// Restores a running state taken with [`PfcController::dynamic_state`] (from a
-    /// controller of the same configuration).
+    /// controller of the same configuration; observer entries past its dimension are
+    /// ignored).
     pub fn restore(&mut self, state: &DynamicState) {
-        self.observer.set_internal_state(&state.observer);
-        self.last = LastUpdate {
-            x_hat: state.x_hat,
-            disturbance: state.disturbance,
-            u: state.u,
+        self.state = DynamicState {
+            observer: self.observer.running_state(&state.observer),
+            ..*state
         };
     }
 }

@@ -32,7 +32,9 @@ pub enum ObserverKind {
     ReducedOrder,
 }
 
-/// A designed observer with its running state.
+/// A designed observer: its recursion and gains. The running state `z` it advances lives in
+/// the controller's [`crate::DynamicState`] (`observer`), so a controller's state is one
+/// value, copied out and back in as a whole.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Observer {
     kind: ObserverKind,
@@ -48,13 +50,11 @@ pub struct Observer {
     g_u: [f64; MAX_STATES],
     /// Reduced order only: `K`, so that `xb^ = eta + K y`.
     k: [f64; MAX_STATES],
-    /// The running state `z` (`x^` or `eta`).
-    z: [f64; MAX_STATES],
 }
 
 impl Observer {
     /// Designs the observer of `kind` for `ss` with every pole at `pole` (0 <= pole < 1,
-    /// checked by the caller). The running state starts at zero: the plant at rest.
+    /// checked by the caller).
     pub fn design(ss: &StateSpace, kind: ObserverKind, pole: f64) -> Result<Self, ConfigError> {
         let n = ss.order;
         let mut obs = Observer {
@@ -65,7 +65,6 @@ impl Observer {
             g_y: [0.0; MAX_STATES],
             g_u: [0.0; MAX_STATES],
             k: [0.0; MAX_STATES],
-            z: [0.0; MAX_STATES],
         };
         match kind {
             ObserverKind::FullOrder => {
@@ -112,21 +111,22 @@ impl Observer {
         self.g_u = to_array(g_u);
     }
 
-    /// The state estimate `x^(k)` given the measurement `y(k)` (entries past the order are 0).
+    /// The state estimate `x^(k)` from the running state `z` and the measurement `y(k)`
+    /// (entries past the order are 0).
     #[inline]
-    pub fn estimate(&self, y: f64) -> [f64; MAX_STATES] {
+    pub fn estimate(&self, z: &[f64; MAX_STATES], y: f64) -> [f64; MAX_STATES] {
         let mut x = [0.0; MAX_STATES];
         // Iterators over the fixed-length arrays, not indices of run-time value: the update
         // path has no bounds check, so it provably cannot panic (`make embedded` checks it).
         match self.kind {
             ObserverKind::FullOrder => {
-                for (x, z) in x.iter_mut().zip(&self.z).take(self.order) {
+                for (x, z) in x.iter_mut().zip(z).take(self.order) {
                     *x = *z;
                 }
             }
             ObserverKind::ReducedOrder => {
                 x[0] = y;
-                let unmeasured = x.iter_mut().skip(1).zip(&self.z).zip(&self.k);
+                let unmeasured = x.iter_mut().skip(1).zip(z).zip(&self.k);
                 for ((x, z), k) in unmeasured.take(self.dim) {
                     *x = z + k * y;
                 }
@@ -135,15 +135,15 @@ impl Observer {
         x
     }
 
-    /// The observer state after one sample with measurement `y(k)` and applied input `u(k)`.
-    /// Does not change `self`; see [`Observer::set_internal_state`].
+    /// The running state after `z` for one sample with measurement `y(k)` and applied input
+    /// `u(k)` (zero past the observer's dimension).
     #[inline]
-    pub fn next_internal_state(&self, y: f64, u: f64) -> [f64; MAX_STATES] {
+    pub fn next_state(&self, z: &[f64; MAX_STATES], y: f64, u: f64) -> [f64; MAX_STATES] {
         let mut next = [0.0; MAX_STATES];
         for (i, out) in next.iter_mut().enumerate().take(self.dim) {
             let row = &self.m[i];
             let mut acc = self.g_y[i] * y + self.g_u[i] * u;
-            for (m, z) in row.iter().zip(&self.z).take(self.dim) {
+            for (m, z) in row.iter().zip(z).take(self.dim) {
                 acc += m * z;
             }
             *out = acc;
@@ -151,25 +151,21 @@ impl Observer {
         next
     }
 
-    /// The running state `z`: `x^` (full order) or `eta` (reduced order); zero past the
-    /// observer's dimension.
-    pub fn internal_state(&self) -> &[f64; MAX_STATES] {
-        &self.z
-    }
-
-    /// Moves to a state computed by [`Observer::next_internal_state`] (zero past the
-    /// observer's dimension, as that function returns it).
+    /// The number of entries of the state estimate and of the running state this observer
+    /// computes (the model's order, plus one offset-free; and the observer's dimension):
+    /// the entries past them are zero.
     #[inline]
-    pub fn advance_to(&mut self, next: [f64; MAX_STATES]) {
-        self.z = next;
+    pub fn used_entries(&self) -> (usize, usize) {
+        (self.order, self.dim)
     }
 
-    /// Replaces the running state (entries past the observer's dimension are ignored).
-    pub fn set_internal_state(&mut self, z: &[f64; MAX_STATES]) {
-        self.z = [0.0; MAX_STATES];
-        for (mine, given) in self.z.iter_mut().zip(z).take(self.dim) {
+    /// `z` as a running state of this observer: the entries past its dimension zeroed.
+    pub fn running_state(&self, z: &[f64; MAX_STATES]) -> [f64; MAX_STATES] {
+        let mut out = [0.0; MAX_STATES];
+        for (mine, given) in out.iter_mut().zip(z).take(self.dim) {
             *mine = *given;
         }
+        out
     }
 }
 
