@@ -126,23 +126,28 @@ impl PfcController {
         let u = clip(unconstrained, self.config.u_min, self.config.u_max);
         let next = self.observer.next_state(z, position, u);
         // `v * 0` is 0 for a finite v and NaN otherwise; summing without an early exit keeps
-        // the check branch-free. Only the entries the observer computes are summed: the
-        // others are 0 and would add nothing.
-        let (estimated, dim) = self.observer.used_entries();
-        let overflow = estimate
+        // the check branch-free. The estimate needs no test of its own: a non-finite entry
+        // of it makes `P x^` (a non-finite product is never finite again in a sum), or the
+        // disturbance, and so the unconstrained control non-finite. Only the entries the
+        // observer computes are summed: the others are 0 and would add nothing.
+        let (_, dim) = self.observer.used_entries();
+        let overflow = next
             .iter()
-            .take(estimated)
-            .chain(next.iter().take(dim))
+            .take(dim)
             .fold(unconstrained * 0.0, |acc, v| acc + v * 0.0);
         if overflow != 0.0 {
             return Err(InputError::StateOverflow);
         }
-        // The model's states of the estimate (not the disturbance after them), zero past the
-        // order. A fixed-length array, not a slice copy of run-time length, which becomes a
-        // memcpy call on the hot path.
+        // The model's states of the estimate, zero past the order: the estimate is zero past
+        // the observer's states, the disturbance after the model's states (offset-free) is
+        // not one of them. (A fixed-length copy, not one of run-time length, which becomes a
+        // memcpy call on the hot path.)
         let mut x_hat = [0.0; MAX_ORDER];
-        for (x, e) in x_hat.iter_mut().zip(&estimate).take(self.ss.order) {
-            *x = *e;
+        x_hat.copy_from_slice(&estimate[..MAX_ORDER]);
+        if self.config.offset_free {
+            if let Some(d) = x_hat.get_mut(self.ss.order) {
+                *d = 0.0;
+            }
         }
         self.state = DynamicState {
             observer: next,

@@ -66,7 +66,7 @@ pub(crate) fn instance_mut<'a, M: Model>(c: fmi2::fmi2Component) -> Option<&'a m
 
 /// Runs `f` on the instance behind `c` inside the panic boundary: NULL gives fmi2Error, a
 /// panic gives fmi2Fatal and leaves the instance in the fatal state.
-#[inline]
+#[inline(always)]
 pub(crate) fn with_instance<M: Model>(
     c: fmi2::fmi2Component,
     function: &str,

@@ -37,7 +37,8 @@ fn is_boolean(k: Kind) -> bool {
     k == Kind::Boolean
 }
 
-/// Shared body of the fmi2Get* exports.
+/// Shared body of the fmi2Get* exports (inlined into each, so `call` is a constant).
+#[inline(always)]
 fn get<M: Model, T>(
     call: Call,
     c: fmi2Component,
@@ -45,7 +46,7 @@ fn get<M: Model, T>(
     nvr: usize,
     value: *mut T,
     accepts: impl Fn(Kind) -> bool + Copy,
-    convert: impl Fn(Value) -> Option<T>,
+    convert: impl Fn(Value) -> Option<T> + Copy,
 ) -> fmi2Status {
     ffi::with_instance::<M>(c, call.name(), |inst| {
         if let Some(refused) = illegal(inst, call) {
@@ -58,7 +59,8 @@ fn get<M: Model, T>(
     })
 }
 
-/// Shared body of the fmi2Set* exports.
+/// Shared body of the fmi2Set* exports (inlined into each, so `call` is a constant).
+#[inline(always)]
 fn set<M: Model, T: Copy>(
     call: Call,
     c: fmi2Component,

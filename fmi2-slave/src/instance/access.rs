@@ -1,14 +1,15 @@
 //! Variable access: fmi2Get*/fmi2Set* with FMI's causality and variability rules, finite
 //! reals, the model's own checks, and all-or-nothing writes.
 
+use super::access_table::{Access, AccessTable};
 use super::Instance;
 use crate::state::{Call, FmiState};
 use crate::variables::{Causality, Kind, Variability, VariableInfo};
 use crate::{Model, Status, Value, Var, VariableTable};
 
 impl<M: Model> Instance<M> {
-    /// Checks that `value` may be written to `info` now, without writing it.
-    #[inline(always)]
+    /// Checks that `value` may be written to `info` now, without writing it (the messages of
+    /// [`Instance::refuse_set`]).
     fn check_set(&self, info: &VariableInfo<Var<M>>, value: Value) -> Result<(), String> {
         let phase = self.sim.phase;
         let settable = match (info.causality, info.variability) {
@@ -39,8 +40,8 @@ impl<M: Model> Instance<M> {
             .map_err(|e| format!("{} = {}", info.name, e))
     }
 
-    /// Looks up `vr` and checks its type against the accessor `accepts`.
-    #[inline]
+    /// Looks up `vr` and checks its type against the accessor `accepts` (for the messages of
+    /// the refusals).
     fn variable(
         &self,
         vr: u32,
@@ -71,6 +72,9 @@ impl<M: Model> Instance<M> {
 
     /// fmi2Get{Real,Integer,Boolean,String}: fills `out` (same length as `vrs`) through
     /// `convert`.
+    ///
+    /// The hot path tests the precomputed access flags; a value reference refused there is
+    /// refused by [`Instance::refuse_get`], which finds the message.
     #[inline]
     pub fn get<T>(
         &self,
@@ -78,30 +82,54 @@ impl<M: Model> Instance<M> {
         vrs: &[u32],
         out: &mut [T],
         accepts: impl Fn(Kind) -> bool + Copy,
-        convert: impl Fn(Value) -> Option<T>,
+        convert: impl Fn(Value) -> Option<T> + Copy,
     ) -> Status {
         if let Err(s) = self.check_call(call) {
             return s;
         }
+        let kinds = Access::<Var<M>>::kinds(accepts);
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            let result = self
-                .variable(vr, accepts)
-                .and_then(|info| self.sim.model.get(info.variable))
-                .and_then(|v| {
-                    convert(v).ok_or_else(|| format!("value reference {vr} has another type"))
-                });
-            match result {
-                Ok(v) => *slot = v,
-                Err(msg) => return self.refuse(call, format_args!("{msg}")),
+            let value = match self.access.get(vr) {
+                Some(a) if a.flags & kinds != 0 => self.sim.model.get(a.variable).ok(),
+                _ => None,
+            };
+            match value.and_then(convert) {
+                Some(v) => *slot = v,
+                None => return self.refuse_get(call, vr, accepts, convert),
             }
         }
         Status::Ok
     }
 
+    /// The refusal of a get of `vr`, with the message that says why.
+    #[cold]
+    #[inline(never)]
+    fn refuse_get<T>(
+        &self,
+        call: Call,
+        vr: u32,
+        accepts: impl Fn(Kind) -> bool,
+        convert: impl Fn(Value) -> Option<T>,
+    ) -> Status {
+        let msg = self
+            .variable(vr, accepts)
+            .and_then(|info| self.sim.model.get(info.variable))
+            .and_then(|v| {
+                convert(v).ok_or_else(|| format!("value reference {vr} has another type"))
+            })
+            .err()
+            .unwrap_or_else(|| format!("value reference {vr} cannot be read"));
+        self.refuse(call, format_args!("{msg}"))
+    }
+
     /// fmi2Set{Real,Integer,Boolean,String}: all values are checked first; if any is
     /// refused, nothing is written. Tunable parameters set while stepping are applied to a
     /// copy of the model, which replaces it only if [`Model::retune`] accepts them.
-    #[inline]
+    ///
+    /// The hot path tests the precomputed access flags, finiteness and the model's own
+    /// check; a value refused there is refused by [`Instance::refuse_set`], which finds
+    /// the message.
+    #[inline(always)]
     pub fn set<T: Copy>(
         &mut self,
         call: Call,
@@ -113,36 +141,80 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.check_call(call) {
             return s;
         }
-        let mut retune = false;
+        let stepping = self.sim.phase == FmiState::StepComplete;
+        let settable = if stepping {
+            Access::<Var<M>>::SETTABLE
+        } else {
+            Access::<Var<M>>::SETTABLE | Access::<Var<M>>::SETTABLE_BEFORE_STEPPING
+        };
+        let kinds = Access::<Var<M>>::kinds(accepts);
+        let mut parameters = 0;
         for (&vr, &v) in vrs.iter().zip(values) {
-            let result = self
-                .variable(vr, accepts)
-                .and_then(|info| self.check_set(info, wrap(v)).map(|()| info));
-            match result {
-                Ok(info) => retune |= info.causality == Causality::Parameter,
-                Err(msg) => return self.refuse(call, format_args!("{msg}")),
+            let value = wrap(v);
+            let accepted = match self.access.get(vr) {
+                Some(a) if a.flags & kinds != 0 && a.flags & settable != 0 && finite(value) => {
+                    parameters |= a.flags;
+                    self.sim.model.check(a.variable, value).is_ok()
+                }
+                _ => false,
+            };
+            if !accepted {
+                return self.refuse_set(call, vr, value, accepts);
             }
         }
-        if retune && self.sim.phase == FmiState::StepComplete {
+        if stepping && parameters & Access::<Var<M>>::PARAMETER != 0 {
             let mut model = self.sim.model.clone();
-            store(&mut model, vrs, values, wrap);
+            store(&mut model, &self.access, vrs, values, wrap);
             if let Err(e) = model.retune() {
                 return self.refuse(call, format_args!("{e}; nothing was changed"));
             }
             self.sim.model = model;
         } else {
-            store(&mut self.sim.model, vrs, values, wrap);
+            store(&mut self.sim.model, &self.access, vrs, values, wrap);
         }
         Status::Ok
+    }
+
+    /// The refusal of a set of `value` to `vr`, with the message that says why.
+    #[cold]
+    #[inline(never)]
+    fn refuse_set(
+        &self,
+        call: Call,
+        vr: u32,
+        value: Value,
+        accepts: impl Fn(Kind) -> bool,
+    ) -> Status {
+        let msg = self
+            .variable(vr, accepts)
+            .and_then(|info| self.check_set(info, value))
+            .err()
+            .unwrap_or_else(|| format!("value reference {vr} cannot be set"));
+        self.refuse(call, format_args!("{msg}"))
+    }
+}
+
+/// Whether `value` is not a non-finite Real.
+#[inline(always)]
+fn finite(value: Value) -> bool {
+    match value {
+        Value::Real(v) => v.is_finite(),
+        _ => true,
     }
 }
 
 /// Writes checked values into `model`.
 #[inline(always)]
-fn store<M: Model, T: Copy>(model: &mut M, vrs: &[u32], values: &[T], wrap: impl Fn(T) -> Value) {
+fn store<M: Model, T: Copy>(
+    model: &mut M,
+    access: &AccessTable<Var<M>>,
+    vrs: &[u32],
+    values: &[T],
+    wrap: impl Fn(T) -> Value,
+) {
     for (&vr, &v) in vrs.iter().zip(values) {
-        if let Some(info) = M::Table::lookup(vr) {
-            model.set(info.variable, wrap(v));
+        if let Some(a) = access.get(vr) {
+            model.set(a.variable, wrap(v));
         }
     }
 }

@@ -4,13 +4,15 @@
 //! convert pointers and call these methods; nothing here touches a raw pointer.
 
 mod access;
+pub mod access_table;
 mod start_values;
 
 use crate::callback::LoggerCallback;
 use crate::fmu_state::{FmuState, Snapshot, SnapshotRegistry, MAX_SAMPLE_INDEX};
 use crate::logger::{Category, Logger};
 use crate::state::{allowed, Call, FmiState};
-use crate::{Model, Status, VariableTable};
+use crate::{Model, Status, Var, VariableTable};
+use access_table::AccessTable;
 
 /// One FMU instance of model `M`.
 #[derive(Debug)]
@@ -25,6 +27,8 @@ pub struct Instance<M: Model> {
     /// Whether the warning about a step longer than the sample period was given (once per
     /// instance; fmi2Reset clears it).
     long_step_warned: bool,
+    /// What fmi2Get*/fmi2Set* may do with each value reference.
+    access: AccessTable<Var<M>>,
 }
 
 impl<M: Model> Instance<M> {
@@ -43,6 +47,10 @@ impl<M: Model> Instance<M> {
             sim: FmuState::new(start),
             snapshots: SnapshotRegistry::default(),
             long_step_warned: false,
+            access: AccessTable::new(
+                <M::Table as VariableTable>::all(),
+                <M::Table as VariableTable>::lookup,
+            ),
         }
     }
 
@@ -193,9 +201,22 @@ impl<M: Model> Instance<M> {
     }
 
     /// The tolerance for comparing communication points with sample instants: float noise
-    /// in `t + h`, far below any step or sample period.
+    /// in `t + h`, far below any step or sample period (`step` is not NaN).
+    #[inline(always)]
     fn time_tolerance(&self, step: f64) -> f64 {
-        1e-6 * step.min(self.sim.model.sample_period()) + 1e-12 * self.sim.time.abs()
+        let ts = self.sim.model.sample_period();
+        1e-6 * if step < ts { step } else { ts } + 1e-12 * self.sim.time.abs()
+    }
+
+    /// The instant `start + k * sample_period` of sample `k`. The sample index is at most
+    /// 2^53 (fmi2DoStep refuses steps beyond it, and FMU states that hold more), so it
+    /// converts exactly through `i64`, which is one instruction (the clamp only keeps an
+    /// index set from Rust past 2^63 from wrapping: any index past 2^53 gives an instant
+    /// no step reaches).
+    #[inline(always)]
+    fn instant(&self, k: u64) -> f64 {
+        let k = k.min(1 << 60) as i64 as f64;
+        self.sim.start_time + k * self.sim.model.sample_period()
     }
 
     /// fmi2DoStep: performs every sample whose instant `t_k = start + k * sample_period`
@@ -206,77 +227,118 @@ impl<M: Model> Instance<M> {
     /// the call, so the master can set valid inputs and repeat the step. The first step of
     /// an instance that is longer than the sample period returns fmi2Warning and logs how
     /// many samples it performed with held inputs.
-    #[inline]
+    #[inline(always)]
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
         if let Err(s) = self.check_call(Call::DoStep) {
             return s;
         }
-        // `0 < h < inf` is `h > 0 && h.is_finite()` (NaN fails both), in two comparisons.
-        if !(h > 0.0 && h < f64::INFINITY) {
-            return self.refuse(
-                Call::DoStep,
-                format_args!("communicationStepSize = {h} refused: it must be positive and finite"),
-            );
+        // `0 < h <= f64::MAX`: positive and finite (NaN fails both).
+        if !(h > 0.0 && h <= f64::MAX) {
+            return self.refuse_step_size(h);
         }
         let tol = self.time_tolerance(h);
-        if !t.is_finite() || (t - self.sim.time).abs() > tol {
-            return self.refuse(
-                Call::DoStep,
-                format_args!(
-                    "currentCommunicationPoint = {t} refused: the current time is {}",
-                    self.sim.time
-                ),
-            );
+        // Also refuses a t that is not finite: the current time and `tol` are finite, so
+        // `|t - time|` is NaN or infinite then.
+        if !((t - self.sim.time).abs() <= tol) {
+            return self.refuse_communication_point(t);
         }
         // The end of the step must be a finite time at a countable sample index: past 2^53
         // the instants `start + k * Ts` are no longer exact and `k` itself would overflow (a
-        // step of 1e300 s, or a subnormal sample period, would loop without end).
+        // step of 1e300 s, or a subnormal sample period, would loop without end). An end
+        // that is not finite gives an infinite index here.
         let samples_to_end = (t + h - self.sim.start_time) / self.sim.model.sample_period();
-        if !(t + h).is_finite() || samples_to_end > MAX_SAMPLE_INDEX {
-            return self.refuse(
-                Call::DoStep,
-                format_args!(
-                    "communicationStepSize = {h} refused: the step would end at t = {}, \
-                     beyond sample index 2^53 of sample_period = {} s from startTime = {}",
-                    t + h,
-                    self.sim.model.sample_period(),
-                    self.sim.start_time
-                ),
-            );
+        if !(samples_to_end <= MAX_SAMPLE_INDEX) {
+            return self.refuse_step_end(t, h);
         }
-        let sim = &mut self.sim;
-        let ts = sim.model.sample_period();
         let end = t + h - tol;
-        let first = sim.next_sample;
-        // The instant of sample `next_sample`, computed once per sample.
-        let mut t_next = sim.start_time + first as f64 * ts;
-        // A step of more than one sample keeps the model as it was, so that a refused
-        // sample undoes the samples before it too (a step of one sample needs no copy: a
-        // refused sample leaves the model unchanged).
-        let before = if sim.start_time + (first + 1) as f64 * ts < end {
-            Some(sim.model.clone())
-        } else {
-            None
-        };
-        while t_next < end {
-            if let Err(e) = sim.model.sample() {
-                if let Some(model) = before {
-                    sim.model = model;
-                }
-                sim.next_sample = first;
-                return self.refuse_sample(t, t_next, &e);
+        let first = self.sim.next_sample;
+        let t_first = self.instant(first);
+        let t_second = self.instant(first + 1);
+        // The first sample instant not performed by this step.
+        let t_next = if !(t_first < end) {
+            // A step shorter than the sample period between two samples.
+            t_first
+        } else if !(t_second < end) {
+            // One sample: a refused sample leaves the model unchanged, so no copy is needed.
+            if let Err(e) = self.sim.model.sample() {
+                return self.refuse_sample(t, t_first, &e);
             }
-            sim.next_sample += 1;
-            t_next = sim.start_time + sim.next_sample as f64 * ts;
-        }
+            self.sim.next_sample = first + 1;
+            t_second
+        } else {
+            match self.samples(t, end) {
+                Ok(t_next) => t_next,
+                Err(refused) => return refused,
+            }
+        };
         let next_reached = t_next <= t + h + tol;
-        sim.model.end_of_step(next_reached);
-        sim.time = t + h;
-        if h > ts + tol && !self.long_step_warned {
+        self.sim.model.end_of_step(next_reached);
+        self.sim.time = t + h;
+        if h > self.sim.model.sample_period() + tol && !self.long_step_warned {
             let updates = self.sim.next_sample - first;
             return self.warn_long_step(t, h, updates);
         }
         Status::Ok
+    }
+
+    /// The samples of a step of more than one sample, from `next_sample` to the last
+    /// instant before `end`; returns the first instant after them. The model is kept as it
+    /// was, so that a refused sample undoes the samples before it too (the refusal is the
+    /// `Err`).
+    #[inline(never)]
+    fn samples(&mut self, t: f64, end: f64) -> Result<f64, Status> {
+        let first = self.sim.next_sample;
+        let before = self.sim.model.clone();
+        let mut t_next = self.instant(first);
+        while t_next < end {
+            if let Err(e) = self.sim.model.sample() {
+                self.sim.model = before;
+                self.sim.next_sample = first;
+                return Err(self.refuse_sample(t, t_next, &e));
+            }
+            self.sim.next_sample += 1;
+            t_next = self.instant(self.sim.next_sample);
+        }
+        Ok(t_next)
+    }
+
+    /// Refuses a communication step size `h` that is not positive and finite.
+    #[cold]
+    #[inline(never)]
+    fn refuse_step_size(&self, h: f64) -> Status {
+        self.refuse(
+            Call::DoStep,
+            format_args!("communicationStepSize = {h} refused: it must be positive and finite"),
+        )
+    }
+
+    /// Refuses a communication point `t` that is not the current time.
+    #[cold]
+    #[inline(never)]
+    fn refuse_communication_point(&self, t: f64) -> Status {
+        self.refuse(
+            Call::DoStep,
+            format_args!(
+                "currentCommunicationPoint = {t} refused: the current time is {}",
+                self.sim.time
+            ),
+        )
+    }
+
+    /// Refuses a step from `t` of `h` that would end past sample index 2^53.
+    #[cold]
+    #[inline(never)]
+    fn refuse_step_end(&self, t: f64, h: f64) -> Status {
+        self.refuse(
+            Call::DoStep,
+            format_args!(
+                "communicationStepSize = {h} refused: the step would end at t = {}, \
+                 beyond sample index 2^53 of sample_period = {} s from startTime = {}",
+                t + h,
+                self.sim.model.sample_period(),
+                self.sim.start_time
+            ),
+        )
     }
 
     /// Refuses the fmi2DoStep from `t` whose sample at `t_k` the model refused (`error`);

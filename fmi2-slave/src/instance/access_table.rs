@@ -1,0 +1,126 @@
+//! What the value accessors need to know of each value reference, precomputed once per
+//! instance from the variable table: the variable, its type and whether it may be set now,
+//! as one flag byte. With it, the hot path of a get is a bounds check, a flag test and a load,
+//! and the one of a set a bounds check, a flag test, a finiteness test and a store. Nothing
+//! here is specific to an FMI version: any export layer maps its value types onto the kind
+//! flags.
+
+use crate::variables::{Causality, Kind, Variability, VariableInfo};
+
+/// The largest value reference the table holds directly; a model with larger ones (sparse
+/// value references) finds those through the variable table's own lookup.
+const MAX_DIRECT: u32 = 4096;
+
+/// One value reference: its variable and what may be done with it, as flags.
+#[derive(Debug, Clone, Copy)]
+pub struct Access<V> {
+    /// The variable.
+    pub variable: V,
+    /// [`Access::REAL`] ... [`Access::PARAMETER`].
+    pub flags: u8,
+}
+
+impl<V: Copy> Access<V> {
+    /// Of type Real.
+    pub const REAL: u8 = 1;
+    /// Of type Integer.
+    pub const INTEGER: u8 = 1 << 1;
+    /// An enumeration.
+    pub const ENUMERATION: u8 = 1 << 2;
+    /// Of type Boolean.
+    pub const BOOLEAN: u8 = 1 << 3;
+    /// May be set in every state where a setter is legal (an input, a tunable parameter).
+    pub const SETTABLE: u8 = 1 << 4;
+    /// May be set before initialisation ends only (a fixed parameter).
+    pub const SETTABLE_BEFORE_STEPPING: u8 = 1 << 5;
+    /// A parameter: setting it while stepping retunes the model.
+    pub const PARAMETER: u8 = 1 << 6;
+
+    /// The flag of a variable of `kind`.
+    pub const fn kind_flag(kind: Kind) -> u8 {
+        match kind {
+            Kind::Real => Self::REAL,
+            Kind::Integer => Self::INTEGER,
+            Kind::Enumeration => Self::ENUMERATION,
+            Kind::Boolean => Self::BOOLEAN,
+        }
+    }
+
+    /// The kind flags of the kinds an accessor `accepts` (constant once inlined).
+    #[inline(always)]
+    pub fn kinds(accepts: impl Fn(Kind) -> bool) -> u8 {
+        [Kind::Real, Kind::Integer, Kind::Enumeration, Kind::Boolean]
+            .into_iter()
+            .filter(|&k| accepts(k))
+            .fold(0, |flags, k| flags | Self::kind_flag(k))
+    }
+
+    /// The access to the variable `info` describes, by FMI's causality and variability
+    /// rules.
+    pub fn of(info: &VariableInfo<V>) -> Self {
+        let setting = match (info.causality, info.variability) {
+            (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => {
+                Self::SETTABLE
+            }
+            (Causality::Parameter, Variability::Fixed) => Self::SETTABLE_BEFORE_STEPPING,
+            _ => 0,
+        };
+        let parameter = if info.causality == Causality::Parameter {
+            Self::PARAMETER
+        } else {
+            0
+        };
+        Access {
+            variable: info.variable,
+            flags: Self::kind_flag(info.kind) | setting | parameter,
+        }
+    }
+}
+
+/// The [`Access`] of every value reference of a model.
+#[derive(Debug)]
+pub struct AccessTable<V: 'static> {
+    /// By value reference up to the largest one (at most [`MAX_DIRECT`]); `None` where the
+    /// model has no variable.
+    direct: Box<[Option<Access<V>>]>,
+    /// The variable table's lookup, for value references past `direct`.
+    lookup: fn(u32) -> Option<&'static VariableInfo<V>>,
+}
+
+impl<V: Copy> AccessTable<V> {
+    /// The table of the variables `all`, found by value reference with `lookup`.
+    pub fn new(
+        all: &'static [VariableInfo<V>],
+        lookup: fn(u32) -> Option<&'static VariableInfo<V>>,
+    ) -> Self {
+        let len = all
+            .iter()
+            .map(|v| v.value_reference)
+            .filter(|&vr| vr <= MAX_DIRECT)
+            .max()
+            .map_or(0, |vr| vr as usize + 1);
+        let mut direct = vec![None; len].into_boxed_slice();
+        for info in all {
+            if let Some(slot) = direct.get_mut(info.value_reference as usize) {
+                *slot = Some(Access::of(info));
+            }
+        }
+        AccessTable { direct, lookup }
+    }
+
+    /// The access to value reference `vr`; `None` if the model has no such variable.
+    #[inline(always)]
+    pub fn get(&self, vr: u32) -> Option<Access<V>> {
+        match self.direct.get(vr as usize) {
+            Some(access) => *access,
+            None => self.sparse(vr),
+        }
+    }
+
+    /// [`AccessTable::get`] past the direct table.
+    #[cold]
+    #[inline(never)]
+    fn sparse(&self, vr: u32) -> Option<Access<V>> {
+        (self.lookup)(vr).map(Access::of)
+    }
+}
