@@ -140,21 +140,18 @@ impl PfcController {
         }
         // The model's states of the estimate, zero past the order: the estimate is zero past
         // the observer's states, the disturbance after the model's states (offset-free) is
-        // not one of them. (A fixed-length copy, not one of run-time length, which becomes a
-        // memcpy call on the hot path.)
-        let mut x_hat = [0.0; MAX_ORDER];
-        x_hat.copy_from_slice(&estimate[..MAX_ORDER]);
+        // not one of them. (Fixed-length copies field by field: a copy of run-time length, or
+        // of the whole state at once, becomes a memcpy call on the hot path.)
+        let state = &mut self.state;
+        state.observer = next;
+        state.x_hat.copy_from_slice(&estimate[..MAX_ORDER]);
         if self.config.offset_free {
-            if let Some(d) = x_hat.get_mut(self.ss.order) {
+            if let Some(d) = state.x_hat.get_mut(self.ss.order) {
                 *d = 0.0;
             }
         }
-        self.state = DynamicState {
-            observer: next,
-            x_hat,
-            disturbance,
-            u,
-        };
+        state.disturbance = disturbance;
+        state.u = u;
         Ok(u)
     }
 

@@ -111,6 +111,7 @@ impl Model for IpaModel {
         }
     }
 
+    #[inline]
     fn get(&self, variable: Variable) -> Result<Value, String> {
         let e = &self.effects;
         Ok(match variable {
@@ -134,6 +135,7 @@ impl Model for IpaModel {
         })
     }
 
+    #[inline]
     fn check(&self, variable: Variable, value: Value) -> Result<(), String> {
         match (variable, value) {
             (Variable::DelaySamples, Value::Integer(n))
@@ -150,6 +152,7 @@ impl Model for IpaModel {
         }
     }
 
+    #[inline]
     fn set(&mut self, variable: Variable, value: Value) {
         let e = &mut self.effects;
         match (variable, value) {
@@ -206,6 +209,7 @@ impl Model for IpaModel {
     /// The plant never refuses a sample (its input is finite: the glue refuses others).
     type SampleError = core::convert::Infallible;
 
+    #[inline]
     fn sample(&mut self) -> Result<(), Self::SampleError> {
         if let Some(plant) = self.plant.as_mut() {
             plant.advance(self.u);
@@ -213,6 +217,7 @@ impl Model for IpaModel {
         Ok(())
     }
 
+    #[inline]
     fn end_of_step(&mut self, next_sample_reached: bool) {
         if let (true, Some(plant)) = (next_sample_reached, self.plant.as_ref()) {
             self.published = (plant.output(), plant.true_position());

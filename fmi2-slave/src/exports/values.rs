@@ -82,6 +82,7 @@ fn set<M: Model, T: Copy>(
 }
 
 /// `fmi2GetReal`.
+#[inline(always)]
 pub unsafe fn fmi2GetReal<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -132,6 +133,7 @@ pub unsafe fn fmi2GetString<M: Model>(
 }
 
 /// `fmi2SetReal`: inputs, and parameters where FMI allows; non-finite values are refused.
+#[inline(always)]
 pub unsafe fn fmi2SetReal<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,

@@ -88,12 +88,13 @@ impl<M: Model> Instance<M> {
             return s;
         }
         let kinds = Access::<Var<M>>::kinds(accepts);
+        let model = &self.sim.model;
+        let read = |vr: u32| match self.access.get(vr) {
+            Some(a) if a.flags & kinds != 0 => model.get(a.variable).ok().and_then(convert),
+            _ => None,
+        };
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            let value = match self.access.get(vr) {
-                Some(a) if a.flags & kinds != 0 => self.sim.model.get(a.variable).ok(),
-                _ => None,
-            };
-            match value.and_then(convert) {
+            match read(vr) {
                 Some(v) => *slot = v,
                 None => return self.refuse_get(call, vr, accepts, convert),
             }
@@ -149,18 +150,19 @@ impl<M: Model> Instance<M> {
         };
         let kinds = Access::<Var<M>>::kinds(accepts);
         let mut parameters = 0;
-        for (&vr, &v) in vrs.iter().zip(values) {
+        let model = &self.sim.model;
+        let refused = vrs.iter().zip(values).position(|(&vr, &v)| {
             let value = wrap(v);
-            let accepted = match self.access.get(vr) {
+            match self.access.get(vr) {
                 Some(a) if a.flags & kinds != 0 && a.flags & settable != 0 && finite(value) => {
                     parameters |= a.flags;
-                    self.sim.model.check(a.variable, value).is_ok()
+                    model.check(a.variable, value).is_err()
                 }
-                _ => false,
-            };
-            if !accepted {
-                return self.refuse_set(call, vr, value, accepts);
+                _ => true,
             }
+        });
+        if let Some(i) = refused {
+            return self.refuse_set(call, vrs, values, i, accepts, wrap);
         }
         if stepping && parameters & Access::<Var<M>>::PARAMETER != 0 {
             let mut model = self.sim.model.clone();
@@ -175,19 +177,24 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
-    /// The refusal of a set of `value` to `vr`, with the message that says why.
+    /// The refusal of the set of `values[i]` to `vrs[i]`, with the message that says why.
     #[cold]
     #[inline(never)]
-    fn refuse_set(
+    fn refuse_set<T: Copy>(
         &self,
         call: Call,
-        vr: u32,
-        value: Value,
+        vrs: &[u32],
+        values: &[T],
+        i: usize,
         accepts: impl Fn(Kind) -> bool,
+        wrap: impl Fn(T) -> Value,
     ) -> Status {
+        let (Some(&vr), Some(&v)) = (vrs.get(i), values.get(i)) else {
+            return Status::Error;
+        };
         let msg = self
             .variable(vr, accepts)
-            .and_then(|info| self.check_set(info, value))
+            .and_then(|info| self.check_set(info, wrap(v)))
             .err()
             .unwrap_or_else(|| format!("value reference {vr} cannot be set"));
         self.refuse(call, format_args!("{msg}"))

@@ -59,9 +59,7 @@ impl<V: Copy> Access<V> {
     /// rules.
     pub fn of(info: &VariableInfo<V>) -> Self {
         let setting = match (info.causality, info.variability) {
-            (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => {
-                Self::SETTABLE
-            }
+            (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => Self::SETTABLE,
             (Causality::Parameter, Variability::Fixed) => Self::SETTABLE_BEFORE_STEPPING,
             _ => 0,
         };
@@ -80,39 +78,53 @@ impl<V: Copy> Access<V> {
 /// The [`Access`] of every value reference of a model.
 #[derive(Debug)]
 pub struct AccessTable<V: 'static> {
-    /// By value reference up to the largest one (at most [`MAX_DIRECT`]); `None` where the
-    /// model has no variable.
-    direct: Box<[Option<Access<V>>]>,
-    /// The variable table's lookup, for value references past `direct`.
-    lookup: fn(u32) -> Option<&'static VariableInfo<V>>,
+    /// By value reference up to the largest one (at most [`MAX_DIRECT`]); flags 0 where
+    /// the model has no variable.
+    direct: Box<[Access<V>]>,
+    /// The value references past `direct`, sorted.
+    sparse: Box<[(u32, Access<V>)]>,
 }
 
 impl<V: Copy> AccessTable<V> {
-    /// The table of the variables `all`, found by value reference with `lookup`.
-    pub fn new(
-        all: &'static [VariableInfo<V>],
-        lookup: fn(u32) -> Option<&'static VariableInfo<V>>,
-    ) -> Self {
+    /// The table of the variables `all`.
+    pub fn new(all: &'static [VariableInfo<V>]) -> Self {
+        let Some(first) = all.first() else {
+            return AccessTable {
+                direct: Box::new([]),
+                sparse: Box::new([]),
+            };
+        };
         let len = all
             .iter()
             .map(|v| v.value_reference)
             .filter(|&vr| vr <= MAX_DIRECT)
             .max()
             .map_or(0, |vr| vr as usize + 1);
-        let mut direct = vec![None; len].into_boxed_slice();
+        let absent = Access {
+            variable: first.variable,
+            flags: 0,
+        };
+        let mut direct = vec![absent; len].into_boxed_slice();
+        let mut sparse = Vec::new();
         for info in all {
-            if let Some(slot) = direct.get_mut(info.value_reference as usize) {
-                *slot = Some(Access::of(info));
+            match direct.get_mut(info.value_reference as usize) {
+                Some(slot) => *slot = Access::of(info),
+                None => sparse.push((info.value_reference, Access::of(info))),
             }
         }
-        AccessTable { direct, lookup }
+        sparse.sort_by_key(|&(vr, _)| vr);
+        AccessTable {
+            direct,
+            sparse: sparse.into_boxed_slice(),
+        }
     }
 
     /// The access to value reference `vr`; `None` if the model has no such variable.
     #[inline(always)]
-    pub fn get(&self, vr: u32) -> Option<Access<V>> {
+    pub fn get(&self, vr: u32) -> Option<&Access<V>> {
         match self.direct.get(vr as usize) {
-            Some(access) => *access,
+            Some(access) if access.flags != 0 => Some(access),
+            Some(_) => None,
             None => self.sparse(vr),
         }
     }
@@ -120,7 +132,8 @@ impl<V: Copy> AccessTable<V> {
     /// [`AccessTable::get`] past the direct table.
     #[cold]
     #[inline(never)]
-    fn sparse(&self, vr: u32) -> Option<Access<V>> {
-        (self.lookup)(vr).map(Access::of)
+    fn sparse(&self, vr: u32) -> Option<&Access<V>> {
+        let i = self.sparse.binary_search_by_key(&vr, |&(v, _)| v).ok()?;
+        Some(&self.sparse[i].1)
     }
 }

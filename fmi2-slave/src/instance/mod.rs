@@ -47,10 +47,7 @@ impl<M: Model> Instance<M> {
             sim: FmuState::new(start),
             snapshots: SnapshotRegistry::default(),
             long_step_warned: false,
-            access: AccessTable::new(
-                <M::Table as VariableTable>::all(),
-                <M::Table as VariableTable>::lookup,
-            ),
+            access: AccessTable::new(<M::Table as VariableTable>::all()),
         }
     }
 
@@ -239,7 +236,8 @@ impl<M: Model> Instance<M> {
         let tol = self.time_tolerance(h);
         // Also refuses a t that is not finite: the current time and `tol` are finite, so
         // `|t - time|` is NaN or infinite then.
-        if !((t - self.sim.time).abs() <= tol) {
+        let at_current_time = (t - self.sim.time).abs() <= tol;
+        if !at_current_time {
             return self.refuse_communication_point(t);
         }
         // The end of the step must be a finite time at a countable sample index: past 2^53
@@ -247,7 +245,8 @@ impl<M: Model> Instance<M> {
         // step of 1e300 s, or a subnormal sample period, would loop without end). An end
         // that is not finite gives an infinite index here.
         let samples_to_end = (t + h - self.sim.start_time) / self.sim.model.sample_period();
-        if !(samples_to_end <= MAX_SAMPLE_INDEX) {
+        let countable = samples_to_end <= MAX_SAMPLE_INDEX;
+        if !countable {
             return self.refuse_step_end(t, h);
         }
         let end = t + h - tol;
@@ -255,10 +254,10 @@ impl<M: Model> Instance<M> {
         let t_first = self.instant(first);
         let t_second = self.instant(first + 1);
         // The first sample instant not performed by this step.
-        let t_next = if !(t_first < end) {
+        let t_next = if t_first >= end {
             // A step shorter than the sample period between two samples.
             t_first
-        } else if !(t_second < end) {
+        } else if t_second >= end {
             // One sample: a refused sample leaves the model unchanged, so no copy is needed.
             if let Err(e) = self.sim.model.sample() {
                 return self.refuse_sample(t, t_first, &e);
