@@ -152,7 +152,7 @@ impl Model for IpaModel {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn set(&mut self, variable: Variable, value: Value) {
         let e = &mut self.effects;
         match (variable, value) {
