@@ -74,7 +74,7 @@ impl<M: Model> Instance<M> {
     /// `convert`.
     ///
     /// The hot path tests the precomputed access flags; a value reference refused there is
-    /// refused by [`Instance::refuse_get`], which finds the message.
+    /// refused by `Instance::refuse_get`, which finds the message.
     #[inline]
     pub fn get<T>(
         &self,
@@ -128,7 +128,7 @@ impl<M: Model> Instance<M> {
     /// copy of the model, which replaces it only if [`Model::retune`] accepts them.
     ///
     /// The hot path tests the precomputed access flags, finiteness and the model's own
-    /// check; a value refused there is refused by [`Instance::refuse_set`], which finds
+    /// check; a value refused there is refused by `Instance::refuse_set`, which finds
     /// the message.
     #[inline(always)]
     pub fn set<T: Copy>(
