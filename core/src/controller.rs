@@ -141,10 +141,13 @@ impl PfcController {
         // The model's states of the estimate, zero past the order: the estimate is zero past
         // the observer's states, the disturbance after the model's states (offset-free) is
         // not one of them. (Fixed-length copies field by field: a copy of run-time length, or
-        // of the whole state at once, becomes a memcpy call on the hot path.)
+        // of the whole state at once, becomes a memcpy call on the hot path; and a zip, not
+        // `copy_from_slice`, whose length check is a panic path the update must not have.)
         let state = &mut self.state;
         state.observer = next;
-        state.x_hat.copy_from_slice(&estimate[..MAX_ORDER]);
+        for (x, e) in state.x_hat.iter_mut().zip(&estimate) {
+            *x = *e;
+        }
         if self.config.offset_free {
             if let Some(d) = state.x_hat.get_mut(self.ss.order) {
                 *d = 0.0;
