@@ -137,3 +137,131 @@ impl<V: Copy> AccessTable<V> {
         Some(&self.sparse[i].1)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(kind: Kind, causality: Causality, variability: Variability) -> VariableInfo<u32> {
+        VariableInfo {
+            name: "v",
+            value_reference: 1,
+            variable: 1,
+            kind,
+            causality,
+            variability,
+        }
+    }
+
+    /// Rows of every kind of access, with a gap (vr 3), a value reference past the direct
+    /// table and one just at its end.
+    static ROWS: [VariableInfo<u32>; 6] = [
+        VariableInfo {
+            name: "input",
+            value_reference: 1,
+            variable: 1,
+            kind: Kind::Real,
+            causality: Causality::Input,
+            variability: Variability::Discrete,
+        },
+        VariableInfo {
+            name: "tunable",
+            value_reference: 2,
+            variable: 2,
+            kind: Kind::Integer,
+            causality: Causality::Parameter,
+            variability: Variability::Tunable,
+        },
+        VariableInfo {
+            name: "fixed",
+            value_reference: 4,
+            variable: 4,
+            kind: Kind::Enumeration,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+        },
+        VariableInfo {
+            name: "output",
+            value_reference: 5,
+            variable: 5,
+            kind: Kind::Boolean,
+            causality: Causality::Output,
+            variability: Variability::Discrete,
+        },
+        VariableInfo {
+            name: "far",
+            value_reference: 1_000_000,
+            variable: 6,
+            kind: Kind::Real,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+        },
+        VariableInfo {
+            name: "edge",
+            value_reference: MAX_DIRECT,
+            variable: 7,
+            kind: Kind::Real,
+            causality: Causality::CalculatedParameter,
+            variability: Variability::Fixed,
+        },
+    ];
+
+    #[test]
+    fn flags_follow_causality_variability_and_type() {
+        type A = Access<u32>;
+        let flags = |info| Access::of(&info).flags;
+        assert_eq!(
+            flags(row(Kind::Real, Causality::Input, Variability::Continuous)),
+            A::REAL | A::SETTABLE
+        );
+        assert_eq!(
+            flags(row(
+                Kind::Integer,
+                Causality::Parameter,
+                Variability::Tunable
+            )),
+            A::INTEGER | A::SETTABLE | A::PARAMETER
+        );
+        assert_eq!(
+            flags(row(
+                Kind::Enumeration,
+                Causality::Parameter,
+                Variability::Fixed
+            )),
+            A::ENUMERATION | A::SETTABLE_BEFORE_STEPPING | A::PARAMETER
+        );
+        assert_eq!(
+            flags(row(Kind::Real, Causality::Parameter, Variability::Constant)),
+            A::REAL | A::PARAMETER
+        );
+        for causality in [
+            Causality::CalculatedParameter,
+            Causality::Output,
+            Causality::Local,
+            Causality::Independent,
+        ] {
+            assert_eq!(
+                flags(row(Kind::Boolean, causality, Variability::Tunable)),
+                A::BOOLEAN,
+                "{causality:?}"
+            );
+        }
+        assert_eq!(A::kinds(|k| k == Kind::Real), A::REAL);
+        assert_eq!(A::kinds(Kind::is_integer), A::INTEGER | A::ENUMERATION);
+    }
+
+    #[test]
+    fn every_value_reference_is_found_and_no_other() {
+        let table = AccessTable::new(&ROWS);
+        for info in &ROWS {
+            let access = table.get(info.value_reference).expect("declared");
+            assert_eq!(access.variable, info.variable, "{}", info.name);
+            assert_eq!(access.flags, Access::of(info).flags, "{}", info.name);
+        }
+        for vr in [0, 3, 6, MAX_DIRECT - 1, MAX_DIRECT + 1, 999_999, u32::MAX] {
+            assert!(table.get(vr).is_none(), "value reference {vr}");
+        }
+        let empty = AccessTable::<u32>::new(&[]);
+        assert!(empty.get(0).is_none() && empty.get(1).is_none());
+    }
+}
