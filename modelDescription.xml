@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="PneumaticPFC"
-  guid="{710cbb00-e323-d347-3411-ad34482c0c1a}"
+  guid="{2b8ec82f-09c8-02d2-712c-04448a0e3173}"
   description="Predictive Functional Control with full- or reduced-order state observer for the position of an Intelligent Pneumatic Actuator (ARX model of order 1 to 8)"
   generationTool="PneumaticPFC"
   version="0.1.0"
@@ -240,6 +240,11 @@
     <ScalarVariable name="disturbance_estimate" valueReference="38" causality="output" variability="discrete" initial="exact"
       description="Input-disturbance estimate d^ in units of u (0 unless offset_free)">
       <Real start="0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="hold_band" valueReference="39" causality="parameter" variability="fixed" initial="exact"
+      description="Hold band of offset-free control, 0 &lt;= hold_band &lt;= 1000 mm (0 = off): near the setpoint a piston held by static friction is kept there with u frozen, and a breakaway from such a rest is braked; set it to the encoder's resolution">
+      <Real min="0" max="1000" unit="mm" start="0"/>
     </ScalarVariable>
   </ModelVariables>
 

@@ -1,6 +1,7 @@
 //! The configured controller: PFC law + observer + input limits.
 
 use crate::error::{ConfigError, InputError};
+use crate::hold::{HoldConfig, HoldState};
 use crate::horizon::automatic_horizon;
 use crate::law::PfcLaw;
 use crate::model::{ArxModel, StateSpace};
@@ -43,6 +44,8 @@ pub struct DynamicState {
     pub disturbance: f64,
     /// The last applied (clipped) input, 0 before the first update.
     pub u: f64,
+    /// The offset-free hold logic's state ([`crate::hold`]).
+    pub hold: HoldState,
 }
 
 impl DynamicState {
@@ -52,6 +55,7 @@ impl DynamicState {
         x_hat: [0.0; MAX_ORDER],
         disturbance: 0.0,
         u: 0.0,
+        hold: HoldState::AT_REST,
     };
 }
 
@@ -66,6 +70,7 @@ pub struct PfcController {
     ss: StateSpace,
     law: PfcLaw,
     observer: Observer,
+    hold: HoldConfig,
     last: LastUpdate,
 }
 
@@ -75,6 +80,7 @@ struct LastUpdate {
     x_hat: [f64; MAX_ORDER],
     disturbance: f64,
     u: f64,
+    hold: HoldState,
 }
 
 impl LastUpdate {
@@ -82,6 +88,7 @@ impl LastUpdate {
         x_hat: [0.0; MAX_ORDER],
         disturbance: 0.0,
         u: 0.0,
+        hold: HoldState::AT_REST,
     };
 }
 
@@ -97,12 +104,19 @@ impl PfcController {
             ss
         };
         let observer = Observer::design(&observed, config.observer, config.observer_pole)?;
+        let hold = if config.offset_free {
+            let gain = config.b.iter().sum::<f64>() / (1.0 + config.a.iter().sum::<f64>());
+            HoldConfig::new(config.hold_band, gain)
+        } else {
+            HoldConfig::OFF
+        };
         Ok(PfcController {
             config: *config,
             model,
             ss,
             law,
             observer,
+            hold,
             last: LastUpdate::AT_REST,
         })
     }
@@ -136,7 +150,12 @@ impl PfcController {
         let unconstrained = self.law.control(setpoint, position, &estimate) - disturbance;
         // Not finite only when the arithmetic overflowed (inputs or parameters near the
         // limits of f64): the update is refused below. `clip` passes NaN through.
-        let u = clip(unconstrained, self.config.u_min, self.config.u_max);
+        let mut u = clip(unconstrained, self.config.u_min, self.config.u_max);
+        // The hold mode (offset-free only; see `crate::hold`) on a copy, kept if accepted.
+        let mut hold = self.last.hold;
+        if self.hold.is_on() {
+            u = hold.apply(&self.hold, setpoint, position, u, self.last.u);
+        }
         let next = self.observer.next_internal_state(position, u);
         // `v * 0` is 0 for a finite v and NaN otherwise; summing without an early exit keeps
         // the check branch-free over fixed-length arrays.
@@ -156,6 +175,7 @@ impl PfcController {
         }
         self.last.disturbance = disturbance;
         self.last.u = u;
+        self.last.hold = hold;
         Ok(u)
     }
 
@@ -232,6 +252,7 @@ impl PfcController {
             x_hat: self.last.x_hat,
             disturbance: self.last.disturbance,
             u: self.last.u,
+            hold: self.last.hold,
         }
     }
 
@@ -243,6 +264,7 @@ impl PfcController {
             x_hat: state.x_hat,
             disturbance: state.disturbance,
             u: state.u,
+            hold: state.hold,
         };
     }
 }

@@ -22,6 +22,7 @@
 pub mod actuator;
 pub mod controller;
 pub mod error;
+pub mod hold;
 pub mod horizon;
 pub mod law;
 pub mod metrics;

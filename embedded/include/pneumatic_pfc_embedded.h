@@ -188,6 +188,13 @@ typedef struct PfcConfig {
      * `{0.001269, 0.0004517, -0.0003498}`.
      */
     double b[PFC_MAX_ORDER];
+    /**
+     * Hold band of offset-free control, mm, `0 <= hold_band <= 1000` (0 = off, the
+     * default): near the setpoint, a piston held by static friction is kept there with u
+     * frozen, and a breakaway from such a rest is braked. Set it to the encoder's
+     * resolution. No effect unless `offset_free`.
+     */
+    double hold_band;
 } PfcConfig;
 
 /**

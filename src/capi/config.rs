@@ -24,6 +24,7 @@ pub(crate) fn default_config() -> PfcConfig {
         order: 3,
         a: [0.0; PFC_MAX_ORDER],
         b: [0.0; PFC_MAX_ORDER],
+        hold_band: 0.0,
     };
     for p in &PARAMETERS {
         for i in 0..p.len() {
@@ -56,6 +57,7 @@ pub(crate) fn c_value(cfg: &PfcConfig, c_field: &str, index: usize) -> Option<Pa
         "u_max" => real(cfg.u_max),
         "sample_period" => real(cfg.sample_period),
         "offset_free" => Some(ParamValue::Boolean(cfg.offset_free)),
+        "hold_band" => real(cfg.hold_band),
         "a" => cfg.a.get(index).copied().and_then(real),
         "b" => cfg.b.get(index).copied().and_then(real),
         _ => None,
@@ -80,6 +82,7 @@ fn put_c_value(cfg: &mut PfcConfig, c_field: &str, index: usize, value: ParamVal
         ("u_max", ParamValue::Real(v)) => cfg.u_max = v,
         ("sample_period", ParamValue::Real(v)) => cfg.sample_period = v,
         ("offset_free", ParamValue::Boolean(v)) => cfg.offset_free = v,
+        ("hold_band", ParamValue::Real(v)) => cfg.hold_band = v,
         ("a", ParamValue::Real(v)) => cfg.a[index] = v,
         ("b", ParamValue::Real(v)) => cfg.b[index] = v,
         _ => {}

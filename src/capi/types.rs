@@ -90,6 +90,11 @@ pub struct PfcConfig {
     /// ARX numerator: `b[i]` multiplies `u(k-i-1)`; unused entries 0. Default the paper's
     /// `{0.001269, 0.0004517, -0.0003498}`.
     pub b: [f64; PFC_MAX_ORDER],
+    /// Hold band of offset-free control, mm, `0 <= hold_band <= 1000` (0 = off, the
+    /// default): near the setpoint, a piston held by static friction is kept there with u
+    /// frozen, and a breakaway from such a rest is braked. Set it to the encoder's
+    /// resolution. No effect unless `offset_free`.
+    pub hold_band: f64,
 }
 
 /// The details of a refused call: filled by the functions that take a `PfcError *`.

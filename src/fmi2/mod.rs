@@ -4,6 +4,7 @@
 //! exports) is the shared `fmi2_slave` glue.
 
 use fmi2_slave::{Model, Reader, Value, Writer};
+use pfc_core::hold::{HoldMode, HoldState};
 use pfc_core::params::{self, ParamType, ParamValue, Parameter, PARAMETERS};
 use pfc_core::{DynamicState, InputError, PfcConfig, PfcController};
 
@@ -257,6 +258,20 @@ impl Model for PfcModel {
                 w.f64s(&d.observer);
                 w.f64s(&d.x_hat);
                 w.f64s(&[d.disturbance, d.u]);
+                let h = &d.hold;
+                w.u32(h.mode.code());
+                w.u32(h.braking);
+                w.u32(h.still);
+                w.bool(h.started);
+                w.f64s(&[
+                    h.brake_start,
+                    h.rest_setpoint,
+                    h.position,
+                    h.anchor,
+                    h.rest_u,
+                    h.held_u,
+                    h.setpoint,
+                ]);
             }
         }
     }
@@ -291,6 +306,20 @@ impl Model for PfcModel {
                 x_hat: r.f64s("state estimate")?,
                 disturbance: r.f64("disturbance estimate")?,
                 u: r.f64("u")?,
+                hold: HoldState {
+                    mode: HoldMode::from_code(r.u32()?)
+                        .ok_or("FMU state holds an unknown hold mode")?,
+                    braking: r.u32()?,
+                    still: r.u32()?,
+                    started: r.bool("hold started")?,
+                    brake_start: r.f64("hold brake start")?,
+                    rest_setpoint: r.f64("hold rest setpoint")?,
+                    position: r.f64("hold position")?,
+                    anchor: r.f64("hold anchor")?,
+                    rest_u: r.f64("hold rest input")?,
+                    held_u: r.f64("hold input")?,
+                    setpoint: r.f64("hold setpoint")?,
+                },
             };
             // Designed with the horizon in force: for an automatic horizon (0) a new search
             // with a retuned alpha could choose another one than initialization did.

@@ -59,6 +59,14 @@ pub struct PfcConfig {
     /// disturbance pole is placed at `observer_pole` with the others. Off by default, so the
     /// paper's results stay reproducible.
     pub offset_free: bool,
+    /// Hold band of offset-free control, mm, `0 <= hold_band <= 1000`; 0 (the default)
+    /// switches the hold logic off and gives issue 6's offset-free law exactly. With a band
+    /// (set it to the encoder's resolution) the logic of [`crate::hold`] stops the hunting of
+    /// an actuator whose piston sticks: a piston held by static friction within half a band
+    /// of the setpoint is kept there with u frozen, and near the setpoint a breakaway from
+    /// such a rest is braked by returning u to the input of that rest. A plant that does not
+    /// stick never triggers it. Without `offset_free` it has no effect.
+    pub hold_band: f64,
 }
 
 impl PfcConfig {
@@ -66,6 +74,8 @@ impl PfcConfig {
     pub const DEFAULT_U_LIMIT: f64 = 315.0;
     /// Inferred default coincidence horizon (see the type's docs).
     pub const DEFAULT_COINCIDENCE_HORIZON: usize = 8;
+    /// Default hold band, mm: 0, the hold logic off (see [`PfcConfig::hold_band`]).
+    pub const DEFAULT_HOLD_BAND: f64 = 0.0;
 
     /// The paper's set-up: its model, alpha = 0.9, reduced-order observer, inferred limits
     /// and horizon, Ts = 0.01 s. These are the defaults of every parameter (the FMU's start
@@ -90,6 +100,7 @@ impl PfcConfig {
             u_max: Self::DEFAULT_U_LIMIT,
             sample_period: 0.01,
             offset_free: false,
+            hold_band: Self::DEFAULT_HOLD_BAND,
         }
     }
 

@@ -52,7 +52,7 @@ pub(super) const OBSERVER_ITEMS: [EnumItem; 2] = [
 ];
 
 /// Every controller parameter, in `modelDescription.xml`'s order.
-pub static PARAMETERS: [Parameter; 10] = [
+pub static PARAMETERS: [Parameter; 11] = [
     Parameter {
         name: "alpha",
         field: "alpha",
@@ -252,5 +252,28 @@ pub static PARAMETERS: [Parameter; 10] = [
                 c.offset_free = b;
             }
         },
+    },
+    Parameter {
+        name: "hold_band",
+        field: "hold_band",
+        c_field: "hold_band",
+        toml_key: "hold_band",
+        in_file: InFile::Optional,
+        toml_comment: "offset-free hold band, mm (0 = off)",
+        fmu_names: &["hold_band"],
+        ty: ParamType::Real,
+        range: Range {
+            min: Bound::Inclusive(0.0),
+            max: Bound::Inclusive(1000.0),
+            allowed: "0 <= hold_band <= 1000 mm",
+        },
+        items: &[],
+        unit: Some("mm"),
+        description: "Hold band of offset-free control, 0 <= hold_band <= 1000 mm (0 = off): \
+                      near the setpoint a piston held by static friction is kept there with u \
+                      frozen, and a breakaway from such a rest is braked; set it to the \
+                      encoder's resolution",
+        get: |c, _| ParamValue::Real(c.hold_band),
+        put: |c, _, v| c.hold_band = real(v),
     },
 ];

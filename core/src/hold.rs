@@ -1,0 +1,266 @@
+//! Hold logic of offset-free control: stop the hunting of an actuator whose piston sticks
+//! (static friction, play in the valve linkage) once it has come near the setpoint.
+//!
+//! **Why.** With offset-free control the observer estimates a constant input disturbance
+//! `d^` and the law applies `u - d^`: in effect an integrator on the model error. While the
+//! piston sticks a count or two away from the setpoint that integrator keeps ramping u until
+//! the piston breaks away; friction drops from static to sliding, the piston jumps past the
+//! setpoint, sticks on the other side, and the same happens in reverse. This is the hunting
+//! known from integral control of sticky positioners and valves. Positioner practice treats
+//! it with a tolerance band (a piston at rest inside the band is left there, the input
+//! frozen) and with stiction compensation that keeps each breakaway short. This module does
+//! both, without a model of the friction: everything it needs is the band and the model's
+//! static gain.
+//!
+//! **Stuck.** The logic watches the measurement. The piston is *at rest* when the
+//! measurement has stayed within half a band of where it stopped for [`SETTLE_SAMPLES`]
+//! samples, and *stuck* when, over that rest, the law has moved u by more than
+//! [`STUCK_FACTOR`] bands' worth of input (`STUCK_FACTOR * hold_band / |G|`, `G` the model's
+//! static gain): a piston free to move would have followed such a change visibly. A plant
+//! without static friction or play never gets stuck, so the logic never acts on it: it runs
+//! exactly as issue 6's law.
+//!
+//! **Hold.** Stuck with the (filtered, [`POSITION_FILTER`]) error within half a band: u is
+//! frozen at the mean of the inputs at the start and at the end of the rest (both held the
+//! piston, u moved monotonically in between, and the mean stays clear of inputs still on
+//! their way through a transport delay). The hold ends when the filtered error exceeds
+//! [`RELEASE_FACTOR`] bands or the setpoint moves by more than a band.
+//!
+//! **Brake.** Stuck within [`BRAKE_FACTOR`] bands of the setpoint (and the setpoint
+//! unchanged since the rest began), the law ramps u on until the piston breaks away. At the
+//! first count of motion u goes back to its value at the start of the rest, which held the
+//! piston, so the net force drops by the whole ramp and the piston stops after a short
+//! move instead of sliding on until the law's estimate unwinds. The brake holds until the
+//! piston is at rest again (then: hold if within half a band, else back to the law), and is
+//! given up for the law when the piston travels more than [`BRAKE_TRAVEL_FACTOR`] bands or
+//! still moves [`BRAKE_STOP_SAMPLES`] samples after braking began (play in the valve can
+//! absorb the return), or after [`BRAKE_SAMPLES`] samples.
+//!
+//! The observer runs on the applied input throughout, so the law resumes from a consistent
+//! estimate.
+//!
+//! **Limits** (measured by `core/tests/hunting.rs`). On stick-slip plants without play the
+//! limit cycle and the steady-state error drop by a factor of 3 to 10 or more, but the
+//! requirement's bounds are still missed on part of the runs: a breakaway moves the piston
+//! by at least 0.004 to 0.065 mm even with an ideal brake (more with a transport delay),
+//! so a piston stuck a few counts off cannot always be placed within one. On plants with
+//! play in the valve the brake mostly fails and the logic changes little (some figures get
+//! better, some worse); a play inverse would need the play's width.
+
+/// Samples the position must stay still before the piston counts as at rest (0.2 s at the
+/// paper's sample period).
+pub const SETTLE_SAMPLES: u32 = 20;
+/// Weight of a new measurement in the filtered position the band decisions use
+/// (`p += POSITION_FILTER (y - p)`, a time constant of 8 samples).
+pub const POSITION_FILTER: f64 = 0.125;
+/// The error band in which the piston is held, as a fraction of `hold_band`.
+pub const ENTRY_FACTOR: f64 = 0.5;
+/// Holding ends when the filtered error exceeds `RELEASE_FACTOR * hold_band`.
+pub const RELEASE_FACTOR: f64 = 1.5;
+/// How much the input must have moved during a rest, in bands of position at the model's
+/// static gain, for the piston to count as stuck.
+pub const STUCK_FACTOR: f64 = 200.0;
+
+/// How far from the setpoint, in bands, a breakaway from a stuck rest is braked.
+pub const BRAKE_FACTOR: f64 = 50.0;
+/// A brake that lets the piston travel more than this many bands from where it broke away
+/// does not work (play in the valve absorbs it): the law takes over again.
+pub const BRAKE_TRAVEL_FACTOR: f64 = 5.0;
+/// A piston still moving this many samples after braking began is not stopped by the
+/// brake: the law takes over again.
+pub const BRAKE_STOP_SAMPLES: u32 = 4;
+/// Longest brake, samples.
+pub const BRAKE_SAMPLES: u32 = 50;
+
+/// What the hold logic does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HoldMode {
+    /// The law's input.
+    Track,
+    /// The piston broke away from a stuck rest near the setpoint: u is back at the input of
+    /// that rest until the piston stops again.
+    Brake,
+    /// Stuck at the setpoint: u is frozen.
+    Hold,
+}
+
+impl HoldMode {
+    /// The mode's code in a saved state: 0 track, 1 brake, 2 hold.
+    pub const fn code(self) -> u32 {
+        match self {
+            HoldMode::Track => 0,
+            HoldMode::Brake => 1,
+            HoldMode::Hold => 2,
+        }
+    }
+
+    /// The mode of a code from [`HoldMode::code`]; `None` for any other value.
+    pub const fn from_code(code: u32) -> Option<Self> {
+        match code {
+            0 => Some(HoldMode::Track),
+            1 => Some(HoldMode::Brake),
+            2 => Some(HoldMode::Hold),
+            _ => None,
+        }
+    }
+}
+
+/// The hold parameters, fixed when the controller is designed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HoldConfig {
+    /// The hold band, mm (`> 0`; 0 switches the logic off).
+    pub band: f64,
+    /// The input change during a rest that shows the piston is stuck (units of u).
+    pub stuck_input: f64,
+}
+
+impl HoldConfig {
+    /// The parameters for `band` (mm) and a model of static gain `gain` (mm per unit of u).
+    /// Off (band 0) for a model without a finite, non-zero static gain.
+    pub fn new(band: f64, gain: f64) -> Self {
+        let stuck_input = STUCK_FACTOR * band / gain.abs();
+        if band > 0.0 && stuck_input.is_finite() {
+            HoldConfig { band, stuck_input }
+        } else {
+            HoldConfig::OFF
+        }
+    }
+
+    /// The logic switched off.
+    pub const OFF: HoldConfig = HoldConfig {
+        band: 0.0,
+        stuck_input: 0.0,
+    };
+
+    /// Whether the logic runs.
+    pub fn is_on(&self) -> bool {
+        self.band > 0.0
+    }
+}
+
+/// The hold logic's running state (part of [`crate::DynamicState`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HoldState {
+    /// What the logic does.
+    pub mode: HoldMode,
+    /// Samples since braking began.
+    pub braking: u32,
+    /// The measured position where braking began, mm.
+    pub brake_start: f64,
+    /// The setpoint in force when the current rest began, mm.
+    pub rest_setpoint: f64,
+    /// Whether `position` and `anchor` have been set by a first measurement.
+    pub started: bool,
+    /// The filtered measured position, mm.
+    pub position: f64,
+    /// The measured position where the current rest began, mm.
+    pub anchor: f64,
+    /// Samples the measurement has stayed within half a band of `anchor`.
+    pub still: u32,
+    /// The input applied when the current rest began.
+    pub rest_u: f64,
+    /// The frozen input while holding.
+    pub held_u: f64,
+    /// The setpoint in force when holding began, mm.
+    pub setpoint: f64,
+}
+
+impl HoldState {
+    /// Before the first update: not holding, nothing measured.
+    pub const AT_REST: HoldState = HoldState {
+        mode: HoldMode::Track,
+        braking: 0,
+        brake_start: 0.0,
+        rest_setpoint: 0.0,
+        started: false,
+        position: 0.0,
+        anchor: 0.0,
+        still: 0,
+        rest_u: 0.0,
+        held_u: 0.0,
+        setpoint: 0.0,
+    };
+
+    /// The input to apply this sample: the law's (clipped) input `u`, or the frozen one.
+    /// `last_u` is the input applied the sample before. Updates the state.
+    #[inline]
+    pub fn apply(
+        &mut self,
+        config: &HoldConfig,
+        setpoint: f64,
+        position: f64,
+        u: f64,
+        last_u: f64,
+    ) -> f64 {
+        let band = config.band;
+        if self.started {
+            self.position += POSITION_FILTER * (position - self.position);
+        } else {
+            self.position = position;
+            self.anchor = position;
+            self.rest_u = last_u;
+            self.rest_setpoint = setpoint;
+            self.started = true;
+        }
+        // Before this sample: was the piston stuck (at rest while u moved), and where.
+        let was_stuck = self.still >= SETTLE_SAMPLES
+            && (last_u - self.rest_u).abs() > config.stuck_input
+            && (setpoint - self.rest_setpoint).abs() <= band;
+        let stuck_u = self.rest_u;
+        let moved = (position - self.anchor).abs() > ENTRY_FACTOR * band;
+        if moved {
+            self.anchor = position;
+            self.still = 0;
+            self.rest_u = last_u;
+            self.rest_setpoint = setpoint;
+        } else {
+            self.still = self.still.saturating_add(1);
+        }
+        let error = (setpoint - self.position).abs();
+        match self.mode {
+            HoldMode::Hold => {
+                if error > RELEASE_FACTOR * band || (setpoint - self.setpoint).abs() > band {
+                    self.mode = HoldMode::Track;
+                    return u;
+                }
+                self.held_u
+            }
+            HoldMode::Brake => {
+                self.braking = self.braking.saturating_add(1);
+                if (position - self.brake_start).abs() > BRAKE_TRAVEL_FACTOR * band
+                    || (self.braking > BRAKE_STOP_SAMPLES && moved)
+                {
+                    self.mode = HoldMode::Track;
+                    return u;
+                }
+                if self.still >= SETTLE_SAMPLES || self.braking > BRAKE_SAMPLES {
+                    if self.still >= SETTLE_SAMPLES && error <= ENTRY_FACTOR * band {
+                        self.mode = HoldMode::Hold;
+                        self.setpoint = setpoint;
+                        return self.held_u;
+                    }
+                    self.mode = HoldMode::Track;
+                    return u;
+                }
+                self.held_u
+            }
+            HoldMode::Track => {
+                if was_stuck && !moved && error <= ENTRY_FACTOR * band {
+                    self.mode = HoldMode::Hold;
+                    self.held_u = 0.5 * (self.rest_u + last_u);
+                    self.setpoint = setpoint;
+                    return self.held_u;
+                }
+                if was_stuck && moved && (setpoint - self.anchor).abs() <= BRAKE_FACTOR * band {
+                    self.mode = HoldMode::Brake;
+                    self.braking = 0;
+                    self.brake_start = position;
+                    self.held_u = stuck_u;
+                    self.rest_u = stuck_u;
+                    return self.held_u;
+                }
+                u
+            }
+        }
+    }
+}

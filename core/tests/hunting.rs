@@ -1,0 +1,418 @@
+//! The offset-free hold logic (`pfc_core::hold`) on the plant family of the hunting
+//! requirement: issue 6's offset-free law ("before", `hold_band = 0`) beside the same law
+//! with the hold logic ("after", `hold_band = 0.01` mm, one encoder count).
+//!
+//! `cargo test --release -p pneumatic-pfc-core --test hunting -- --nocapture --test-threads 1`
+//! prints every table. The family: the 32 corners of gain -30/+30 %, dead band 0/20,
+//! friction none / Coulomb 4 with static 8 (twice Coulomb), play 0/10, delay 0/2 samples,
+//! all with the 0.01 mm encoder, plus the realistic preset; alpha 0.90, 0.95 and 0.99, both
+//! observers, steps of 100, 10, 1 and 0.1 mm up and down (48 runs per plant). Each run holds
+//! its start position for 20 s, steps, and runs 40 s; the hold phase is the last 2 s.
+//!
+//! The bounds of the requirement: Sse (setpoint minus the mean measured position) at most
+//! 0.01 mm, peak-to-peak of the measured position at most 0.02 mm, overshoot of the
+//! measured position at most 0.3 % of the step. Overshoot is judged on the measurement (the
+//! true position is printed beside it): for a 0.1 mm step the bound is 0.3 um, a thirtieth
+//! of a count, so it means "never one count past the setpoint".
+
+use pfc_core::actuator::{ActuatorEffects, ActuatorPlant};
+use pfc_core::sim::Plant;
+use pfc_core::{ArxModel, ObserverKind, PfcConfig, PfcController};
+
+const OBSERVERS: [ObserverKind; 2] = [ObserverKind::ReducedOrder, ObserverKind::FullOrder];
+const ALPHAS: [f64; 3] = [0.90, 0.95, 0.99];
+const STEPS: [f64; 4] = [100.0, 10.0, 1.0, 0.1];
+/// The position the steps start from (up) or end at (down), mm.
+const BASE: f64 = 10.0;
+/// Samples before the step (20 s) and after it (40 s).
+const BEFORE_STEP: usize = 2000;
+const AFTER_STEP: usize = 4000;
+/// The last 2 s, where the hold phase is judged.
+const TAIL: usize = 200;
+/// The hold band of the "after" runs, mm: one count of the 0.01 mm encoder.
+const BAND: f64 = 0.01;
+/// The encoder's resolution, mm.
+const COUNT: f64 = 0.01;
+
+/// One plant of the family: its name, the factor on b, the effects.
+struct FamilyPlant {
+    name: String,
+    gain: f64,
+    effects: ActuatorEffects,
+}
+
+impl FamilyPlant {
+    fn sticks(&self) -> bool {
+        self.effects.static_friction > 0.0
+    }
+    fn has_play(&self) -> bool {
+        self.effects.hysteresis > 0.0
+    }
+    fn actuator(&self) -> ActuatorPlant {
+        let b: Vec<f64> = ArxModel::PAPER_B.iter().map(|b| b * self.gain).collect();
+        ActuatorPlant::new(&ArxModel::PAPER_A, &b, self.effects)
+    }
+}
+
+fn family() -> Vec<FamilyPlant> {
+    let mut plants = Vec::new();
+    for gain in [0.7, 1.3] {
+        for dead_band in [0.0, 20.0] {
+            for (coulomb_friction, static_friction) in [(0.0, 0.0), (4.0, 8.0)] {
+                for hysteresis in [0.0, 10.0] {
+                    for delay_samples in [0, 2] {
+                        plants.push(FamilyPlant {
+                            name: format!(
+                                "gain {gain:.1} db {dead_band:>2} fric {coulomb_friction}/{static_friction} \
+                                 play {hysteresis:>2} delay {delay_samples}"
+                            ),
+                            gain,
+                            effects: ActuatorEffects {
+                                dead_band,
+                                coulomb_friction,
+                                static_friction,
+                                hysteresis,
+                                delay_samples,
+                                quantization: COUNT,
+                                ..ActuatorEffects::NONE
+                            },
+                        });
+                    }
+                }
+            }
+        }
+    }
+    plants.push(FamilyPlant {
+        name: "realistic preset".into(),
+        gain: 1.0,
+        effects: ActuatorEffects::REALISTIC,
+    });
+    plants
+}
+
+/// What a run shows in its hold phase.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct HoldFigures {
+    /// Setpoint minus the mean measured position over the last 2 s, mm.
+    sse: f64,
+    /// Peak-to-peak of the measured position over the last 2 s, mm.
+    limit_cycle: f64,
+    /// Largest excursion of the measured position beyond the setpoint, % of the step.
+    overshoot: f64,
+    /// Largest excursion of the true position beyond the setpoint, % of the step.
+    true_overshoot: f64,
+    /// Peak-to-peak of u over the last 2 s.
+    u_peak_to_peak: f64,
+}
+
+impl HoldFigures {
+    fn meets_the_bounds(&self) -> bool {
+        // The requirement's bounds; 1e-9 mm for the floating-point sum of quantized positions.
+        self.sse.abs() <= 0.01 + 1e-9 && self.limit_cycle <= 0.02 + 1e-9 && self.overshoot <= 0.3
+    }
+}
+
+fn peak_to_peak(v: &[f64]) -> f64 {
+    v.iter().fold(f64::NEG_INFINITY, |m, &x| m.max(x))
+        - v.iter().fold(f64::INFINITY, |m, &x| m.min(x))
+}
+
+/// A deterministic approximately normal sequence (sum of 12 uniforms), standard deviation 1.
+struct Noise(u64);
+
+impl Noise {
+    fn next(&mut self) -> f64 {
+        let mut sum = 0.0;
+        for _ in 0..12 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            sum += (self.0 >> 11) as f64 / (1u64 << 53) as f64;
+        }
+        sum - 6.0
+    }
+}
+
+/// Holds `from` for 20 s, steps to `to` and runs 40 s; `noise` is the 1-sigma measurement
+/// noise in mm.
+fn run(config: &PfcConfig, plant: &FamilyPlant, from: f64, to: f64, noise: f64) -> HoldFigures {
+    let mut actuator = plant.actuator();
+    let mut pfc = PfcController::new(config).expect("valid configuration");
+    let mut rng = Noise(0x5eed);
+    let (mut y, mut u) = (Vec::new(), Vec::new());
+    let (mut beyond, mut true_beyond) = (0.0f64, 0.0f64);
+    let direction = (to - from).signum();
+    for k in 0..BEFORE_STEP + AFTER_STEP {
+        let setpoint = if k < BEFORE_STEP { from } else { to };
+        let measured = actuator.output() + noise * rng.next();
+        let uk = pfc.update(setpoint, measured).expect("finite");
+        if k >= BEFORE_STEP {
+            y.push(measured);
+            u.push(uk);
+            beyond = beyond.max((actuator.output() - to) * direction);
+            true_beyond = true_beyond.max((actuator.true_position() - to) * direction);
+        }
+        actuator.advance(uk);
+    }
+    let tail = &y[y.len() - TAIL..];
+    HoldFigures {
+        sse: to - tail.iter().sum::<f64>() / TAIL as f64,
+        limit_cycle: peak_to_peak(tail),
+        overshoot: 100.0 * beyond / (to - from).abs(),
+        true_overshoot: 100.0 * true_beyond / (to - from).abs(),
+        u_peak_to_peak: peak_to_peak(&u[u.len() - TAIL..]),
+    }
+}
+
+fn config(alpha: f64, observer: ObserverKind, hold_band: f64) -> PfcConfig {
+    PfcConfig {
+        alpha,
+        observer,
+        offset_free: true,
+        hold_band,
+        ..PfcConfig::paper()
+    }
+}
+
+/// Every run of one plant (alphas, observers, steps up and down) with one hold band.
+fn runs(plant: &FamilyPlant, hold_band: f64) -> Vec<HoldFigures> {
+    let mut out = Vec::new();
+    for alpha in ALPHAS {
+        for observer in OBSERVERS {
+            for step in STEPS {
+                for (from, to) in [(BASE, BASE + step), (BASE + step, BASE)] {
+                    out.push(run(
+                        &config(alpha, observer, hold_band),
+                        plant,
+                        from,
+                        to,
+                        0.0,
+                    ));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// A plant's figures over its runs.
+#[derive(Debug, Clone, Copy)]
+struct Summary {
+    worst_sse: f64,
+    worst_limit_cycle: f64,
+    worst_overshoot: f64,
+    mean_abs_sse: f64,
+    mean_limit_cycle: f64,
+    /// Runs that meet all three bounds.
+    met: usize,
+}
+
+fn summary(runs: &[HoldFigures]) -> Summary {
+    let n = runs.len() as f64;
+    let worst_sse = runs
+        .iter()
+        .map(|f| f.sse)
+        .fold(0.0f64, |w, s| if s.abs() > w.abs() { s } else { w });
+    Summary {
+        worst_sse,
+        worst_limit_cycle: runs.iter().map(|f| f.limit_cycle).fold(0.0, f64::max),
+        worst_overshoot: runs.iter().map(|f| f.overshoot).fold(0.0, f64::max),
+        mean_abs_sse: runs.iter().map(|f| f.sse.abs()).sum::<f64>() / n,
+        mean_limit_cycle: runs.iter().map(|f| f.limit_cycle).sum::<f64>() / n,
+        met: runs.iter().filter(|f| f.meets_the_bounds()).count(),
+    }
+}
+
+/// The family table, before and after, and what the hold logic must do on it:
+///
+/// - a plant without static friction or play runs exactly as before, run for run;
+/// - on every stick-slip plant without play, and on the realistic preset, more runs meet the
+///   bounds and the mean limit cycle and the mean |Sse| are smaller than before.
+///
+/// The plants with play in the valve are printed; the logic does not improve them reliably
+/// (see `pfc_core::hold`, "Limits").
+#[test]
+fn the_hold_logic_on_the_hunting_family() {
+    let per_plant = ALPHAS.len() * OBSERVERS.len() * STEPS.len() * 2;
+    println!(
+        "Worst and mean over alpha {ALPHAS:?}, both observers, steps {STEPS:?} mm up and down \
+         ({per_plant} runs per plant); met = runs meeting Sse <= 0.01 mm, p-p <= 0.02 mm and \
+         %OS <= 0.3"
+    );
+    println!(
+        "{:<40} | before: Sse mm  p-p mm   %OS | mean|Sse| mean p-p | met | after: Sse mm  p-p mm   %OS | mean|Sse| mean p-p | met",
+        "plant"
+    );
+    let (mut met_before, mut met_after) = (0, 0);
+    let mut failures = Vec::new();
+    for plant in family() {
+        let before_runs = runs(&plant, 0.0);
+        let after_runs = runs(&plant, BAND);
+        let (b, a) = (summary(&before_runs), summary(&after_runs));
+        met_before += b.met;
+        met_after += a.met;
+        println!(
+            "{:<40} | {:>13.4} {:>7.3} {:>5.0} | {:>9.4} {:>8.4} | {:>3} | {:>12.4} {:>7.3} {:>5.0} | {:>9.4} {:>8.4} | {:>3}",
+            plant.name,
+            b.worst_sse,
+            b.worst_limit_cycle,
+            b.worst_overshoot,
+            b.mean_abs_sse,
+            b.mean_limit_cycle,
+            b.met,
+            a.worst_sse,
+            a.worst_limit_cycle,
+            a.worst_overshoot,
+            a.mean_abs_sse,
+            a.mean_limit_cycle,
+            a.met,
+        );
+        if !plant.sticks() && !plant.has_play() && after_runs != before_runs {
+            failures.push(format!("{}: changed without friction or play", plant.name));
+        }
+        if plant.sticks()
+            && !plant.has_play()
+            && !(a.met > b.met
+                && a.mean_limit_cycle < b.mean_limit_cycle
+                && a.mean_abs_sse < b.mean_abs_sse)
+        {
+            failures.push(format!("{}: not better: {b:?} -> {a:?}", plant.name));
+        }
+    }
+    let total = per_plant * family().len();
+    println!(
+        "runs meeting the bounds: before {met_before} of {total}, after {met_after} of {total}"
+    );
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// The smallest move a breakaway can make, whatever the controller: from rest, u creeps up
+/// (0.001 units per sample) until static friction gives; the controller is assumed to see
+/// the first encoder count of motion at once and to brake with the full opposite input at
+/// the same sample, which stops the piston as soon as it reaches the valve (the model's
+/// piston sticks where its velocity reverses). What the piston travels meanwhile, after
+/// the delay and the sample of the command, is the smallest step a causal controller can
+/// place it by on that plant (smallest and largest over ten start positions across one
+/// encoder count).
+fn smallest_breakaway_step(plant: &FamilyPlant) -> (f64, f64) {
+    let (mut least, mut most) = (f64::INFINITY, 0.0f64);
+    for i in 0..10 {
+        let start = 10.0 + COUNT * (f64::from(i) / 10.0 - 0.5);
+        let mut actuator = plant.actuator();
+        // The piston stuck at `start`, with the command that puts no net force on it
+        // (through the dead band and with the play taken up) already on its way.
+        let gain = ArxModel::PAPER_B.iter().sum::<f64>() * plant.gain
+            / (1.0 + ArxModel::PAPER_A.iter().sum::<f64>());
+        let mut u = start / gain + plant.effects.dead_band;
+        let mut state = actuator.state();
+        state.y_past = [start; 8];
+        state.u_past = [start / gain; 8];
+        state.delay_line = [u; 64];
+        state.play_output = u;
+        state.position = start;
+        state.previous = start;
+        state.stuck = true;
+        actuator.restore(&state).expect("valid state");
+        let rest = actuator.true_position();
+        let seen = actuator.output();
+        let mut braking = false;
+        for _ in 0..20_000 {
+            if !braking && actuator.output() != seen {
+                braking = true;
+            }
+            if braking {
+                u = -315.0;
+            } else {
+                u += 0.001;
+            }
+            let before = actuator.true_position();
+            actuator.advance(u);
+            if braking && actuator.true_position() == before {
+                break;
+            }
+        }
+        let step = (actuator.true_position() - rest).abs();
+        least = least.min(step);
+        most = most.max(step);
+    }
+    (least, most)
+}
+
+/// The computed bound behind the stick-slip corners that miss: with two samples of delay,
+/// even an ideal brake lets a breakaway move the piston by more than one count (0.022 to
+/// 0.065 mm on the family), so a piston stuck a count or two off the setpoint cannot be
+/// moved onto it by a controller that does not know its friction, play and delay: any move
+/// lands at least as far off on the other side.
+#[test]
+fn a_breakaway_moves_the_piston_by_at_least_this_much() {
+    println!("smallest step a breakaway can make with an ideal brake (mm, min and max over the start position in one count)");
+    for plant in family().into_iter().filter(|p| p.sticks()) {
+        let (least, most) = smallest_breakaway_step(&plant);
+        println!("{:<40} {least:>8.4} {most:>8.4}", plant.name);
+        assert!(least > 0.0 && most >= least, "{}", plant.name);
+        if plant.effects.delay_samples == 2 {
+            assert!(
+                least > BAND,
+                "{}: an ideal brake stops a breakaway within {least} mm",
+                plant.name
+            );
+        }
+    }
+}
+
+/// With 0.01 mm (1 sigma) measurement noise: Sse and u's peak-to-peak in the hold phase of
+/// the plain paper law, issue 6's offset-free law and the hold logic, on the realistic
+/// preset and a stick-slip plant, 10 -> 11 mm.
+#[test]
+fn with_noise() {
+    let plants = [
+        FamilyPlant {
+            name: "realistic preset".into(),
+            gain: 1.0,
+            effects: ActuatorEffects::REALISTIC,
+        },
+        FamilyPlant {
+            name: "stick-slip 4/8".into(),
+            gain: 1.0,
+            effects: ActuatorEffects {
+                coulomb_friction: 4.0,
+                static_friction: 8.0,
+                quantization: COUNT,
+                ..ActuatorEffects::NONE
+            },
+        },
+    ];
+    println!("noise 0.01 mm (1 sigma), 10 -> 11 mm: Sse mm and u peak-to-peak over the last 2 s");
+    println!("plant             alpha observer      | paper law Sse  u p-p | before Sse  u p-p | after Sse  u p-p");
+    for plant in &plants {
+        for alpha in ALPHAS {
+            for observer in OBSERVERS {
+                let paper = PfcConfig {
+                    alpha,
+                    observer,
+                    ..PfcConfig::paper()
+                };
+                let plain = run(&paper, plant, BASE, BASE + 1.0, 0.01);
+                let before = run(&config(alpha, observer, 0.0), plant, BASE, BASE + 1.0, 0.01);
+                let after = run(
+                    &config(alpha, observer, BAND),
+                    plant,
+                    BASE,
+                    BASE + 1.0,
+                    0.01,
+                );
+                println!(
+                    "{:<17} {alpha:.2}  {observer:<13?} | {:>8.4} {:>7.3} | {:>9.4} {:>6.3} | {:>8.4} {:>6.3}",
+                    plant.name,
+                    plain.sse,
+                    plain.u_peak_to_peak,
+                    before.sse,
+                    before.u_peak_to_peak,
+                    after.sse,
+                    after.u_peak_to_peak
+                );
+            }
+        }
+    }
+}
