@@ -6,7 +6,8 @@ FMU against the PneumaticIPA plant FMU.
 - Table 2 pattern (real actuator): the plant's `realistic` preset (dead band, stick-slip,
   delay, stroke, quantization), with the plain law as in the paper and with offset-free PFC;
 - the step and multi-step responses of the paper's figures 5-12 as PNG, one offset-free
-  comparison figure, and every run as CSV, under target/demo/.
+  comparison figure, the hold phase of offset-free control with and without the hold logic
+  (`hold_band`), and every run as CSV, under target/demo/.
 
 usage: demo.py [--quick] [--out DIR]   (--quick: two alphas only, for the test suite)
 """
@@ -31,6 +32,19 @@ TS = 0.01
 ALPHAS = [0.90, 0.95, 0.96, 0.97, 0.98, 0.99, 1.00]
 OBSERVERS = {"reduced": 2, "full": 1}
 LINEAR, REALISTIC = {"preset": 1}, {"preset": 2}
+# The realistic preset's effects with 5 units of play (input hysteresis) on the valve.
+REALISTIC_PLAY = {"preset": 1, "dead_band": 10.0, "coulomb_friction": 4.0, "static_friction": 6.0,
+                  "delay_samples": 1, "stroke": 200.0, "quantization": 0.01, "hysteresis": 5.0}
+# The hold-phase figure: offset-free PFC, full-order observer, alpha 0.95, 10 -> 10.1 mm at
+# 20 s, without the hold logic (hold_band 0, issue 6's law) and with it (one encoder count).
+HOLD_PLANTS = {"realistic": REALISTIC, "realistic_play5": REALISTIC_PLAY}
+HOLD_BANDS = (0.0, 0.01)
+HOLD_CONTROLLER = {"alpha": 0.95, "observer": 1, "offset_free": True}
+
+
+def hold_setpoint(t):
+    """10 mm, then a 0.1 mm step at 20 s."""
+    return 10.0 if t < 20.0 else 10.1
 
 
 def multi_step(t):
@@ -82,10 +96,19 @@ def main():
                 runs[f"sim_multistep_{obs}_a{alpha:.2f}"] = (LINEAR, ctl, multi_step)
                 runs[f"real_multistep_{obs}_a{alpha:.2f}"] = (REALISTIC, ctl, multi_step)
 
+    durations = {}
+    if not args.quick:
+        for label, plant in HOLD_PLANTS.items():
+            for band in HOLD_BANDS:
+                name = f"hold_{label}_band{band:.2f}"
+                runs[name] = (plant, {**HOLD_CONTROLLER, "hold_band": band}, hold_setpoint)
+                durations[name] = 60.0
+
     results, progress = {}, Progress(len(runs))
     started = time.monotonic()
     for name, (plant, ctl, r) in runs.items():
-        res = closed_loop(args.pfc, args.ipa, controller=ctl, plant=plant, setpoint=r)
+        res = closed_loop(args.pfc, args.ipa, controller=ctl, plant=plant, setpoint=r,
+                          duration=durations.get(name, 20.0))
         results[name] = res
         with open(args.out / f"{name}.csv", "w", newline="") as f:
             w = csv.writer(f)
@@ -100,6 +123,8 @@ def main():
 
     print_table1(metrics, alphas)
     print_table2(metrics, results, alphas)
+    if not args.quick:
+        print_hold(results)
     print(f"\n{len(runs)} co-simulations in {elapsed:.1f} s; CSV in {args.out}")
     if not args.quick:
         write_figures(results, args.out)
@@ -144,6 +169,23 @@ def print_table2(metrics, results, alphas):
             if name in results:
                 line += f" {sse_last_second(results[name]):15.3f} {metrics(name).overshoot:5.2f}"
             print(line)
+
+
+def hold_phase(res):
+    """Sse (setpoint minus mean position), position and u peak-to-peak over the last 2 s."""
+    tail = int(round(2.0 / TS))
+    y, u = res["position"][-tail:], res["u"][-tail:]
+    return res["setpoint"][-1] - sum(y) / tail, max(y) - min(y), max(u) - min(u)
+
+
+def print_hold(results):
+    print("\nHold phase, offset-free PFC (full-order observer, alpha 0.95), 10 -> 10.1 mm at 20 s,"
+          " last 2 s of 60 s")
+    print("plant            hold_band | Sse mm  p-p mm  u p-p")
+    for label in HOLD_PLANTS:
+        for band in HOLD_BANDS:
+            sse, pp, upp = hold_phase(results[f"hold_{label}_band{band:.2f}"])
+            print(f"{label:<16} {band:>9.2f} | {sse:>6.3f} {pp:>7.3f} {upp:>6.2f}")
 
 
 def write_figures(results, out):
@@ -191,7 +233,23 @@ def write_figures(results, out):
     fig.tight_layout()
     fig.savefig(out / "fig13_offset_free.png", dpi=110)
     plt.close(fig)
-    print(f"figures: {', '.join(f[0] for f in figures)}, fig13_offset_free (PNG in {out})")
+
+    fig, axes = plt.subplots(1, len(HOLD_PLANTS), figsize=(11, 4.5), sharey=True)
+    for ax, label in zip(axes, HOLD_PLANTS):
+        for band in HOLD_BANDS:
+            res = results[f"hold_{label}_band{band:.2f}"]
+            what = "issue 6 offset-free (hold_band 0)" if band == 0 else f"hold logic (hold_band {band})"
+            ax.step(res["time"], res["position"], where="post", lw=1.1, label=what)
+        ax.axhline(10.1, color="k", lw=0.8, ls=":")
+        ax.set(title=f"Hold phase, {label.replace('_play5', ' + play 5')} plant", xlabel="Time (s)",
+               xlim=(20, 60), ylim=(10.0, 10.2))
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="lower right")
+    axes[0].set_ylabel("Measured position (mm)")
+    fig.tight_layout()
+    fig.savefig(out / "fig14_hold.png", dpi=110)
+    plt.close(fig)
+    print(f"figures: {', '.join(f[0] for f in figures)}, fig13_offset_free, fig14_hold (PNG in {out})")
 
 
 if __name__ == "__main__":

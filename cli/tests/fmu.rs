@@ -15,7 +15,7 @@ const MODEL_DESCRIPTION: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../modelDe
 
 /// Parameters with awkward values (none equals the default).
 const PARAMS: &str = "alpha = 0.30000000000000004\ncoincidence_horizon = 5\nobserver = \"full\"\n\
-observer_pole = 0.12345678901234568\nu_min = -200.5\nu_max = 250.25\noffset_free = true\n";
+observer_pole = 0.12345678901234568\nu_min = -200.5\nu_max = 250.25\noffset_free = true\nhold_band = 0.025\n";
 
 fn stand_in_base(dir: &Path) -> PathBuf {
     let xml = std::fs::read_to_string(MODEL_DESCRIPTION).expect("repository modelDescription.xml");
@@ -89,6 +89,7 @@ fn expected() -> Vec<(String, &'static str, String)> {
         ("u_max".into(), "Real", "250.25".into()),
         ("sample_period".into(), "Real", "0.01".into()),
         ("offset_free".into(), "Boolean", "true".into()),
+        ("hold_band".into(), "Real", "0.025".into()),
     ];
     let (a, b) = (PAPER_A, PAPER_B);
     for i in 0..8 {

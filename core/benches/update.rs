@@ -1,6 +1,8 @@
 //! Cost of one `PfcController::update` on the paper's third-order model, for each observer,
-//! plain and offset-free (`update/reduced`, `update/full`, `update/reduced_offset_free`,
-//! `update/full_offset_free`).
+//! plain, offset-free and offset-free with the hold logic (`update/reduced`, `update/full`,
+//! `update/reduced_offset_free`, `update/full_offset_free`, `update/reduced_offset_free_hold`,
+//! `update/full_offset_free_hold`; the sawtooth keeps the hold logic tracking, its common
+//! path).
 //!
 //! Run with `cargo bench -p pneumatic-pfc-core --bench update`. Each iteration feeds a
 //! different measured position (a sawtooth over 0..100 mm) through `black_box`, so the
@@ -14,15 +16,23 @@ use pfc_core::{ObserverKind, PfcConfig, PfcController};
 
 fn update(c: &mut Criterion) {
     let mut group = c.benchmark_group("update");
-    for (name, observer, offset_free) in [
-        ("reduced", ObserverKind::ReducedOrder, false),
-        ("full", ObserverKind::FullOrder, false),
-        ("reduced_offset_free", ObserverKind::ReducedOrder, true),
-        ("full_offset_free", ObserverKind::FullOrder, true),
+    for (name, observer, offset_free, hold_band) in [
+        ("reduced", ObserverKind::ReducedOrder, false, 0.0),
+        ("full", ObserverKind::FullOrder, false, 0.0),
+        ("reduced_offset_free", ObserverKind::ReducedOrder, true, 0.0),
+        ("full_offset_free", ObserverKind::FullOrder, true, 0.0),
+        (
+            "reduced_offset_free_hold",
+            ObserverKind::ReducedOrder,
+            true,
+            0.01,
+        ),
+        ("full_offset_free_hold", ObserverKind::FullOrder, true, 0.01),
     ] {
         let mut pfc = PfcController::new(&PfcConfig {
             observer,
             offset_free,
+            hold_band,
             ..PfcConfig::paper()
         })
         .expect("the paper's configuration is valid");

@@ -14,7 +14,9 @@
 //!
 //! **Stuck.** The logic watches the measurement. The piston is *at rest* when the
 //! measurement has stayed within half a band of where it stopped for [`SETTLE_SAMPLES`]
-//! samples, and *stuck* when, over that rest, the law has moved u by more than
+//! samples (within [`NOISE_FACTOR`] times the noise level instead when the measurement is
+//! noisier than [`NOISE_FLOOR`] bands: the running mean of its second difference, which a
+//! smooth motion hardly raises), and *stuck* when, over that rest, the law has moved u by more than
 //! [`STUCK_FACTOR`] bands' worth of input (`STUCK_FACTOR * hold_band / |G|`, `G` the model's
 //! static gain): a piston free to move would have followed such a change visibly. A plant
 //! without static friction or play never gets stuck, so the logic never acts on it: it runs
@@ -53,6 +55,14 @@ pub const SETTLE_SAMPLES: u32 = 20;
 /// Weight of a new measurement in the filtered position the band decisions use
 /// (`p += POSITION_FILTER (y - p)`, a time constant of 8 samples).
 pub const POSITION_FILTER: f64 = 0.125;
+/// Weight of a new sample in the running mean of `|y(k) - 2 y(k-1) + y(k-2)|`, the
+/// measurement noise level the rest decisions allow for (a smooth motion adds little to it).
+pub const NOISE_FILTER: f64 = 0.02;
+/// Noise levels up to this fraction of the band are ignored (encoder counts of a motion).
+pub const NOISE_FLOOR: f64 = 1.0;
+/// With a noise level above the floor, the measurement counts as moved when it leaves the
+/// rest position by more than this multiple of the level.
+pub const NOISE_FACTOR: f64 = 2.0;
 /// The error band in which the piston is held, as a fraction of `hold_band`.
 pub const ENTRY_FACTOR: f64 = 0.5;
 /// Holding ends when the filtered error exceeds `RELEASE_FACTOR * hold_band`.
@@ -153,6 +163,10 @@ pub struct HoldState {
     pub started: bool,
     /// The filtered measured position, mm.
     pub position: f64,
+    /// The last two measurements, mm.
+    pub last_position: [f64; 2],
+    /// Running mean of `|y(k) - 2 y(k-1) + y(k-2)|`, mm.
+    pub noise: f64,
     /// The measured position where the current rest began, mm.
     pub anchor: f64,
     /// Samples the measurement has stayed within half a band of `anchor`.
@@ -174,6 +188,8 @@ impl HoldState {
         rest_setpoint: 0.0,
         started: false,
         position: 0.0,
+        last_position: [0.0; 2],
+        noise: 0.0,
         anchor: 0.0,
         still: 0,
         rest_u: 0.0,
@@ -195,8 +211,11 @@ impl HoldState {
         let band = config.band;
         if self.started {
             self.position += POSITION_FILTER * (position - self.position);
+            let curvature = position - 2.0 * self.last_position[0] + self.last_position[1];
+            self.noise += NOISE_FILTER * (curvature.abs() - self.noise);
         } else {
             self.position = position;
+            self.last_position = [position; 2];
             self.anchor = position;
             self.rest_u = last_u;
             self.rest_setpoint = setpoint;
@@ -207,7 +226,13 @@ impl HoldState {
             && (last_u - self.rest_u).abs() > config.stuck_input
             && (setpoint - self.rest_setpoint).abs() <= band;
         let stuck_u = self.rest_u;
-        let moved = (position - self.anchor).abs() > ENTRY_FACTOR * band;
+        self.last_position = [position, self.last_position[0]];
+        let threshold = if self.noise > NOISE_FLOOR * band {
+            NOISE_FACTOR * self.noise
+        } else {
+            ENTRY_FACTOR * band
+        };
+        let moved = (position - self.anchor).abs() > threshold;
         if moved {
             self.anchor = position;
             self.still = 0;

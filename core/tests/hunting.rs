@@ -363,7 +363,9 @@ fn a_breakaway_moves_the_piston_by_at_least_this_much() {
 
 /// With 0.01 mm (1 sigma) measurement noise: Sse and u's peak-to-peak in the hold phase of
 /// the plain paper law, issue 6's offset-free law and the hold logic, on the realistic
-/// preset and a stick-slip plant, 10 -> 11 mm.
+/// preset and a stick-slip plant, 10 -> 11 mm. Where the hold logic holds (u frozen, its
+/// peak-to-peak 0) the Sse bound must be met, and it must hold in 10 of the 12 runs (as it
+/// does today: in the other two the piston is still hunting at the end).
 #[test]
 fn with_noise() {
     let plants = [
@@ -385,6 +387,7 @@ fn with_noise() {
     ];
     println!("noise 0.01 mm (1 sigma), 10 -> 11 mm: Sse mm and u peak-to-peak over the last 2 s");
     println!("plant             alpha observer      | paper law Sse  u p-p | before Sse  u p-p | after Sse  u p-p");
+    let (mut held, mut failures) = (0, Vec::new());
     for plant in &plants {
         for alpha in ALPHAS {
             for observer in OBSERVERS {
@@ -412,7 +415,16 @@ fn with_noise() {
                     after.sse,
                     after.u_peak_to_peak
                 );
+                if after.u_peak_to_peak == 0.0 {
+                    held += 1;
+                    if after.sse.abs() > 0.01 + 1e-9 {
+                        failures.push(format!("{} {alpha} {observer:?}: {after:?}", plant.name));
+                    }
+                }
             }
         }
     }
+    println!("u frozen in {held} of 12 runs");
+    assert!(failures.is_empty(), "held off the setpoint: {failures:#?}");
+    assert!(held >= 10, "u frozen in only {held} of 12 runs");
 }

@@ -8,7 +8,9 @@
 
 use std::hint::black_box;
 
-use pfc_core::sim::ArxPlant;
+use pfc_core::actuator::{ActuatorEffects, ActuatorPlant};
+use pfc_core::hold::HoldMode;
+use pfc_core::sim::{ArxPlant, Plant};
 use pfc_core::{ObserverKind, PfcConfig, PfcController};
 
 #[path = "common/counting_alloc.rs"]
@@ -83,6 +85,45 @@ fn updates_do_not_allocate() {
             allocations, 0,
             "{:?}, coincidence_horizon {}: online changes allocated {allocations} times",
             config.observer, config.coincidence_horizon
+        );
+    }
+
+    // Offset-free with the hold logic on a plant that sticks: every mode of the logic runs.
+    for observer in [ObserverKind::ReducedOrder, ObserverKind::FullOrder] {
+        let mut pfc = PfcController::new(&PfcConfig {
+            observer,
+            offset_free: true,
+            hold_band: 0.01,
+            ..PfcConfig::paper()
+        })
+        .expect("valid configuration");
+        let mut plant =
+            ActuatorPlant::new(&pfc.config().a, &pfc.config().b, ActuatorEffects::REALISTIC);
+        let ((modes, failures), allocations) = allocations_during(|| {
+            // Small steps between 10 and 10.1 mm every 10 s, where the piston sticks.
+            let (mut modes, mut failures) = ([0usize; 3], 0usize);
+            for k in 0..4 * UPDATES {
+                let setpoint = if (k / 1000) % 2 == 0 { 10.0 } else { 10.1 };
+                match pfc.update(black_box(setpoint), black_box(plant.output())) {
+                    Ok(u) => plant.advance(u),
+                    Err(_) => failures += 1,
+                }
+                modes[pfc.dynamic_state().hold.mode.code() as usize] += 1;
+            }
+            (black_box(modes), failures)
+        });
+        assert_eq!(
+            failures, 0,
+            "{observer:?} with the hold: updates were refused"
+        );
+        assert!(
+            modes.iter().all(|&n| n > 0),
+            "{observer:?}: samples in track, brake, hold mode: {modes:?}"
+        );
+        assert_eq!(HoldMode::from_code(2), Some(HoldMode::Hold));
+        assert_eq!(
+            allocations, 0,
+            "{observer:?} with the hold: updates allocated {allocations} times"
         );
     }
 }
