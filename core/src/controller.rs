@@ -151,11 +151,14 @@ impl PfcController {
         // Not finite only when the arithmetic overflowed (inputs or parameters near the
         // limits of f64): the update is refused below. `clip` passes NaN through.
         let mut u = clip(unconstrained, self.config.u_min, self.config.u_max);
-        // The hold mode (offset-free only; see `crate::hold`) on a copy, kept if accepted.
-        let mut hold = self.last.hold;
-        if self.hold.is_on() {
+        // The hold logic (offset-free only; see `crate::hold`) on a copy, kept if accepted.
+        let hold = if self.hold.is_on() {
+            let mut hold = self.last.hold;
             u = hold.apply(&self.hold, setpoint, position, u, self.last.u);
-        }
+            Some(hold)
+        } else {
+            None
+        };
         let next = self.observer.next_internal_state(position, u);
         // `v * 0` is 0 for a finite v and NaN otherwise; summing without an early exit keeps
         // the check branch-free over fixed-length arrays.
@@ -175,7 +178,9 @@ impl PfcController {
         }
         self.last.disturbance = disturbance;
         self.last.u = u;
-        self.last.hold = hold;
+        if let Some(hold) = hold {
+            self.last.hold = hold;
+        }
         Ok(u)
     }
 
