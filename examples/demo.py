@@ -188,6 +188,17 @@ def print_hold(results):
             print(f"{label:<16} {band:>9.2f} | {sse:>6.3f} {pp:>7.3f} {upp:>6.2f}")
 
 
+def save_panels(plt, fig, axes, ylabel, path):
+    """Grid and legend on every panel, the y label on the first; writes and closes `fig`."""
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="lower right")
+    axes[0].set_ylabel(ylabel)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def write_figures(results, out):
     import matplotlib
 
@@ -227,12 +238,7 @@ def write_figures(results, out):
             ax.plot(fixed["time"], fixed["position"], lw=1.2, ls="--", label=f"offset-free, alpha = {alpha:.2f}")
         ax.axhline(100.0, color="k", lw=0.8, ls=":")
         ax.set(title=f"Realistic plant, {obs}-order observer", xlabel="Time (s)", xlim=(0, 20), ylim=(80, 102))
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8, loc="lower right")
-    axes[0].set_ylabel("Position (mm)")
-    fig.tight_layout()
-    fig.savefig(out / "fig13_offset_free.png", dpi=110)
-    plt.close(fig)
+    save_panels(plt, fig, axes, "Position (mm)", out / "fig13_offset_free.png")
 
     fig, axes = plt.subplots(1, len(HOLD_PLANTS), figsize=(11, 4.5), sharey=True)
     for ax, label in zip(axes, HOLD_PLANTS):
@@ -243,12 +249,7 @@ def write_figures(results, out):
         ax.axhline(10.1, color="k", lw=0.8, ls=":")
         ax.set(title=f"Hold phase, {label.replace('_play5', ' + play 5')} plant", xlabel="Time (s)",
                xlim=(20, 60), ylim=(10.0, 10.2))
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8, loc="lower right")
-    axes[0].set_ylabel("Measured position (mm)")
-    fig.tight_layout()
-    fig.savefig(out / "fig14_hold.png", dpi=110)
-    plt.close(fig)
+    save_panels(plt, fig, axes, "Measured position (mm)", out / "fig14_hold.png")
     print(f"figures: {', '.join(f[0] for f in figures)}, fig13_offset_free, fig14_hold (PNG in {out})")
 
 
