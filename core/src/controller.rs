@@ -151,14 +151,15 @@ impl PfcController {
         // Not finite only when the arithmetic overflowed (inputs or parameters near the
         // limits of f64): the update is refused below. `clip` passes NaN through.
         let mut u = clip(unconstrained, self.config.u_min, self.config.u_max);
-        // The hold logic (offset-free only; see `crate::hold`) on a copy, kept if accepted.
-        let hold = if self.hold.is_on() {
-            let mut hold = self.last.hold;
-            u = hold.apply(&self.hold, setpoint, position, u, self.last.u);
-            Some(hold)
-        } else {
-            None
-        };
+        // The hold logic (offset-free only; see `crate::hold`), undone if refused below.
+        let hold_before = self.last.hold;
+        if self.hold.is_on() {
+            let last_u = self.last.u;
+            u = self
+                .last
+                .hold
+                .apply(&self.hold, setpoint, position, u, last_u);
+        }
         let next = self.observer.next_internal_state(position, u);
         // `v * 0` is 0 for a finite v and NaN otherwise; summing without an early exit keeps
         // the check branch-free over fixed-length arrays.
@@ -167,6 +168,7 @@ impl PfcController {
             .chain(&next)
             .fold(unconstrained * 0.0, |acc, v| acc + v * 0.0);
         if overflow != 0.0 {
+            self.last.hold = hold_before;
             return Err(InputError::StateOverflow);
         }
         self.observer.advance_to(next);
@@ -178,9 +180,6 @@ impl PfcController {
         }
         self.last.disturbance = disturbance;
         self.last.u = u;
-        if let Some(hold) = hold {
-            self.last.hold = hold;
-        }
         Ok(u)
     }
 

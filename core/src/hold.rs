@@ -197,6 +197,28 @@ impl HoldState {
         setpoint: 0.0,
     };
 
+    /// The first measurement: the filters and the rest start there.
+    #[cold]
+    fn start(&mut self, setpoint: f64, position: f64, last_u: f64) {
+        self.position = position;
+        self.last_position = [position; 2];
+        self.anchor = position;
+        self.rest_u = last_u;
+        self.rest_setpoint = setpoint;
+        self.started = true;
+    }
+
+    /// Starts braking at `position` with the input `stuck_u` of the rest that just ended.
+    #[cold]
+    fn brake(&mut self, position: f64, stuck_u: f64) -> f64 {
+        self.mode = HoldMode::Brake;
+        self.braking = 0;
+        self.brake_start = position;
+        self.held_u = stuck_u;
+        self.rest_u = stuck_u;
+        self.held_u
+    }
+
     /// The input to apply this sample: the law's (clipped) input `u`, or the frozen one.
     /// `last_u` is the input applied the sample before. Updates the state.
     #[inline]
@@ -209,30 +231,36 @@ impl HoldState {
         last_u: f64,
     ) -> f64 {
         let band = config.band;
-        if self.started {
-            self.position += POSITION_FILTER * (position - self.position);
-            let curvature = position - 2.0 * self.last_position[0] + self.last_position[1];
-            self.noise += NOISE_FILTER * (curvature.abs() - self.noise);
-        } else {
-            self.position = position;
-            self.last_position = [position; 2];
-            self.anchor = position;
-            self.rest_u = last_u;
-            self.rest_setpoint = setpoint;
-            self.started = true;
+        if !self.started {
+            self.start(setpoint, position, last_u);
         }
+        self.position += POSITION_FILTER * (position - self.position);
+        let curvature = position - 2.0 * self.last_position[0] + self.last_position[1];
+        self.noise += NOISE_FILTER * (curvature.abs() - self.noise);
+        self.last_position = [position, self.last_position[0]];
         // Before this sample: was the piston stuck (at rest while u moved), and where.
         let was_stuck = self.still >= SETTLE_SAMPLES
             && (last_u - self.rest_u).abs() > config.stuck_input
             && (setpoint - self.rest_setpoint).abs() <= band;
         let stuck_u = self.rest_u;
-        self.last_position = [position, self.last_position[0]];
         let threshold = if self.noise > NOISE_FLOOR * band {
             NOISE_FACTOR * self.noise
         } else {
             ENTRY_FACTOR * band
         };
         let moved = (position - self.anchor).abs() > threshold;
+        if moved && self.mode == HoldMode::Track {
+            // The common case while the piston moves: a new rest position, and a brake if
+            // this ends a stuck rest near the setpoint (the general path below does the same).
+            self.anchor = position;
+            self.still = 0;
+            self.rest_u = last_u;
+            self.rest_setpoint = setpoint;
+            if was_stuck && (setpoint - position).abs() <= BRAKE_FACTOR * band {
+                return self.brake(position, stuck_u);
+            }
+            return u;
+        }
         if moved {
             self.anchor = position;
             self.still = 0;
@@ -277,12 +305,7 @@ impl HoldState {
                     return self.held_u;
                 }
                 if was_stuck && moved && (setpoint - self.anchor).abs() <= BRAKE_FACTOR * band {
-                    self.mode = HoldMode::Brake;
-                    self.braking = 0;
-                    self.brake_start = position;
-                    self.held_u = stuck_u;
-                    self.rest_u = stuck_u;
-                    return self.held_u;
+                    return self.brake(position, stuck_u);
                 }
                 u
             }

@@ -428,3 +428,26 @@ fn with_noise() {
     assert!(failures.is_empty(), "held off the setpoint: {failures:#?}");
     assert!(held >= 10, "u frozen in only {held} of 12 runs");
 }
+
+/// A refused update leaves the hold logic's state as it was, as every other part of the
+/// controller's state.
+#[test]
+fn a_refused_update_changes_no_hold_state() {
+    let mut pfc = PfcController::new(&config(0.95, ObserverKind::FullOrder, BAND)).expect("valid");
+    let mut plant = FamilyPlant {
+        name: "realistic".into(),
+        gain: 1.0,
+        effects: ActuatorEffects::REALISTIC,
+    }
+    .actuator();
+    for k in 0..3000 {
+        let u = pfc
+            .update(if k < 1500 { 10.0 } else { 10.1 }, plant.output())
+            .expect("finite");
+        plant.advance(u);
+    }
+    let before = pfc.dynamic_state();
+    assert!(pfc.update(1e308, -1e308).is_err(), "the overflow is refused");
+    assert!(pfc.update(f64::NAN, 10.0).is_err());
+    assert_eq!(pfc.dynamic_state(), before);
+}
