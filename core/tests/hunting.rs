@@ -447,7 +447,10 @@ fn a_refused_update_changes_no_hold_state() {
         plant.advance(u);
     }
     let before = pfc.dynamic_state();
-    assert!(pfc.update(1e308, -1e308).is_err(), "the overflow is refused");
+    assert!(
+        pfc.update(1e308, -1e308).is_err(),
+        "the overflow is refused"
+    );
     assert!(pfc.update(f64::NAN, 10.0).is_err());
     assert_eq!(pfc.dynamic_state(), before);
 }
