@@ -170,7 +170,7 @@ fn variable(vr: u32) -> Option<(Ty, Role)> {
         1 | 2 => (Ty::Real, Input),
         3..=12 | 38 => (Ty::Real, Output),
         13 | 18 | 19 => (Ty::Real, Tunable),
-        17 | 20..=36 => (Ty::Real, Fixed),
+        17 | 20..=36 | 39 => (Ty::Real, Fixed),
         14 => (Ty::Integer, Fixed),
         15 => (Ty::Integer, Calculated),
         16 => (Ty::Enumeration, Fixed),
@@ -394,6 +394,7 @@ impl Sim {
             21..=28 => Val::Real(c.a[vr as usize - 21]),
             29..=36 => Val::Real(c.b[vr as usize - 29]),
             37 => Val::Bool(c.offset_free),
+            39 => Val::Real(c.hold_band),
             _ => return Err(()),
         })
     }
@@ -418,6 +419,7 @@ impl Sim {
             (21..=28, Val::Real(x)) => cfg.a[vr as usize - 21] = x,
             (29..=36, Val::Real(x)) => cfg.b[vr as usize - 29] = x,
             (37, Val::Bool(b)) => cfg.offset_free = b,
+            (39, Val::Real(x)) => cfg.hold_band = x,
             _ => unreachable!("checked before storing"),
         }
     }
@@ -442,12 +444,13 @@ impl Sim {
                 (_, Val::Real(x)) if !x.is_finite() => return Exp::Refused,
                 // A value invalid on its own is refused at the setter: alpha in (0, 1],
                 // 0 <= coincidence_horizon <= 1000, observer 1 or 2, observer_pole in
-                // [0, 1), sample_period > 0.
+                // [0, 1), sample_period > 0, hold_band in [0, 1000].
                 (13, Val::Real(x)) if !(x > 0.0 && x <= 1.0) => return Exp::Refused,
                 (14, Val::Int(n)) if !(0..=1000).contains(&n) => return Exp::Refused,
                 (16, Val::Int(n)) if !(1..=2).contains(&n) => return Exp::Refused,
                 (17, Val::Real(x)) if !(0.0..1.0).contains(&x) => return Exp::Refused,
                 (20, Val::Real(x)) if x <= 0.0 => return Exp::Refused,
+                (39, Val::Real(x)) if !(0.0..=1000.0).contains(&x) => return Exp::Refused,
                 _ => {}
             }
         }
