@@ -90,6 +90,11 @@ pub struct PfcConfig {
     /// ARX numerator: `b[i]` multiplies `u(k-i-1)`; unused entries 0. Default the paper's
     /// `{0.001269, 0.0004517, -0.0003498}`.
     pub b: [f64; PFC_MAX_ORDER],
+    /// Hold band of offset-free control, mm, `0 <= hold_band <= 1000` (0 = off, the
+    /// default): near the setpoint, a piston held by static friction is kept there with u
+    /// frozen, and a breakaway from such a rest is braked. Set it to the encoder's
+    /// resolution. No effect unless `offset_free`.
+    pub hold_band: f64,
 }
 
 /// The default configuration: `pfc_core::PfcConfig::paper()`, every parameter of the table
@@ -114,6 +119,7 @@ pub fn default_config() -> PfcConfig {
         order: 3,
         a: paper.a,
         b: paper.b,
+        hold_band: paper.hold_band,
     }
 }
 
@@ -134,6 +140,7 @@ pub fn c_value(cfg: &PfcConfig, c_field: &str, index: usize) -> Option<ParamValu
         "u_max" => real(cfg.u_max),
         "sample_period" => real(cfg.sample_period),
         "offset_free" => Some(ParamValue::Boolean(cfg.offset_free)),
+        "hold_band" => real(cfg.hold_band),
         "a" => cfg.a.get(index).copied().and_then(real),
         "b" => cfg.b.get(index).copied().and_then(real),
         _ => None,
