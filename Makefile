@@ -6,6 +6,8 @@ VENV   := .venv
 VPY    := $(VENV)/bin/python
 FMU    := target/fmu/PneumaticPFC.fmu
 PLANT_FMU := target/fmu/PneumaticIPA.fmu
+FMU3   := target/fmu/fmi3/PneumaticPFC.fmu
+PLANT_FMU3 := target/fmu/fmi3/PneumaticIPA.fmu
 CARGO  ?= cargo
 # rustup's toolchain (with clippy and rustfmt) builds and tests the project. Debian's
 # rustc-web, which `make setup` installs for the cross builds of `make dist` as /usr/bin/cargo
@@ -36,6 +38,17 @@ fmu: setup
 	$(PYTHON) tools/package_fmu.py --library target/release/libpneumatic_ipa.so \
 	    --model-description plant/modelDescription.xml --documentation plant/documentation \
 	    --out $(PLANT_FMU)
+	$(PYTHON) tools/package_fmu.py --model-description fmi3/modelDescription.xml --out $(FMU3)
+	$(PYTHON) tools/package_fmu.py --library target/release/libpneumatic_ipa.so \
+	    --model-description plant/fmi3/modelDescription.xml --documentation plant/documentation \
+	    --out $(PLANT_FMU3)
+
+# fmi3/modelDescription.xml and plant/fmi3/modelDescription.xml are generated from the FMI 2
+# modelDescription.xml by the build (fmi3_slave::codegen), which refuses a stale copy;
+# `make fmi3-xml` rewrites them.
+.PHONY: fmi3-xml
+fmi3-xml:
+	PFC_WRITE_FMI3=1 $(CARGO) build --lib -p pneumatic-pfc -p pneumatic-ipa
 
 lint: setup
 	$(CARGO) fmt --all -- --check
@@ -44,7 +57,8 @@ lint: setup
 
 rust-test: fmu
 	$(CARGO) build -p pneumatic-pfc-core --no-default-features
-	PFC_FMU=$(CURDIR)/$(FMU) IPA_FMU=$(CURDIR)/$(PLANT_FMU) $(CARGO) test --workspace
+	PFC_FMU=$(CURDIR)/$(FMU) IPA_FMU=$(CURDIR)/$(PLANT_FMU) PFC_FMU3=$(CURDIR)/$(FMU3) \
+	    IPA_FMU3=$(CURDIR)/$(PLANT_FMU3) $(CARGO) test --workspace
 
 # The docs test runs the README's `pfc` sessions with the installed layout's pfc on PATH.
 python-test: fmu venv

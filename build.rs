@@ -13,6 +13,7 @@ use std::{env, path::PathBuf};
 
 fn main() {
     let out_dir = fmi2_slave::codegen::generate_fmu_sources("crate::fmi2::PfcModel");
+    fmi3_slave::codegen::generate_fmu_sources();
     let manifest = PathBuf::from(env::var("CARGO_MANIFEST_DIR").unwrap());
     generate_c_headers(&manifest, &out_dir);
 }

@@ -120,6 +120,13 @@ pub fn interface_guid(md: &Fmi2ModelDescription) -> String {
         )
         .unwrap();
     }
+    guid_of_text(&text)
+}
+
+/// The GUID rule of [`interface_guid`] on a text that describes an interface: a 128-bit
+/// hash (two FNV-1a 64 with different offsets) written as `{8-4-4-4-12}`. The FMI 3 glue
+/// derives its instantiationToken with it.
+pub fn guid_of_text(text: &str) -> String {
     let fnv = |offset: u64| {
         text.bytes().fold(offset, |h, b| {
             (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)

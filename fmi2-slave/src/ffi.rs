@@ -25,7 +25,7 @@ impl<M: Model> Component<M> {
 }
 
 /// Moves `instance` to the heap and returns it as an `fmi2Component`.
-pub(crate) fn into_component<M: Model>(instance: Instance<M>) -> fmi2::fmi2Component {
+pub fn into_component<M: Model>(instance: Instance<M>) -> fmi2::fmi2Component {
     Box::into_raw(Box::new(Component {
         magic: Component::<M>::MAGIC,
         instance,
@@ -34,7 +34,7 @@ pub(crate) fn into_component<M: Model>(instance: Instance<M>) -> fmi2::fmi2Compo
 }
 
 /// Frees a component made by [`into_component`] and every FMU state it still owns.
-pub(crate) fn free_component<M: Model>(c: fmi2::fmi2Component) {
+pub fn free_component<M: Model>(c: fmi2::fmi2Component) {
     let Some(component) = component_mut::<M>(c) else {
         return;
     };
@@ -60,14 +60,14 @@ fn component_mut<'a, M: Model>(c: fmi2::fmi2Component) -> Option<&'a mut Compone
 }
 
 /// The instance behind `c`, or `None` for NULL or a pointer that is not a live instance.
-pub(crate) fn instance_mut<'a, M: Model>(c: fmi2::fmi2Component) -> Option<&'a mut Instance<M>> {
+pub fn instance_mut<'a, M: Model>(c: fmi2::fmi2Component) -> Option<&'a mut Instance<M>> {
     component_mut(c).map(|comp| &mut comp.instance)
 }
 
 /// Runs `f` on the instance behind `c` inside the panic boundary: NULL gives fmi2Error, a
 /// panic gives fmi2Fatal and leaves the instance in the fatal state.
 #[inline]
-pub(crate) fn with_instance<M: Model>(
+pub fn with_instance<M: Model>(
     c: fmi2::fmi2Component,
     function: &str,
     f: impl FnOnce(&mut Instance<M>) -> Status,

@@ -68,6 +68,29 @@ impl Status {
             Status::Fatal => binding::fmi2Status_fmi2Fatal,
         }
     }
+
+    /// The status of an fmi2Status C value (fmi2Pending, never returned here, as an error).
+    pub fn from_fmi2(status: binding::fmi2Status) -> Self {
+        match status {
+            binding::fmi2Status_fmi2OK => Status::Ok,
+            binding::fmi2Status_fmi2Warning => Status::Warning,
+            binding::fmi2Status_fmi2Discard => Status::Discard,
+            binding::fmi2Status_fmi2Fatal => Status::Fatal,
+            _ => Status::Error,
+        }
+    }
+
+    /// The FMI 3.0 C value (`fmi3Status`).
+    pub fn to_fmi3(self) -> fmi::fmi3::binding::fmi3Status {
+        use fmi::fmi3::binding as b;
+        match self {
+            Status::Ok => b::fmi3Status_fmi3OK,
+            Status::Warning => b::fmi3Status_fmi3Warning,
+            Status::Discard => b::fmi3Status_fmi3Discard,
+            Status::Error => b::fmi3Status_fmi3Error,
+            Status::Fatal => b::fmi3Status_fmi3Fatal,
+        }
+    }
 }
 
 /// An FMU's interface as its modelDescription.xml declares it (variables, GUID, model

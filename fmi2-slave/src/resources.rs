@@ -1,13 +1,19 @@
 //! The FMU's resource folder: `fmuResourceLocation` as a local path (a `file:` URI with
-//! `%XX` escapes) and the start values an FMU may carry in `resources/start_values.txt`.
+//! `%XX` escapes; FMI 3.0 gives a path) and the start values an FMU may carry in `resources/start_values.txt`.
 
 /// The text of `start_values.txt` in the resource folder given as a `file:` URI, if there is
 /// one. A location that is absent or not a local file URI means no start values.
 pub(crate) fn start_values(resource_location: Option<&str>) -> Result<Option<String>, String> {
-    let Some(path) = resource_location.and_then(file_uri_path) else {
+    start_values_in(resource_location.and_then(file_uri_path).as_deref())
+}
+
+/// The text of `start_values.txt` in the resource folder `folder` (a local path, as FMI 3.0
+/// gives it), if there is one; no folder means no start values.
+pub fn start_values_in(folder: Option<&str>) -> Result<Option<String>, String> {
+    let Some(path) = folder else {
         return Ok(None);
     };
-    let file = std::path::Path::new(&path).join("start_values.txt");
+    let file = std::path::Path::new(path).join("start_values.txt");
     match std::fs::read_to_string(&file) {
         Ok(text) => Ok(Some(text)),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),

@@ -18,7 +18,7 @@ pub const FORMAT_VERSION: u32 = 1;
 
 /// FNV-1a 64 of `bytes` (the FMU-state checksum; `const` so that it can also mark an
 /// instance of a model at compile time).
-pub(crate) const fn fnv1a(bytes: &[u8]) -> u64 {
+pub const fn fnv1a(bytes: &[u8]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     let mut i = 0;
     while i < bytes.len() {

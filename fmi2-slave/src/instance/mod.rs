@@ -25,6 +25,9 @@ pub struct Instance<M: Model> {
     /// Whether the warning about a step longer than the sample period was given (once per
     /// instance; fmi2Reset clears it).
     long_step_warned: bool,
+    /// The name of a call in messages: the FMI 2 one ([`Call::name`]), or the one of
+    /// another FMI version's glue that drives this instance ([`Instance::with_call_names`]).
+    call_name: fn(Call) -> &'static str,
 }
 
 impl<M: Model> Instance<M> {
@@ -43,7 +46,20 @@ impl<M: Model> Instance<M> {
             sim: FmuState::new(start),
             snapshots: SnapshotRegistry::default(),
             long_step_warned: false,
+            call_name: Call::name,
         }
+    }
+
+    /// This instance with `names` naming its calls in messages (the FMI 3 glue gives the
+    /// FMI 3 function that made each call).
+    pub fn with_call_names(mut self, names: fn(Call) -> &'static str) -> Self {
+        self.call_name = names;
+        self
+    }
+
+    /// Sets the names of [`Instance::with_call_names`] (for the calls to come).
+    pub fn set_call_names(&mut self, names: fn(Call) -> &'static str) {
+        self.call_name = names;
     }
 
     /// The state captured by an FMU state.
@@ -58,7 +74,7 @@ impl<M: Model> Instance<M> {
 
     /// Logs an error of `call` and returns `Status::Error`.
     pub fn refuse(&self, call: Call, message: std::fmt::Arguments<'_>) -> Status {
-        self.log_error(format_args!("{}: {}", call.name(), message));
+        self.log_error(format_args!("{}: {}", (self.call_name)(call), message));
         Status::Error
     }
 
@@ -81,8 +97,11 @@ impl<M: Model> Instance<M> {
     #[cold]
     #[inline(never)]
     fn log_call(&self, call: Call) {
-        self.logger
-            .log(Status::Ok, Category::Calls, format_args!("{}", call.name()));
+        self.logger.log(
+            Status::Ok,
+            Category::Calls,
+            format_args!("{}", (self.call_name)(call)),
+        );
     }
 
     /// Refuses `call`, which is illegal in the current state.
@@ -304,10 +323,11 @@ impl<M: Model> Instance<M> {
             Status::Warning,
             Category::Warning,
             format_args!(
-                "fmi2DoStep: communicationStepSize = {h} s is longer than sample_period = {ts} s: \
+                "{}: communicationStepSize = {h} s is longer than sample_period = {ts} s: \
                  this step performed {updates} updates with the inputs held at their values of \
                  t = {t} s, so the model did not see a new input at every sample; step at most \
-                 sample_period (this warning is given once per instance)"
+                 sample_period (this warning is given once per instance)",
+                (self.call_name)(Call::DoStep)
             ),
         );
         Status::Warning

@@ -1,0 +1,143 @@
+//! An `fmi3Instance`: the FMI 3 state of the instance around the FMI 2 instance of
+//! `fmi2_slave` that holds the model (an `fmi2Component` made by
+//! [`fmi2_slave::ffi::into_component`], never handed to a master). Every call checks the FMI 3
+//! state table, then drives the FMI 2 instance, whose state follows:
+//!
+//! | FMI 3 state                        | FMI 2 instance's state |
+//! |------------------------------------|------------------------|
+//! | Instantiated, ConfigurationMode    | instantiated           |
+//! | InitializationMode                 | initializationMode     |
+//! | EventMode, StepMode, Reconfiguration | stepComplete         |
+//! | Terminated                         | terminated             |
+#![allow(unsafe_code)]
+
+use crate::state::{allowed, Call, Fmi3State};
+use crate::Fmi3Model;
+use fmi2_slave::binding::fmi2Component;
+use fmi2_slave::{ffi, Instance, Status, VariableTable};
+use std::ffi::c_void;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+/// What an `fmi3Instance` points to.
+pub struct Handle<M: Fmi3Model> {
+    magic: u64,
+    /// The FMI 3 state.
+    pub state: Fmi3State,
+    /// `eventModeUsed` of fmi3InstantiateCoSimulation.
+    pub event_mode_used: bool,
+    /// The FMI 2 instance of the model (owned: freed with the handle).
+    pub inner: fmi2Component,
+    /// Scratch space for the FMI 2 value references of an array access.
+    pub vrs: Vec<u32>,
+    /// Scratch space for converted values (booleans, enumerations).
+    pub ints: Vec<i32>,
+    _model: std::marker::PhantomData<M>,
+}
+
+impl<M: Fmi3Model> Handle<M> {
+    /// Marks a live FMI 3 instance of this model: a hash of "fmi3:" and its model
+    /// identifier, so an FMI 2 component of the same model is not taken for one.
+    const MAGIC: u64 = {
+        let id = <M::Table as VariableTable>::MODEL_IDENTIFIER.as_bytes();
+        let mut h = fmi2_slave::serialize::fnv1a(b"fmi3:");
+        let mut i = 0;
+        while i < id.len() {
+            h = (h ^ id[i] as u64).wrapping_mul(0x0000_0100_0000_01b3);
+            i += 1;
+        }
+        h
+    };
+
+    /// The FMI 2 instance behind this handle.
+    pub fn instance(&mut self) -> &mut Instance<M> {
+        ffi::instance_mut::<M>(self.inner).expect("the inner instance lives as long as the handle")
+    }
+
+    /// Logs `message` as an error of `call` and returns fmi3Error's status.
+    pub fn refuse(&mut self, call: &str, message: std::fmt::Arguments<'_>) -> Status {
+        self.instance().log_error(format_args!("{call}: {message}"));
+        Status::Error
+    }
+}
+
+/// Moves a new handle around `instance` to the heap and returns it as an `fmi3Instance`.
+pub fn into_instance<M: Fmi3Model>(instance: Instance<M>, event_mode_used: bool) -> *mut c_void {
+    Box::into_raw(Box::new(Handle::<M> {
+        magic: Handle::<M>::MAGIC,
+        state: Fmi3State::Instantiated,
+        event_mode_used,
+        inner: ffi::into_component(instance),
+        vrs: Vec::new(),
+        ints: Vec::new(),
+        _model: std::marker::PhantomData,
+    }))
+    .cast()
+}
+
+/// The handle behind `instance`, or `None` for NULL or a pointer that is not a live FMI 3
+/// instance of this model.
+pub fn handle_mut<'a, M: Fmi3Model>(instance: *mut c_void) -> Option<&'a mut Handle<M>> {
+    let ptr = instance.cast::<Handle<M>>();
+    if ptr.is_null() || !ptr.is_aligned() {
+        return None;
+    }
+    // SAFETY: a non-NULL instance pointer is one we handed out (FMI forbids anything else);
+    // the magic guards against most stale or foreign pointers.
+    let handle = unsafe { &mut *ptr };
+    (handle.magic == Handle::<M>::MAGIC).then_some(handle)
+}
+
+/// Frees a handle made by [`into_instance`], its FMI 2 instance and the FMU states it owns.
+pub fn free_instance<M: Fmi3Model>(instance: *mut c_void) {
+    let Some(handle) = handle_mut::<M>(instance) else {
+        return;
+    };
+    ffi::free_component::<M>(handle.inner);
+    handle.magic = 0;
+    // SAFETY: `instance` came from `Box::into_raw` in `into_instance` (checked by the magic).
+    drop(unsafe { Box::from_raw(instance.cast::<Handle<M>>()) });
+}
+
+/// Runs `f` on the handle behind `instance` inside the panic boundary, after checking
+/// `call` (if any) against the FMI 3 state table: NULL or a foreign pointer gives fmi3Error,
+/// an illegal call fmi3Error with a message, a panic fmi3Fatal (and the fatal state). A
+/// fatal status of the FMI 2 instance makes the FMI 3 state fatal too.
+pub fn with_handle<M: Fmi3Model>(
+    instance: *mut c_void,
+    function: &str,
+    call: Option<Call>,
+    f: impl FnOnce(&mut Handle<M>) -> Status,
+) -> fmi::fmi3::binding::fmi3Status {
+    let Some(handle) = handle_mut::<M>(instance) else {
+        return Status::Error.to_fmi3();
+    };
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        if let Some(call) = call {
+            if !allowed(call, handle.state) {
+                let state = handle.state.name();
+                return handle.refuse(
+                    function,
+                    format_args!("illegal call sequence: not allowed in state {state}"),
+                );
+            }
+        }
+        f(handle)
+    }));
+    let status = match result {
+        Ok(status) => status,
+        Err(_) => {
+            if let Some(handle) = handle_mut::<M>(instance) {
+                if let Some(inner) = ffi::instance_mut::<M>(handle.inner) {
+                    inner.set_fatal(function);
+                }
+            }
+            Status::Fatal
+        }
+    };
+    if status == Status::Fatal {
+        if let Some(handle) = handle_mut::<M>(instance) {
+            handle.state = Fmi3State::Fatal;
+        }
+    }
+    status.to_fmi3()
+}
