@@ -188,7 +188,7 @@ pub unsafe fn fmi3EnterInitializationMode<M: Fmi3Model>(
 ) -> fmi3Status {
     const NAME: &str = "fmi3EnterInitializationMode";
     handle::with_handle::<M>(instance, NAME, Some(Call::EnterInitializationMode), |h| {
-        if stop_time_defined && !(stop_time >= start_time) {
+        if stop_time_defined && (stop_time.is_nan() || stop_time < start_time) {
             return h.refuse(
                 NAME,
                 format_args!("stopTime = {stop_time} is before startTime = {start_time}"),

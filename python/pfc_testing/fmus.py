@@ -54,6 +54,19 @@ def ipa_fmu() -> FmuUnderTest:
     )
 
 
+def fmi3_fmu_path(name: str) -> pathlib.Path:
+    """PFC_FMU3 / IPA_FMU3, or target/fmu/fmi3/<name>.fmu in the repository."""
+    env = os.environ.get("PFC_FMU3" if name == "PneumaticPFC" else "IPA_FMU3")
+    return pathlib.Path(env) if env else REPO_ROOT / "target" / "fmu" / "fmi3" / f"{name}.fmu"
+
+
+def fmi3_fmus() -> list[FmuUnderTest]:
+    """The FMI 3.0 versions of both FMUs."""
+    return [FmuUnderTest(id=f"{name}-fmi3", path=fmi3_fmu_path(name),
+                         build_hint=f"run `make fmu` (writes target/fmu/fmi3/{name}.fmu)")
+            for name in ("PneumaticPFC", "PneumaticIPA")]
+
+
 def conformance_fmus() -> list[FmuUnderTest]:
     known = [pfc_fmu(), ipa_fmu()]
     extra = os.environ.get("PFC_CONFORMANCE_EXTRA", "")
