@@ -1,7 +1,7 @@
 """Which FMUs the suite tests, and how to find them.
 
-The generic FMI 2.0 conformance tests (python/tests/test_fmi2_conformance.py) run once for
-every entry of `conformance_fmus()`. To add an FMU (e.g. the plant `PneumaticIPA`), append
+The generic conformance tests (python/tests/test_fmi_conformance.py) run once for every entry
+of `conformance_fmus()`: both FMUs in their FMI 2.0 and their FMI 3.0 versions. To add an FMU (e.g. the plant `PneumaticIPA`), append
 an `FmuUnderTest` to `_KNOWN` below, or list extra FMU files in the environment variable
 `PFC_CONFORMANCE_EXTRA` (separated by the OS path separator) to try one without editing.
 """
@@ -62,13 +62,16 @@ def fmi3_fmu_path(name: str) -> pathlib.Path:
 
 def fmi3_fmus() -> list[FmuUnderTest]:
     """The FMI 3.0 versions of both FMUs."""
+    calculated = {"PneumaticPFC": {"coincidence_horizon_used": 8}, "PneumaticIPA": {}}
     return [FmuUnderTest(id=f"{name}-fmi3", path=fmi3_fmu_path(name),
-                         build_hint=f"run `make fmu` (writes target/fmu/fmi3/{name}.fmu)")
+                         build_hint=f"run `make fmu` (writes target/fmu/fmi3/{name}.fmu)",
+                         # time (FMI 3's independent variable) is the start time then.
+                         calculated={**calculated[name], "time": 0.0})
             for name in ("PneumaticPFC", "PneumaticIPA")]
 
 
 def conformance_fmus() -> list[FmuUnderTest]:
-    known = [pfc_fmu(), ipa_fmu()]
+    known = [pfc_fmu(), ipa_fmu(), *fmi3_fmus()]
     extra = os.environ.get("PFC_CONFORMANCE_EXTRA", "")
     for p in filter(None, extra.split(os.pathsep)):
         path = pathlib.Path(p)

@@ -1,8 +1,13 @@
-"""Generic FMI 2.0 Co-Simulation conformance checks.
+"""Generic FMI Co-Simulation conformance checks, for FMI 2.0 and FMI 3.0 FMUs alike.
 
 Nothing here knows the controller: every test works from modelDescription.xml, so the module
 runs unchanged for every FMU in pfc_testing.fmus.conformance_fmus() (the fixture `fmu`,
-with `fut` holding the expected values of calculated parameters and `fmu_path` the file).
+with `fut` holding the expected values of calculated parameters and `fmu_path` the file):
+both FMUs in their FMI 2.0 and FMI 3.0 versions. An FMI 3 FMU is driven through
+pfc_testing.fmi.Fmi3Calls, which gives fmpy's FMU3Slave the FMI 2 method names these tests
+call (getReal is fmi3GetFloat64 with the arrays' nValues, ...); a refusal must name the FMI 3
+function that was called. The FMI 3 specifics (arrays, event mode, the FMI 3 states) are in
+test_fmi3.py.
 
 Where FMI 2.0 leaves the behaviour after a refused call open, these tests hold the FMUs of
 this repository to their documented contract: a call answered with fmi2Error changed
@@ -22,12 +27,16 @@ from fmpy.validation import validate_fmu
 
 from pfc_testing.fmi import (
     FMICallException,
+    Fmi3Calls,
     Slave,
     UNROUTED,
     assert_refused,
     call_status,
     capturing_callbacks,
     first_difference,
+    integer_type,
+    is_array,
+    real_type,
     same_bits,
     start_value,
 )
@@ -41,7 +50,7 @@ M_STEPS = 40  # steps after it
 
 
 def real_inputs(fmu):
-    return [v for v in fmu.variables if v.causality == "input" and v.type == "Real"]
+    return [v for v in fmu.variables if v.causality == "input" and real_type(v)]
 
 
 def outputs(fmu):
@@ -58,8 +67,8 @@ def stimulus(fmu, k: int, scale: float = 1.0) -> list[float]:
 
 def read_outputs(slave: Slave) -> list:
     fmu = slave.fmu
-    real = [v.valueReference for v in outputs(fmu) if v.type == "Real"]
-    ints = [v.valueReference for v in outputs(fmu) if v.type in ("Integer", "Enumeration")]
+    real = [v.valueReference for v in outputs(fmu) if real_type(v)]
+    ints = [v.valueReference for v in outputs(fmu) if integer_type(v)]
     bools = [v.valueReference for v in outputs(fmu) if v.type == "Boolean"]
     values = slave.s.getReal(real) if real else []
     if ints:
@@ -84,8 +93,9 @@ def run(slave: Slave, first: int, count: int, scale: float = 1.0) -> list[list]:
 
 
 def all_values(slave: Slave) -> list:
-    """Every variable of the model description, as floats, in XML order."""
-    return [float(slave.get(v)) for v in slave.fmu.variables]
+    """Every variable of the model description, as floats, in XML order (each element of
+    an FMI 3 array)."""
+    return [x for v in slave.fmu.variables for x in slave.values(v)]
 
 
 def assert_same_values(got, want, what):
@@ -116,10 +126,17 @@ def initialized(fmu, **kw) -> Slave:
 def other_value(v, current):
     """A value different from `current` that a setter accepts (not necessarily one
     that exitInitializationMode would accept): inside the variable's min/max, whose ends
-    are avoided because a description may make them exclusive."""
+    are avoided because a description may make them exclusive. For an FMI 3 array: each
+    element's."""
+    if is_array(v):
+        return [_other_scalar(v, x) for x in current]
+    return _other_scalar(v, current)
+
+
+def _other_scalar(v, current):
     lo = float(v.min) if getattr(v, "min", None) is not None else -math.inf
     hi = float(v.max) if getattr(v, "max", None) is not None else math.inf
-    if v.type == "Real":
+    if real_type(v):
         new = current * 1.25 + 0.5 if current != 0 else 0.375
         if not lo < new < hi:
             new = (current + hi) / 2 if current < hi else (current + lo) / 2
@@ -129,11 +146,34 @@ def other_value(v, current):
         others = [i for i in items if i != current]
         assert others, f"{v.name}: enumeration with a single item"
         return others[0]
-    if v.type == "Integer":
+    if v.type in ("Integer", "Int32"):
         return current + 1 if current + 1 <= hi else current - 1
     if v.type == "Boolean":
         return not current
     return str(current) + "x"
+
+
+def refused_instantiation(fmu, name="refused", guid=None):
+    """Instantiates `fmu` with instance name `name` and `guid` (the instantiationToken for
+    FMI 3), which must be refused: returns the log and the instantiation function's name."""
+    if str(fmu.md.fmiVersion).startswith("3"):
+        log = []
+        with pytest.raises(FMICallException):
+            Fmi3Calls(fmu, name, fmu.md.guid if guid is None else guid, False, log)
+        return log, "fmi3InstantiateCoSimulation"
+    callbacks, log = capturing_callbacks()
+    slave = fmi2.FMU2Slave(guid=fmu.md.guid if guid is None else guid,
+                           modelIdentifier=fmu.md.coSimulation.modelIdentifier,
+                           unzipDirectory=fmu.unzipdir, instanceName=name)
+    try:
+        with pytest.raises(Exception, match="instantiate"):
+            slave.instantiate(callbacks=callbacks)
+        assert slave.component is None
+    finally:
+        if slave.component:
+            slave.fmi2FreeInstance(slave.component)
+        slave.freeLibrary()
+    return log, "fmi2Instantiate"
 
 
 def unused_value_reference(fmu) -> int:
@@ -188,39 +228,18 @@ def test_simulate_fmu_at_the_default_step_size(fmu, fmu_path):
 
 
 def test_wrong_guid_is_refused_by_instantiate(fmu):
-    callbacks, log = capturing_callbacks()
-    slave = fmi2.FMU2Slave(
-        guid="{00000000-0000-0000-0000-000000000000}",
-        modelIdentifier=fmu.md.coSimulation.modelIdentifier,
-        unzipDirectory=fmu.unzipdir,
-        instanceName="wrong_guid",
-    )
-    try:
-        with pytest.raises(Exception, match="instantiate"):
-            slave.instantiate(callbacks=callbacks)
-        assert slave.component is None
-    finally:
-        slave.freeLibrary()
+    log, function = refused_instantiation(fmu, "wrong_guid", "{00000000-0000-0000-0000-000000000000}")
     errors = [m for m in log if m.status == fmi2.fmi2Error]
-    assert errors and any("fmi2Instantiate" in m.message for m in errors), log
+    assert errors and any(function in m.message for m in errors), log
     assert all(m.category == "logStatusError" for m in errors), log
 
 
 @pytest.mark.parametrize("name", ["", "   ", "\t"], ids=["empty", "spaces", "tab"])
 def test_instance_name_without_a_visible_character_is_refused(fmu, name):
     """FMI 2.0 fmi2Instantiate: instanceName "must be non-empty (in other words, must have
-    at least one character that is no white space)"."""
-    callbacks, log = capturing_callbacks()
-    slave = fmi2.FMU2Slave(guid=fmu.md.guid, modelIdentifier=fmu.md.coSimulation.modelIdentifier,
-                           unzipDirectory=fmu.unzipdir, instanceName=name)
-    try:
-        with pytest.raises(Exception, match="instantiate"):
-            slave.instantiate(callbacks=callbacks)
-    finally:
-        if slave.component:
-            slave.fmi2FreeInstance(slave.component)
-        slave.freeLibrary()
-    assert any(m.status == fmi2.fmi2Error and "fmi2Instantiate" in m.message for m in log), log
+    at least one character that is no white space)"; FMI 3.0 fmi3Instantiate* alike."""
+    log, function = refused_instantiation(fmu, name)
+    assert any(m.status == fmi2.fmi2Error and function in m.message for m in log), log
 
 
 def test_do_step_before_initialization_is_refused(fmu):
@@ -240,7 +259,8 @@ def test_initialization_calls_out_of_order_are_refused(fmu):
         s.s.setupExperiment(startTime=0.0)
         s.s.enterInitializationMode()
         assert_refused(s, "fmi2EnterInitializationMode", s.s.enterInitializationMode)
-        assert_refused(s, "fmi2SetupExperiment", s.s.setupExperiment, None, 0.0)
+        if s.version == 2:  # FMI 3 has no set-up call: the start time comes with the above
+            assert_refused(s, "fmi2SetupExperiment", s.s.setupExperiment, None, 0.0)
         s.s.exitInitializationMode()
         assert_refused(s, "fmi2ExitInitializationMode", s.s.exitInitializationMode)
         assert_refused(s, "fmi2EnterInitializationMode", s.s.enterInitializationMode)
@@ -253,6 +273,8 @@ def test_get_before_initialization_mode_is_refused(fmu):
         "Integer": ("fmi2GetInteger", "getInteger"),
         "Enumeration": ("fmi2GetInteger", "getInteger"),
         "Boolean": ("fmi2GetBoolean", "getBoolean"),
+        "Float64": ("fmi2GetReal", "getReal"),
+        "Int32": ("fmi2GetInteger", "getInteger"),
     }
     with Slave(fmu) as s:
         tried = 0
@@ -285,7 +307,7 @@ def test_setting_outputs_is_refused_before_and_after_initialization(fmu):
             before = s.get(v)
             assert_refused(s, f"fmi2Set{'Integer' if v.type == 'Enumeration' else v.type}",
                            s.put, v, other_value(v, before))
-            assert same_bits([float(s.get(v))], [float(before)]), v.name
+            assert same_bits(s.values(v), [float(x) for x in (before if is_array(v) else [before])]), v.name
 
 
 def test_fixed_parameters_cannot_be_set_after_initialization(fmu):
@@ -311,7 +333,7 @@ def test_tunable_parameters_can_be_set_after_initialization(fmu):
         with initialized(fmu, name="tuned") as s, initialized(fmu, name="twin") as twin:
             assert_same_run(run(s, 0, 3), run(twin, 0, 3), "before tuning")
             value = s.get(v)
-            assert v.type == "Real" and value != 0, v.name
+            assert real_type(v) and value != 0, v.name
             # A different valid value: 1 % of the current one (alpha 0.009 lies in (0, 1],
             # u_min = -3.15 and u_max = 3.15 keep u_min < u_max and make the limit bite).
             new = value * 0.01
@@ -338,7 +360,10 @@ def test_terminate_then_do_step_is_refused(fmu):
 
 def test_cancel_step_is_refused(fmu):
     """The FMU never returns fmi2Pending, so the state stepInProgress - the only one in
-    which fmi2CancelStep is legal - never occurs."""
+    which fmi2CancelStep is legal - never occurs. (FMI 3.0 has no fmi3CancelStep; its
+    refusals of functions that do not apply are in test_fmi3.py.)"""
+    if str(fmu.md.fmiVersion).startswith("3"):
+        pytest.skip("FMI 3.0 has no fmi3CancelStep")
     with initialized(fmu) as s:
         run(s, 0, 2)
         assert_refused(s, "fmi2CancelStep", s.s.cancelStep)
@@ -390,8 +415,8 @@ def test_unknown_value_reference_is_refused(fmu):
 
 
 def test_value_reference_of_another_type_is_refused(fmu):
-    real = [v for v in fmu.variables if v.type == "Real"]
-    integer = [v for v in fmu.variables if v.type in ("Integer", "Enumeration")]
+    real = [v for v in fmu.variables if real_type(v) and v.causality != "independent"]
+    integer = [v for v in fmu.variables if integer_type(v)]
     assert real or integer
     with Slave(fmu) as s:
         s.s.setupExperiment(startTime=0.0)
@@ -407,8 +432,9 @@ def test_value_reference_of_another_type_is_refused(fmu):
             assert_refused(s, "fmi2GetInteger", s.s.getInteger, [v.valueReference])
             if v.causality in ("parameter", "input"):
                 before = s.get(v)
-                assert_refused(s, "fmi2SetInteger", s.s.setInteger, [v.valueReference], [1])
-                assert same_bits([s.get(v)], [before])
+                assert_refused(s, "fmi2SetInteger", s.s.setInteger, [v.valueReference],
+                               [1] * (len(before) if is_array(v) else 1))
+                assert s.get(v) == before if is_array(v) else same_bits([s.get(v)], [before])
 
 
 # ---------------------------------------------------------------------------------------
@@ -536,7 +562,7 @@ def test_reset_returns_to_the_freshly_instantiated_state(fmu, fut):
         settable = [v for v in fmu.variables if v.causality in ("parameter", "input")]
 
         s.s.reset()  # from stepping
-        reals = [v for v in fmu.variables if v.type == "Real"]
+        reals = [v for v in fmu.variables if real_type(v)]
         if reals:  # back in the instantiated state, where getting is illegal
             assert_refused(s, "fmi2GetReal", s.s.getReal, [reals[0].valueReference])
         s.s.setupExperiment(startTime=0.0)
@@ -578,7 +604,7 @@ def test_two_instances_interleaved_equal_each_run_alone(fmu):
         # a refused call on one instance is logged to that instance only
         a.clear_log()
         b.clear_log()
-        assert_refused(b, "fmi2CancelStep", b.s.cancelStep)
+        assert_refused(b, "fmi2CancelStep", b.s.refusedCall)
         assert not a.errors(), a.log_text()
         assert all(m.instance == "b" for m in b.log), b.log_text()
 
@@ -610,7 +636,10 @@ def test_inputs_and_parameters_can_be_set_in_initialization_mode(fmu):
             new = other_value(v, s.get(v))
             s.put(v, new)
             got = s.get(v)
-            assert (same_bits([got], [new]) if v.type == "Real" else got == new), (v.name, got, new)
+            if real_type(v):
+                assert same_bits(got if is_array(v) else [got], new if is_array(v) else [new]), (v.name, got, new)
+            else:
+                assert got == new, (v.name, got, new)
 
 
 def test_outputs_and_calculated_parameters_cannot_be_set(fmu):
@@ -637,7 +666,7 @@ def test_refused_calls_are_logged_as_errors_in_a_declared_category(fmu):
     declared = {c.name for c in fmu.md.logCategories}
     with initialized(fmu, logging_on=True) as s:
         s.clear_log()
-        assert_refused(s, "fmi2CancelStep", s.s.cancelStep)
+        assert_refused(s, "fmi2CancelStep", s.s.refusedCall)
         assert_refused(s, "fmi2EnterInitializationMode", s.s.enterInitializationMode)
         run(s, 0, 3)
         assert s.log
@@ -658,16 +687,9 @@ def test_percent_signs_in_messages_arrive_intact(fmu, text):
 
 
 def test_percent_sign_in_a_wrong_guid_arrives_intact(fmu):
-    callbacks, log = capturing_callbacks()
     guid = "{%s-%d-100%}"
-    slave = fmi2.FMU2Slave(guid=guid, modelIdentifier=fmu.md.coSimulation.modelIdentifier,
-                           unzipDirectory=fmu.unzipdir, instanceName="pct")
-    try:
-        with pytest.raises(Exception):
-            slave.instantiate(callbacks=callbacks)
-    finally:
-        slave.freeLibrary()
-    assert any(guid in m.message and "fmi2Instantiate" in m.message for m in log), log
+    log, function = refused_instantiation(fmu, "pct", guid)
+    assert any(guid in m.message and function in m.message for m in log), log
 
 
 def test_set_debug_logging_with_an_unknown_category_is_refused(fmu):
@@ -686,13 +708,14 @@ def test_without_logging_on_calls_are_not_logged_but_errors_are(fmu):
         s.s.getFMUstate()
         assert not [m for m in s.log if m.category == "logCalls"], s.log_text()
         assert not s.log, f"messages without loggingOn and without errors:\n{s.log_text()}"
-        assert_refused(s, "fmi2CancelStep", s.s.cancelStep)
+        assert_refused(s, "fmi2CancelStep", s.s.refusedCall)
     with Slave(fmu, logging_on=True) as s:
         s.init()
         run(s, 0, 2)
         if "logCalls" in {c.name for c in fmu.md.logCategories}:
             calls = [m for m in s.log if m.category == "logCalls"]
-            assert any("fmi2DoStep" in m.message for m in calls), s.log_text()
+            do_step = "fmi2DoStep" if s.version == 2 else "fmi3DoStep"
+            assert any(do_step in m.message for m in calls), s.log_text()
             assert all(m.status == fmi2.fmi2OK for m in calls)
         else:
             assert s.log
@@ -702,7 +725,7 @@ def test_messages_carry_the_component_environment(fmu):
     before = len(UNROUTED)
     with Slave(fmu, name="env", logging_on=True) as s:
         s.init()
-        call_status(s.s.cancelStep)
+        call_status(s.s.refusedCall)
         assert s.log
     stray = [m for m in UNROUTED[before:] if m.instance == "env"]
     assert not stray, f"messages with a wrong componentEnvironment: {stray}"
@@ -713,4 +736,5 @@ def test_fmi_call_exception_carries_the_status(fmu):
     with Slave(fmu) as s:
         with pytest.raises(FMICallException) as e:
             s.s.doStep(0.0, fmu.step_size)
-        assert e.value.status == fmi2.fmi2Error and e.value.function == "fmi2DoStep"
+        do_step = "fmi2DoStep" if s.version == 2 else "fmi3DoStep"
+        assert e.value.status == fmi2.fmi2Error and e.value.function == do_step
