@@ -87,7 +87,7 @@
       <Dimension start="8"/>
     </Float64>
     <Float64 name="b" valueReference="29" causality="parameter" variability="fixed" initial="exact" start="0.001269 0.0004517 -0.0003498 0 0 0 0 0"
-      description="ARX numerator coefficient b1, multiplies u(k-1), a finite number (0 for an unused coefficient); paper's model by default">
+      description="ARX numerator coefficient bi, multiplies u(k-i), a finite number (0 for an unused coefficient); paper's model by default">
       <Dimension start="8"/>
     </Float64>
     <Boolean name="offset_free" valueReference="37" causality="parameter" variability="fixed" initial="exact" start="false"

@@ -177,3 +177,99 @@ fn readme_variable_table_states_every_range() {
         );
     }
 }
+
+/// The FMI 3 type element of a table type.
+fn fmi3_element(ty: ParamType) -> &'static str {
+    match ty {
+        ParamType::Real => "Float64",
+        ParamType::Integer => "Int32",
+        ParamType::Enumeration => "Enumeration",
+        ParamType::Boolean => "Boolean",
+    }
+}
+
+/// The same agreement for `fmi3/modelDescription.xml` (generated from the FMI 2 one by the
+/// build): one variable per parameter, an array (`<Dimension>`) for `a` and `b`, FMI 3
+/// types, start values (all elements), min/max, unit, description (`{i}` written `i`) and
+/// the enumeration items.
+#[test]
+fn fmi3_model_description_parameters_agree_with_the_table() {
+    let xml = read("fmi3/modelDescription.xml");
+    let doc = roxmltree::Document::parse(&xml).expect("fmi3/modelDescription.xml is XML");
+    assert_eq!(doc.root_element().attribute("fmiVersion"), Some("3.0"));
+    let variables = doc
+        .descendants()
+        .find(|n| n.has_tag_name("ModelVariables"))
+        .expect("ModelVariables");
+    let xml_parameters: Vec<roxmltree::Node> = variables
+        .children()
+        .filter(|n| n.is_element() && n.attribute("causality") == Some("parameter"))
+        .collect();
+    let names: Vec<&str> = xml_parameters
+        .iter()
+        .map(|n| n.attribute("name").unwrap())
+        .collect();
+    let table_names: Vec<&str> = PARAMETERS
+        .iter()
+        .map(|p| p.fmu_names[0].strip_suffix("[1]").unwrap_or(p.fmu_names[0]))
+        .collect();
+    assert_eq!(
+        names, table_names,
+        "the FMI 3 XML's parameters and the table's differ"
+    );
+    for (v, p) in xml_parameters.iter().zip(&PARAMETERS) {
+        let name = v.attribute("name").unwrap();
+        assert_eq!(v.tag_name().name(), fmi3_element(p.ty), "{name}: type");
+        let dimension = v
+            .children()
+            .find(|c| c.has_tag_name("Dimension"))
+            .map(|d| d.attribute("start").unwrap().parse::<usize>().unwrap());
+        let is_array = p.fmu_names[0].ends_with("[1]");
+        assert_eq!(dimension, is_array.then(|| p.len()), "{name}: dimension");
+        let starts: Vec<ParamValue> = v
+            .attribute("start")
+            .unwrap_or_else(|| panic!("{name} has no start value"))
+            .split_whitespace()
+            .map(|s| parse_start(p.ty, s))
+            .collect();
+        let defaults: Vec<ParamValue> = (0..p.len()).map(|i| p.default_value(i)).collect();
+        assert_eq!(starts, defaults, "{name}: start values vs the defaults");
+        for (attribute, bound) in [("min", p.range.min), ("max", p.range.max)] {
+            let xml_bound = v.attribute(attribute).map(|t| t.parse::<f64>().unwrap());
+            assert_eq!(xml_bound, bound.value(), "{name}: {attribute}");
+        }
+        assert_eq!(v.attribute("unit"), p.unit, "{name}: unit");
+        let description = v.attribute("description").unwrap_or("");
+        assert_eq!(
+            description,
+            p.description.replace("{i}", "i"),
+            "{name}: description"
+        );
+        assert!(
+            description.contains(p.range.allowed),
+            "{name}: range not stated"
+        );
+        if p.ty == ParamType::Enumeration {
+            let declared = v.attribute("declaredType").expect("an enumeration's type");
+            let ty = doc
+                .descendants()
+                .find(|n| {
+                    n.has_tag_name("EnumerationType") && n.attribute("name") == Some(declared)
+                })
+                .unwrap_or_else(|| panic!("{name}: no EnumerationType {declared}"));
+            let items: Vec<(&str, i32)> = ty
+                .children()
+                .filter(|n| n.has_tag_name("Item"))
+                .map(|n| {
+                    (
+                        n.attribute("name").unwrap(),
+                        n.attribute("value").unwrap().parse().unwrap(),
+                    )
+                })
+                .collect();
+            let table_items: Vec<(&str, i32)> =
+                p.items.iter().map(|it| (it.xml_name, it.code)).collect();
+            assert_eq!(items, table_items, "{name}: enumeration items");
+        }
+    }
+}

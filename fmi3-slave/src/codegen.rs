@@ -294,19 +294,27 @@ fn vars_named_array(xml: &str, base: &str) -> bool {
 }
 
 /// The description of an array from its elements': the first one's with the element index
-/// where the descriptions differ written `i`; a scalar's as it is.
+/// written `i` wherever the first and the second element's descriptions differ (by `1` and
+/// `2`); a scalar's as it is.
 fn array_description(descriptions: &[String]) -> String {
     let first = &descriptions[0];
     let Some(second) = descriptions.get(1) else {
         return first.clone();
     };
     let (a, b) = (first.as_bytes(), second.as_bytes());
-    match a.iter().zip(b).position(|(x, y)| x != y) {
-        Some(p) if a[p] == b'1' && b[p] == b'2' && a[p + 1..] == b[p + 1..] => {
-            format!("{}i{}", &first[..p], &first[p + 1..])
-        }
-        _ => first.clone(),
+    let index_only = a.len() == b.len()
+        && a.iter()
+            .zip(b)
+            .all(|(x, y)| x == y || (*x == b'1' && *y == b'2'));
+    if !index_only {
+        return first.clone();
     }
+    let bytes: Vec<u8> = a
+        .iter()
+        .zip(b)
+        .map(|(&x, &y)| if x == y { x } else { b'i' })
+        .collect();
+    String::from_utf8(bytes).unwrap_or_else(|_| first.clone())
 }
 
 /// The text the instantiationToken is a hash of: model name, identifier and every

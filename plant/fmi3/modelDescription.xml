@@ -81,7 +81,7 @@
       <Dimension start="8"/>
     </Float64>
     <Float64 name="b" valueReference="20" causality="parameter" variability="fixed" initial="exact" start="0.001269 0.0004517 -0.0003498 0 0 0 0 0"
-      description="ARX numerator coefficient b1, multiplies u(k-1) (paper's model by default)">
+      description="ARX numerator coefficient bi, multiplies u(k-i) (paper's model by default)">
       <Dimension start="8"/>
     </Float64>
     <Float64 name="hysteresis" valueReference="28" causality="parameter" variability="fixed" initial="exact" start="0"
