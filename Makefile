@@ -113,7 +113,7 @@ FUZZ_TARGETS := deserialize deserialize_resealed parameters plant_deserialize
 reliability: setup
 	$(CARGO) test --release -p pneumatic-pfc --test reliability_state_machine \
 	    --test reliability_hostile --test reliability_threads --test reliability_long_run \
-	    -- --nocapture
+	    --test reliability_fmi3_state_machine -- --nocapture
 	CARGO_TARGET_DIR="$(CURDIR)/target/fault-injection" $(CARGO) test -p pneumatic-pfc \
 	    --features fault-injection --test reliability_panic
 	CARGO="$(CARGO)" PYTHON="$(PYTHON)" bash tests/c/reliability.sh
