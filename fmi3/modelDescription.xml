@@ -36,6 +36,8 @@
   </UnitDefinitions>
 
   <TypeDefinitions>
+    <Float64Type name="mm" unit="mm"/>
+    <Float64Type name="s" unit="s"/>
     <EnumerationType name="ObserverKind">
       <Item name="full_order" value="1" description="Full-order prediction observer (paper eq. 18)"/>
       <Item name="reduced_order" value="2" description="Reduced-order observer of the unmeasured states"/>
@@ -53,14 +55,14 @@
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
 
   <ModelVariables>
-    <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time" unit="s"/>
-    <Float64 name="setpoint" valueReference="1" causality="input" variability="continuous" unit="mm" start="0"
+    <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time"/>
+    <Float64 name="setpoint" valueReference="1" causality="input" variability="continuous" declaredType="mm" start="0"
       description="Position setpoint r"/>
-    <Float64 name="position" valueReference="2" causality="input" variability="continuous" unit="mm" start="0"
+    <Float64 name="position" valueReference="2" causality="input" variability="continuous" declaredType="mm" start="0"
       description="Measured position y"/>
     <Float64 name="u" valueReference="3" causality="output" variability="discrete" initial="exact" start="0"
       description="Valve command u(k), the ARX model's input, clipped to [u_min, u_max]; held between samples"/>
-    <Float64 name="position_estimate" valueReference="4" causality="output" variability="discrete" initial="exact" unit="mm" start="0"
+    <Float64 name="position_estimate" valueReference="4" causality="output" variability="discrete" initial="exact" declaredType="mm" start="0"
       description="Position estimate y^ = C x^ used by the last update (the measurement itself for the reduced-order observer)"/>
     <Float64 name="x_hat" valueReference="5" causality="output" variability="discrete" initial="exact" start="0 0 0 0 0 0 0 0"
       description="State estimate x^i of the observable canonical model (0 past the model order)">
@@ -80,7 +82,7 @@
       description="Lower input limit, finite u_min &lt; u_max (inferred default, see documentation)"/>
     <Float64 name="u_max" valueReference="19" causality="parameter" variability="tunable" initial="exact" start="315"
       description="Upper input limit, finite u_min &lt; u_max (inferred default, see documentation)"/>
-    <Float64 name="sample_period" valueReference="20" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0.01"
+    <Float64 name="sample_period" valueReference="20" causality="parameter" variability="fixed" initial="exact" declaredType="s" min="0" start="0.01"
       description="Controller sample period Ts, sample_period &gt; 0 s"/>
     <Float64 name="a" valueReference="21" causality="parameter" variability="fixed" initial="exact" start="-1.932 1.092 -0.1577 0 0 0 0 0"
       description="ARX denominator coefficient ai of A = 1 + a1 z^-1 + ..., a finite number (0 for an unused coefficient); paper's model by default">

@@ -190,8 +190,8 @@ fn fmi3_element(ty: ParamType) -> &'static str {
 
 /// The same agreement for `fmi3/modelDescription.xml` (generated from the FMI 2 one by the
 /// build): one variable per parameter, an array (`<Dimension>`) for `a` and `b`, FMI 3
-/// types, start values (all elements), min/max, unit, description (`{i}` written `i`) and
-/// the enumeration items.
+/// types, start values (all elements), min/max, unit (through the variable's Float64Type),
+/// description (`{i}` written `i`) and the enumeration items.
 #[test]
 fn fmi3_model_description_parameters_agree_with_the_table() {
     let xml = read("fmi3/modelDescription.xml");
@@ -238,7 +238,23 @@ fn fmi3_model_description_parameters_agree_with_the_table() {
             let xml_bound = v.attribute(attribute).map(|t| t.parse::<f64>().unwrap());
             assert_eq!(xml_bound, bound.value(), "{name}: {attribute}");
         }
-        assert_eq!(v.attribute("unit"), p.unit, "{name}: unit");
+        // FMI 3: a variable's unit is its Float64Type's.
+        let unit = (v.tag_name().name() == "Float64")
+            .then(|| v.attribute("declaredType"))
+            .flatten()
+            .map(|t| {
+                doc.descendants()
+                    .find(|n| n.has_tag_name("Float64Type") && n.attribute("name") == Some(t))
+                    .unwrap_or_else(|| panic!("{name}: no Float64Type {t}"))
+                    .attribute("unit")
+                    .unwrap_or_else(|| panic!("{name}: Float64Type {t} has no unit"))
+            });
+        assert_eq!(
+            v.attribute("unit"),
+            None,
+            "{name}: the unit is the declared type's"
+        );
+        assert_eq!(unit, p.unit, "{name}: unit");
         let description = v.attribute("description").unwrap_or("");
         assert_eq!(
             description,

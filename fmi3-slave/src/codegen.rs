@@ -65,7 +65,12 @@ pub fn translate(fmi2_xml: &str) -> Result<(String, String), String> {
             .parse()
             .map_err(|e| format!("{full}: {e}"))?;
         let mut attributes = Vec::new();
-        for a in ["unit", "displayUnit", "min", "max", "nominal"] {
+        for a in ["unit", "displayUnit", "nominal"] {
+            if ty_node.attribute(a).is_some() && !(a == "unit" && ty == "Float64") {
+                return Err(format!("{full}: attribute {a} is not translated here"));
+            }
+        }
+        for a in ["unit", "min", "max"] {
             if let Some(v) = ty_node.attribute(a) {
                 attributes.push((a.to_string(), v.to_string()));
             }
@@ -158,8 +163,24 @@ pub fn translate(fmi2_xml: &str) -> Result<(String, String), String> {
         }
         x.push_str("  </UnitDefinitions>\n\n");
     }
-    if let Some(td) = child(root, "TypeDefinitions") {
+    // Units: one Float64Type per unit, named as the unit, which the variables of that unit
+    // declare as their type (the FMI 3 way that every importer here reads).
+    let mut units: Vec<&str> = Vec::new();
+    for v in &vars {
+        for (a, val) in &v.attributes {
+            if a == "unit" && !units.contains(&val.as_str()) {
+                units.push(val);
+            }
+        }
+    }
+    let td = child(root, "TypeDefinitions");
+    if td.is_some() || !units.is_empty() {
         x.push_str("  <TypeDefinitions>\n");
+        for u in &units {
+            writeln!(x, "    <Float64Type name=\"{0}\" unit=\"{0}\"/>", esc(u)).unwrap();
+        }
+    }
+    if let Some(td) = td {
         for st in td.children().filter(|c| c.has_tag_name("SimpleType")) {
             let e = child(st, "Enumeration").ok_or(format!(
                 "SimpleType {}: only enumerations are translated",
@@ -176,6 +197,8 @@ pub fn translate(fmi2_xml: &str) -> Result<(String, String), String> {
             }
             x.push_str("    </EnumerationType>\n");
         }
+    }
+    if td.is_some() || !units.is_empty() {
         x.push_str("  </TypeDefinitions>\n\n");
     }
     if let Some(lc) = child(root, "LogCategories") {
@@ -189,7 +212,7 @@ pub fn translate(fmi2_xml: &str) -> Result<(String, String), String> {
         writeln!(x, "  <DefaultExperiment{}/>\n", attributes_of(de)).unwrap();
     }
     x.push_str("  <ModelVariables>\n");
-    x.push_str("    <Float64 name=\"time\" valueReference=\"0\" causality=\"independent\" variability=\"continuous\" description=\"Simulation time\" unit=\"s\"/>\n");
+    x.push_str("    <Float64 name=\"time\" valueReference=\"0\" causality=\"independent\" variability=\"continuous\" description=\"Simulation time\"/>\n");
     for v in &vars {
         write!(
             x,
@@ -208,6 +231,12 @@ pub fn translate(fmi2_xml: &str) -> Result<(String, String), String> {
             write!(x, " declaredType=\"{}\"", esc(d)).unwrap();
         }
         for (a, val) in &v.attributes {
+            // A unit is the variable's Float64Type's (see TypeDefinitions above).
+            let (a, val) = if a == "unit" {
+                ("declaredType", val.as_str())
+            } else {
+                (a.as_str(), val.as_str())
+            };
             write!(x, " {a}=\"{}\"", esc(val)).unwrap();
         }
         if !v.starts.is_empty() {

@@ -36,6 +36,8 @@
   </UnitDefinitions>
 
   <TypeDefinitions>
+    <Float64Type name="mm" unit="mm"/>
+    <Float64Type name="s" unit="s"/>
     <EnumerationType name="Preset">
       <Item name="custom" value="1" description="The effect parameters as set (all zero: the linear ARX model)"/>
       <Item name="realistic" value="2" description="The realistic preset"/>
@@ -53,12 +55,12 @@
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
 
   <ModelVariables>
-    <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time" unit="s"/>
+    <Float64 name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time"/>
     <Float64 name="u" valueReference="1" causality="input" variability="continuous" start="0"
       description="Valve command u(k), latched at each sample instant"/>
-    <Float64 name="position" valueReference="2" causality="output" variability="discrete" initial="exact" unit="mm" start="0"
+    <Float64 name="position" valueReference="2" causality="output" variability="discrete" initial="exact" declaredType="mm" start="0"
       description="Measured position y(k), mm: quantized, held between samples; y(k) depends on inputs up to u(k-1)"/>
-    <Float64 name="true_position" valueReference="3" causality="output" variability="discrete" initial="exact" unit="mm" start="0"
+    <Float64 name="true_position" valueReference="3" causality="output" variability="discrete" initial="exact" declaredType="mm" start="0"
       description="True (unquantized) position, mm"/>
     <Enumeration name="preset" valueReference="4" causality="parameter" variability="fixed" initial="exact" declaredType="Preset" start="1"
       description="Effects: 1 = custom (the effect parameters below; all zero is the linear ARX model), 2 = realistic (dead band 10, Coulomb friction 4, static friction 6, delay 1 sample, stroke 200 mm, quantization 0.01 mm)"/>
@@ -70,11 +72,11 @@
       description="Static (breakaway) friction, units of u (0 = off)"/>
     <Int32 name="delay_samples" valueReference="8" causality="parameter" variability="fixed" initial="exact" start="0"
       description="Transport delay of u, samples, 0..64 (0 = off)"/>
-    <Float64 name="stroke" valueReference="9" causality="parameter" variability="fixed" initial="exact" unit="mm" start="0"
+    <Float64 name="stroke" valueReference="9" causality="parameter" variability="fixed" initial="exact" declaredType="mm" start="0"
       description="Stroke length: the position is limited to 0..stroke mm (0 = unlimited)"/>
-    <Float64 name="quantization" valueReference="10" causality="parameter" variability="fixed" initial="exact" unit="mm" start="0"
+    <Float64 name="quantization" valueReference="10" causality="parameter" variability="fixed" initial="exact" declaredType="mm" start="0"
       description="Sensor resolution, mm (0 = exact)"/>
-    <Float64 name="sample_period" valueReference="11" causality="parameter" variability="fixed" initial="exact" unit="s" start="0.01"
+    <Float64 name="sample_period" valueReference="11" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="0.01"
       description="Plant sample period Ts"/>
     <Float64 name="a" valueReference="12" causality="parameter" variability="fixed" initial="exact" start="-1.932 1.092 -0.1577 0 0 0 0 0"
       description="ARX denominator coefficient ai (paper's model by default)">
