@@ -65,13 +65,15 @@ python-test: fmu venv
 	$(MAKE) --no-print-directory install PREFIX=$(CURDIR)/target/install
 	PFC_INSTALLED=$(CURDIR)/target/install $(VPY) -m pytest -q python/tests
 
-# `pfc` in $(PREFIX)/bin and both FMUs in $(PREFIX)/share/pneumatic-pfc, where an installed
-# `pfc fmu` finds its base FMU (cli/src/base_fmu.rs).
+# `pfc` in $(PREFIX)/bin and both FMUs in $(PREFIX)/share/pneumatic-pfc (their FMI 3 versions
+# in .../fmi3), where an installed `pfc fmu` finds its base FMU (cli/src/base_fmu.rs).
 PREFIX ?= $(HOME)/.local
 install: fmu
 	install -d $(PREFIX)/bin $(PREFIX)/share/pneumatic-pfc
 	install -m 755 target/release/pfc $(PREFIX)/bin/pfc
 	install -m 644 $(FMU) $(PLANT_FMU) $(PREFIX)/share/pneumatic-pfc/
+	install -d $(PREFIX)/share/pneumatic-pfc/fmi3
+	install -m 644 $(FMU3) $(PLANT_FMU3) $(PREFIX)/share/pneumatic-pfc/fmi3/
 
 test: lint rust-test python-test c-test reliability fuzz-build embedded dist-test
 

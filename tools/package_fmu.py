@@ -31,12 +31,15 @@ def variable_table(model_description: pathlib.Path) -> str:
     fmi3 = root.get("fmiVersion", "").startswith("3")
     for sv in (root.find("ModelVariables") if fmi3 else root.iter("ScalarVariable")):
         typ = sv if fmi3 else next(iter(sv))
-        name = sv.get("name")
         dimension = sv.find("Dimension") if fmi3 else None
-        if dimension is not None:
-            name += f"[{dimension.get('start')}]"
-        cells = [name, sv.get("causality", "local"), sv.get("variability", "continuous"),
-                 typ.tag, typ.get("start", ""), typ.get("unit", ""), sv.get("description", "")]
+        tag = typ.tag if dimension is None else f"{typ.tag}[{dimension.get('start')}]"
+        unit = typ.get("unit", "")
+        if fmi3 and not unit and sv.get("declaredType"):
+            # FMI 3: the unit of the variable's Float64Type.
+            declared = root.find(f"TypeDefinitions/Float64Type[@name='{sv.get('declaredType')}']")
+            unit = declared.get("unit", "") if declared is not None else ""
+        cells = [sv.get("name"), sv.get("causality", "local"), sv.get("variability", "continuous"),
+                 tag, typ.get("start", ""), unit, sv.get("description", "")]
         rows.append("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in cells) + "</tr>")
     rows.append("</table>")
     return "\n".join(rows)

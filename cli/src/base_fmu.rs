@@ -12,7 +12,9 @@
 //!    `make fmu` writes; found when `pfc` runs from the checkout it was built from, e.g.
 //!    after `cargo install --path cli`).
 //!
-//! When none holds a file, the error lists every place that was looked at.
+//! When none holds a file, the error lists every place that was looked at. For an FMI 3.0
+//! FMU (`pfc fmu --fmi-version 3`) the places 3 and 4 hold `fmi3/PneumaticPFC.fmu` instead
+//! (`<bin>/fmi3/`, `<bin>/../share/pneumatic-pfc/fmi3/`, `<workspace>/target/fmu/fmi3/`).
 
 use crate::error::{Error, Result};
 use std::path::{Path, PathBuf};
@@ -45,28 +47,38 @@ pub fn search(explicit: Option<&Path>, env: Option<&str>, places: &[PathBuf]) ->
     )))
 }
 
-/// [`search`] with this process's environment and the places of the module documentation.
-pub fn locate(explicit: Option<&Path>) -> Result<PathBuf> {
+/// [`search`] with this process's environment and the places of the module documentation,
+/// for an FMU of FMI version `fmi_version` (2 or 3).
+pub fn locate(explicit: Option<&Path>, fmi_version: u8) -> Result<PathBuf> {
     let env = std::env::var(ENV).ok();
     let exe = std::env::current_exe().ok();
-    search(explicit, env.as_deref(), &places(exe.as_deref()))
+    search(
+        explicit,
+        env.as_deref(),
+        &places(exe.as_deref(), fmi_version),
+    )
 }
 
 /// The places searched when neither `--base` nor [`ENV`] is given, in order, for the
-/// executable `exe`.
-pub fn places(exe: Option<&Path>) -> Vec<PathBuf> {
+/// executable `exe` and an FMU of FMI version `fmi_version`.
+pub fn places(exe: Option<&Path>, fmi_version: u8) -> Vec<PathBuf> {
+    let file = if fmi_version == 3 {
+        Path::new("fmi3").join(FILE_NAME)
+    } else {
+        PathBuf::from(FILE_NAME)
+    };
     let mut places = Vec::new();
     if let Some(bin) = exe.and_then(Path::parent) {
-        places.push(bin.join(FILE_NAME));
+        places.push(bin.join(&file));
         places.push(
             bin.join("..")
                 .join("share")
                 .join("pneumatic-pfc")
-                .join(FILE_NAME),
+                .join(&file),
         );
     }
     let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    places.push(workspace.join("target").join("fmu").join(FILE_NAME));
+    places.push(workspace.join("target").join("fmu").join(&file));
     places
 }
 
@@ -117,7 +129,7 @@ mod tests {
         std::fs::create_dir_all(&share).unwrap();
         std::fs::create_dir_all(&bin).unwrap();
         std::fs::write(share.join(FILE_NAME), b"").unwrap();
-        let places = places(Some(&bin.join("pfc")));
+        let places = places(Some(&bin.join("pfc")), 2);
         let found = search(None, None, &places).unwrap();
         assert_eq!(
             found.canonicalize().unwrap(),
@@ -126,6 +138,27 @@ mod tests {
         // Beside the executable comes first.
         std::fs::write(bin.join(FILE_NAME), b"").unwrap();
         assert_eq!(search(None, None, &places).unwrap(), bin.join(FILE_NAME));
+        // An FMI 3 FMU is looked for in fmi3/ of the same places.
+        let fmi3 = places_in(&bin, 3);
+        assert!(
+            fmi3.iter().all(|p| p.parent().unwrap().ends_with("fmi3")),
+            "{fmi3:?}"
+        );
+        assert!(search(None, None, &fmi3).is_err());
+        std::fs::create_dir_all(share.join("fmi3")).unwrap();
+        std::fs::write(share.join("fmi3").join(FILE_NAME), b"").unwrap();
+        assert_eq!(
+            search(None, None, &fmi3).unwrap().canonicalize().unwrap(),
+            share.join("fmi3").join(FILE_NAME).canonicalize().unwrap()
+        );
+    }
+
+    /// The places for an executable in `bin`, without the workspace's (which may hold a
+    /// built FMU).
+    fn places_in(bin: &Path, fmi_version: u8) -> Vec<PathBuf> {
+        let mut all = places(Some(&bin.join("pfc")), fmi_version);
+        all.pop();
+        all
     }
 
     #[test]

@@ -1,15 +1,18 @@
-//! Re-packaging the PneumaticPFC FMU with other start values.
+//! Re-packaging the PneumaticPFC FMU with other start values, FMI 2.0 or FMI 3.0 (the base
+//! FMU's `fmiVersion` decides, see [`Layout`]).
 //!
 //! The new FMU is the base FMU with three entries rewritten and everything else copied byte
-//! for byte (same binary, same GUID):
+//! for byte (same binary, same GUID or instantiationToken):
 //!
 //! - `modelDescription.xml`: only the `start` attribute of each parameter's type element
-//!   changes. The XML is parsed (roxmltree) to find each `ScalarVariable` by name and the
+//!   changes (FMI 3: of each parameter's variable element, all elements of an array in one
+//!   attribute). The XML is parsed (roxmltree) to find each variable by name and the
 //!   byte range of its start value, and only those bytes are replaced in the original text,
 //!   so comments, layout and every other attribute stay as they were;
 //! - `resources/start_values.txt`: every parameter as `name = value`, one a line (the FMU
-//!   reads it at `fmi2Instantiate`; reals are written in Rust's shortest round-trip form, so
-//!   they are read back exactly);
+//!   reads it at instantiation; reals are written in Rust's shortest round-trip form, so
+//!   they are read back exactly; the names are the FMI 2 scalar names, `a[1]`..., in both
+//!   versions: the FMI 3 FMU runs the same model);
 //! - `documentation/index.html`, when present: the start column of the variable table.
 //!
 //! The written FMU is then opened again and validated: the required entries exist, every
@@ -27,8 +30,110 @@ use zip::{CompressionMethod, ZipArchive, ZipWriter};
 
 /// Archive path of the model description.
 pub const MODEL_DESCRIPTION: &str = "modelDescription.xml";
-/// Archive path of the Linux x86-64 binary.
+/// Archive path of the Linux x86-64 binary of an FMI 2 FMU.
 pub const BINARY: &str = "binaries/linux64/PneumaticPFC.so";
+/// Archive path of the Linux x86-64 binary of an FMI 3 FMU.
+pub const BINARY3: &str = "binaries/x86_64-linux/PneumaticPFC.so";
+
+/// The interface of a base FMU: FMI 2.0 (`ScalarVariable`s, `a[1]`...) or FMI 3.0 (typed
+/// variable elements, `a` one array).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Layout {
+    /// fmiVersion 2.0.
+    Fmi2,
+    /// fmiVersion 3.0.
+    Fmi3,
+}
+
+impl Layout {
+    /// The layout of a model description's text (its `fmiVersion`).
+    pub fn of(xml: &str) -> Option<Layout> {
+        let doc = roxmltree::Document::parse(xml).ok()?;
+        match doc.root_element().attribute("fmiVersion")? {
+            v if v.starts_with("2.") => Some(Layout::Fmi2),
+            v if v.starts_with("3.") => Some(Layout::Fmi3),
+            _ => None,
+        }
+    }
+
+    /// The Linux x86-64 binary's archive path.
+    pub fn binary(self) -> &'static str {
+        match self {
+            Layout::Fmi2 => BINARY,
+            Layout::Fmi3 => BINARY3,
+        }
+    }
+
+    /// The attribute naming the interface: `guid` or `instantiationToken`.
+    pub fn token_attribute(self) -> &'static str {
+        match self {
+            Layout::Fmi2 => "guid",
+            Layout::Fmi3 => "instantiationToken",
+        }
+    }
+}
+
+/// The start value(s) of one variable of the base's interface: a scalar, or (FMI 3) every
+/// element of an array, written space-separated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Start {
+    /// The variable's name in the model description.
+    pub name: String,
+    /// Its type element's tag (`Real`, `Float64`, ...).
+    pub element: &'static str,
+    /// Its value, or its elements' values.
+    pub values: Vec<StartValue>,
+}
+
+impl Start {
+    /// The attribute text.
+    pub fn text(&self) -> String {
+        let texts: Vec<String> = self.values.iter().map(StartValue::text).collect();
+        texts.join(" ")
+    }
+
+    /// Whether attribute text `text` holds these values.
+    pub fn matches(&self, text: &str) -> bool {
+        let parts: Vec<&str> = text.split_whitespace().collect();
+        parts.len() == self.values.len()
+            && parts
+                .iter()
+                .zip(&self.values)
+                .all(|(t, v)| v.parse_like(t) == Some(*v))
+    }
+}
+
+/// Every parameter of `config` as the start values of the variables of `layout`.
+pub fn starts(config: &PfcConfig, layout: Layout) -> Vec<Start> {
+    match layout {
+        Layout::Fmi2 => start_values(config)
+            .into_iter()
+            .map(|(name, v)| Start {
+                name,
+                element: v.element(),
+                values: vec![v],
+            })
+            .collect(),
+        Layout::Fmi3 => PARAMETERS
+            .iter()
+            .map(|p| Start {
+                name: p.fmu_names[0]
+                    .strip_suffix("[1]")
+                    .unwrap_or(p.fmu_names[0])
+                    .to_string(),
+                element: match p.ty {
+                    ParamType::Real => "Float64",
+                    ParamType::Integer => "Int32",
+                    ParamType::Enumeration => "Enumeration",
+                    ParamType::Boolean => "Boolean",
+                },
+                values: (0..p.len())
+                    .map(|i| start_value(p.ty, p.get(config, i)))
+                    .collect(),
+            })
+            .collect(),
+    }
+}
 /// Archive path of the start values the FMU reads at instantiation.
 pub const START_VALUES: &str = "resources/start_values.txt";
 /// Archive path of the generated documentation.
@@ -124,12 +229,20 @@ pub struct StartLocation {
     pub line: usize,
 }
 
-/// Finds the start value of variable `name` in `xml`.
+/// Finds the start value of variable `name` in `xml` (FMI 2: the type element of its
+/// `ScalarVariable`; FMI 3: its variable element in `ModelVariables`).
 pub fn locate_start(doc: &roxmltree::Document, xml: &str, name: &str) -> Option<StartLocation> {
-    let sv = doc
+    let ty = match doc
         .descendants()
-        .find(|n| n.has_tag_name("ScalarVariable") && n.attribute("name") == Some(name))?;
-    let ty = sv.children().find(|c| c.is_element())?;
+        .find(|n| n.has_tag_name("ScalarVariable") && n.attribute("name") == Some(name))
+    {
+        Some(sv) => sv.children().find(|c| c.is_element())?,
+        None => doc
+            .descendants()
+            .find(|n| n.has_tag_name("ModelVariables"))?
+            .children()
+            .find(|n| n.is_element() && n.attribute("name") == Some(name))?,
+    };
     let tag = ty.tag_name().name().to_string();
     let start = ty.attributes().find(|a| a.name() == "start");
     let element_start = ty.range().start;
@@ -148,32 +261,27 @@ pub fn locate_start(doc: &roxmltree::Document, xml: &str, name: &str) -> Option<
 }
 
 /// Rewrites the start attribute of every variable in `values`, changing nothing else.
-pub fn rewrite_model_description(
-    xml: &str,
-    values: &[(String, StartValue)],
-    name: &str,
-) -> Result<String> {
+pub fn rewrite_model_description(xml: &str, values: &[Start], name: &str) -> Result<String> {
     let doc = roxmltree::Document::parse(xml)
         .map_err(|e| Error::input(format!("{name}: modelDescription.xml is not XML: {e}")))?;
     let mut edits: Vec<(std::ops::Range<usize>, String)> = Vec::new();
-    for (var, value) in values {
+    for value in values {
+        let var = &value.name;
         let loc = locate_start(&doc, xml, var).ok_or_else(|| {
             Error::input(format!(
-                "{name}: modelDescription.xml has no ScalarVariable named \"{var}\" with a type \
+                "{name}: modelDescription.xml has no variable named \"{var}\" with a type \
                  element: this base FMU is not a PneumaticPFC FMU of a compatible version"
             ))
         })?;
-        if loc.element != value.element() {
+        if loc.element != value.element {
             return Err(Error::input(format!(
                 "{name}: modelDescription.xml, line {}: variable \"{var}\" is <{}>, expected \
                  <{}>: this base FMU is not a PneumaticPFC FMU of a compatible version",
-                loc.line,
-                loc.element,
-                value.element()
+                loc.line, loc.element, value.element
             )));
         }
         // A start that already has this value keeps its text ("315" stays "315").
-        let same = loc.current.as_deref().and_then(|c| value.parse_like(c)) == Some(*value);
+        let same = loc.current.as_deref().is_some_and(|c| value.matches(c));
         match loc.value_range {
             Some(_) if same => {}
             Some(r) => edits.push((r, value.text())),
@@ -194,9 +302,9 @@ pub fn rewrite_model_description(
 /// The text of `resources/start_values.txt`.
 pub fn start_values_text(values: &[(String, StartValue)], source: &str) -> String {
     let mut s = String::new();
-    s.push_str("# PneumaticPFC start values, read by the FMU at fmi2Instantiate.\n");
+    s.push_str("# PneumaticPFC start values, read by the FMU at instantiation.\n");
     s.push_str(&format!("# Written by pfc fmu from {source}.\n"));
-    s.push_str("# One `name = value` a line, names as in modelDescription.xml;\n");
+    s.push_str("# One `name = value` a line, names as in the FMI 2 modelDescription.xml;\n");
     s.push_str("# observer: 1 = full order, 2 = reduced order.\n");
     for (name, value) in values {
         s.push_str(&format!("{name} = {}\n", value.text()));
@@ -223,10 +331,11 @@ pub fn parse_start_values(text: &str) -> std::result::Result<Vec<(String, String
 /// Rewrites the start column of the documentation's variable table, whose rows are
 /// `<tr><td>name</td><td>causality</td><td>variability</td><td>type</td><td>start</td>...`.
 /// Returns the new text and the names whose row was not found.
-pub fn rewrite_documentation(html: &str, values: &[(String, StartValue)]) -> (String, Vec<String>) {
+pub fn rewrite_documentation(html: &str, values: &[Start]) -> (String, Vec<String>) {
     let mut out = html.to_string();
     let mut missing = Vec::new();
-    for (name, value) in values {
+    for value in values {
+        let name = &value.name;
         let row = format!("<tr><td>{name}</td>");
         let Some(row_start) = out.find(&row) else {
             missing.push(name.clone());
@@ -284,15 +393,30 @@ pub struct PackageReport {
     pub changed: Vec<(String, String, String)>,
     /// Number of parameters written.
     pub parameters: usize,
-    /// The model's GUID.
+    /// The model's GUID (FMI 3: instantiationToken).
     pub guid: String,
+    /// The base's (and the written FMU's) interface.
+    pub layout: Layout,
     /// Documentation rows that could not be updated.
     pub documentation_missing: Vec<String>,
 }
 
+/// The GUID (FMI 2) or instantiationToken (FMI 3) of a model description.
 fn guid_of(xml: &str) -> Option<String> {
+    let layout = Layout::of(xml)?;
     let doc = roxmltree::Document::parse(xml).ok()?;
-    doc.root_element().attribute("guid").map(str::to_string)
+    doc.root_element()
+        .attribute(layout.token_attribute())
+        .map(str::to_string)
+}
+
+/// The layout of the base's model description, or why it has none this tool knows.
+fn layout_of(xml: &str, base: &str) -> Result<Layout> {
+    Layout::of(xml).ok_or_else(|| {
+        Error::input(format!(
+            "{base}: modelDescription.xml has no fmiVersion 2.0 or 3.0: not a PneumaticPFC FMU"
+        ))
+    })
 }
 
 /// Writes the FMU `out` from `base` with the start values of `config`, then validates it.
@@ -305,7 +429,6 @@ pub fn package(base: &Path, out: &Path, config: &PfcConfig, source: &str) -> Res
     })?;
     let mut archive = ZipArchive::new(file).map_err(|e| zip_error(base, e))?;
     let xml_bytes = read_entry(&mut archive, base, MODEL_DESCRIPTION)?;
-    read_entry(&mut archive, base, BINARY)?;
     let xml = String::from_utf8(xml_bytes).map_err(|_| {
         Error::input(format!(
             "{}: modelDescription.xml is not UTF-8",
@@ -313,21 +436,26 @@ pub fn package(base: &Path, out: &Path, config: &PfcConfig, source: &str) -> Res
         ))
     })?;
     let base_name = base.display().to_string();
-    let values = start_values(config);
+    let layout = layout_of(&xml, &base_name)?;
+    read_entry(&mut archive, base, layout.binary())?;
+    let values = starts(config, layout);
+    let scalars = start_values(config);
     let new_xml = rewrite_model_description(&xml, &values, &base_name)?;
     let guid = guid_of(&xml).ok_or_else(|| {
         Error::input(format!(
-            "{base_name}: modelDescription.xml has no guid attribute"
+            "{base_name}: modelDescription.xml has no {} attribute",
+            layout.token_attribute()
         ))
     })?;
     let old_doc = roxmltree::Document::parse(&xml)
         .map_err(|e| Error::input(format!("{base_name}: modelDescription.xml: {e}")))?;
     let changed = values
         .iter()
-        .filter_map(|(n, v)| {
-            let old = locate_start(&old_doc, &xml, n)?.current.unwrap_or_default();
-            let same = v.parse_like(&old) == Some(*v);
-            (!same).then(|| (n.clone(), old, v.text()))
+        .filter_map(|v| {
+            let old = locate_start(&old_doc, &xml, &v.name)?
+                .current
+                .unwrap_or_default();
+            (!v.matches(&old)).then(|| (v.name.clone(), old, v.text()))
         })
         .collect();
 
@@ -377,7 +505,7 @@ pub fn package(base: &Path, out: &Path, config: &PfcConfig, source: &str) -> Res
         }
         debug_assert!(wrote_xml);
         w.start_file(START_VALUES, options).map_err(|e| werr(&e))?;
-        w.write_all(start_values_text(&values, source).as_bytes())
+        w.write_all(start_values_text(&scalars, source).as_bytes())
             .map_err(|e| werr(&e))?;
         w.finish().map_err(|e| werr(&e))?;
     }
@@ -391,15 +519,16 @@ pub fn package(base: &Path, out: &Path, config: &PfcConfig, source: &str) -> Res
     result?;
     Ok(PackageReport {
         changed,
-        parameters: values.len(),
+        parameters: scalars.len(),
         guid,
+        layout,
         documentation_missing,
     })
 }
 
 /// Checks a written FMU against its base and the parameters it must carry: the required
 /// entries exist, every start value (XML and `start_values.txt`) equals the parameter, the
-/// GUID and the binary are unchanged.
+/// GUID (instantiationToken) and the binary are unchanged.
 pub fn validate(fmu: &Path, base: &Path, config: &PfcConfig) -> Result<()> {
     let fail = |m: String| Error::failure(format!("validation of {} failed: {m}", fmu.display()));
     let open = |p: &Path| -> Result<ZipArchive<File>> {
@@ -408,37 +537,42 @@ pub fn validate(fmu: &Path, base: &Path, config: &PfcConfig) -> Result<()> {
     };
     let mut new = open(fmu)?;
     let mut old = open(base)?;
-    for entry in [MODEL_DESCRIPTION, BINARY, START_VALUES] {
+    let xml = String::from_utf8(read_entry(&mut new, fmu, MODEL_DESCRIPTION)?)
+        .map_err(|_| fail("modelDescription.xml is not UTF-8".into()))?;
+    let layout = Layout::of(&xml).ok_or_else(|| fail("no fmiVersion 2.0 or 3.0".into()))?;
+    let binary = layout.binary();
+    for entry in [MODEL_DESCRIPTION, binary, START_VALUES] {
         if new.by_name(entry).is_err() {
             return Err(fail(format!("{entry} is missing")));
         }
     }
-    let xml = String::from_utf8(read_entry(&mut new, fmu, MODEL_DESCRIPTION)?)
-        .map_err(|_| fail("modelDescription.xml is not UTF-8".into()))?;
     let old_xml =
         String::from_utf8_lossy(&read_entry(&mut old, base, MODEL_DESCRIPTION)?).into_owned();
     if guid_of(&xml) != guid_of(&old_xml) {
         return Err(fail("the GUID differs from the base FMU's".into()));
     }
-    if read_entry(&mut new, fmu, BINARY)? != read_entry(&mut old, base, BINARY)? {
-        return Err(fail(format!("{BINARY} differs from the base FMU's")));
+    if read_entry(&mut new, fmu, binary)? != read_entry(&mut old, base, binary)? {
+        return Err(fail(format!("{binary} differs from the base FMU's")));
     }
     let doc = roxmltree::Document::parse(&xml)
         .map_err(|e| fail(format!("modelDescription.xml is not XML: {e}")))?;
     let txt = String::from_utf8(read_entry(&mut new, fmu, START_VALUES)?)
         .map_err(|_| fail("start_values.txt is not UTF-8".into()))?;
     let listed = parse_start_values(&txt).map_err(|e| fail(format!("start_values.txt, {e}")))?;
-    let values = start_values(config);
-    for (name, value) in &values {
+    for value in starts(config, layout) {
+        let name = &value.name;
         let loc = locate_start(&doc, &xml, name)
             .ok_or_else(|| fail(format!("variable {name} is missing")))?;
         let text = loc.current.unwrap_or_default();
-        if value.parse_like(&text) != Some(*value) {
+        if !value.matches(&text) {
             return Err(fail(format!(
                 "{name} has start \"{text}\" in modelDescription.xml, expected {}",
                 value.text()
             )));
         }
+    }
+    let values = start_values(config);
+    for (name, value) in &values {
         let in_txt: Vec<&String> = listed
             .iter()
             .filter(|(n, _)| n == name)

@@ -430,3 +430,78 @@ def test_hostile_fmu_state_bytes_are_refused_and_change_nothing():
     assert f.s.getFloat64([f.vrs["u"], f.vrs["x_hat"]], 9) == before
     f.s.freeFMUState(state)
     f.close()
+
+
+# ---------------------------------------------------------------- pfc fmu --fmi-version 3
+
+PARAMS = """\
+sample_period = 0.01
+a = [-1.932, 1.092, -0.1577]
+b = [0.001269, 0.0004517, -0.0003498]
+alpha = 0.95
+coincidence_horizon = 5
+observer = "full"
+observer_pole = 0.25
+u_min = -250.0
+u_max = 300.0
+offset_free = true
+"""
+
+
+def pfc_fmu_command(*args):
+    import pathlib
+    import subprocess
+    root = pathlib.Path(__file__).resolve().parents[2]
+    return subprocess.run(["cargo", "run", "-q", "-p", "pfc-cli", "--", "fmu", *map(str, args)],
+                          cwd=root, capture_output=True, text=True, timeout=600)
+
+
+def test_pfc_fmu_writes_an_fmi3_fmu_whose_binary_reads_the_start_values(tmp_path):
+    need(FMI3_PFC, FMI3_IPA)
+    params = tmp_path / "params.toml"
+    params.write_text(PARAMS)
+    out = tmp_path / "Mine.fmu"
+    done = pfc_fmu_command("--params", params, "-o", out, "--fmi-version", "3", "--base", FMI3_PFC.path)
+    assert done.returncode == 0, done.stderr
+    assert "FMI 3.0, instantiationToken" in done.stdout, done.stdout
+    assert validate_fmu(str(out)) == []
+    assert read_model_description(str(out)).guid == read_model_description(str(FMI3_PFC.path)).guid
+    mine = Fmu3(out, "mine")
+    mine.s.enterInitializationMode(startTime=0.0)
+    v = mine.vrs
+    assert mine.s.getFloat64([v["alpha"], v["observer_pole"], v["u_min"], v["u_max"]]) == [0.95, 0.25, -250.0, 300.0]
+    assert mine.s.getInt32([v["coincidence_horizon"]]) == [5]
+    assert mine.s.getInt64([v["observer"]]) == [1]
+    assert mine.s.getBoolean([v["offset_free"]]) == [True]
+    assert mine.s.getFloat64([v["a"]], 8)[:3] == [-1.932, 1.092, -0.1577]
+    mine.s.exitInitializationMode()
+    # The same loop as the base FMU with those parameters set.
+    base = Fmu3(FMI3_PFC.path, "base")
+    base.s.enterInitializationMode(startTime=0.0)
+    base.s.setFloat64([v["alpha"], v["observer_pole"], v["u_min"], v["u_max"]], [0.95, 0.25, -250.0, 300.0])
+    base.s.setInt32([v["coincidence_horizon"]], [5])
+    base.s.setInt64([v["observer"]], [1])
+    base.s.setBoolean([v["offset_free"]], [True])
+    base.s.exitInitializationMode()
+    runs = []
+    for f in (mine, base):
+        plant, us = ArxPlant(), []
+        for k in range(500):
+            y = plant.output()
+            f.s.setFloat64([v["setpoint"], v["position"]], [100.0, y])
+            f.s.doStep(k * TS, TS)
+            us.append(f.s.getFloat64([v["u"]])[0])
+            plant.advance(us[-1])
+        runs.append(bits(us))
+        f.close()
+    assert runs[0] == runs[1]
+
+
+def test_pfc_fmu_refuses_a_base_of_the_other_fmi_version(tmp_path):
+    need(FMI3_PFC)
+    params = tmp_path / "params.toml"
+    params.write_text(PARAMS)
+    done = pfc_fmu_command("--params", params, "-o", tmp_path / "x.fmu", "--fmi-version", "2",
+                           "--base", FMI3_PFC.path)
+    assert done.returncode != 0 and "FMI 3.0 FMU" in done.stderr, done.stderr
+    assert not (tmp_path / "x.fmu").exists()

@@ -99,6 +99,11 @@ pub struct FmuArgs {
     /// checkout pfc was built in (see `pfc_cli::base_fmu`).
     #[arg(long)]
     pub base: Option<PathBuf>,
+    /// The FMI version of the FMU to write, 2 or 3: which base FMU is looked for without
+    /// --base (`fmi3/PneumaticPFC.fmu` in the same places for 3). With --base, the base's
+    /// version decides, and a different --fmi-version is refused.
+    #[arg(long, value_parser = clap::value_parser!(u8).range(2..=3))]
+    pub fmi_version: Option<u8>,
 }
 
 /// Arguments of `pfc simulate`.

@@ -1,4 +1,4 @@
-//! `pfc fmu`: the parameter file packaged as a PneumaticPFC FMU.
+//! `pfc fmu`: the parameter file packaged as a PneumaticPFC FMU (FMI 2.0 or FMI 3.0).
 
 use super::args::FmuArgs;
 use crate::error::Result;
@@ -8,12 +8,25 @@ use crate::params::load_params;
 pub fn fmu_command(a: &FmuArgs) -> Result<()> {
     let config = load_params(&a.params)?;
     let source = a.params.display().to_string();
-    let base = crate::base_fmu::locate(a.base.as_deref())?;
+    let version = a.fmi_version.unwrap_or(2);
+    let base = crate::base_fmu::locate(a.base.as_deref(), version)?;
     let report = crate::fmu::package(&base, &a.output, &config, &source)?;
+    let found = match report.layout {
+        crate::fmu::Layout::Fmi2 => 2,
+        crate::fmu::Layout::Fmi3 => 3,
+    };
+    if a.fmi_version.is_some_and(|v| v != found) {
+        let _ = std::fs::remove_file(&a.output);
+        return Err(crate::error::Error::input(format!(
+            "--fmi-version {version}, but the base FMU {} is an FMI {found}.0 FMU",
+            base.display()
+        )));
+    }
     println!(
-        "wrote {} from {} (GUID {} unchanged, binary unchanged)",
+        "wrote {} from {} (FMI {found}.0, {} {} unchanged, binary unchanged)",
         a.output.display(),
         base.display(),
+        report.layout.token_attribute(),
         report.guid
     );
     println!(
@@ -38,7 +51,7 @@ pub fn fmu_command(a: &FmuArgs) -> Result<()> {
     println!(
         "validated: {}, {}, {} present; every start value equals the parameter file's",
         crate::fmu::MODEL_DESCRIPTION,
-        crate::fmu::BINARY,
+        report.layout.binary(),
         crate::fmu::START_VALUES
     );
     Ok(())
