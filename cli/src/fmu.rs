@@ -265,11 +265,15 @@ pub fn rewrite_model_description(xml: &str, values: &[Start], name: &str) -> Res
     let doc = roxmltree::Document::parse(xml)
         .map_err(|e| Error::input(format!("{name}: modelDescription.xml is not XML: {e}")))?;
     let mut edits: Vec<(std::ops::Range<usize>, String)> = Vec::new();
+    let kind = match Layout::of(xml) {
+        Some(Layout::Fmi3) => "variable",
+        _ => "ScalarVariable",
+    };
     for value in values {
         let var = &value.name;
         let loc = locate_start(&doc, xml, var).ok_or_else(|| {
             Error::input(format!(
-                "{name}: modelDescription.xml has no variable named \"{var}\" with a type \
+                "{name}: modelDescription.xml has no {kind} named \"{var}\" with a type \
                  element: this base FMU is not a PneumaticPFC FMU of a compatible version"
             ))
         })?;
