@@ -98,6 +98,21 @@ pub fn free_instance<M: Fmi3Model>(instance: *mut c_void) {
     drop(unsafe { Box::from_raw(instance.cast::<Handle<M>>()) });
 }
 
+/// Whether `call` is made by calls of the FMI 2 instance, which log it in `logCalls`
+/// themselves (under its FMI 3 name); the others are logged by [`with_handle`].
+fn reaches_the_fmi2_instance(call: Option<Call>) -> bool {
+    !matches!(
+        call,
+        None | Some(
+            Call::EnterConfigurationMode
+                | Call::ExitConfigurationMode
+                | Call::EnterEventMode
+                | Call::UpdateDiscreteStates
+                | Call::EnterStepMode
+        )
+    )
+}
+
 /// Runs `f` on the handle behind `instance` inside the panic boundary, after checking
 /// `call` (if any) against the FMI 3 state table: NULL or a foreign pointer gives fmi3Error,
 /// an illegal call fmi3Error with a message, a panic fmi3Fatal (and the fatal state). A
@@ -112,6 +127,9 @@ pub fn with_handle<M: Fmi3Model>(
         return Status::Error.to_fmi3();
     };
     let result = catch_unwind(AssertUnwindSafe(|| {
+        if !reaches_the_fmi2_instance(call) {
+            handle.instance().log_other_call(function);
+        }
         if let Some(call) = call {
             if !allowed(call, handle.state) {
                 let state = handle.state.name();

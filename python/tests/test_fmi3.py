@@ -505,3 +505,92 @@ def test_pfc_fmu_refuses_a_base_of_the_other_fmi_version(tmp_path):
                            "--base", FMI3_PFC.path)
     assert done.returncode != 0 and "FMI 3.0 FMU" in done.stderr, done.stderr
     assert not (tmp_path / "x.fmu").exists()
+
+
+def test_fmi3_only_calls_are_logged_in_log_calls():
+    need(FMI3_PFC)
+    from pfc_testing.fmi import Slave, open_fmu
+    with Slave(open_fmu(FMI3_PFC.path), logging_on=True, event_mode_used=True) as s:
+        s.init()
+        s.s.s.enterStepMode()
+        s.s.doStep(0.0, TS)
+        calls = [m.message for m in s.log if m.category == "logCalls"]
+        for function in ("fmi3EnterInitializationMode", "fmi3ExitInitializationMode",
+                         "fmi3EnterStepMode", "fmi3DoStep"):
+            assert function in calls, calls
+        assert not [c for c in calls if c.startswith("fmi2")], calls
+
+
+# ---------------------------------------------------------------- the FMI 3 state table
+
+STATES = ["Instantiated", "InitializationMode", "EventMode", "StepMode", "Terminated"]
+
+
+def in_state(state):
+    """A new instance (eventModeUsed) driven into `state`."""
+    f = Fmu3(FMI3_PFC.path, event_mode=True)
+    if state != "Instantiated":
+        f.s.enterInitializationMode(startTime=0.0)
+    if state in ("EventMode", "StepMode", "Terminated"):
+        f.s.exitInitializationMode()
+    if state == "StepMode":
+        f.s.enterStepMode()
+    if state == "Terminated":
+        f.s.terminate()
+    return f
+
+
+def calls(f):
+    """Each call of the table with valid arguments: name -> a function making it."""
+    b = [fmi3Boolean() for _ in range(5)]
+    t = fmi3Float64()
+    vr = vr_array([f.vrs["u"]])
+    out = (ctypes.c_double * 1)()
+    inp = vr_array([f.vrs["setpoint"]])
+    one = (ctypes.c_double * 1)(1.0)
+    return {
+        "EnterInitializationMode": lambda: f.call("EnterInitializationMode", False, fmi3Float64(0.0),
+                                                  fmi3Float64(0.0), False, fmi3Float64(0.0)),
+        "ExitInitializationMode": lambda: f.call("ExitInitializationMode"),
+        "EnterEventMode": lambda: f.call("EnterEventMode"),
+        "UpdateDiscreteStates": lambda: f.call("UpdateDiscreteStates", *[byref(x) for x in b], byref(t)),
+        "EnterStepMode": lambda: f.call("EnterStepMode"),
+        "DoStep": lambda: f.call("DoStep", fmi3Float64(0.0), fmi3Float64(TS), True,
+                                 *[byref(x) for x in b[:3]], byref(t)),
+        "Terminate": lambda: f.call("Terminate"),
+        "GetFloat64": lambda: f.call("GetFloat64", vr, 1, out, 1),
+        "SetFloat64": lambda: f.call("SetFloat64", inp, 1, one, 1),
+        "GetFMUState": lambda: f.call("GetFMUState", byref(ctypes.c_void_p())),
+        "Reset": lambda: f.call("Reset"),
+    }
+
+
+# The FMI 3.0 Co-Simulation state machine, written out here: where each call is legal.
+LEGAL = {
+    "EnterInitializationMode": {"Instantiated"},
+    "ExitInitializationMode": {"InitializationMode"},
+    "EnterEventMode": {"StepMode"},
+    "UpdateDiscreteStates": {"EventMode"},
+    "EnterStepMode": {"EventMode"},
+    "DoStep": {"StepMode"},
+    "Terminate": {"EventMode", "StepMode"},
+    "GetFloat64": {"InitializationMode", "EventMode", "StepMode", "Terminated"},
+    "SetFloat64": {"Instantiated", "InitializationMode", "EventMode", "StepMode"},
+    "GetFMUState": set(STATES),
+    "Reset": set(STATES),
+}
+
+
+@pytest.mark.parametrize("state", STATES)
+@pytest.mark.parametrize("call", sorted(LEGAL))
+def test_fmi3_state_table(state, call):
+    need(FMI3_PFC)
+    f = in_state(state)
+    status = calls(f)[call]()
+    illegal = [m for m in f.errors() if "illegal call sequence" in m]
+    if state in LEGAL[call]:
+        assert status in (OK, WARNING) and not illegal, (status, f.log)
+    else:
+        assert status == ERROR and illegal and f"fmi3{call}" in illegal[0], (status, f.log)
+        assert f"state {state}" in illegal[0], f.log
+    f.close()

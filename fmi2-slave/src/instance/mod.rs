@@ -57,6 +57,15 @@ impl<M: Model> Instance<M> {
         self
     }
 
+    /// Logs, in the `logCalls` category, a call of another FMI version's glue that does not
+    /// reach this instance's own calls (`function` is its name).
+    pub fn log_other_call(&self, function: &str) {
+        if self.logger.is_enabled(Category::Calls) {
+            self.logger
+                .log(Status::Ok, Category::Calls, format_args!("{function}"));
+        }
+    }
+
     /// Sets the names of [`Instance::with_call_names`] (for the calls to come).
     pub fn set_call_names(&mut self, names: fn(Call) -> &'static str) {
         self.call_name = names;
