@@ -117,7 +117,7 @@ reliability: setup
 	    --test reliability_hostile --test reliability_threads --test reliability_long_run \
 	    --test reliability_fmi3_state_machine -- --nocapture
 	CARGO_TARGET_DIR="$(CURDIR)/target/fault-injection" $(CARGO) test -p pneumatic-pfc \
-	    --features fault-injection --test reliability_panic
+	    --features fault-injection --test reliability_panic --test reliability_panic_fmi3
 	CARGO="$(CARGO)" PYTHON="$(PYTHON)" bash tests/c/reliability.sh
 
 # The fuzz targets compiled (not run) with plain cargo, so that `make test` catches them

@@ -30,6 +30,10 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
 use std::cell::RefCell;
 use std::ffi::{c_char, c_void, CStr, CString};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// The operations run by the model test (each one fmi3* call, or a few).
+static OPERATIONS: AtomicU64 = AtomicU64::new(0);
 
 const OK: fmi3Status = 0;
 const WARNING: fmi3Status = 1;
@@ -241,6 +245,7 @@ impl Harness {
     /// Runs `op`; checks the status and the values against the model.
     fn run(&mut self, op: &Op) -> Result<(), String> {
         take_errors();
+        OPERATIONS.fetch_add(1, Ordering::Relaxed);
         let is_legal = legal(op, self.sim.st);
         let (status, expected) = self.call(op, is_legal)?;
         let errors = take_errors();
@@ -537,6 +542,8 @@ fn random_fmi3_call_sequences_follow_the_fmi3_state_machine() {
         any::<bool>(),
         prop::collection::vec(op_strategy(), 200..300),
     );
+    let before = OPERATIONS.load(Ordering::Relaxed);
+    let started = std::time::Instant::now();
     let result = runner.run(&strategy, |(event_mode, ops)| {
         let mut h = Harness::new(event_mode);
         for (i, op) in ops.iter().enumerate() {
@@ -545,6 +552,11 @@ fn random_fmi3_call_sequences_follow_the_fmi3_state_machine() {
         }
         Ok(())
     });
+    println!(
+        "FMI 3 state-machine model test: {cases} sequences, {} operations, {:.1} s",
+        OPERATIONS.load(Ordering::Relaxed) - before,
+        started.elapsed().as_secs_f64()
+    );
     if let Err(e) = result {
         panic!("{e}");
     }

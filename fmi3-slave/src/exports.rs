@@ -53,6 +53,8 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Fmi3Model>(
     _intermediate_update: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
     boundary::catch_panic(std::ptr::null_mut, || {
+        #[cfg(feature = "fault-injection")]
+        fmi2_slave::fault::trip("fmi3InstantiateCoSimulation");
         let logger = fmi2_slave::callback::LoggerCallback::fmi3(log_message, instance_environment);
         let name = boundary::c_str(instance_name).unwrap_or("");
         let mut instance =
@@ -148,7 +150,14 @@ pub unsafe fn fmi3InstantiateScheduledExecution<M: Fmi3Model>(
 
 /// `fmi3FreeInstance`: frees the instance and its FMU states; NULL is a no-op.
 pub unsafe fn fmi3FreeInstance<M: Fmi3Model>(instance: fmi3Instance) {
-    boundary::catch_panic(|| (), || handle::free_instance::<M>(instance))
+    boundary::catch_panic(
+        || (),
+        || {
+            #[cfg(feature = "fault-injection")]
+            fmi2_slave::fault::trip("fmi3FreeInstance");
+            handle::free_instance::<M>(instance)
+        },
+    )
 }
 
 /// `fmi3SetDebugLogging`.

@@ -127,6 +127,8 @@ pub fn with_handle<M: Fmi3Model>(
         return Status::Error.to_fmi3();
     };
     let result = catch_unwind(AssertUnwindSafe(|| {
+        #[cfg(feature = "fault-injection")]
+        fmi2_slave::fault::trip(function);
         if !reaches_the_fmi2_instance(call) {
             handle.instance().log_other_call(function);
         }
