@@ -86,25 +86,30 @@ fn model_description_parameters_agree_with_the_table() {
         );
         if p.ty == ParamType::Enumeration {
             let declared = ty.attribute("declaredType").expect("an enumeration's type");
-            let simple = doc
-                .descendants()
-                .find(|n| n.has_tag_name("SimpleType") && n.attribute("name") == Some(declared))
-                .unwrap_or_else(|| panic!("{name}: no SimpleType {declared}"));
-            let items: Vec<(&str, i32)> = simple
-                .descendants()
-                .filter(|n| n.has_tag_name("Item"))
-                .map(|n| {
-                    (
-                        n.attribute("name").unwrap(),
-                        n.attribute("value").unwrap().parse().unwrap(),
-                    )
-                })
-                .collect();
-            let table_items: Vec<(&str, i32)> =
-                p.items.iter().map(|it| (it.xml_name, it.code)).collect();
-            assert_eq!(items, table_items, "{name}: enumeration items");
+            assert_items(&doc, "SimpleType", declared, p, name);
         }
     }
+}
+
+/// Asserts that the type `declared` (an element `tag`: FMI 2's `SimpleType`, FMI 3's
+/// `EnumerationType`) has the items of enumeration parameter `p` (named `name`).
+fn assert_items(doc: &roxmltree::Document, tag: &str, declared: &str, p: &Parameter, name: &str) {
+    let ty = doc
+        .descendants()
+        .find(|n| n.has_tag_name(tag) && n.attribute("name") == Some(declared))
+        .unwrap_or_else(|| panic!("{name}: no {tag} {declared}"));
+    let items: Vec<(&str, i32)> = ty
+        .descendants()
+        .filter(|n| n.has_tag_name("Item"))
+        .map(|n| {
+            (
+                n.attribute("name").unwrap(),
+                n.attribute("value").unwrap().parse().unwrap(),
+            )
+        })
+        .collect();
+    let table_items: Vec<(&str, i32)> = p.items.iter().map(|it| (it.xml_name, it.code)).collect();
+    assert_eq!(items, table_items, "{name}: enumeration items");
 }
 
 /// The fields of `typedef struct PfcConfig { ... } PfcConfig;`: (name, is an array).
@@ -267,25 +272,7 @@ fn fmi3_model_description_parameters_agree_with_the_table() {
         );
         if p.ty == ParamType::Enumeration {
             let declared = v.attribute("declaredType").expect("an enumeration's type");
-            let ty = doc
-                .descendants()
-                .find(|n| {
-                    n.has_tag_name("EnumerationType") && n.attribute("name") == Some(declared)
-                })
-                .unwrap_or_else(|| panic!("{name}: no EnumerationType {declared}"));
-            let items: Vec<(&str, i32)> = ty
-                .children()
-                .filter(|n| n.has_tag_name("Item"))
-                .map(|n| {
-                    (
-                        n.attribute("name").unwrap(),
-                        n.attribute("value").unwrap().parse().unwrap(),
-                    )
-                })
-                .collect();
-            let table_items: Vec<(&str, i32)> =
-                p.items.iter().map(|it| (it.xml_name, it.code)).collect();
-            assert_eq!(items, table_items, "{name}: enumeration items");
+            assert_items(&doc, "EnumerationType", declared, p, name);
         }
     }
 }

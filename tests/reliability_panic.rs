@@ -11,6 +11,7 @@
 #![cfg(feature = "fault-injection")]
 
 mod support;
+use support::quiet_deliberate_panics;
 
 use fmi::fmi2::binding::{self as fmi2, fmi2Component, fmi2FMUstate};
 use fmi2_slave::fault;
@@ -20,20 +21,6 @@ use pneumatic_pfc::fmi2::exports::*;
 const OK: fmi2::fmi2Status = fmi2::fmi2Status_fmi2OK;
 const ERROR: fmi2::fmi2Status = fmi2::fmi2Status_fmi2Error;
 const FATAL: fmi2::fmi2Status = fmi2::fmi2Status_fmi2Fatal;
-
-/// Keeps the deliberate panics' messages out of the test output.
-fn quiet_deliberate_panics() {
-    let default = std::panic::take_hook();
-    std::panic::set_hook(Box::new(move |info| {
-        let deliberate = info
-            .payload()
-            .downcast_ref::<String>()
-            .is_some_and(|m| m.starts_with("fault injection"));
-        if !deliberate {
-            default(info);
-        }
-    }));
-}
 
 fn cycle(c: fmi2Component, k: usize) -> f64 {
     let vrs = [1u32, 2];

@@ -9,28 +9,18 @@
 #![cfg(feature = "fault-injection")]
 #![allow(unsafe_code)]
 
+mod support;
+
 use fmi::fmi3::binding::{fmi3FMUState, fmi3Instance, fmi3Status};
 use fmi2_slave::fault;
 use pneumatic_pfc::fmi2::fmi3_exports::*;
 use pneumatic_pfc::fmi2::fmi3_variables::INSTANTIATION_TOKEN;
 use std::ffi::CString;
+use support::quiet_deliberate_panics;
 
 const OK: fmi3Status = 0;
 const ERROR: fmi3Status = 3;
 const FATAL: fmi3Status = 4;
-
-fn quiet_deliberate_panics() {
-    let default = std::panic::take_hook();
-    std::panic::set_hook(Box::new(move |info| {
-        let deliberate = info
-            .payload()
-            .downcast_ref::<String>()
-            .is_some_and(|m| m.starts_with("fault injection"));
-        if !deliberate {
-            default(info);
-        }
-    }));
-}
 
 fn instantiate() -> fmi3Instance {
     let name = CString::new("panic").unwrap();

@@ -59,22 +59,13 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Fmi3Model>(
         let name = boundary::c_str(instance_name).unwrap_or("");
         let mut instance =
             Instance::new(name, logger, logging_on, M::new()).with_call_names(fmi3_name);
-        let token = <M::Fmi3Table as Fmi3Table>::INSTANTIATION_TOKEN;
-        let problem = if name.trim().is_empty() {
-            Some("instanceName must contain a character that is not white space".to_string())
-        } else if boundary::c_str(instantiation_token) != Some(token) {
-            Some(match boundary::c_str(instantiation_token) {
-                Some(t) => format!("instantiationToken \"{t}\" does not match this FMU's {token}"),
-                None => format!("instantiationToken is NULL or not UTF-8; this FMU's is {token}"),
-            })
-        } else {
-            resources::start_values_in(boundary::c_str(resource_path))
-                .and_then(|text| match text {
-                    Some(text) => instance.apply_start_values(&text),
-                    None => Ok(()),
-                })
-                .err()
-        };
+        let problem = e2::instantiation_problem(
+            &mut instance,
+            name,
+            ("instantiationToken", boundary::c_str(instantiation_token)),
+            <M::Fmi3Table as Fmi3Table>::INSTANTIATION_TOKEN,
+            || resources::start_values_in(boundary::c_str(resource_path)),
+        );
         match problem {
             Some(msg) => {
                 instance.log_error(format_args!("fmi3InstantiateCoSimulation refused: {msg}"));

@@ -24,6 +24,7 @@ from pfc_testing import paper
 from pfc_testing.fmus import fmi3_fmus, ipa_fmu, missing_message, pfc_fmu
 from pfc_testing.metrics import step_info
 from pfc_testing.plant import ArxPlant, TS
+from pfc_testing.repackage import PARAMS
 
 FMI3 = {f.id: f for f in fmi3_fmus()}
 FMI3_PFC, FMI3_IPA = FMI3["PneumaticPFC-fmi3"], FMI3["PneumaticIPA-fmi3"]
@@ -434,18 +435,6 @@ def test_hostile_fmu_state_bytes_are_refused_and_change_nothing():
 
 # ---------------------------------------------------------------- pfc fmu --fmi-version 3
 
-PARAMS = """\
-sample_period = 0.01
-a = [-1.932, 1.092, -0.1577]
-b = [0.001269, 0.0004517, -0.0003498]
-alpha = 0.95
-coincidence_horizon = 5
-observer = "full"
-observer_pole = 0.25
-u_min = -250.0
-u_max = 300.0
-offset_free = true
-"""
 
 
 def pfc_fmu_command(*args):

@@ -10,20 +10,9 @@ import fmpy
 from fmpy.validation import validate_fmu
 
 from pfc_testing.fmus import ipa_fmu, pfc_fmu, require
+from pfc_testing.repackage import PARAMS
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-PARAMS = """\
-sample_period = 0.01
-a = [-1.932, 1.092, -0.1577]
-b = [0.001269, 0.0004517, -0.0003498]
-alpha = 0.95
-coincidence_horizon = 5
-observer = "full"
-observer_pole = 0.25
-u_min = -250.0
-u_max = 300.0
-offset_free = true
-"""
 
 
 sys.path.insert(0, str(ROOT / "examples"))

@@ -134,3 +134,17 @@ impl Drop for Running {
         unsafe { fmi2FreeInstance(self.c) };
     }
 }
+
+/// Keeps the deliberate panics' messages out of the test output.
+pub fn quiet_deliberate_panics() {
+    let default = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let deliberate = info
+            .payload()
+            .downcast_ref::<String>()
+            .is_some_and(|m| m.starts_with("fault injection"));
+        if !deliberate {
+            default(info);
+        }
+    }));
+}

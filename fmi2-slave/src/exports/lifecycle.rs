@@ -41,28 +41,16 @@ pub unsafe fn fmi2Instantiate<M: Model>(
         };
         let name = boundary::c_str(instance_name).unwrap_or("");
         let mut instance = Instance::new(name, logger, logging_on != 0, M::new());
-        let problem = if name.trim().is_empty() {
-            Some("instanceName must contain a character that is not white space".to_string())
-        } else if fmu_type != fmi2Type_fmi2CoSimulation {
+        let problem = if fmu_type != fmi2Type_fmi2CoSimulation && !name.trim().is_empty() {
             Some("this FMU supports Co-Simulation only".to_string())
-        } else if boundary::c_str(fmu_guid) != Some(<M::Table as VariableTable>::GUID) {
-            Some(match boundary::c_str(fmu_guid) {
-                Some(guid) => format!(
-                    "fmuGUID \"{guid}\" does not match this FMU's {}",
-                    <M::Table as VariableTable>::GUID
-                ),
-                None => format!(
-                    "fmuGUID is NULL or not UTF-8; this FMU's is {}",
-                    <M::Table as VariableTable>::GUID
-                ),
-            })
         } else {
-            resources::start_values(boundary::c_str(fmu_resource_location))
-                .and_then(|text| match text {
-                    Some(text) => instance.apply_start_values(&text),
-                    None => Ok(()),
-                })
-                .err()
+            instantiation_problem(
+                &mut instance,
+                name,
+                ("fmuGUID", boundary::c_str(fmu_guid)),
+                <M::Table as VariableTable>::GUID,
+                || resources::start_values(boundary::c_str(fmu_resource_location)),
+            )
         };
         match problem {
             Some(msg) => {
@@ -72,6 +60,36 @@ pub unsafe fn fmi2Instantiate<M: Model>(
             None => ffi::into_component(instance),
         }
     })
+}
+
+/// Why an instantiation (of either FMI version) is refused, if it is: an instance `name`
+/// without a character that is not white space, an interface identifier `given` (`(argument
+/// name, value)`: fmuGUID, or FMI 3's instantiationToken) other than `expected`, or start
+/// values (`start_values`, read only when the rest is fine) that cannot be read or applied
+/// to `instance`.
+pub fn instantiation_problem<M: Model>(
+    instance: &mut Instance<M>,
+    name: &str,
+    given: (&str, Option<&str>),
+    expected: &str,
+    start_values: impl FnOnce() -> Result<Option<String>, String>,
+) -> Option<String> {
+    let (argument, value) = given;
+    if name.trim().is_empty() {
+        Some("instanceName must contain a character that is not white space".to_string())
+    } else if value != Some(expected) {
+        Some(match value {
+            Some(v) => format!("{argument} \"{v}\" does not match this FMU's {expected}"),
+            None => format!("{argument} is NULL or not UTF-8; this FMU's is {expected}"),
+        })
+    } else {
+        start_values()
+            .and_then(|text| match text {
+                Some(text) => instance.apply_start_values(&text),
+                None => Ok(()),
+            })
+            .err()
+    }
 }
 
 /// `fmi2FreeInstance`: frees the instance and the FMU states it still owns; NULL is a no-op.
