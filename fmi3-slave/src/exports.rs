@@ -352,8 +352,8 @@ pub unsafe fn fmi3Reset<M: Fmi3Model>(instance: fmi3Instance) -> fmi3Status {
 }
 
 /// Looks up every value reference of `vrs` for an access of type `ty` by `function`, puts
-/// the FMI 2 value references of their elements in `h.vrs` and returns whether `time` is
-/// among them; refuses an unknown reference, another type, a count of values other than
+/// the FMI 2 value references of their elements in `h.vrs` (none for `time`) and returns
+/// whether `time` is among them; refuses an unknown reference, another type, a count of values other than
 /// `n_values`, and any variable in the configuration modes (only structural parameters
 /// are accessible there, and the FMU has none).
 fn expand<M: Fmi3Model>(
@@ -378,7 +378,8 @@ fn expand<M: Fmi3Model>(
     }
     let mut list = std::mem::take(&mut h.vrs);
     list.clear();
-    let mut time = false;
+    // `time` has no FMI 2 element: its values are placed separately (see `fmi3GetFloat64`).
+    let mut times = 0;
     for &vr in vrs {
         let Some(v) = <M::Fmi3Table as Fmi3Table>::lookup(vr) else {
             h.vrs = list;
@@ -389,20 +390,11 @@ fn expand<M: Fmi3Model>(
             return Err(wrong_type(h, function, v));
         }
         if v.causality == Causality::Independent {
-            time = true;
+            times += 1;
         }
         list.extend_from_slice(v.elements);
     }
-    let count = list.len() + usize::from(time);
-    if time && vrs.len() > 1 {
-        // `time` has no FMI 2 element: its value is placed separately (see `get_float64`).
-        list.clear();
-        for &vr in vrs {
-            if let Some(v) = <M::Fmi3Table as Fmi3Table>::lookup(vr) {
-                list.extend_from_slice(v.elements);
-            }
-        }
-    }
+    let count = list.len() + times;
     h.vrs = list;
     if count != n_values {
         return Err(h.refuse(
@@ -413,7 +405,7 @@ fn expand<M: Fmi3Model>(
             ),
         ));
     }
-    Ok(time)
+    Ok(times > 0)
 }
 
 /// The refusal of a variable accessed with a function of another type.

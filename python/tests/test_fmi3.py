@@ -583,3 +583,12 @@ def test_fmi3_state_table(state, call):
         assert status == ERROR and illegal and f"fmi3{call}" in illegal[0], (status, f.log)
         assert f"state {state}" in illegal[0], f.log
     f.close()
+
+
+def test_time_may_be_read_more_than_once_in_one_call():
+    need(FMI3_PFC)
+    f = initialized()
+    f.s.doStep(0.0, TS)
+    t, u, t2 = f.s.getFloat64([f.vrs["time"], f.vrs["u"], f.vrs["time"]], 3)
+    assert t == t2 == TS
+    f.close()
