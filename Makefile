@@ -6,6 +6,8 @@ VENV   := .venv
 VPY    := $(VENV)/bin/python
 FMU    := target/fmu/PneumaticPFC.fmu
 PLANT_FMU := target/fmu/PneumaticIPA.fmu
+FMU3   := target/fmu/fmi3/PneumaticPFC.fmu
+PLANT_FMU3 := target/fmu/fmi3/PneumaticIPA.fmu
 CARGO  ?= cargo
 # rustup's toolchain (with clippy and rustfmt) builds and tests the project. Debian's
 # rustc-web, which `make setup` installs for the cross builds of `make dist` as /usr/bin/cargo
@@ -36,6 +38,17 @@ fmu: setup
 	$(PYTHON) tools/package_fmu.py --library target/release/libpneumatic_ipa.so \
 	    --model-description plant/modelDescription.xml --documentation plant/documentation \
 	    --out $(PLANT_FMU)
+	$(PYTHON) tools/package_fmu.py --model-description fmi3/modelDescription.xml --out $(FMU3)
+	$(PYTHON) tools/package_fmu.py --library target/release/libpneumatic_ipa.so \
+	    --model-description plant/fmi3/modelDescription.xml --documentation plant/documentation \
+	    --out $(PLANT_FMU3)
+
+# fmi3/modelDescription.xml and plant/fmi3/modelDescription.xml are generated from the FMI 2
+# modelDescription.xml by the build (fmi3_slave::codegen), which refuses a stale copy;
+# `make fmi3-xml` rewrites them.
+.PHONY: fmi3-xml
+fmi3-xml:
+	PFC_WRITE_FMI3=1 $(CARGO) build --lib -p pneumatic-pfc -p pneumatic-ipa
 
 lint: setup
 	$(CARGO) fmt --all -- --check
@@ -44,20 +57,23 @@ lint: setup
 
 rust-test: fmu
 	$(CARGO) build -p pneumatic-pfc-core --no-default-features
-	PFC_FMU=$(CURDIR)/$(FMU) IPA_FMU=$(CURDIR)/$(PLANT_FMU) $(CARGO) test --workspace
+	PFC_FMU=$(CURDIR)/$(FMU) IPA_FMU=$(CURDIR)/$(PLANT_FMU) PFC_FMU3=$(CURDIR)/$(FMU3) \
+	    IPA_FMU3=$(CURDIR)/$(PLANT_FMU3) $(CARGO) test --workspace
 
 # The docs test runs the README's `pfc` sessions with the installed layout's pfc on PATH.
 python-test: fmu venv
 	$(MAKE) --no-print-directory install PREFIX=$(CURDIR)/target/install
 	PFC_INSTALLED=$(CURDIR)/target/install $(VPY) -m pytest -q python/tests
 
-# `pfc` in $(PREFIX)/bin and both FMUs in $(PREFIX)/share/pneumatic-pfc, where an installed
-# `pfc fmu` finds its base FMU (cli/src/base_fmu.rs).
+# `pfc` in $(PREFIX)/bin and both FMUs in $(PREFIX)/share/pneumatic-pfc (their FMI 3 versions
+# in .../fmi3), where an installed `pfc fmu` finds its base FMU (cli/src/base_fmu.rs).
 PREFIX ?= $(HOME)/.local
 install: fmu
 	install -d $(PREFIX)/bin $(PREFIX)/share/pneumatic-pfc
 	install -m 755 target/release/pfc $(PREFIX)/bin/pfc
 	install -m 644 $(FMU) $(PLANT_FMU) $(PREFIX)/share/pneumatic-pfc/
+	install -d $(PREFIX)/share/pneumatic-pfc/fmi3
+	install -m 644 $(FMU3) $(PLANT_FMU3) $(PREFIX)/share/pneumatic-pfc/fmi3/
 
 test: lint rust-test python-test c-test reliability fuzz-build embedded dist-test
 
@@ -99,9 +115,9 @@ FUZZ_TARGETS := deserialize deserialize_resealed parameters plant_deserialize
 reliability: setup
 	$(CARGO) test --release -p pneumatic-pfc --test reliability_state_machine \
 	    --test reliability_hostile --test reliability_threads --test reliability_long_run \
-	    -- --nocapture
+	    --test reliability_fmi3_state_machine -- --nocapture
 	CARGO_TARGET_DIR="$(CURDIR)/target/fault-injection" $(CARGO) test -p pneumatic-pfc \
-	    --features fault-injection --test reliability_panic
+	    --features fault-injection --test reliability_panic --test reliability_panic_fmi3
 	CARGO="$(CARGO)" PYTHON="$(PYTHON)" bash tests/c/reliability.sh
 
 # The fuzz targets compiled (not run) with plain cargo, so that `make test` catches them

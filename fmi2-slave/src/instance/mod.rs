@@ -29,6 +29,9 @@ pub struct Instance<M: Model> {
     long_step_warned: bool,
     /// What fmi2Get*/fmi2Set* may do with each value reference.
     access: AccessTable<Var<M>>,
+    /// The name of a call in messages: the FMI 2 one ([`Call::name`]), or the one of
+    /// another FMI version's glue that drives this instance ([`Instance::with_call_names`]).
+    call_name: fn(Call) -> &'static str,
 }
 
 impl<M: Model> Instance<M> {
@@ -48,7 +51,29 @@ impl<M: Model> Instance<M> {
             snapshots: SnapshotRegistry::default(),
             long_step_warned: false,
             access: AccessTable::new(<M::Table as VariableTable>::all()),
+            call_name: Call::name,
         }
+    }
+
+    /// This instance with `names` naming its calls in messages (the FMI 3 glue gives the
+    /// FMI 3 function that made each call).
+    pub fn with_call_names(mut self, names: fn(Call) -> &'static str) -> Self {
+        self.call_name = names;
+        self
+    }
+
+    /// Logs, in the `logCalls` category, a call of another FMI version's glue that does not
+    /// reach this instance's own calls (`function` is its name).
+    pub fn log_other_call(&self, function: &str) {
+        if self.logger.is_enabled(Category::Calls) {
+            self.logger
+                .log(Status::Ok, Category::Calls, format_args!("{function}"));
+        }
+    }
+
+    /// Sets the names of [`Instance::with_call_names`] (for the calls to come).
+    pub fn set_call_names(&mut self, names: fn(Call) -> &'static str) {
+        self.call_name = names;
     }
 
     /// The state captured by an FMU state.
@@ -63,7 +88,7 @@ impl<M: Model> Instance<M> {
 
     /// Logs an error of `call` and returns `Status::Error`.
     pub fn refuse(&self, call: Call, message: std::fmt::Arguments<'_>) -> Status {
-        self.log_error(format_args!("{}: {}", call.name(), message));
+        self.log_error(format_args!("{}: {}", (self.call_name)(call), message));
         Status::Error
     }
 
@@ -86,8 +111,11 @@ impl<M: Model> Instance<M> {
     #[cold]
     #[inline(never)]
     fn log_call(&self, call: Call) {
-        self.logger
-            .log(Status::Ok, Category::Calls, format_args!("{}", call.name()));
+        self.logger.log(
+            Status::Ok,
+            Category::Calls,
+            format_args!("{}", (self.call_name)(call)),
+        );
     }
 
     /// Refuses `call`, which is illegal in the current state.
@@ -365,10 +393,11 @@ impl<M: Model> Instance<M> {
             Status::Warning,
             Category::Warning,
             format_args!(
-                "fmi2DoStep: communicationStepSize = {h} s is longer than sample_period = {ts} s: \
+                "{}: communicationStepSize = {h} s is longer than sample_period = {ts} s: \
                  this step performed {updates} updates with the inputs held at their values of \
                  t = {t} s, so the model did not see a new input at every sample; step at most \
-                 sample_period (this warning is given once per instance)"
+                 sample_period (this warning is given once per instance)",
+                (self.call_name)(Call::DoStep)
             ),
         );
         Status::Warning
