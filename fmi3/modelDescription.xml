@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="PneumaticPFC"
-  instantiationToken="{d6b91b3d-abe2-5952-63c7-d83c18dbf38b}"
+  instantiationToken="{21033f7f-09da-abd6-3e9f-31043096f969}"
   description="Predictive Functional Control with full- or reduced-order state observer for the position of an Intelligent Pneumatic Actuator (ARX model of order 1 to 8)"
   generationTool="PneumaticPFC"
   version="0.1.0"
@@ -96,6 +96,8 @@
       description="Offset-free control, false or true: estimate a constant input disturbance (dead band, friction, gain error) with the observer and compensate it; false reproduces the paper"/>
     <Float64 name="disturbance_estimate" valueReference="38" causality="output" variability="discrete" initial="exact" start="0"
       description="Input-disturbance estimate d^ in units of u (0 unless offset_free)"/>
+    <Float64 name="hold_band" valueReference="39" causality="parameter" variability="fixed" initial="exact" declaredType="mm" min="0" max="1000" start="0"
+      description="Hold band of offset-free control, 0 &lt;= hold_band &lt;= 1000 mm (0 = off): near the setpoint a piston held by static friction is kept there with u frozen, and a breakaway from such a rest is braked; set it to the encoder's resolution"/>
   </ModelVariables>
 
   <ModelStructure>
