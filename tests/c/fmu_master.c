@@ -14,13 +14,13 @@
  */
 #include "fmi2Functions.h"
 
-#include <dlfcn.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
+#include "fmu_load.h"
 
 /* The functions this master uses, looked up with dlsym. */
 typedef struct {
@@ -47,43 +47,30 @@ typedef struct {
     fmi2GetRealStatusTYPE *getRealStatus;
 } Fmu;
 
-/* dlsym returns an object pointer; ISO C has no conversion to a function pointer, so the
- * bytes are copied (what POSIX guarantees to work). */
-static int symbol(void *library, const char *name, void *function_pointer, size_t size) {
-    void *p = dlsym(library, name);
-    if (p == NULL) {
-        fprintf(stderr, "missing symbol %s: %s\n", name, dlerror());
-        return 0;
-    }
-    memcpy(function_pointer, &p, size);
-    return 1;
-}
-
-#define LOAD(fmu, field, name) symbol((fmu)->library, name, &(fmu)->field, sizeof (fmu)->field)
-
 static int load(Fmu *fmu, const char *path, const char *guid) {
     memset(fmu, 0, sizeof *fmu);
     fmu->guid = guid;
-    fmu->library = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    fmu->library = fmu_open(path);
     if (fmu->library == NULL) {
-        fprintf(stderr, "dlopen %s: %s\n", path, dlerror());
         return 0;
     }
-    return LOAD(fmu, getVersion, "fmi2GetVersion") && LOAD(fmu, instantiate, "fmi2Instantiate") &&
-           LOAD(fmu, freeInstance, "fmi2FreeInstance") &&
-           LOAD(fmu, setupExperiment, "fmi2SetupExperiment") &&
-           LOAD(fmu, enterInitializationMode, "fmi2EnterInitializationMode") &&
-           LOAD(fmu, exitInitializationMode, "fmi2ExitInitializationMode") &&
-           LOAD(fmu, terminate, "fmi2Terminate") && LOAD(fmu, reset, "fmi2Reset") &&
-           LOAD(fmu, getReal, "fmi2GetReal") && LOAD(fmu, setReal, "fmi2SetReal") &&
-           LOAD(fmu, setInteger, "fmi2SetInteger") &&
-           LOAD(fmu, getFMUstate, "fmi2GetFMUstate") &&
-           LOAD(fmu, setFMUstate, "fmi2SetFMUstate") &&
-           LOAD(fmu, freeFMUstate, "fmi2FreeFMUstate") &&
-           LOAD(fmu, serializedFMUstateSize, "fmi2SerializedFMUstateSize") &&
-           LOAD(fmu, serializeFMUstate, "fmi2SerializeFMUstate") &&
-           LOAD(fmu, deSerializeFMUstate, "fmi2DeSerializeFMUstate") &&
-           LOAD(fmu, doStep, "fmi2DoStep") && LOAD(fmu, getRealStatus, "fmi2GetRealStatus");
+    return FMU_LOAD(fmu, getVersion, "fmi2GetVersion") &&
+           FMU_LOAD(fmu, instantiate, "fmi2Instantiate") &&
+           FMU_LOAD(fmu, freeInstance, "fmi2FreeInstance") &&
+           FMU_LOAD(fmu, setupExperiment, "fmi2SetupExperiment") &&
+           FMU_LOAD(fmu, enterInitializationMode, "fmi2EnterInitializationMode") &&
+           FMU_LOAD(fmu, exitInitializationMode, "fmi2ExitInitializationMode") &&
+           FMU_LOAD(fmu, terminate, "fmi2Terminate") && FMU_LOAD(fmu, reset, "fmi2Reset") &&
+           FMU_LOAD(fmu, getReal, "fmi2GetReal") && FMU_LOAD(fmu, setReal, "fmi2SetReal") &&
+           FMU_LOAD(fmu, setInteger, "fmi2SetInteger") &&
+           FMU_LOAD(fmu, getFMUstate, "fmi2GetFMUstate") &&
+           FMU_LOAD(fmu, setFMUstate, "fmi2SetFMUstate") &&
+           FMU_LOAD(fmu, freeFMUstate, "fmi2FreeFMUstate") &&
+           FMU_LOAD(fmu, serializedFMUstateSize, "fmi2SerializedFMUstateSize") &&
+           FMU_LOAD(fmu, serializeFMUstate, "fmi2SerializeFMUstate") &&
+           FMU_LOAD(fmu, deSerializeFMUstate, "fmi2DeSerializeFMUstate") &&
+           FMU_LOAD(fmu, doStep, "fmi2DoStep") &&
+           FMU_LOAD(fmu, getRealStatus, "fmi2GetRealStatus");
 }
 
 /* The logger: formats every message (so the FMU's arguments are read), counts the errors,

@@ -12,12 +12,13 @@
  */
 #include "fmi2Functions.h"
 
-#include <dlfcn.h>
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "fmu_load.h"
 
 typedef struct {
     void *library;
@@ -36,35 +37,23 @@ typedef struct {
     fmi2DoStepTYPE *doStep;
 } Fmu;
 
-static int symbol(void *library, const char *name, void *function_pointer, size_t size) {
-    void *p = dlsym(library, name);
-    if (p == NULL) {
-        fprintf(stderr, "missing symbol %s\n", name);
-        return 0;
-    }
-    memcpy(function_pointer, &p, size);
-    return 1;
-}
-
-#define LOAD(fmu, field, name) symbol((fmu)->library, name, &(fmu)->field, sizeof (fmu)->field)
-
 static int load(Fmu *fmu, const char *path, const char *guid) {
     memset(fmu, 0, sizeof *fmu);
     fmu->guid = guid;
-    fmu->library = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    fmu->library = fmu_open(path);
     if (fmu->library == NULL) {
-        fprintf(stderr, "cannot load %s: %s\n", path, dlerror());
         return 0;
     }
-    return LOAD(fmu, instantiate, "fmi2Instantiate") &&
-           LOAD(fmu, freeInstance, "fmi2FreeInstance") &&
-           LOAD(fmu, setupExperiment, "fmi2SetupExperiment") &&
-           LOAD(fmu, enterInitializationMode, "fmi2EnterInitializationMode") &&
-           LOAD(fmu, exitInitializationMode, "fmi2ExitInitializationMode") &&
-           LOAD(fmu, terminate, "fmi2Terminate") && LOAD(fmu, getReal, "fmi2GetReal") &&
-           LOAD(fmu, setReal, "fmi2SetReal") && LOAD(fmu, getInteger, "fmi2GetInteger") &&
-           LOAD(fmu, setInteger, "fmi2SetInteger") && LOAD(fmu, setBoolean, "fmi2SetBoolean") &&
-           LOAD(fmu, doStep, "fmi2DoStep");
+    return FMU_LOAD(fmu, instantiate, "fmi2Instantiate") &&
+           FMU_LOAD(fmu, freeInstance, "fmi2FreeInstance") &&
+           FMU_LOAD(fmu, setupExperiment, "fmi2SetupExperiment") &&
+           FMU_LOAD(fmu, enterInitializationMode, "fmi2EnterInitializationMode") &&
+           FMU_LOAD(fmu, exitInitializationMode, "fmi2ExitInitializationMode") &&
+           FMU_LOAD(fmu, terminate, "fmi2Terminate") && FMU_LOAD(fmu, getReal, "fmi2GetReal") &&
+           FMU_LOAD(fmu, setReal, "fmi2SetReal") && FMU_LOAD(fmu, getInteger, "fmi2GetInteger") &&
+           FMU_LOAD(fmu, setInteger, "fmi2SetInteger") &&
+           FMU_LOAD(fmu, setBoolean, "fmi2SetBoolean") &&
+           FMU_LOAD(fmu, doStep, "fmi2DoStep");
 }
 
 static void logger(fmi2ComponentEnvironment env, fmi2String instance, fmi2Status status,

@@ -47,7 +47,7 @@ FMI2_HEADERS="$fmi_headers" "$VPY" -m pytest -q -p no:cacheprovider tests/dist/t
 
 step "linux64: fmu_master ($CYCLES life cycles of both FMUs) and fmu_trace vs the host build"
 gcc "${CFLAGS[@]}" -isystem "$fmi_headers" -I tests/c tests/c/fmu_master.c -ldl -o "$out/fmu_master"
-gcc "${CFLAGS[@]}" -isystem "$fmi_headers" tests/dist/fmu_trace.c -ldl -o "$out/fmu_trace"
+gcc "${CFLAGS[@]}" -isystem "$fmi_headers" -I tests/c tests/dist/fmu_trace.c -ldl -o "$out/fmu_trace"
 pfc_so="$out/pfc/binaries/linux64/PneumaticPFC.so"
 ipa_so="$out/ipa/binaries/linux64/PneumaticIPA.so"
 "$out/fmu_master" "$pfc_so" "$pfc_guid" "$ipa_so" "$ipa_guid" "$CYCLES"
@@ -64,7 +64,7 @@ rm -f "$win/bcryptprimitives.dll"
 MINGW=(x86_64-w64-mingw32-gcc "${CFLAGS[@]}" -D__USE_MINGW_ANSI_STDIO=1 -isystem "$fmi_headers"
        -I tests/dist/windows)
 "${MINGW[@]}" -I tests/c tests/c/fmu_master.c -o "$win/fmu_master.exe"
-"${MINGW[@]}" tests/dist/fmu_trace.c -o "$win/fmu_trace.exe"
+"${MINGW[@]}" -I tests/c tests/dist/fmu_trace.c -o "$win/fmu_trace.exe"
 # Wine before 9 lacks bcryptprimitives.dll (ProcessPrng), which Windows 10+ has and Rust's
 # std imports: a test-only stand-in goes next to the test programs, not into the FMU.
 wine_dlls=$(dirname "$(dirname "$WINE")")/x86_64-linux-gnu/wine/x86_64-windows
