@@ -7,6 +7,9 @@
 #                              Debian's rustc-web, linked by mingw-w64 with libgcc and the C
 #                              runtime's extras inside: it needs only DLLs of Windows 10+;
 # and the modelDescription.xml and documentation of `make fmu` (tools/package_fmu.py).
+# Also the libraries for aarch64-unknown-linux-gnu, in target/dist-build/stripped/aarch64/
+# (tested under qemu-aarch64 by tests/dist/run.sh): std built from source by Debian's
+# rustc-web, linked by aarch64-linux-gnu-gcc against Debian 12's cross glibc.
 # Each target has a target directory of its own under target/dist-build/, so these builds
 # never invalidate the host build's cache, and rebuilds are incremental.
 # The tools come from tools/ensure-system-packages.sh (`make setup`).
@@ -26,6 +29,7 @@ for f in "$tools/bin/cargo-zigbuild" /usr/bin/cargo /usr/bin/rustc \
     [ -e "$f" ] || { echo "missing $f: run make setup" >&2; exit 1; }
 done
 command -v x86_64-w64-mingw32-gcc >/dev/null || { echo "no mingw-w64: run make setup" >&2; exit 1; }
+command -v aarch64-linux-gnu-gcc >/dev/null || { echo "no aarch64-linux-gnu-gcc: run make setup" >&2; exit 1; }
 
 step "linux64: cargo zigbuild --target x86_64-unknown-linux-gnu.2.17"
 # zig comes from the ziglang package in the tools venv (cargo-zigbuild runs `python3 -m
@@ -51,6 +55,17 @@ PATH="/usr/bin:$PATH" RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc RUSTC_BOOTST
     -Zbuild-std=std,panic_unwind --target x86_64-pc-windows-gnu
 windows_dir="$build/windows/x86_64-pc-windows-gnu/release"
 
+step "aarch64-linux: cargo build -Zbuild-std --target aarch64-unknown-linux-gnu (Debian's rustc-web)"
+# The same route as win64, with Debian's cross gcc as the linker; bindgen's libclang finds
+# the cross glibc's headers under /usr/aarch64-linux-gnu by itself.
+PATH="/usr/bin:$PATH" RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc RUSTC_BOOTSTRAP=1 \
+    CARGO_TARGET_DIR="$PWD/$build/aarch64" \
+    CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_LINKER=aarch64-linux-gnu-gcc \
+    BINDGEN_EXTRA_CLANG_ARGS_aarch64_unknown_linux_gnu="-resource-dir=${resource_dir%/}" \
+    /usr/bin/cargo build --release --lib "${packages[@]}" \
+    -Zbuild-std=std,panic_unwind --target aarch64-unknown-linux-gnu
+aarch64_dir="$build/aarch64/aarch64-unknown-linux-gnu/release"
+
 step "strip the symbol tables (the dynamic symbols and the DLL exports stay)"
 # What FMU exporters ship in release archives. Done on copies after the link, so that the
 # builds' caches stay valid.
@@ -59,6 +74,8 @@ mkdir -p "$stripped"
 for lib in pneumatic_pfc pneumatic_ipa; do
     strip --strip-all -o "$stripped/lib$lib.so" "$linux_dir/lib$lib.so"
     x86_64-w64-mingw32-strip --strip-all -o "$stripped/$lib.dll" "$windows_dir/$lib.dll"
+    mkdir -p "$stripped/aarch64"
+    aarch64-linux-gnu-strip --strip-all -o "$stripped/aarch64/lib$lib.so" "$aarch64_dir/lib$lib.so"
 done
 ls -l "$stripped"
 

@@ -10,7 +10,9 @@
 #     that rustup cannot download here (`make dist`, `make embedded`); the normal build keeps
 #     using rustup's toolchain, first on PATH;
 #   - for `make dist` and its tests: gcc-mingw-w64-x86-64 (the Windows linker and C
-#     compiler), wine64 (runs the win64 DLL in the tests);
+#     compiler), wine64 (runs the win64 DLL in the tests), gcc-aarch64-linux-gnu and
+#     libc6-dev-arm64-cross (the aarch64-linux linker, C compiler and glibc), qemu-user
+#     (runs the aarch64 C master and library in the tests);
 #   - for `make embedded`: gcc-arm-none-eabi, binutils and newlib (the firmware example),
 #     qemu-system-arm (runs it on emulated Cortex-M boards).
 # From PyPI, pinned in tools/dist-requirements.txt, into the tools venv target/dist-tools:
@@ -32,6 +34,9 @@ python3 -c 'import venv, ensurepip' 2>/dev/null || need+=(python3-venv)
 # make dist
 command -v x86_64-w64-mingw32-gcc >/dev/null || need+=(gcc-mingw-w64-x86-64)
 [ -x /usr/lib/wine/wine64 ] || need+=(wine64)
+command -v aarch64-linux-gnu-gcc >/dev/null || need+=(gcc-aarch64-linux-gnu)
+[ -f /usr/aarch64-linux-gnu/lib/libc.so.6 ] || need+=(libc6-dev-arm64-cross)
+command -v qemu-aarch64 >/dev/null || need+=(qemu-user)
 # make embedded
 command -v arm-none-eabi-gcc >/dev/null || need+=(gcc-arm-none-eabi binutils-arm-none-eabi)
 [ -f /usr/lib/arm-none-eabi/newlib/libc.a ] || need+=(libnewlib-arm-none-eabi)

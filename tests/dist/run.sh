@@ -9,8 +9,11 @@
 #      tests/dist/fmu_trace.c with u and y bit-identical to the host build's (target/release);
 #   3. win64 under Wine: the same two C masters built with mingw-w64 (LoadLibrary through
 #      tests/dist/windows/dlfcn.h), the traces bit-identical to the host build's;
-#   4. linux64: the whole fmpy suite (python/tests) on the release FMUs;
-#   5. the panic boundary (tests/reliability_panic.rs, feature fault-injection) linked as
+#   4. aarch64-linux under qemu-aarch64: the same two C masters built with
+#      aarch64-linux-gnu-gcc on the aarch64 libraries of tools/build-dist.sh, the traces
+#      bit-identical to the host build's; the newest GLIBC symbol version they need, printed;
+#   5. linux64: the whole fmpy suite (python/tests) on the release FMUs;
+#   6. the panic boundary (tests/reliability_panic.rs, feature fault-injection) linked as
 #      the linux64 library is, by cargo-zigbuild against glibc 2.17 with zig's unwinder in
 #      place of libgcc_s, in a target directory of its own (the feature never reaches an FMU).
 # Needs the host build (make fmu), the release FMUs (make dist), the venv (make venv) and
@@ -88,6 +91,26 @@ tr -d '\r' < "$out/fmu_master_win64.txt"
     | tr -d '\r' > "$out/trace_win64.txt"
 cmp "$out/trace_host.txt" "$out/trace_win64.txt"
 echo "win64: $(wc -l < "$out/trace_win64.txt") trace lines bit-identical to the host build's"
+
+step "aarch64-linux under qemu-aarch64: fmu_master and fmu_trace (aarch64-linux-gnu-gcc)"
+a64="$out/aarch64"
+mkdir -p "$a64"
+A64_CC=(aarch64-linux-gnu-gcc "${CFLAGS[@]}" -isystem "$fmi_headers" -I tests/c)
+QEMU=(qemu-aarch64 -L /usr/aarch64-linux-gnu)
+"${A64_CC[@]}" tests/c/fmu_master.c -ldl -o "$a64/fmu_master"
+"${A64_CC[@]}" tests/dist/fmu_trace.c -ldl -o "$a64/fmu_trace"
+a64_pfc="$target_dir/dist-build/stripped/aarch64/libpneumatic_pfc.so"
+a64_ipa="$target_dir/dist-build/stripped/aarch64/libpneumatic_ipa.so"
+for so in "$a64_pfc" "$a64_ipa"; do
+    header=$(aarch64-linux-gnu-objdump -f "$so")
+    [[ "$header" == *"file format elf64-littleaarch64"* ]] || { echo "$so: not aarch64" >&2; exit 1; }
+    glibc=$(aarch64-linux-gnu-objdump -T "$so" | grep -o 'GLIBC_[0-9.]*' | sort -u -V | tail -n 1)
+    echo "$(basename "$so"): newest glibc symbol version needed: ${glibc:?none found}"
+done
+"${QEMU[@]}" "$a64/fmu_master" "$a64_pfc" "$pfc_guid" "$a64_ipa" "$ipa_guid" "$CYCLES"
+"${QEMU[@]}" "$a64/fmu_trace" "$a64_pfc" "$pfc_guid" "$a64_ipa" "$ipa_guid" > "$out/trace_aarch64.txt"
+cmp "$out/trace_host.txt" "$out/trace_aarch64.txt"
+echo "aarch64-linux: $(wc -l < "$out/trace_aarch64.txt") trace lines bit-identical to the host build's"
 
 step "linux64: the fmpy suite (python/tests) on target/dist/*.fmu"
 PFC_FMU="$PWD/target/dist/PneumaticPFC.fmu" IPA_FMU="$PWD/target/dist/PneumaticIPA.fmu" \
