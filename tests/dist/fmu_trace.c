@@ -13,12 +13,12 @@
 #include "fmi2Functions.h"
 
 #include <stdarg.h>
-#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "fmu_load.h"
+#include "trace_cases.h"
 
 typedef struct {
     void *library;
@@ -73,33 +73,6 @@ static void *allocate(size_t n, size_t size) { return calloc(n, size); }
 
 static const fmi2CallbackFunctions callbacks = {logger, allocate, free, NULL, NULL};
 
-/* Value references (modelDescription.xml of each FMU). */
-enum { PFC_SETPOINT = 1, PFC_POSITION = 2, PFC_U = 3, PFC_ALPHA = 13, PFC_N1 = 14,
-       PFC_N1_USED = 15, PFC_OBSERVER = 16, PFC_OFFSET_FREE = 37 };
-enum { IPA_U = 1, IPA_POSITION = 2, IPA_PRESET = 4 };
-
-#define TS 0.01
-#define STEPS 600
-
-/* One closed loop: alpha, coincidence horizon (0 = automatic), observer (1 full, 2
- * reduced), offset-free or not, plant preset (1 the paper's linear ARX, 2 realistic). */
-typedef struct {
-    double alpha;
-    fmi2Integer n1, observer, preset;
-    fmi2Boolean offset_free;
-} Case;
-
-static const Case cases[] = {
-    {0.90, 8, 2, 1, fmi2False}, {0.95, 8, 1, 1, fmi2False}, {0.99, 0, 2, 2, fmi2False},
-    {0.97, 8, 1, 2, fmi2True},  {0.93, 0, 1, 2, fmi2True},
-};
-
-static unsigned long long bits(double x) {
-    uint64_t b;
-    memcpy(&b, &x, sizeof b);
-    return (unsigned long long)b;
-}
-
 #define CALL(expr)                                                              \
     do {                                                                        \
         if ((expr) != fmi2OK) {                                                 \
@@ -109,12 +82,14 @@ static unsigned long long bits(double x) {
     } while (0)
 
 static int run(const Fmu *pfc, const Fmu *ipa, fmi2Component c, fmi2Component p, int n,
-               const Case *cs) {
+               const TraceCase *cs) {
     const fmi2ValueReference in[2] = {PFC_SETPOINT, PFC_POSITION};
     const fmi2ValueReference u_vr = PFC_U, alpha_vr = PFC_ALPHA, n1_vr = PFC_N1,
                              n1_used_vr = PFC_N1_USED, observer_vr = PFC_OBSERVER,
                              offset_free_vr = PFC_OFFSET_FREE, ipa_u = IPA_U,
                              ipa_y = IPA_POSITION, preset_vr = IPA_PRESET;
+    const fmi2Integer n1 = cs->n1, observer = cs->observer, preset = cs->preset;
+    const fmi2Boolean offset_free = cs->offset_free ? fmi2True : fmi2False;
     fmi2Integer n1_used = -1;
     int k;
     CALL(pfc->setupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0));
@@ -122,23 +97,23 @@ static int run(const Fmu *pfc, const Fmu *ipa, fmi2Component c, fmi2Component p,
     CALL(pfc->enterInitializationMode(c));
     CALL(ipa->enterInitializationMode(p));
     CALL(pfc->setReal(c, &alpha_vr, 1, &cs->alpha));
-    CALL(pfc->setInteger(c, &n1_vr, 1, &cs->n1));
-    CALL(pfc->setInteger(c, &observer_vr, 1, &cs->observer));
-    CALL(pfc->setBoolean(c, &offset_free_vr, 1, &cs->offset_free));
-    CALL(ipa->setInteger(p, &preset_vr, 1, &cs->preset));
+    CALL(pfc->setInteger(c, &n1_vr, 1, &n1));
+    CALL(pfc->setInteger(c, &observer_vr, 1, &observer));
+    CALL(pfc->setBoolean(c, &offset_free_vr, 1, &offset_free));
+    CALL(ipa->setInteger(p, &preset_vr, 1, &preset));
     CALL(pfc->exitInitializationMode(c));
     CALL(ipa->exitInitializationMode(p));
-    for (k = 0; k < STEPS; k++) {
-        double values[2], u = 0.0, y = 0.0, t = k * TS;
+    for (k = 0; k < TRACE_STEPS; k++) {
+        double values[2], u = 0.0, y = 0.0, t = k * TRACE_TS;
         CALL(ipa->getReal(p, &ipa_y, 1, &y));
-        values[0] = k < 350 ? 100.0 : 40.0;
+        values[0] = trace_setpoint(k);
         values[1] = y;
         CALL(pfc->setReal(c, in, 2, values));
-        CALL(pfc->doStep(c, t, TS, fmi2True));
+        CALL(pfc->doStep(c, t, TRACE_TS, fmi2True));
         CALL(pfc->getReal(c, &u_vr, 1, &u));
         CALL(ipa->setReal(p, &ipa_u, 1, &u));
-        CALL(ipa->doStep(p, t, TS, fmi2True));
-        printf("%d %d %016llx %016llx\n", n, k, bits(u), bits(y));
+        CALL(ipa->doStep(p, t, TRACE_TS, fmi2True));
+        trace_print(n, k, u, y);
     }
     CALL(pfc->getInteger(c, &n1_used_vr, 1, &n1_used));
     printf("%d n1_used %d\n", n, (int)n1_used);
@@ -157,12 +132,12 @@ int main(int argc, char **argv) {
     if (!load(&pfc, argv[1], argv[2]) || !load(&ipa, argv[3], argv[4])) {
         return 2;
     }
-    for (n = 0; n < sizeof cases / sizeof cases[0]; n++) {
+    for (n = 0; n < TRACE_CASES; n++) {
         fmi2Component c = pfc.instantiate("controller", fmi2CoSimulation, pfc.guid, NULL,
                                           &callbacks, fmi2False, fmi2False);
         fmi2Component p = ipa.instantiate("plant", fmi2CoSimulation, ipa.guid, NULL,
                                           &callbacks, fmi2False, fmi2False);
-        int ok = c != NULL && p != NULL && run(&pfc, &ipa, c, p, (int)n, &cases[n]);
+        int ok = c != NULL && p != NULL && run(&pfc, &ipa, c, p, (int)n, &trace_cases[n]);
         pfc.freeInstance(c);
         ipa.freeInstance(p);
         if (!ok) {
