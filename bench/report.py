@@ -364,12 +364,20 @@ def main() -> int:
         f"≤ {CYCLE_TARGET_RATIO:.0f}× floor: {verdict(c_ratio <= CYCLE_TARGET_RATIO)}",
         f"`{shown(cycle_cmd)}`",
     ])
+    # FMI 2 (SetReal + DoStep + GetReal) and, where the FMI 3 FMUs exist, FMI 3 (SetFloat64 +
+    # DoStep + GetFloat64) beside it.
     for key, label in (("pfc_reduced", "PneumaticPFC, reduced-order observer"),
                        ("pfc_full", "PneumaticPFC, full-order observer"),
-                       ("ipa", "PneumaticIPA (plant)")):
-        floor_key = "floor_full" if key == "pfc_full" else "floor_reduced"
+                       ("ipa", "PneumaticIPA (plant)"),
+                       ("pfc3_reduced", "PneumaticPFC, reduced-order observer"),
+                       ("pfc3_full", "PneumaticPFC, full-order observer"),
+                       ("ipa3", "PneumaticIPA (plant)")):
+        if key not in icount:
+            continue
+        version = "FMI 3" if "3" in key else "FMI 2"
+        floor_key = "floor_full" if key.endswith("_full") else "floor_reduced"
         rows.append([
-            f"instructions per FMI cycle (callgrind, C master through dlopen, loop "
+            f"instructions per {version} cycle (callgrind, C master through dlopen, loop "
             f"included), {label}",
             f"{icount[key]} instructions",
             f"bare C arithmetic of one update (floor.c, "

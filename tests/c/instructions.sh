@@ -3,6 +3,9 @@
 # master's loop included), counted by valgrind --tool=callgrind with the C master
 # bench/c/fmi_instructions.c through dlopen: (I(2N cycles) - I(N cycles)) / N, so startup
 # and initialisation cancel out. Instruction counts do not depend on machine load.
+# The FMI 3 cycle (fmi3SetFloat64 + fmi3DoStep + fmi3GetFloat64, bench/c/fmi3_instructions.c)
+# beside it, on the libraries of make fmu's FMI 3 FMUs (target/fmu/fmi3/, unzipped), rows
+# pfc3_* and ipa3; required when the tree has the FMI 3 glue (fmi3-slave/).
 #
 #   bash tests/c/instructions.sh           prints one line per FMU and observer
 #   bash tests/c/instructions.sh --check   also fails when a count exceeds its budget
@@ -28,6 +31,8 @@ mkdir -p "$out"
 "$CC" -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror -isystem "$fmi_headers" \
     bench/c/fmi_instructions.c -ldl -o "$out/fmi_instructions"
 "$CC" -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror bench/c/floor.c -lm -o "$out/floor"
+"$CC" -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror -isystem "$fmi3_headers" -I tests/c \
+    bench/c/fmi3_instructions.c -ldl -o "$out/fmi3_instructions"
 
 guid_of() { sed -n 's/.*guid="\([^"]*\)".*/\1/p' "$1" | head -n 1; }
 vr_of() { sed -n "s/.*name=\"$2\" valueReference=\"\([0-9]*\)\".*/\1/p" "$1" | head -n 1; }
@@ -70,6 +75,30 @@ counts[floor_reduced]=$(per_cycle floor_reduced "$out/floor" --only reduced --st
 counts[floor_full]=$(per_cycle floor_full "$out/floor" --only full --steps CYCLES)
 names=(pfc_reduced pfc_full ipa floor_reduced floor_full)
 
+# FMI 3: the FMUs' libraries, as a tool finds them after unzipping.
+fmi3_fmus="$target_dir/fmu/fmi3"
+if [ -d fmi3-slave ] || [ -e "$fmi3_fmus/PneumaticPFC.fmu" ]; then
+    attr_of() { sed -n "s/.*$2=\"\([^\"]*\)\".*/\1/p" "$1" | head -n 1; }
+    for id in PneumaticPFC PneumaticIPA; do
+        [ -e "$fmi3_fmus/$id.fmu" ] || { echo "missing: $fmi3_fmus/$id.fmu (make fmu)" >&2; exit 1; }
+        rm -rf "$out/fmi3/$id"
+        "$PYTHON" -m zipfile -e "$fmi3_fmus/$id.fmu" "$out/fmi3/$id"
+    done
+    pfc3_md="$out/fmi3/PneumaticPFC/modelDescription.xml"
+    ipa3_md="$out/fmi3/PneumaticIPA/modelDescription.xml"
+    lib3_of() { printf '%s/binaries/x86_64-linux/%s.so' "$(dirname "$1")" "$(attr_of "$1" modelIdentifier)"; }
+    master3="$out/fmi3_instructions"
+    pfc3=("$master3" "$(lib3_of "$pfc3_md")" "$(attr_of "$pfc3_md" instantiationToken)" CYCLES 0.01
+          "$(vr_of "$pfc3_md" u)" "$(vr_of "$pfc3_md" setpoint)" "$(vr_of "$pfc3_md" position)")
+    ipa3=("$master3" "$(lib3_of "$ipa3_md")" "$(attr_of "$ipa3_md" instantiationToken)" CYCLES 0.01
+          "$(vr_of "$ipa3_md" position)" "$(vr_of "$ipa3_md" u)")
+    observer3=$(vr_of "$pfc3_md" observer)
+    counts[pfc3_reduced]=$(per_cycle pfc3_reduced "${pfc3[@]}" --int64 "$observer3=2")
+    counts[pfc3_full]=$(per_cycle pfc3_full "${pfc3[@]}" --int64 "$observer3=1")
+    counts[ipa3]=$(per_cycle ipa3 "${ipa3[@]}")
+    names+=(pfc3_reduced pfc3_full ipa3)
+fi
+
 if [ "$mode" = "--json" ]; then
     sep='{'
     for n in "${names[@]}"; do
@@ -82,13 +111,19 @@ fi
 for n in "${names[@]}"; do
     case "$n" in
         floor_*) echo "instructions per update, bare C arithmetic ${n#floor_}: ${counts[$n]}" ;;
-        *) echo "instructions per FMI cycle, $n: ${counts[$n]}" ;;
+        *3_*|*3) echo "instructions per FMI 3 cycle, $n: ${counts[$n]}" ;;
+        *) echo "instructions per FMI 2 cycle, $n: ${counts[$n]}" ;;
     esac
 done
 if [ "$mode" = "--check" ]; then
     status=0
     while read -r n budget; do
         case "$n" in ''|'#'*) continue ;; esac
+        if [ -z "${counts[$n]:-}" ]; then
+            echo "FAIL: $n has a budget but was not counted (tests/c/instruction_budget.txt)" >&2
+            status=1
+            continue
+        fi
         if [ "${counts[$n]}" -gt "$budget" ]; then
             echo "FAIL: $n takes ${counts[$n]} instructions per cycle, budget $budget" \
                  "(tests/c/instruction_budget.txt)" >&2
