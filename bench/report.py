@@ -17,7 +17,9 @@ Steps (each row of the table names its command):
    fmi_cycle --trace (the FMU through dlopen) vs core_trace: |u difference| <= 1e-9
 4. C floor, criterion core update (cargo bench ... --bench update), C floor again
 5. FMI cycle from the C master (fmi_cycle), and in-process (cargo bench ... --bench
-   fmi_cycle); initialization times from the C master
+   fmi_cycle); initialization times from the C master; instructions per FMI 2 and FMI 3
+   cycle (callgrind) and their wall clock through the same minimal C loop
+   (tests/c/instructions.sh --json, --time-json)
 6. fmpy closed loop vs the same loop with the controller in Python (bench/fmpy_loop.py)
 7. tuning throughput: `pfc bench-tune` if the CLI has it, else bench/rust/tune_throughput.rs
 8. heap allocations per step (bench/rust/alloc_per_step.rs)
@@ -328,6 +330,8 @@ def main() -> int:
 
     icount_cmd = ["bash", "tests/c/instructions.sh", "--json"]
     icount = json.loads(run(icount_cmd).strip().splitlines()[-1])
+    timed_cmd = ["bash", "tests/c/instructions.sh", "--time-json"]
+    timed = json.loads(run(timed_cmd).strip().splitlines()[-1])
 
     alloc_cmd = [CARGO, "bench", "-q", "-p", "pneumatic-pfc", "--bench", "alloc_per_step"]
     alloc = json_lines(run(alloc_cmd))
@@ -386,6 +390,22 @@ def main() -> int:
             f"{icount[key] / icount[floor_key]:.2f}× floor",
             "budget: tests/c/instruction_budget.txt (make c-test)",
             f"`{shown(icount_cmd)}`",
+        ])
+    # The FMI 3 cycle beside the FMI 2 one, wall clock, through the same minimal C loop.
+    for key2, key3, label in (
+            ("pfc_reduced", "pfc3_reduced", "PneumaticPFC, reduced-order observer"),
+            ("pfc_full", "pfc3_full", "PneumaticPFC, full-order observer"),
+            ("ipa", "ipa3", "PneumaticIPA (plant)")):
+        if key3 not in timed:
+            continue
+        rows.append([
+            f"FMI 3 cycle SetFloat64 + DoStep + GetFloat64, minimal C master through dlopen, "
+            f"{label}",
+            fmt_ns(timed[key3]),
+            f"FMI 2 SetReal + DoStep + GetReal, the same loop: {fmt_ns(timed[key2])}",
+            f"{timed[key3] / timed[key2]:.2f}× FMI 2",
+            "—",
+            f"`{shown(timed_cmd)}`",
         ])
     ip = inproc[cycle_id]
     rows.append([

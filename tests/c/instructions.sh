@@ -11,6 +11,10 @@
 #   bash tests/c/instructions.sh --check   also fails when a count exceeds its budget
 #                                          (tests/c/instruction_budget.txt)
 #   bash tests/c/instructions.sh --json    prints a JSON object (bench/report.py)
+#   bash tests/c/instructions.sh --time    the same masters natively, no valgrind: wall-clock
+#                                          ns per cycle, (T(2N) - T(N)) / N, the median of 5,
+#                                          N = PFC_TIME_CYCLES (1000000); load-dependent, so
+#                                          for make bench only (--time-json: bench/report.py)
 #
 # Needs gcc, valgrind and python3. Callgrind files go to $TARGET/c/instructions/, where
 # `callgrind_annotate FILE` shows the per-function costs.
@@ -22,6 +26,10 @@ CC=${PFC_CC:-gcc}
 PYTHON=${PYTHON:-python3}
 N=${PFC_ICOUNT_CYCLES:-100000}
 mode=${1:-}
+timing=0
+case "$mode" in
+    --time|--time-json) timing=1; N=${PFC_TIME_CYCLES:-1000000} ;;
+esac
 
 "$CARGO" build --release --lib -p pneumatic-pfc -p pneumatic-ipa >&2
 . tests/c/cargo_paths.sh
@@ -39,22 +47,42 @@ vr_of() { sed -n "s/.*name=\"$2\" valueReference=\"\([0-9]*\)\".*/\1/p" "$1" | h
 pfc_md=modelDescription.xml
 ipa_md=plant/modelDescription.xml
 
-# Total instructions of one run: name, cycles, command (CYCLES in it is replaced).
+# Total instructions (with --time: nanoseconds) of one run: name, cycles, command (CYCLES
+# in it is replaced).
 count() {
     local name=$1 cycles=$2
     shift 2
-    local file="$out/$name.$cycles.callgrind" args=("$@")
+    local file="$out/$name.$cycles.callgrind" args=("$@") start end
     args=("${args[@]/#CYCLES/$cycles}")
+    if [ "$timing" = 1 ]; then
+        start=$(date +%s%N)
+        "${args[@]}" > /dev/null 2> "$out/$name.$cycles.log" \
+            || { cat "$out/$name.$cycles.log" >&2; exit 1; }
+        end=$(date +%s%N)
+        echo $((end - start))
+        return
+    fi
     valgrind --tool=callgrind --callgrind-out-file="$file" "${args[@]}" \
         > /dev/null 2> "$out/$name.$cycles.log" || { cat "$out/$name.$cycles.log" >&2; exit 1; }
     sed -n 's/^totals: *\([0-9]*\).*/\1/p; s/^summary: *\([0-9]*\).*/\1/p' "$file" | head -n 1
 }
 
-# Instructions per cycle of a command: name, command with CYCLES for the count.
+# Instructions (with --time: ns, the median of 5) per cycle of a command: name, command
+# with CYCLES for the count.
 per_cycle() {
     local name=$1
     shift
     local one two
+    if [ "$timing" = 1 ]; then
+        local runs=() i
+        for i in 1 2 3 4 5; do
+            one=$(count "$name" "$N" "$@")
+            two=$(count "$name" $((2 * N)) "$@")
+            runs+=($((two - one)))
+        done
+        printf '%s\n' "${runs[@]}" | sort -n | sed -n 3p | awk -v n="$N" '{ printf "%.1f\n", $1 / n }'
+        return
+    fi
     one=$(count "$name" "$N" "$@")
     two=$(count "$name" $((2 * N)) "$@")
     echo $(( (two - one + N / 2) / N ))
@@ -99,7 +127,7 @@ if [ -d fmi3-slave ] || [ -e "$fmi3_fmus/PneumaticPFC.fmu" ]; then
     names+=(pfc3_reduced pfc3_full ipa3)
 fi
 
-if [ "$mode" = "--json" ]; then
+if [ "$mode" = "--json" ] || [ "$mode" = "--time-json" ]; then
     sep='{'
     for n in "${names[@]}"; do
         printf '%s"%s": %s' "$sep" "$n" "${counts[$n]}"
@@ -108,11 +136,13 @@ if [ "$mode" = "--json" ]; then
     printf '}\n'
     exit 0
 fi
+what=instructions
+[ "$timing" = 1 ] && what=ns
 for n in "${names[@]}"; do
     case "$n" in
-        floor_*) echo "instructions per update, bare C arithmetic ${n#floor_}: ${counts[$n]}" ;;
-        *3_*|*3) echo "instructions per FMI 3 cycle, $n: ${counts[$n]}" ;;
-        *) echo "instructions per FMI 2 cycle, $n: ${counts[$n]}" ;;
+        floor_*) echo "$what per update, bare C arithmetic ${n#floor_}: ${counts[$n]}" ;;
+        *3_*|*3) echo "$what per FMI 3 cycle, $n: ${counts[$n]}" ;;
+        *) echo "$what per FMI 2 cycle, $n: ${counts[$n]}" ;;
     esac
 done
 if [ "$mode" = "--check" ]; then
