@@ -147,11 +147,13 @@ embedded-header:
 
 # Release FMUs for every desktop: `make dist` writes target/dist/PneumaticPFC.fmu and
 # target/dist/PneumaticIPA.fmu with binaries/linux64 (glibc >= 2.17) and binaries/win64
-# (Windows 10+), cross-built by tools/build-dist.sh in target directories of their own
-# (target/dist-build/), so `make fmu` stays the fast host-only build. `make dist-test`
-# tests what the archives hold (tests/dist/run.sh): contents and exports, the win64 DLLs
-# under Wine, the linux64 ones bit-identical to the host build's and through the whole
-# fmpy suite, and the panic boundary with zig's unwinder.
+# (Windows 10+), and their FMI 3 twins in target/dist/fmi3/ with binaries/x86_64-linux,
+# x86_64-windows and aarch64-linux, cross-built by tools/build-dist.sh in target
+# directories of their own (target/dist-build/), so `make fmu` stays the fast host-only
+# build. `make dist-test` tests what the archives hold (tests/dist/run.sh): contents and
+# exports, the C masters of both FMI versions on every platform (Windows under Wine,
+# aarch64 under qemu-aarch64) bit-identical to the host build's, the linux64 FMUs through
+# the whole fmpy suite, and the panic boundary with zig's unwinder.
 .PHONY: dist dist-test
 
 dist: setup
