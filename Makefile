@@ -65,13 +65,15 @@ python-test: fmu venv
 	$(MAKE) --no-print-directory install PREFIX=$(CURDIR)/target/install
 	PFC_INSTALLED=$(CURDIR)/target/install $(VPY) -m pytest -q python/tests
 
-# `pfc` in $(PREFIX)/bin and both FMUs in $(PREFIX)/share/pneumatic-pfc, where an installed
-# `pfc fmu` finds its base FMU (cli/src/base_fmu.rs).
+# `pfc` in $(PREFIX)/bin and both FMUs in $(PREFIX)/share/pneumatic-pfc (their FMI 3 versions
+# in .../fmi3), where an installed `pfc fmu` finds its base FMU (cli/src/base_fmu.rs).
 PREFIX ?= $(HOME)/.local
 install: fmu
 	install -d $(PREFIX)/bin $(PREFIX)/share/pneumatic-pfc
 	install -m 755 target/release/pfc $(PREFIX)/bin/pfc
 	install -m 644 $(FMU) $(PLANT_FMU) $(PREFIX)/share/pneumatic-pfc/
+	install -d $(PREFIX)/share/pneumatic-pfc/fmi3
+	install -m 644 $(FMU3) $(PLANT_FMU3) $(PREFIX)/share/pneumatic-pfc/fmi3/
 
 test: lint rust-test python-test c-test reliability fuzz-build embedded dist-test
 
@@ -115,9 +117,9 @@ FUZZ_TARGETS := deserialize deserialize_resealed parameters plant_deserialize
 reliability: setup
 	$(CARGO) test --release -p pneumatic-pfc --test reliability_state_machine \
 	    --test reliability_hostile --test reliability_threads --test reliability_long_run \
-	    -- --nocapture
+	    --test reliability_fmi3_state_machine -- --nocapture
 	CARGO_TARGET_DIR="$(CURDIR)/target/fault-injection" $(CARGO) test -p pneumatic-pfc \
-	    --features fault-injection --test reliability_panic
+	    --features fault-injection --test reliability_panic --test reliability_panic_fmi3
 	CARGO="$(CARGO)" PYTHON="$(PYTHON)" bash tests/c/reliability.sh
 
 # The fuzz targets compiled (not run) with plain cargo, so that `make test` catches them

@@ -53,26 +53,19 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Fmi3Model>(
     _intermediate_update: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
     boundary::catch_panic(std::ptr::null_mut, || {
+        #[cfg(feature = "fault-injection")]
+        fmi2_slave::fault::trip("fmi3InstantiateCoSimulation");
         let logger = fmi2_slave::callback::LoggerCallback::fmi3(log_message, instance_environment);
         let name = boundary::c_str(instance_name).unwrap_or("");
         let mut instance =
             Instance::new(name, logger, logging_on, M::new()).with_call_names(fmi3_name);
-        let token = <M::Fmi3Table as Fmi3Table>::INSTANTIATION_TOKEN;
-        let problem = if name.trim().is_empty() {
-            Some("instanceName must contain a character that is not white space".to_string())
-        } else if boundary::c_str(instantiation_token) != Some(token) {
-            Some(match boundary::c_str(instantiation_token) {
-                Some(t) => format!("instantiationToken \"{t}\" does not match this FMU's {token}"),
-                None => format!("instantiationToken is NULL or not UTF-8; this FMU's is {token}"),
-            })
-        } else {
-            resources::start_values_in(boundary::c_str(resource_path))
-                .and_then(|text| match text {
-                    Some(text) => instance.apply_start_values(&text),
-                    None => Ok(()),
-                })
-                .err()
-        };
+        let problem = e2::instantiation_problem(
+            &mut instance,
+            name,
+            ("instantiationToken", boundary::c_str(instantiation_token)),
+            <M::Fmi3Table as Fmi3Table>::INSTANTIATION_TOKEN,
+            || resources::start_values_in(boundary::c_str(resource_path)),
+        );
         match problem {
             Some(msg) => {
                 instance.log_error(format_args!("fmi3InstantiateCoSimulation refused: {msg}"));
@@ -148,7 +141,14 @@ pub unsafe fn fmi3InstantiateScheduledExecution<M: Fmi3Model>(
 
 /// `fmi3FreeInstance`: frees the instance and its FMU states; NULL is a no-op.
 pub unsafe fn fmi3FreeInstance<M: Fmi3Model>(instance: fmi3Instance) {
-    boundary::catch_panic(|| (), || handle::free_instance::<M>(instance))
+    boundary::catch_panic(
+        || (),
+        || {
+            #[cfg(feature = "fault-injection")]
+            fmi2_slave::fault::trip("fmi3FreeInstance");
+            handle::free_instance::<M>(instance)
+        },
+    )
 }
 
 /// `fmi3SetDebugLogging`.

@@ -24,6 +24,7 @@ from pfc_testing import paper
 from pfc_testing.fmus import fmi3_fmus, ipa_fmu, missing_message, pfc_fmu
 from pfc_testing.metrics import step_info
 from pfc_testing.plant import ArxPlant, TS
+from pfc_testing.repackage import PARAMS
 
 FMI3 = {f.id: f for f in fmi3_fmus()}
 FMI3_PFC, FMI3_IPA = FMI3["PneumaticPFC-fmi3"], FMI3["PneumaticIPA-fmi3"]
@@ -429,4 +430,156 @@ def test_hostile_fmu_state_bytes_are_refused_and_change_nothing():
         assert f.errors(), "a refusal must be explained"
     assert f.s.getFloat64([f.vrs["u"], f.vrs["x_hat"]], 9) == before
     f.s.freeFMUState(state)
+    f.close()
+
+
+# ---------------------------------------------------------------- pfc fmu --fmi-version 3
+
+
+
+def pfc_fmu_command(*args):
+    import pathlib
+    import subprocess
+    root = pathlib.Path(__file__).resolve().parents[2]
+    return subprocess.run(["cargo", "run", "-q", "-p", "pfc-cli", "--", "fmu", *map(str, args)],
+                          cwd=root, capture_output=True, text=True, timeout=600)
+
+
+def test_pfc_fmu_writes_an_fmi3_fmu_whose_binary_reads_the_start_values(tmp_path):
+    need(FMI3_PFC, FMI3_IPA)
+    params = tmp_path / "params.toml"
+    params.write_text(PARAMS)
+    out = tmp_path / "Mine.fmu"
+    done = pfc_fmu_command("--params", params, "-o", out, "--fmi-version", "3", "--base", FMI3_PFC.path)
+    assert done.returncode == 0, done.stderr
+    assert "FMI 3.0, instantiationToken" in done.stdout, done.stdout
+    assert validate_fmu(str(out)) == []
+    assert read_model_description(str(out)).guid == read_model_description(str(FMI3_PFC.path)).guid
+    mine = Fmu3(out, "mine")
+    mine.s.enterInitializationMode(startTime=0.0)
+    v = mine.vrs
+    assert mine.s.getFloat64([v["alpha"], v["observer_pole"], v["u_min"], v["u_max"]]) == [0.95, 0.25, -250.0, 300.0]
+    assert mine.s.getInt32([v["coincidence_horizon"]]) == [5]
+    assert mine.s.getInt64([v["observer"]]) == [1]
+    assert mine.s.getBoolean([v["offset_free"]]) == [True]
+    assert mine.s.getFloat64([v["a"]], 8)[:3] == [-1.932, 1.092, -0.1577]
+    mine.s.exitInitializationMode()
+    # The same loop as the base FMU with those parameters set.
+    base = Fmu3(FMI3_PFC.path, "base")
+    base.s.enterInitializationMode(startTime=0.0)
+    base.s.setFloat64([v["alpha"], v["observer_pole"], v["u_min"], v["u_max"]], [0.95, 0.25, -250.0, 300.0])
+    base.s.setInt32([v["coincidence_horizon"]], [5])
+    base.s.setInt64([v["observer"]], [1])
+    base.s.setBoolean([v["offset_free"]], [True])
+    base.s.exitInitializationMode()
+    runs = []
+    for f in (mine, base):
+        plant, us = ArxPlant(), []
+        for k in range(500):
+            y = plant.output()
+            f.s.setFloat64([v["setpoint"], v["position"]], [100.0, y])
+            f.s.doStep(k * TS, TS)
+            us.append(f.s.getFloat64([v["u"]])[0])
+            plant.advance(us[-1])
+        runs.append(bits(us))
+        f.close()
+    assert runs[0] == runs[1]
+
+
+def test_pfc_fmu_refuses_a_base_of_the_other_fmi_version(tmp_path):
+    need(FMI3_PFC)
+    params = tmp_path / "params.toml"
+    params.write_text(PARAMS)
+    done = pfc_fmu_command("--params", params, "-o", tmp_path / "x.fmu", "--fmi-version", "2",
+                           "--base", FMI3_PFC.path)
+    assert done.returncode != 0 and "FMI 3.0 FMU" in done.stderr, done.stderr
+    assert not (tmp_path / "x.fmu").exists()
+
+
+def test_fmi3_only_calls_are_logged_in_log_calls():
+    need(FMI3_PFC)
+    from pfc_testing.fmi import Slave, open_fmu
+    with Slave(open_fmu(FMI3_PFC.path), logging_on=True, event_mode_used=True) as s:
+        s.init()
+        s.s.s.enterStepMode()
+        s.s.doStep(0.0, TS)
+        calls = [m.message for m in s.log if m.category == "logCalls"]
+        for function in ("fmi3EnterInitializationMode", "fmi3ExitInitializationMode",
+                         "fmi3EnterStepMode", "fmi3DoStep"):
+            assert function in calls, calls
+        assert not [c for c in calls if c.startswith("fmi2")], calls
+
+
+# ---------------------------------------------------------------- the FMI 3 state table
+
+STATES = ["Instantiated", "InitializationMode", "EventMode", "StepMode", "Terminated"]
+
+
+def in_state(state):
+    """A new instance (eventModeUsed) driven into `state`."""
+    f = Fmu3(FMI3_PFC.path, event_mode=True)
+    if state != "Instantiated":
+        f.s.enterInitializationMode(startTime=0.0)
+    if state in ("EventMode", "StepMode", "Terminated"):
+        f.s.exitInitializationMode()
+    if state == "StepMode":
+        f.s.enterStepMode()
+    if state == "Terminated":
+        f.s.terminate()
+    return f
+
+
+def calls(f):
+    """Each call of the table with valid arguments: name -> a function making it."""
+    b = [fmi3Boolean() for _ in range(5)]
+    t = fmi3Float64()
+    vr = vr_array([f.vrs["u"]])
+    out = (ctypes.c_double * 1)()
+    inp = vr_array([f.vrs["setpoint"]])
+    one = (ctypes.c_double * 1)(1.0)
+    return {
+        "EnterInitializationMode": lambda: f.call("EnterInitializationMode", False, fmi3Float64(0.0),
+                                                  fmi3Float64(0.0), False, fmi3Float64(0.0)),
+        "ExitInitializationMode": lambda: f.call("ExitInitializationMode"),
+        "EnterEventMode": lambda: f.call("EnterEventMode"),
+        "UpdateDiscreteStates": lambda: f.call("UpdateDiscreteStates", *[byref(x) for x in b], byref(t)),
+        "EnterStepMode": lambda: f.call("EnterStepMode"),
+        "DoStep": lambda: f.call("DoStep", fmi3Float64(0.0), fmi3Float64(TS), True,
+                                 *[byref(x) for x in b[:3]], byref(t)),
+        "Terminate": lambda: f.call("Terminate"),
+        "GetFloat64": lambda: f.call("GetFloat64", vr, 1, out, 1),
+        "SetFloat64": lambda: f.call("SetFloat64", inp, 1, one, 1),
+        "GetFMUState": lambda: f.call("GetFMUState", byref(ctypes.c_void_p())),
+        "Reset": lambda: f.call("Reset"),
+    }
+
+
+# The FMI 3.0 Co-Simulation state machine, written out here: where each call is legal.
+LEGAL = {
+    "EnterInitializationMode": {"Instantiated"},
+    "ExitInitializationMode": {"InitializationMode"},
+    "EnterEventMode": {"StepMode"},
+    "UpdateDiscreteStates": {"EventMode"},
+    "EnterStepMode": {"EventMode"},
+    "DoStep": {"StepMode"},
+    "Terminate": {"EventMode", "StepMode"},
+    "GetFloat64": {"InitializationMode", "EventMode", "StepMode", "Terminated"},
+    "SetFloat64": {"Instantiated", "InitializationMode", "EventMode", "StepMode"},
+    "GetFMUState": set(STATES),
+    "Reset": set(STATES),
+}
+
+
+@pytest.mark.parametrize("state", STATES)
+@pytest.mark.parametrize("call", sorted(LEGAL))
+def test_fmi3_state_table(state, call):
+    need(FMI3_PFC)
+    f = in_state(state)
+    status = calls(f)[call]()
+    illegal = [m for m in f.errors() if "illegal call sequence" in m]
+    if state in LEGAL[call]:
+        assert status in (OK, WARNING) and not illegal, (status, f.log)
+    else:
+        assert status == ERROR and illegal and f"fmi3{call}" in illegal[0], (status, f.log)
+        assert f"state {state}" in illegal[0], f.log
     f.close()
