@@ -22,6 +22,10 @@ cd "$(dirname "$0")/.."
 root=$PWD
 
 PYTHON=${PYTHON:-python3}
+# Reproducible archives: the PE timestamps that the mingw-w64 linker and strip write (the
+# only bytes of a library that would change from one build to the next) are this date,
+# 1980-01-01, the zip entries' date.
+export SOURCE_DATE_EPOCH=${SOURCE_DATE_EPOCH:-315532800}
 build=target/dist-build
 tools=target/dist-tools
 packages=(-p pneumatic-pfc -p pneumatic-ipa)

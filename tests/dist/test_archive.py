@@ -9,6 +9,7 @@ import dataclasses
 import os
 import pathlib
 import re
+import struct
 import subprocess
 import zipfile
 
@@ -207,3 +208,20 @@ def test_windows_imports_only_windows_dlls(fmi, identifier, platform, unzip):
     assert imports, "no imports found"
     foreign = {n for n in imports if n not in WINDOWS_DLLS and not n.startswith("api-ms-win-")}
     assert not foreign, f"imports DLLs that Windows does not ship: {sorted(foreign)}"
+
+
+# tools/build-dist.sh's SOURCE_DATE_EPOCH: the date every PE timestamp carries, so that the
+# same sources give the same archive bytes.
+PE_TIMESTAMP = 315532800  # 1980-01-01
+
+
+@pytest.mark.parametrize("fmi,identifier,platform", WINDOWS)
+def test_windows_timestamps_are_the_fixed_date(fmi, identifier, platform, unzip):
+    dll = binary(unzip(fmi, identifier), identifier, platform)
+    data = dll.read_bytes()
+    pe = struct.unpack_from("<I", data, 0x3C)[0]
+    assert data[pe:pe + 4] == b"PE\0\0"
+    assert struct.unpack_from("<I", data, pe + 8)[0] == PE_TIMESTAMP  # the COFF header's
+    exports = re.findall(r"^Time/Date stamp\s+([0-9a-f]+)\s*$",
+                         run("x86_64-w64-mingw32-objdump", "-p", str(dll)), re.MULTILINE)
+    assert exports and {int(s, 16) for s in exports} == {PE_TIMESTAMP}
