@@ -1,8 +1,9 @@
 /*
- * The four <dlfcn.h> functions the C masters use (tests/c/fmu_master.c,
- * tests/dist/fmu_trace.c), on Windows: LoadLibraryA, GetProcAddress, FreeLibrary and
- * GetLastError. Put this directory on the include path of a mingw-w64 build
- * (tests/dist/run.sh) to build those masters unchanged for win64.
+ * The four <dlfcn.h> functions the C masters use (through tests/c/fmu_load.h:
+ * tests/c/fmu_master.c, tests/c/fmu3_master.c, tests/dist/fmu_trace.c), on Windows:
+ * LoadLibraryA, GetProcAddress, FreeLibrary and GetLastError. Put this directory on the
+ * include path of a mingw-w64 build (tests/dist/run.sh) to build those masters unchanged
+ * for x86-64 Windows.
  */
 #ifndef PFC_TESTS_WINDOWS_DLFCN_H
 #define PFC_TESTS_WINDOWS_DLFCN_H
