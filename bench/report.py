@@ -386,7 +386,8 @@ def main() -> int:
             f"{icount[key]} instructions",
             f"bare C arithmetic of one update (floor.c, "
             f"{floor_key.removeprefix('floor_')}): {icount[floor_key]} instructions; "
-            f"wall clock of the cycle above: {fmt_ns(c_ns)}",
+            + (f"FMI 2: {icount[key.replace('3', '')]} instructions" if version == "FMI 3"
+               else f"wall clock of the cycle above: {fmt_ns(c_ns)}"),
             f"{icount[key] / icount[floor_key]:.2f}× floor",
             "budget: tests/c/instruction_budget.txt (make c-test)",
             f"`{shown(icount_cmd)}`",
