@@ -92,15 +92,18 @@ clean:
 	rm -rf $(VENV)
 
 # C API: include/pneumatic_pfc.h and embedded/include/pneumatic_pfc_embedded.h are generated
-# by cbindgen in build.rs; `make header` rewrites the checked-in copies. `make c-test` builds the C example and tests against the static and the
-# shared library and runs them, also under valgrind and ASan/UBSan (see tests/c/run.sh).
+# by cbindgen in build.rs; `make header` rewrites the checked-in copies. `make c-test` builds
+# the C example and tests against the static and the shared library and runs them, also under
+# valgrind and ASan/UBSan (see tests/c/run.sh); tests/c/fmu3_master.sh runs the FMI 3 C master
+# on make fmu's FMI 3 FMUs the same way.
 .PHONY: header c-test
 
 header: setup
 	PFC_WRITE_HEADER=1 $(CARGO) build --lib -p pneumatic-pfc
 
-c-test: setup
+c-test: setup fmu
 	CARGO="$(CARGO)" PYTHON="$(PYTHON)" bash tests/c/run.sh
+	CARGO="$(CARGO)" PYTHON="$(PYTHON)" bash tests/c/fmu3_master.sh
 	CARGO="$(CARGO)" PYTHON="$(PYTHON)" bash tests/c/instructions.sh --check
 
 # Reliability (RELIABILITY.md): the state-machine model test, hostile bytes, threads and the
@@ -146,11 +149,13 @@ embedded-header: header
 
 # Release FMUs for every desktop: `make dist` writes target/dist/PneumaticPFC.fmu and
 # target/dist/PneumaticIPA.fmu with binaries/linux64 (glibc >= 2.17) and binaries/win64
-# (Windows 10+), cross-built by tools/build-dist.sh in target directories of their own
-# (target/dist-build/), so `make fmu` stays the fast host-only build. `make dist-test`
-# tests what the archives hold (tests/dist/run.sh): contents and exports, the win64 DLLs
-# under Wine, the linux64 ones bit-identical to the host build's and through the whole
-# fmpy suite, and the panic boundary with zig's unwinder.
+# (Windows 10+), and their FMI 3 twins in target/dist/fmi3/ with binaries/x86_64-linux,
+# x86_64-windows and aarch64-linux, cross-built by tools/build-dist.sh in target
+# directories of their own (target/dist-build/), so `make fmu` stays the fast host-only
+# build. `make dist-test` tests what the archives hold (tests/dist/run.sh): contents and
+# exports, the C masters of both FMI versions on every platform (Windows under Wine,
+# aarch64 under qemu-aarch64) bit-identical to the host build's, the linux64 FMUs through
+# the whole fmpy suite, and the panic boundary with zig's unwinder.
 .PHONY: dist dist-test
 
 dist: setup
