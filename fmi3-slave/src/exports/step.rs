@@ -1,0 +1,36 @@
+//! `fmi3DoStep`.
+
+use super::*;
+
+/// `fmi3DoStep`: every sample in `[t, t + h)`, as fmi2DoStep; no event handling is ever
+/// needed, the FMU never asks to terminate and never returns early; `lastSuccessfulTime`
+/// is the communication point after the call (unchanged by a refused step).
+pub unsafe fn fmi3DoStep<M: Fmi3Model>(
+    instance: fmi3Instance,
+    t: fmi3Float64,
+    h_step: fmi3Float64,
+    no_set_prior: fmi3Boolean,
+    event_handling_needed: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+    early_return: *mut fmi3Boolean,
+    last_successful_time: *mut fmi3Float64,
+) -> fmi3Status {
+    const NAME: &str = "fmi3DoStep";
+    handle::with_handle::<M>(instance, NAME, Some(Call::DoStep), |h| {
+        if event_handling_needed.is_null()
+            || terminate_simulation.is_null()
+            || early_return.is_null()
+            || last_successful_time.is_null()
+        {
+            return h.refuse(NAME, format_args!("an output argument is NULL"));
+        }
+        // SAFETY: a live inner instance.
+        let status =
+            st(unsafe { e2::fmi2DoStep::<M>(h.inner, t, h_step, fmi2Boolean::from(no_set_prior)) });
+        boundary::write(event_handling_needed, false);
+        boundary::write(terminate_simulation, false);
+        boundary::write(early_return, false);
+        boundary::write(last_successful_time, h.instance().fmu_state().time);
+        status
+    })
+}
