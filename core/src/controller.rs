@@ -137,9 +137,12 @@ impl PfcController {
         // limits of f64): the update is refused below. `clip` passes NaN through.
         let mut u = clip(unconstrained, self.config.u_min, self.config.u_max);
         // The hold logic (offset-free only; see `crate::hold`), kept only if the update is.
-        let mut hold = self.state.hold;
+        // Off, its state is neither read nor written.
+        let mut hold = None;
         if self.hold.is_on() {
-            u = hold.apply(&self.hold, setpoint, position, u, self.state.u);
+            let mut next = self.state.hold;
+            u = next.apply(&self.hold, setpoint, position, u, self.state.u);
+            hold = Some(next);
         }
         let next = self.observer.next_state(z, position, u);
         // `v * 0` is 0 for a finite v and NaN otherwise; summing without an early exit keeps
@@ -172,7 +175,9 @@ impl PfcController {
         }
         state.disturbance = disturbance;
         state.u = u;
-        state.hold = hold;
+        if let Some(hold) = hold {
+            state.hold = hold;
+        }
         Ok(u)
     }
 
