@@ -44,7 +44,11 @@ fn expand<M: Fmi3Model>(
         if v.causality == Causality::Independent {
             times += 1;
         }
-        list.extend_from_slice(v.elements);
+        // A scalar is one push (a slice copy of run-time length is a memcpy call).
+        match v.elements {
+            [one] => list.push(*one),
+            many => list.extend_from_slice(many),
+        }
     }
     let count = list.len() + times;
     h.vrs = list;
