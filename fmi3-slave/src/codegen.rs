@@ -308,7 +308,24 @@ pub fn translate(fmi2_xml: &str) -> Result<(String, String), String> {
     t.push_str("];\n\n/// This FMU's FMI 3 variable table for the glue.\n#[derive(Debug)]\npub struct Table;\n\n");
     t.push_str("impl ::fmi3_slave::Fmi3Table for Table {\n    const INSTANTIATION_TOKEN: &'static str = INSTANTIATION_TOKEN;\n    fn lookup(vr: u32) -> Option<&'static ::fmi3_slave::Variable> {\n        match vr {\n");
     t.push_str(&lookup);
-    t.push_str("            _ => None,\n        }\n    }\n    fn all() -> &'static [::fmi3_slave::Variable] {\n        &VARIABLES\n    }\n}\n");
+    t.push_str("            _ => None,\n        }\n    }\n    fn all() -> &'static [::fmi3_slave::Variable] {\n        &VARIABLES\n    }\n");
+    // `is_direct`: per type, the value references of its one-value variables whose FMI 2
+    // value reference is their own (a constant set the compiler tests as a bit mask).
+    t.push_str("    #[inline(always)]\n    fn is_direct(vr: u32, ty: ::fmi3_slave::Type) -> bool {\n        match ty {\n");
+    for ty in ["Float64", "Int32", "Boolean", "Enumeration"] {
+        let direct: Vec<String> = vars
+            .iter()
+            .filter(|v| v.ty == ty && v.elements == [v.vr])
+            .map(|v| v.vr.to_string())
+            .collect();
+        let test = if direct.is_empty() {
+            "false".to_string()
+        } else {
+            format!("matches!(vr, {})", direct.join(" | "))
+        };
+        writeln!(t, "            ::fmi3_slave::Type::{ty} => {test},").unwrap();
+    }
+    t.push_str("        }\n    }\n}\n");
     Ok((x, t))
 }
 

@@ -53,6 +53,20 @@ impl<M: Fmi3Model> Handle<M> {
         ffi::instance_mut::<M>(self.inner).expect("the inner instance lives as long as the handle")
     }
 
+    /// The FMI 2 instance, for `work` that a body does on it directly (an [`Instance`]
+    /// method, which checks and advances the instance's own FMI 2 state as its fmi2*
+    /// export would). With the test-only feature `fault-injection`, `work` is a trip point
+    /// (`"Instance::get"`, `"Instance::set"`, `"Instance::do_step"`): arming it makes this
+    /// panic, as a panic in the model's work would, inside the body's panic boundary.
+    #[inline(always)]
+    pub fn instance_for(&mut self, work: &'static str) -> &mut Instance<M> {
+        #[cfg(feature = "fault-injection")]
+        fmi2_slave::fault::trip(work);
+        #[cfg(not(feature = "fault-injection"))]
+        let _ = work;
+        self.instance()
+    }
+
     /// Logs `message` as an error of `call` and returns fmi3Error's status.
     pub fn refuse(&mut self, call: &str, message: std::fmt::Arguments<'_>) -> Status {
         self.instance().log_error(format_args!("{call}: {message}"));
@@ -117,6 +131,7 @@ fn reaches_the_fmi2_instance(call: Option<Call>) -> bool {
 /// `call` (if any) against the FMI 3 state table: NULL or a foreign pointer gives fmi3Error,
 /// an illegal call fmi3Error with a message, a panic fmi3Fatal (and the fatal state). A
 /// fatal status of the FMI 2 instance makes the FMI 3 state fatal too.
+#[inline(always)]
 pub fn with_handle<M: Fmi3Model>(
     instance: *mut c_void,
     function: &str,

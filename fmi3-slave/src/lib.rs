@@ -75,6 +75,14 @@ pub trait Fmi3Table: 'static {
     fn lookup(vr: u32) -> Option<&'static Variable>;
     /// Every variable, in fmi3/modelDescription.xml order.
     fn all() -> &'static [Variable];
+    /// Whether `vr` is a variable of type `ty` with one value whose FMI 2 value reference
+    /// is `vr` itself (every scalar but `time`): an access to such variables only is passed
+    /// to the FMI 2 instance as it is, without translating the value references. `codegen`
+    /// writes it as one `match` per type; this default asks [`Fmi3Table::lookup`].
+    #[inline]
+    fn is_direct(vr: u32, ty: Type) -> bool {
+        matches!(Self::lookup(vr), Some(v) if v.ty == ty && v.elements == [vr])
+    }
 }
 
 /// A model of `fmi2_slave` that also has an FMI 3 interface.

@@ -46,6 +46,17 @@ impl Fmi3State {
         }
     }
 
+    /// Whether this is ConfigurationMode or ReconfigurationMode, where only structural
+    /// parameters are accessible (this FMU has none).
+    #[inline]
+    pub fn is_configuring(self) -> bool {
+        const CONFIGURING: u16 = states(&[
+            Fmi3State::ConfigurationMode,
+            Fmi3State::ReconfigurationMode,
+        ]);
+        CONFIGURING & self.bit() != 0
+    }
+
     /// This state's bit in a set of states.
     const fn bit(self) -> u16 {
         1 << self as u16

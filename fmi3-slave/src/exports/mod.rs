@@ -25,7 +25,8 @@ use crate::{Fmi3Model, Fmi3Table, Type, Variable};
 use fmi::fmi3::binding::*;
 use fmi2_slave::binding::{fmi2Boolean, fmi2FMUstate};
 use fmi2_slave::exports as e2;
-use fmi2_slave::{boundary, resources, Causality, Instance, Status};
+use fmi2_slave::state::Call as Fmi2Call;
+use fmi2_slave::{boundary, resources, Causality, Instance, Kind, Status, Value};
 use std::ffi::c_char;
 
 /// The FMI 2 status as the safe layer's.

@@ -2,14 +2,15 @@
 
 use super::*;
 
-/// `fmi3DoStep`: every sample in `[t, t + h)`, as fmi2DoStep; no event handling is ever
+/// `fmi3DoStep`: every sample in `[t, t + h)`, by the FMI 2 instance's own step (its state
+/// check and sampling, as for fmi2DoStep); no event handling is ever
 /// needed, the FMU never asks to terminate and never returns early; `lastSuccessfulTime`
 /// is the communication point after the call (unchanged by a refused step).
 pub unsafe fn fmi3DoStep<M: Fmi3Model>(
     instance: fmi3Instance,
     t: fmi3Float64,
     h_step: fmi3Float64,
-    no_set_prior: fmi3Boolean,
+    _no_set_prior: fmi3Boolean,
     event_handling_needed: *mut fmi3Boolean,
     terminate_simulation: *mut fmi3Boolean,
     early_return: *mut fmi3Boolean,
@@ -24,13 +25,12 @@ pub unsafe fn fmi3DoStep<M: Fmi3Model>(
         {
             return h.refuse(NAME, format_args!("an output argument is NULL"));
         }
-        // SAFETY: a live inner instance.
-        let status =
-            st(unsafe { e2::fmi2DoStep::<M>(h.inner, t, h_step, fmi2Boolean::from(no_set_prior)) });
+        let inner = h.instance_for("Instance::do_step");
+        let status = inner.do_step(t, h_step);
         boundary::write(event_handling_needed, false);
         boundary::write(terminate_simulation, false);
         boundary::write(early_return, false);
-        boundary::write(last_successful_time, h.instance().fmu_state().time);
+        boundary::write(last_successful_time, inner.fmu_state().time);
         status
     })
 }

@@ -15,11 +15,7 @@ fn expand<M: Fmi3Model>(
     ty: Type,
     n_values: usize,
 ) -> Result<bool, Status> {
-    if matches!(
-        h.state,
-        Fmi3State::ConfigurationMode | Fmi3State::ReconfigurationMode
-    ) && !vrs.is_empty()
-    {
+    if h.state.is_configuring() && !vrs.is_empty() {
         return Err(h.refuse(
             function,
             format_args!(
@@ -77,6 +73,54 @@ pub(super) fn wrong_type<M: Fmi3Model>(h: &mut Handle<M>, function: &str, v: &Va
     )
 }
 
+/// The trip points of the direct calls of the FMI 2 instance's accessors (see
+/// [`Handle::instance_for`]).
+const GET: &str = "Instance::get";
+const SET: &str = "Instance::set";
+
+/// Whether an access of type `ty` to `vrs` with `n_values` values goes to the FMI 2
+/// instance as it is: scalars only (one value each, their FMI 2 value references their own,
+/// see [`Fmi3Table::is_direct`]), and not in a configuration mode. Every other access,
+/// refusals included, is translated by [`expand`].
+#[inline(always)]
+fn direct<M: Fmi3Model>(h: &Handle<M>, vrs: &[u32], ty: Type, n_values: usize) -> bool {
+    !h.state.is_configuring()
+        && vrs.len() == n_values
+        && vrs
+            .iter()
+            .all(|&vr| <M::Fmi3Table as Fmi3Table>::is_direct(vr, ty))
+}
+
+/// The FMI 2 accessors' type test and conversions.
+fn is_real(k: Kind) -> bool {
+    k == Kind::Real
+}
+
+fn is_boolean(k: Kind) -> bool {
+    k == Kind::Boolean
+}
+
+fn real_of(v: Value) -> Option<f64> {
+    match v {
+        Value::Real(x) => Some(x),
+        _ => None,
+    }
+}
+
+fn integer_of(v: Value) -> Option<i32> {
+    match v {
+        Value::Integer(x) => Some(x),
+        _ => None,
+    }
+}
+
+fn boolean_of(v: Value) -> Option<i32> {
+    match v {
+        Value::Boolean(b) => Some(i32::from(b)),
+        _ => None,
+    }
+}
+
 /// `fmi3GetFloat64`: scalars and the elements of arrays, `nValues` in all.
 pub unsafe fn fmi3GetFloat64<M: Fmi3Model>(
     instance: fmi3Instance,
@@ -85,50 +129,67 @@ pub unsafe fn fmi3GetFloat64<M: Fmi3Model>(
     values: *mut fmi3Float64,
     n_values: usize,
 ) -> fmi3Status {
-    const NAME: &str = "fmi3GetFloat64";
-    handle::with_handle::<M>(instance, NAME, Some(Call::GetValues), |h| {
+    handle::with_handle::<M>(instance, GET_FLOAT64, Some(Call::GetValues), |h| {
         let (Some(vrs), Some(out)) = (
             boundary::slice(vr, nvr),
             boundary::slice_mut(values, n_values),
         ) else {
             return h.refuse(
-                NAME,
+                GET_FLOAT64,
                 format_args!("argument valueReferences or values is NULL"),
             );
         };
-        let time = match expand(h, NAME, vrs, Type::Float64, n_values) {
-            Ok(time) => time,
-            Err(s) => return s,
-        };
-        if !time {
-            // SAFETY: `h.vrs` and `out` have `n_values` elements.
-            return st(unsafe {
-                e2::fmi2GetReal::<M>(h.inner, h.vrs.as_ptr(), n_values, out.as_mut_ptr())
-            });
+        if direct(h, vrs, Type::Float64, n_values) {
+            return h
+                .instance_for(GET)
+                .get(Fmi2Call::GetReal, vrs, out, is_real, real_of);
         }
-        // With `time` among them, one variable at a time (reading changes nothing).
-        let mut at = 0;
-        for &vr in vrs {
-            let Some(v) = <M::Fmi3Table as Fmi3Table>::lookup(vr) else {
-                return Status::Error;
-            };
-            if v.causality == Causality::Independent {
-                out[at] = h.instance().fmu_state().time;
-                at += 1;
-                continue;
-            }
-            let n = v.elements.len();
-            // SAFETY: `v.elements` and `out[at..]` have `n` elements.
-            let s = st(unsafe {
-                e2::fmi2GetReal::<M>(h.inner, v.elements.as_ptr(), n, out[at..].as_mut_ptr())
-            });
-            if s != Status::Ok {
-                return s;
-            }
-            at += n;
-        }
-        Status::Ok
+        get_float64_translated(h, vrs, out)
     })
+}
+
+const GET_FLOAT64: &str = "fmi3GetFloat64";
+
+/// fmi3GetFloat64 of arrays or `time`, and its refusals.
+#[inline(never)]
+fn get_float64_translated<M: Fmi3Model>(h: &mut Handle<M>, vrs: &[u32], out: &mut [f64]) -> Status {
+    let time = match expand(h, GET_FLOAT64, vrs, Type::Float64, out.len()) {
+        Ok(time) => time,
+        Err(s) => return s,
+    };
+    if !time {
+        let list = std::mem::take(&mut h.vrs);
+        let status = h
+            .instance_for(GET)
+            .get(Fmi2Call::GetReal, &list, out, is_real, real_of);
+        h.vrs = list;
+        return status;
+    }
+    // With `time` among them, one variable at a time (reading changes nothing).
+    let mut at = 0;
+    for &vr in vrs {
+        let Some(v) = <M::Fmi3Table as Fmi3Table>::lookup(vr) else {
+            return Status::Error;
+        };
+        if v.causality == Causality::Independent {
+            out[at] = h.instance().fmu_state().time;
+            at += 1;
+            continue;
+        }
+        let n = v.elements.len();
+        let s = h.instance_for(GET).get(
+            Fmi2Call::GetReal,
+            v.elements,
+            &mut out[at..at + n],
+            is_real,
+            real_of,
+        );
+        if s != Status::Ok {
+            return s;
+        }
+        at += n;
+    }
+    Status::Ok
 }
 
 /// `fmi3SetFloat64`: all values are checked first; if any is refused, nothing is written.
@@ -139,29 +200,56 @@ pub unsafe fn fmi3SetFloat64<M: Fmi3Model>(
     values: *const fmi3Float64,
     n_values: usize,
 ) -> fmi3Status {
-    const NAME: &str = "fmi3SetFloat64";
-    handle::with_handle::<M>(instance, NAME, Some(Call::SetValues), |h| {
+    handle::with_handle::<M>(instance, SET_FLOAT64, Some(Call::SetValues), |h| {
         let (Some(vrs), Some(input)) =
             (boundary::slice(vr, nvr), boundary::slice(values, n_values))
         else {
             return h.refuse(
-                NAME,
+                SET_FLOAT64,
                 format_args!("argument valueReferences or values is NULL"),
             );
         };
-        match expand(h, NAME, vrs, Type::Float64, n_values) {
-            Ok(true) => h.refuse(NAME, format_args!("time (independent) cannot be set")),
-            // SAFETY: `h.vrs` and `input` have `n_values` elements.
-            Ok(false) => st(unsafe {
-                e2::fmi2SetReal::<M>(h.inner, h.vrs.as_ptr(), n_values, input.as_ptr())
-            }),
-            Err(s) => s,
+        if direct(h, vrs, Type::Float64, n_values) {
+            return h
+                .instance_for(SET)
+                .set(Fmi2Call::SetReal, vrs, input, is_real, Value::Real);
         }
+        set_float64_translated(h, vrs, input)
     })
 }
 
+const SET_FLOAT64: &str = "fmi3SetFloat64";
+
+/// fmi3SetFloat64 of arrays, and its refusals (`time` among them, too).
+#[inline(never)]
+fn set_float64_translated<M: Fmi3Model>(h: &mut Handle<M>, vrs: &[u32], input: &[f64]) -> Status {
+    match expand(h, SET_FLOAT64, vrs, Type::Float64, input.len()) {
+        Ok(true) => h.refuse(SET_FLOAT64, format_args!("time (independent) cannot be set")),
+        Ok(false) => {
+            let list = std::mem::take(&mut h.vrs);
+            let status = h
+                .instance_for(SET)
+                .set(Fmi2Call::SetReal, &list, input, is_real, Value::Real);
+            h.vrs = list;
+            status
+        }
+        Err(s) => s,
+    }
+}
+
+/// The FMI 2 accessor of the integers behind FMI 3 type `ty`: its call (which names it in
+/// the instance's messages) and type test.
+fn fmi2_ints(ty: Type) -> (Fmi2Call, Fmi2Call, fn(Kind) -> bool) {
+    if ty == Type::Boolean {
+        (Fmi2Call::GetBoolean, Fmi2Call::SetBoolean, is_boolean)
+    } else {
+        (Fmi2Call::GetInteger, Fmi2Call::SetInteger, Kind::is_integer)
+    }
+}
+
 /// The shared body of fmi3GetInt32, fmi3GetInt64 (enumerations) and fmi3GetBoolean: the FMI 2
-/// integers (`fmi2GetInteger` or `fmi2GetBoolean`) converted with `convert`.
+/// integers (as fmi2GetInteger or fmi2GetBoolean gives them) converted with `convert`; on a
+/// refusal nothing is written.
 fn get_ints<M: Fmi3Model, T>(
     instance: fmi3Instance,
     function: &'static str,
@@ -182,29 +270,37 @@ fn get_ints<M: Fmi3Model, T>(
                 format_args!("argument valueReferences or values is NULL"),
             );
         };
-        if let Err(s) = expand(h, function, vrs, ty, n_values) {
-            return s;
+        let is_direct = direct(h, vrs, ty, n_values);
+        if !is_direct {
+            if let Err(s) = expand(h, function, vrs, ty, n_values) {
+                return s;
+            }
         }
+        let list = std::mem::take(&mut h.vrs);
         let mut ints = std::mem::take(&mut h.ints);
         ints.clear();
         ints.resize(n_values, 0);
-        if ty == Type::Enumeration {
-            h.instance().set_call_names(fmi3_name_int64);
-        }
-        // SAFETY: `h.vrs` and `ints` have `n_values` elements.
-        let status = st(unsafe {
-            if ty == Type::Boolean {
-                e2::fmi2GetBoolean::<M>(h.inner, h.vrs.as_ptr(), n_values, ints.as_mut_ptr())
-            } else {
-                e2::fmi2GetInteger::<M>(h.inner, h.vrs.as_ptr(), n_values, ints.as_mut_ptr())
-            }
-        });
-        h.instance().set_call_names(fmi3_name);
+        let fmi2_vrs = if is_direct { vrs } else { &list };
+        let (call, _, accepts) = fmi2_ints(ty);
+        let names = if ty == Type::Enumeration {
+            fmi3_name_int64
+        } else {
+            fmi3_name
+        };
+        let inner = h.instance_for(GET);
+        inner.set_call_names(names);
+        let status = if ty == Type::Boolean {
+            inner.get(call, fmi2_vrs, &mut ints, accepts, boolean_of)
+        } else {
+            inner.get(call, fmi2_vrs, &mut ints, accepts, integer_of)
+        };
+        inner.set_call_names(fmi3_name);
         if status == Status::Ok {
             for (slot, &v) in out.iter_mut().zip(&ints) {
                 *slot = convert(v);
             }
         }
+        h.vrs = list;
         h.ints = ints;
         status
     })
@@ -230,8 +326,11 @@ fn set_ints<M: Fmi3Model, T: Copy>(
                 format_args!("argument valueReferences or values is NULL"),
             );
         };
-        if let Err(s) = expand(h, function, vrs, ty, n_values) {
-            return s;
+        let is_direct = direct(h, vrs, ty, n_values);
+        if !is_direct {
+            if let Err(s) = expand(h, function, vrs, ty, n_values) {
+                return s;
+            }
         }
         let mut ints = std::mem::take(&mut h.ints);
         ints.clear();
@@ -249,18 +348,23 @@ fn set_ints<M: Fmi3Model, T: Copy>(
                 }
             }
         }
-        if ty == Type::Enumeration {
-            h.instance().set_call_names(fmi3_name_int64);
-        }
-        // SAFETY: `h.vrs` and `ints` have `n_values` elements.
-        let status = st(unsafe {
-            if ty == Type::Boolean {
-                e2::fmi2SetBoolean::<M>(h.inner, h.vrs.as_ptr(), n_values, ints.as_ptr())
-            } else {
-                e2::fmi2SetInteger::<M>(h.inner, h.vrs.as_ptr(), n_values, ints.as_ptr())
-            }
-        });
-        h.instance().set_call_names(fmi3_name);
+        let list = std::mem::take(&mut h.vrs);
+        let fmi2_vrs = if is_direct { vrs } else { &list };
+        let (_, call, accepts) = fmi2_ints(ty);
+        let names = if ty == Type::Enumeration {
+            fmi3_name_int64
+        } else {
+            fmi3_name
+        };
+        let inner = h.instance_for(SET);
+        inner.set_call_names(names);
+        let status = if ty == Type::Boolean {
+            inner.set(call, fmi2_vrs, &ints, accepts, |b| Value::Boolean(b != 0))
+        } else {
+            inner.set(call, fmi2_vrs, &ints, accepts, Value::Integer)
+        };
+        inner.set_call_names(fmi3_name);
+        h.vrs = list;
         h.ints = ints;
         status
     })
