@@ -17,6 +17,7 @@ use fmi2_slave::binding::fmi2Component;
 use fmi2_slave::{ffi, Instance, Status, VariableTable};
 use std::ffi::c_void;
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr::NonNull;
 
 /// What an `fmi3Instance` points to.
 pub struct Handle<M: Fmi3Model> {
@@ -25,8 +26,9 @@ pub struct Handle<M: Fmi3Model> {
     pub state: Fmi3State,
     /// `eventModeUsed` of fmi3InstantiateCoSimulation.
     pub event_mode_used: bool,
-    /// The FMI 2 instance of the model (owned: freed with the handle).
-    pub inner: fmi2Component,
+    /// The FMI 2 component of the model's instance (owned: freed with the handle; never
+    /// NULL, which spares that test on every call).
+    inner: NonNull<c_void>,
     /// Scratch space for the FMI 2 value references of an array access.
     pub vrs: Vec<u32>,
     /// Scratch space for converted values (booleans, enumerations).
@@ -48,9 +50,16 @@ impl<M: Fmi3Model> Handle<M> {
         h
     };
 
+    /// The FMI 2 component that holds the instance, for the fmi2* export bodies.
+    #[inline(always)]
+    pub fn inner(&self) -> fmi2Component {
+        self.inner.as_ptr()
+    }
+
     /// The FMI 2 instance behind this handle.
+    #[inline(always)]
     pub fn instance(&mut self) -> &mut Instance<M> {
-        ffi::instance_mut::<M>(self.inner).expect("the inner instance lives as long as the handle")
+        ffi::instance_mut::<M>(self.inner()).expect("the inner instance lives as long as the handle")
     }
 
     /// The FMI 2 instance, for `work` that a body does on it directly (an [`Instance`]
@@ -76,11 +85,12 @@ impl<M: Fmi3Model> Handle<M> {
 
 /// Moves a new handle around `instance` to the heap and returns it as an `fmi3Instance`.
 pub fn into_instance<M: Fmi3Model>(instance: Instance<M>, event_mode_used: bool) -> *mut c_void {
+    let inner = NonNull::new(ffi::into_component(instance)).expect("a box is never NULL");
     Box::into_raw(Box::new(Handle::<M> {
         magic: Handle::<M>::MAGIC,
         state: Fmi3State::Instantiated,
         event_mode_used,
-        inner: ffi::into_component(instance),
+        inner,
         vrs: Vec::new(),
         ints: Vec::new(),
         _model: std::marker::PhantomData,
@@ -106,7 +116,7 @@ pub fn free_instance<M: Fmi3Model>(instance: *mut c_void) {
     let Some(handle) = handle_mut::<M>(instance) else {
         return;
     };
-    ffi::free_component::<M>(handle.inner);
+    ffi::free_component::<M>(handle.inner());
     handle.magic = 0;
     // SAFETY: `instance` came from `Box::into_raw` in `into_instance` (checked by the magic).
     drop(unsafe { Box::from_raw(instance.cast::<Handle<M>>()) });
@@ -162,7 +172,7 @@ pub fn with_handle<M: Fmi3Model>(
         Ok(status) => status,
         Err(_) => {
             if let Some(handle) = handle_mut::<M>(instance) {
-                if let Some(inner) = ffi::instance_mut::<M>(handle.inner) {
+                if let Some(inner) = ffi::instance_mut::<M>(handle.inner()) {
                     inner.set_fatal(function);
                 }
             }

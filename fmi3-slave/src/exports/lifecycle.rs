@@ -140,7 +140,7 @@ pub unsafe fn fmi3SetDebugLogging<M: Fmi3Model>(
             // SAFETY: the same contract as fmi2SetDebugLogging's (fmi3String is fmi2String).
             st(unsafe {
                 e2::fmi2SetDebugLogging::<M>(
-                    h.inner,
+                    h.inner(),
                     fmi2Boolean::from(logging_on),
                     n_categories,
                     categories,
@@ -171,7 +171,7 @@ pub unsafe fn fmi3EnterInitializationMode<M: Fmi3Model>(
         // SAFETY: a live inner instance.
         let status = st(unsafe {
             e2::fmi2SetupExperiment::<M>(
-                h.inner,
+                h.inner(),
                 fmi2Boolean::from(tolerance_defined),
                 tolerance,
                 start_time,
@@ -183,7 +183,7 @@ pub unsafe fn fmi3EnterInitializationMode<M: Fmi3Model>(
             return status;
         }
         // SAFETY: a live inner instance.
-        let status = st(unsafe { e2::fmi2EnterInitializationMode::<M>(h.inner) });
+        let status = st(unsafe { e2::fmi2EnterInitializationMode::<M>(h.inner()) });
         if status == Status::Ok {
             h.state = Fmi3State::InitializationMode;
         }
@@ -200,7 +200,7 @@ pub unsafe fn fmi3ExitInitializationMode<M: Fmi3Model>(instance: fmi3Instance) -
         Some(Call::ExitInitializationMode),
         |h| {
             // SAFETY: a live inner instance.
-            let status = st(unsafe { e2::fmi2ExitInitializationMode::<M>(h.inner) });
+            let status = st(unsafe { e2::fmi2ExitInitializationMode::<M>(h.inner()) });
             if matches!(status, Status::Ok | Status::Warning) {
                 h.state = if h.event_mode_used {
                     Fmi3State::EventMode
@@ -305,7 +305,7 @@ pub unsafe fn fmi3ExitConfigurationMode<M: Fmi3Model>(instance: fmi3Instance) ->
 pub unsafe fn fmi3Terminate<M: Fmi3Model>(instance: fmi3Instance) -> fmi3Status {
     handle::with_handle::<M>(instance, "fmi3Terminate", Some(Call::Terminate), |h| {
         // SAFETY: a live inner instance.
-        let status = st(unsafe { e2::fmi2Terminate::<M>(h.inner) });
+        let status = st(unsafe { e2::fmi2Terminate::<M>(h.inner()) });
         if status == Status::Ok {
             h.state = Fmi3State::Terminated;
         }
@@ -317,7 +317,7 @@ pub unsafe fn fmi3Terminate<M: Fmi3Model>(instance: fmi3Instance) -> fmi3Status 
 pub unsafe fn fmi3Reset<M: Fmi3Model>(instance: fmi3Instance) -> fmi3Status {
     handle::with_handle::<M>(instance, "fmi3Reset", Some(Call::Reset), |h| {
         // SAFETY: a live inner instance.
-        let status = st(unsafe { e2::fmi2Reset::<M>(h.inner) });
+        let status = st(unsafe { e2::fmi2Reset::<M>(h.inner()) });
         if status == Status::Ok {
             h.state = Fmi3State::Instantiated;
         }

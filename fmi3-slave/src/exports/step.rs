@@ -18,11 +18,13 @@ pub unsafe fn fmi3DoStep<M: Fmi3Model>(
 ) -> fmi3Status {
     const NAME: &str = "fmi3DoStep";
     handle::with_handle::<M>(instance, NAME, Some(Call::DoStep), |h| {
-        if event_handling_needed.is_null()
-            || terminate_simulation.is_null()
-            || early_return.is_null()
-            || last_successful_time.is_null()
-        {
+        // Whether any is NULL, as the least address (three compares, where testing each
+        // pointer becomes a dozen vector instructions).
+        let least = (event_handling_needed as usize)
+            .min(terminate_simulation as usize)
+            .min(early_return as usize)
+            .min(last_successful_time as usize);
+        if least == 0 {
             return h.refuse(NAME, format_args!("an output argument is NULL"));
         }
         let inner = h.instance_for("Instance::do_step");
