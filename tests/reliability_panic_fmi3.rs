@@ -1,5 +1,6 @@
 //! The panic boundary of the fmi3* exports, with panics forced by the test-only feature
-//! `fault-injection`: a panic in an fmi3* export (or in the FMI 2 instance it drives)
+//! `fault-injection`: a panic in an fmi3* export (or in the work of the FMI 2 instance it
+//! drives)
 //! returns fmi3Fatal (NULL from fmi3InstantiateCoSimulation, nothing from fmi3FreeInstance),
 //! the process lives on, the instance then refuses everything but fmi3FreeInstance, which
 //! frees it, and other instances are untouched.
@@ -100,11 +101,18 @@ fn everything_is_refused(i: fmi3Instance) {
 #[test]
 fn a_panic_in_an_fmi3_export_or_in_the_instance_it_drives_is_fatal_and_contained() {
     quiet_deliberate_panics();
+    // "Instance::…": the trip points of the bodies' calls of the FMI 2 instance (the
+    // model's work), after every FMI 3 check has passed; GetFloat64 reads the array x_hat
+    // (value references translated), GetU the scalar u and SetFloat64 the two inputs (both
+    // passed to the instance as they are), GetInt32 the scalar coincidence_horizon_used.
     for (armed, call) in [
         ("fmi3DoStep", "DoStep"),
-        ("fmi2DoStep", "DoStep"),
+        ("Instance::do_step", "DoStep"),
         ("fmi3GetFloat64", "GetFloat64"),
-        ("fmi2GetReal", "GetFloat64"),
+        ("Instance::get", "GetFloat64"),
+        ("Instance::get", "GetU"),
+        ("Instance::set", "SetFloat64"),
+        ("Instance::get", "GetInt32"),
         ("fmi3GetFMUState", "GetFMUState"),
         ("fmi3Terminate", "Terminate"),
     ] {
@@ -113,12 +121,17 @@ fn a_panic_in_an_fmi3_export_or_in_the_instance_it_drives_is_fatal_and_contained
         assert_eq!(step(i, 0), OK);
         fault::arm(armed);
         let mut real = [0.0; 8];
+        let mut int = [0i32; 1];
         let mut state: fmi3FMUState = std::ptr::null_mut();
+        let inputs = [1u32, 2];
         // SAFETY: live instances, pointers to locals.
         let status = unsafe {
             match call {
                 "DoStep" => step(i, 1),
                 "GetFloat64" => fmi3GetFloat64(i, &5, 1, real.as_mut_ptr(), 8),
+                "GetU" => fmi3GetFloat64(i, &3, 1, real.as_mut_ptr(), 1),
+                "SetFloat64" => fmi3SetFloat64(i, inputs.as_ptr(), 2, real.as_ptr(), 2),
+                "GetInt32" => fmi3GetInt32(i, &15, 1, int.as_mut_ptr(), 1),
                 "GetFMUState" => fmi3GetFMUState(i, &mut state),
                 _ => fmi3Terminate(i),
             }

@@ -26,9 +26,13 @@ pub struct Handle<M: Fmi3Model> {
     pub state: Fmi3State,
     /// `eventModeUsed` of fmi3InstantiateCoSimulation.
     pub event_mode_used: bool,
-    /// The FMI 2 component of the model's instance (owned: freed with the handle; never
-    /// NULL, which spares that test on every call).
+    /// The FMI 2 component of the model's instance (owned: freed with the handle), used
+    /// only through [`Handle::fmi2`].
     inner: NonNull<c_void>,
+    /// The instance inside `inner`, found (with the component's checks) when the handle is
+    /// made and again after every use of `inner`, so that a call on the instance does not
+    /// look for it again: the component is on the heap and lives as long as the handle.
+    instance: NonNull<Instance<M>>,
     /// Scratch space for the FMI 2 value references of an array access.
     pub vrs: Vec<u32>,
     /// Scratch space for converted values (booleans, enumerations).
@@ -50,16 +54,23 @@ impl<M: Fmi3Model> Handle<M> {
         h
     };
 
-    /// The FMI 2 component that holds the instance, for the fmi2* export bodies.
-    #[inline(always)]
-    pub fn inner(&self) -> fmi2Component {
-        self.inner.as_ptr()
+    /// Runs `f`, an fmi2* export body, on the FMI 2 component that holds the instance.
+    pub fn fmi2<R>(&mut self, f: impl FnOnce(fmi2Component) -> R) -> R {
+        let result = f(self.inner.as_ptr());
+        // `f` made its own reference to the instance from the component pointer: the
+        // instance pointer is derived anew, so that it stays the one derived last.
+        self.instance = find_instance(self.inner);
+        result
     }
 
     /// The FMI 2 instance behind this handle.
     #[inline(always)]
     pub fn instance(&mut self) -> &mut Instance<M> {
-        ffi::instance_mut::<M>(self.inner()).expect("the inner instance lives as long as the handle")
+        // SAFETY: `instance` points to the instance in the component `inner`, which this
+        // handle owns and frees only with itself (`free_instance`), and was derived from
+        // `inner` after its last use (`fmi2`, `with_handle`); `&mut self` makes this the
+        // only reference to the instance.
+        unsafe { self.instance.as_mut() }
     }
 
     /// The FMI 2 instance, for `work` that a body does on it directly (an [`Instance`]
@@ -91,11 +102,18 @@ pub fn into_instance<M: Fmi3Model>(instance: Instance<M>, event_mode_used: bool)
         state: Fmi3State::Instantiated,
         event_mode_used,
         inner,
+        instance: find_instance(inner),
         vrs: Vec::new(),
         ints: Vec::new(),
         _model: std::marker::PhantomData,
     }))
     .cast()
+}
+
+/// The instance in the component `inner`, checked as an fmi2* export checks it.
+fn find_instance<M: Fmi3Model>(inner: NonNull<c_void>) -> NonNull<Instance<M>> {
+    let instance = ffi::instance_mut::<M>(inner.as_ptr());
+    NonNull::from(instance.expect("the inner instance lives as long as the handle"))
 }
 
 /// The handle behind `instance`, or `None` for NULL or a pointer that is not a live FMI 3
@@ -116,7 +134,7 @@ pub fn free_instance<M: Fmi3Model>(instance: *mut c_void) {
     let Some(handle) = handle_mut::<M>(instance) else {
         return;
     };
-    ffi::free_component::<M>(handle.inner());
+    ffi::free_component::<M>(handle.inner.as_ptr());
     handle.magic = 0;
     // SAFETY: `instance` came from `Box::into_raw` in `into_instance` (checked by the magic).
     drop(unsafe { Box::from_raw(instance.cast::<Handle<M>>()) });
@@ -172,9 +190,9 @@ pub fn with_handle<M: Fmi3Model>(
         Ok(status) => status,
         Err(_) => {
             if let Some(handle) = handle_mut::<M>(instance) {
-                if let Some(inner) = ffi::instance_mut::<M>(handle.inner()) {
-                    inner.set_fatal(function);
-                }
+                // The panic may have left `f` inside `Handle::fmi2`.
+                handle.instance = find_instance(handle.inner);
+                handle.instance().set_fatal(function);
             }
             Status::Fatal
         }

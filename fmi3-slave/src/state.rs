@@ -50,10 +50,8 @@ impl Fmi3State {
     /// parameters are accessible (this FMU has none).
     #[inline]
     pub fn is_configuring(self) -> bool {
-        const CONFIGURING: u16 = states(&[
-            Fmi3State::ConfigurationMode,
-            Fmi3State::ReconfigurationMode,
-        ]);
+        const CONFIGURING: u16 =
+            states(&[Fmi3State::ConfigurationMode, Fmi3State::ReconfigurationMode]);
         CONFIGURING & self.bit() != 0
     }
 

@@ -9,7 +9,7 @@ pub unsafe fn fmi3GetFMUState<M: Fmi3Model>(
 ) -> fmi3Status {
     handle::with_handle::<M>(instance, "fmi3GetFMUState", Some(Call::GetFmuState), |h| {
         // SAFETY: fmi3FMUState is fmi2FMUstate (an opaque pointer).
-        st(unsafe { e2::fmi2GetFMUstate::<M>(h.inner(), state.cast::<fmi2FMUstate>()) })
+        st(unsafe { h.fmi2(|c| e2::fmi2GetFMUstate::<M>(c, state.cast::<fmi2FMUstate>())) })
     })
 }
 
@@ -21,7 +21,7 @@ pub unsafe fn fmi3SetFMUState<M: Fmi3Model>(
 ) -> fmi3Status {
     handle::with_handle::<M>(instance, "fmi3SetFMUState", Some(Call::SetFmuState), |h| {
         // SAFETY: as fmi2SetFMUstate.
-        let status = st(unsafe { e2::fmi2SetFMUstate::<M>(h.inner(), state) });
+        let status = st(unsafe { h.fmi2(|c| e2::fmi2SetFMUstate::<M>(c, state)) });
         if status == Status::Ok {
             h.state = Fmi3State::of_fmi2(h.instance().fmu_state().phase);
         }
@@ -40,7 +40,7 @@ pub unsafe fn fmi3FreeFMUState<M: Fmi3Model>(
         Some(Call::FreeFmuState),
         |h| {
             // SAFETY: as fmi2FreeFMUstate.
-            st(unsafe { e2::fmi2FreeFMUstate::<M>(h.inner(), state) })
+            st(unsafe { h.fmi2(|c| e2::fmi2FreeFMUstate::<M>(c, state)) })
         },
     )
 }
@@ -56,7 +56,7 @@ pub unsafe fn fmi3SerializedFMUStateSize<M: Fmi3Model>(
         "fmi3SerializedFMUStateSize",
         Some(Call::SerializedFmuStateSize),
         // SAFETY: as fmi2SerializedFMUstateSize.
-        |h| st(unsafe { e2::fmi2SerializedFMUstateSize::<M>(h.inner(), state, size) }),
+        |h| st(unsafe { h.fmi2(|c| e2::fmi2SerializedFMUstateSize::<M>(c, state, size)) }),
     )
 }
 
@@ -73,7 +73,7 @@ pub unsafe fn fmi3SerializeFMUState<M: Fmi3Model>(
         "fmi3SerializeFMUState",
         Some(Call::SerializeFmuState),
         // SAFETY: as fmi2SerializeFMUstate.
-        |h| st(unsafe { e2::fmi2SerializeFMUstate::<M>(h.inner(), state, bytes.cast(), size) }),
+        |h| st(unsafe { h.fmi2(|c| e2::fmi2SerializeFMUstate::<M>(c, state, bytes.cast(), size)) }),
     )
 }
 
@@ -89,6 +89,10 @@ pub unsafe fn fmi3DeserializeFMUState<M: Fmi3Model>(
         "fmi3DeserializeFMUState",
         Some(Call::DeserializeFmuState),
         // SAFETY: as fmi2DeSerializeFMUstate.
-        |h| st(unsafe { e2::fmi2DeSerializeFMUstate::<M>(h.inner(), bytes.cast(), size, state) }),
+        |h| {
+            st(unsafe {
+                h.fmi2(|c| e2::fmi2DeSerializeFMUstate::<M>(c, bytes.cast(), size, state))
+            })
+        },
     )
 }

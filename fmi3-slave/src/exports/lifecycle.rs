@@ -139,12 +139,14 @@ pub unsafe fn fmi3SetDebugLogging<M: Fmi3Model>(
         |h| {
             // SAFETY: the same contract as fmi2SetDebugLogging's (fmi3String is fmi2String).
             st(unsafe {
-                e2::fmi2SetDebugLogging::<M>(
-                    h.inner(),
-                    fmi2Boolean::from(logging_on),
-                    n_categories,
-                    categories,
-                )
+                h.fmi2(|c| {
+                    e2::fmi2SetDebugLogging::<M>(
+                        c,
+                        fmi2Boolean::from(logging_on),
+                        n_categories,
+                        categories,
+                    )
+                })
             })
         },
     )
@@ -170,20 +172,22 @@ pub unsafe fn fmi3EnterInitializationMode<M: Fmi3Model>(
         }
         // SAFETY: a live inner instance.
         let status = st(unsafe {
-            e2::fmi2SetupExperiment::<M>(
-                h.inner(),
-                fmi2Boolean::from(tolerance_defined),
-                tolerance,
-                start_time,
-                fmi2Boolean::from(stop_time_defined),
-                stop_time,
-            )
+            h.fmi2(|c| {
+                e2::fmi2SetupExperiment::<M>(
+                    c,
+                    fmi2Boolean::from(tolerance_defined),
+                    tolerance,
+                    start_time,
+                    fmi2Boolean::from(stop_time_defined),
+                    stop_time,
+                )
+            })
         });
         if status != Status::Ok {
             return status;
         }
         // SAFETY: a live inner instance.
-        let status = st(unsafe { e2::fmi2EnterInitializationMode::<M>(h.inner()) });
+        let status = st(unsafe { h.fmi2(|c| e2::fmi2EnterInitializationMode::<M>(c)) });
         if status == Status::Ok {
             h.state = Fmi3State::InitializationMode;
         }
@@ -200,7 +204,7 @@ pub unsafe fn fmi3ExitInitializationMode<M: Fmi3Model>(instance: fmi3Instance) -
         Some(Call::ExitInitializationMode),
         |h| {
             // SAFETY: a live inner instance.
-            let status = st(unsafe { e2::fmi2ExitInitializationMode::<M>(h.inner()) });
+            let status = st(unsafe { h.fmi2(|c| e2::fmi2ExitInitializationMode::<M>(c)) });
             if matches!(status, Status::Ok | Status::Warning) {
                 h.state = if h.event_mode_used {
                     Fmi3State::EventMode
@@ -305,7 +309,7 @@ pub unsafe fn fmi3ExitConfigurationMode<M: Fmi3Model>(instance: fmi3Instance) ->
 pub unsafe fn fmi3Terminate<M: Fmi3Model>(instance: fmi3Instance) -> fmi3Status {
     handle::with_handle::<M>(instance, "fmi3Terminate", Some(Call::Terminate), |h| {
         // SAFETY: a live inner instance.
-        let status = st(unsafe { e2::fmi2Terminate::<M>(h.inner()) });
+        let status = st(unsafe { h.fmi2(|c| e2::fmi2Terminate::<M>(c)) });
         if status == Status::Ok {
             h.state = Fmi3State::Terminated;
         }
@@ -317,7 +321,7 @@ pub unsafe fn fmi3Terminate<M: Fmi3Model>(instance: fmi3Instance) -> fmi3Status 
 pub unsafe fn fmi3Reset<M: Fmi3Model>(instance: fmi3Instance) -> fmi3Status {
     handle::with_handle::<M>(instance, "fmi3Reset", Some(Call::Reset), |h| {
         // SAFETY: a live inner instance.
-        let status = st(unsafe { e2::fmi2Reset::<M>(h.inner()) });
+        let status = st(unsafe { h.fmi2(|c| e2::fmi2Reset::<M>(c)) });
         if status == Status::Ok {
             h.state = Fmi3State::Instantiated;
         }

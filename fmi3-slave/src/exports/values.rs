@@ -224,12 +224,15 @@ const SET_FLOAT64: &str = "fmi3SetFloat64";
 #[inline(never)]
 fn set_float64_translated<M: Fmi3Model>(h: &mut Handle<M>, vrs: &[u32], input: &[f64]) -> Status {
     match expand(h, SET_FLOAT64, vrs, Type::Float64, input.len()) {
-        Ok(true) => h.refuse(SET_FLOAT64, format_args!("time (independent) cannot be set")),
+        Ok(true) => h.refuse(
+            SET_FLOAT64,
+            format_args!("time (independent) cannot be set"),
+        ),
         Ok(false) => {
             let list = std::mem::take(&mut h.vrs);
-            let status = h
-                .instance_for(SET)
-                .set(Fmi2Call::SetReal, &list, input, is_real, Value::Real);
+            let status =
+                h.instance_for(SET)
+                    .set(Fmi2Call::SetReal, &list, input, is_real, Value::Real);
             h.vrs = list;
             status
         }
