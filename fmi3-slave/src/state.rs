@@ -9,26 +9,28 @@
 
 use fmi2_slave::state::{Call as Fmi2Call, FmiState};
 
-/// The state of an FMI 3 instance.
+/// The state of an FMI 3 instance. Each state's value is its own bit ([`Fmi3State::bit`]),
+/// so that checking a call against a set of states is one bit test.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(u16)]
 pub enum Fmi3State {
     /// After fmi3InstantiateCoSimulation (or fmi3Reset).
-    Instantiated,
+    Instantiated = 1 << 0,
     /// Between fmi3EnterConfigurationMode and fmi3ExitConfigurationMode from Instantiated.
-    ConfigurationMode,
+    ConfigurationMode = 1 << 1,
     /// Between fmi3EnterInitializationMode and fmi3ExitInitializationMode.
-    InitializationMode,
+    InitializationMode = 1 << 2,
     /// Event mode (only with `eventModeUsed`): after fmi3ExitInitializationMode or
     /// fmi3EnterEventMode, until fmi3EnterStepMode.
-    EventMode,
+    EventMode = 1 << 3,
     /// Step mode: fmi3DoStep is legal.
-    StepMode,
+    StepMode = 1 << 4,
     /// Between fmi3EnterConfigurationMode and fmi3ExitConfigurationMode from StepMode.
-    ReconfigurationMode,
+    ReconfigurationMode = 1 << 5,
     /// After fmi3Terminate.
-    Terminated,
+    Terminated = 1 << 6,
     /// After an internal failure (a panic): only fmi3FreeInstance is useful.
-    Fatal,
+    Fatal = 1 << 7,
 }
 
 impl Fmi3State {
@@ -55,9 +57,10 @@ impl Fmi3State {
         CONFIGURING & self.bit() != 0
     }
 
-    /// This state's bit in a set of states.
+    /// This state's bit in a set of states: its value.
+    #[inline(always)]
     const fn bit(self) -> u16 {
-        1 << self as u16
+        self as u16
     }
 
     /// The FMI 3 state an FMI 2 instance's state corresponds to after fmi3SetFMUState or
@@ -413,6 +416,16 @@ mod tests {
                     "{call:?} in {state:?}"
                 );
             }
+        }
+    }
+
+    #[test]
+    fn every_state_has_a_bit_of_its_own() {
+        let mut all = 0u16;
+        for state in STATES {
+            assert_eq!(state.bit().count_ones(), 1, "{state:?}");
+            assert_eq!(all & state.bit(), 0, "{state:?} shares a bit");
+            all |= state.bit();
         }
     }
 

@@ -29,9 +29,13 @@ pub unsafe fn fmi3DoStep<M: Fmi3Model>(
         }
         let inner = h.instance_for("Instance::do_step");
         let status = inner.do_step(t, h_step);
-        boundary::write(event_handling_needed, false);
-        boundary::write(terminate_simulation, false);
-        boundary::write(early_return, false);
+        // SAFETY: the flags are not NULL (tested above), and a boolean needs no alignment;
+        // the FMI contract makes them writable.
+        unsafe {
+            event_handling_needed.write(false);
+            terminate_simulation.write(false);
+            early_return.write(false);
+        }
         boundary::write(last_successful_time, inner.fmu_state().time);
         status
     })
