@@ -1,7 +1,8 @@
 //! An `fmi3Instance`: the FMI 3 state of the instance around the FMI 2 instance of
 //! `fmi2_slave` that holds the model (an `fmi2Component` made by
 //! [`fmi2_slave::ffi::into_component`], never handed to a master). Every call checks the FMI 3
-//! state table, then drives the FMI 2 instance, whose state follows:
+//! state table, then drives the FMI 2 instance (its methods directly, or an fmi2* body on
+//! the component), whose state follows:
 //!
 //! | FMI 3 state                        | FMI 2 instance's state |
 //! |------------------------------------|------------------------|

@@ -9,7 +9,7 @@
 
 use fmi2_slave::state::{Call as Fmi2Call, FmiState};
 
-/// The state of an FMI 3 instance. Each state's value is its own bit ([`Fmi3State::bit`]),
+/// The state of an FMI 3 instance. Each state's value is its own bit in a set of states,
 /// so that checking a call against a set of states is one bit test.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[repr(u16)]

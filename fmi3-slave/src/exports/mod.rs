@@ -4,8 +4,12 @@
 //! Each body checks the instance handle and the FMI 3 state table
 //! ([`crate::handle::with_handle`]), converts what FMI 3 does differently (arrays and
 //! `nValues`, `fmi3Boolean`, enumerations as Int64, the independent variable `time`, the
-//! out-arguments of fmi3DoStep) and calls the FMI 2 body of `fmi2_slave::exports` on the
-//! instance's model, which does the rest as it does for FMI 2.
+//! out-arguments of fmi3DoStep) and has the FMI 2 instance do the rest as it does for FMI 2:
+//! the calls of every co-simulation cycle (the get and set functions, fmi3DoStep) call the
+//! [`Instance`] methods that the fmi2* bodies call (`get`, `set`, `do_step`: the instance's
+//! own FMI 2 state check and work) inside the one panic boundary of `with_handle`, an access
+//! to scalars only without translating its value references; the other calls go through
+//! the FMI 2 body of `fmi2_slave::exports` ([`Handle::fmi2`]).
 //!
 //! By job: [`lifecycle`] (instantiation, the mode changes, terminate, reset), [`values`]
 //! (get and set, arrays and `nValues`), [`fmu_state`], [`step`] (`fmi3DoStep`); here the
