@@ -149,6 +149,18 @@ fn imported_fmi3_fmu_refuses_nan_wrong_counts_and_unknown_references() {
     inst.get_float64(&[position], &mut out).expect("get");
     assert_eq!(out[0], 12.5, "a refused value must change nothing");
     assert!(inst.get_float64(&[9999], &mut out).is_err());
+    // 6 is x_hat[2]'s FMI 2 value reference, none of FMI 3's; 14 an Int32.
+    assert!(inst.get_float64(&[6], &mut out).is_err());
+    assert!(inst.set_float64(&[6], &[1.0]).is_err());
+    assert!(inst
+        .get_float64(&[vr("coincidence_horizon")], &mut out)
+        .is_err());
+    // A scalar reads the same alone (passed to the FMI 2 instance as it is) and beside
+    // `time` (one variable at a time).
+    let mut with_time = [f64::NAN; 2];
+    inst.get_float64(&[0, position], &mut with_time)
+        .expect("get with time");
+    assert_eq!(with_time, [0.0, 12.5]);
     assert!(
         inst.get_float64(&[vr("x_hat")], &mut out).is_err(),
         "x_hat has 8 values, not 1"
@@ -159,4 +171,28 @@ fn imported_fmi3_fmu_refuses_nan_wrong_counts_and_unknown_references() {
         .is_err());
     inst.do_step(0.0, 0.01, true, &mut e, &mut t, &mut r, &mut l)
         .expect("a correct step still works");
+}
+
+#[test]
+fn direct_access_is_for_exactly_the_scalars_whose_fmi2_reference_is_their_own() {
+    use fmi3_slave::{Fmi3Table as _, Type};
+    use pneumatic_pfc::fmi2::fmi3_variables::Table;
+    let last = VARIABLES.iter().flat_map(|v| v.elements).max().copied();
+    for vr in 0..=last.expect("variables") + 2 {
+        for ty in [Type::Float64, Type::Int32, Type::Boolean, Type::Enumeration] {
+            let scalar = VARIABLES
+                .iter()
+                .any(|v| v.value_reference == vr && v.ty == ty && v.elements == [vr]);
+            assert_eq!(Table::is_direct(vr, ty), scalar, "{vr} as {ty:?}");
+        }
+    }
+    // Not time, the arrays or their elements; the inputs and u are.
+    for vr in [0, 5, 6, 12, 21, 28, 29, 36] {
+        assert!(!Table::is_direct(vr, Type::Float64), "{vr}");
+    }
+    for name in ["setpoint", "position", "u"] {
+        assert!(Table::is_direct(vr(name), Type::Float64), "{name}");
+    }
+    assert!(Table::is_direct(vr("observer"), Type::Enumeration));
+    assert!(!Table::is_direct(vr("observer"), Type::Int32));
 }
