@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# Instructions per offset-free core update, without and with the hold logic (hold_band 0
-# and 0.01 mm), counted by valgrind --tool=callgrind on core/examples/update_loop.rs:
-# (I(2N updates) - I(N updates)) / N, so start-up and configuration cancel out. Instruction
-# counts do not depend on machine load, unlike the criterion times of `make bench`.
+# Instructions per core update (PfcController::update on the paper's model, n = 3) for each
+# observer: plain (offset_free false) and offset-free without and with the hold logic
+# (hold_band 0 and 0.01 mm), counted by valgrind --tool=callgrind on
+# core/examples/update_loop.rs: (I(2N updates) - I(N updates)) / N, so start-up and
+# configuration cancel out. Instruction counts do not depend on machine load, unlike the
+# criterion times of `make bench`. One line per case:
+#   plain update, reduced-order observer: 80 instructions
+#   offset-free update, reduced-order observer, hold_band 0: 100 instructions
 #
 #   bash bench/update_instructions.sh
 set -euo pipefail
@@ -19,10 +23,18 @@ count() {
     valgrind --tool=callgrind --callgrind-out-file="$out/cg" "$bin" "$@" 2>&1 >/dev/null |
         sed -n 's/.*refs: *\([0-9,]*\).*/\1/p' | tr -d ,
 }
+per_update() {
+    local one two
+    one=$(count "$@" "$N")
+    two=$(count "$@" $((2 * N)))
+    echo $(((two - one) / N))
+}
+for observer in reduced full; do
+    echo "plain update, $observer-order observer: $(per_update "$observer" plain 0) instructions"
+done
 for observer in reduced full; do
     for band in 0 0.01; do
-        one=$(count "$observer" "$band" "$N")
-        two=$(count "$observer" "$band" $((2 * N)))
-        echo "offset-free update, $observer-order observer, hold_band $band: $(((two - one) / N)) instructions"
+        echo "offset-free update, $observer-order observer, hold_band $band:" \
+            "$(per_update "$observer" offset-free "$band") instructions"
     done
 done
