@@ -9,6 +9,9 @@ use crate::observer::Observer;
 pub use crate::params::PfcConfig;
 use crate::params::{check_alpha, check_limits};
 use crate::{MAX_ORDER, MAX_STATES};
+use kernel::{Fixed, Generic, Kernel, UpdatePath};
+
+mod kernel;
 
 /// `x.clamp(lo, hi)` without its panic for `lo > hi` (the limits are validated `lo < hi`), so
 /// the update path has no panic at all (`make embedded` checks it on the built library).
@@ -71,6 +74,8 @@ pub struct PfcController {
     law: PfcLaw,
     observer: Observer,
     hold: HoldConfig,
+    /// The arithmetic the updates run, chosen for the order and the options.
+    path: UpdatePath,
     /// Everything the updates change: the observer's running state and what the last
     /// update computed.
     state: DynamicState,
@@ -101,6 +106,7 @@ impl PfcController {
             law,
             observer,
             hold,
+            path: UpdatePath::select(ss.order, config.observer, config.offset_free),
             state: DynamicState::AT_REST,
         })
     }
@@ -122,17 +128,26 @@ impl PfcController {
         if !position.is_finite() {
             return Err(InputError::PositionNotFinite);
         }
+        match self.path {
+            UpdatePath::Reduced3 => self.update_with::<Fixed<3, 3, 2>>(setpoint, position),
+            UpdatePath::Full3 => self.update_with::<Fixed<3, 3, 3>>(setpoint, position),
+            UpdatePath::Reduced3OffsetFree => {
+                self.update_with::<Fixed<3, 4, 3>>(setpoint, position)
+            }
+            UpdatePath::Full3OffsetFree => self.update_with::<Fixed<3, 4, 4>>(setpoint, position),
+            UpdatePath::Generic => self.update_with::<Generic>(setpoint, position),
+        }
+    }
+
+    /// The update after the input checks, with the arithmetic of `K` ([`kernel`]).
+    #[inline(always)]
+    fn update_with<K: Kernel>(&mut self, setpoint: f64, position: f64) -> Result<f64, InputError> {
         let z = &self.state.observer;
-        let estimate = self.observer.estimate(z, position);
+        let estimate = K::estimate(self, z, position);
         // With offset-free control the entry after the model's states is d^; the law then
         // cancels it (the prediction with u held is P x + H (u + d)).
-        // (`order < MAX_STATES` always; the `min` lets the compiler see it: no bounds check.)
-        let disturbance = if self.config.offset_free {
-            estimate[self.ss.order.min(MAX_STATES - 1)]
-        } else {
-            0.0
-        };
-        let unconstrained = self.law.control(setpoint, position, &estimate) - disturbance;
+        let disturbance = K::disturbance(self, &estimate);
+        let unconstrained = K::control(self, setpoint, position, &estimate) - disturbance;
         // Not finite only when the arithmetic overflowed (inputs or parameters near the
         // limits of f64): the update is refused below. `clip` passes NaN through.
         let mut u = clip(unconstrained, self.config.u_min, self.config.u_max);
@@ -144,35 +159,15 @@ impl PfcController {
             u = next.apply(&self.hold, setpoint, position, u, self.state.u);
             hold = Some(next);
         }
-        let next = self.observer.next_state(z, position, u);
-        // `v * 0` is 0 for a finite v and NaN otherwise; summing without an early exit keeps
-        // the check branch-free. The estimate needs no test of its own: a non-finite entry
-        // of it makes `P x^` (a non-finite product is never finite again in a sum), or the
-        // disturbance, and so the unconstrained control non-finite. Only the entries the
-        // observer computes are summed: the others are 0 and would add nothing.
-        let (_, dim) = self.observer.used_entries();
-        let overflow = next
-            .iter()
-            .take(dim)
-            .fold(unconstrained * 0.0, |acc, v| acc + v * 0.0);
-        if overflow != 0.0 {
+        let next = K::next_state(self, z, position, u);
+        // The estimate needs no test of its own: a non-finite entry of it makes `P x^` (a
+        // non-finite product is never finite again in a sum), or the disturbance, and so the
+        // unconstrained control non-finite.
+        if K::overflow(self, unconstrained, &next) != 0.0 {
             return Err(InputError::StateOverflow);
         }
-        // The model's states of the estimate, zero past the order: the estimate is zero past
-        // the observer's states, the disturbance after the model's states (offset-free) is
-        // not one of them. (Fixed-length copies field by field: a copy of run-time length, or
-        // of the whole state at once, becomes a memcpy call on the hot path; and a zip, not
-        // `copy_from_slice`, whose length check is a panic path the update must not have.)
         let state = &mut self.state;
-        state.observer = next;
-        for (x, e) in state.x_hat.iter_mut().zip(&estimate) {
-            *x = *e;
-        }
-        if self.config.offset_free {
-            if let Some(d) = state.x_hat.get_mut(self.ss.order) {
-                *d = 0.0;
-            }
-        }
+        K::store(self.ss.order, state, &estimate, &next);
         state.disturbance = disturbance;
         state.u = u;
         if let Some(hold) = hold {
@@ -253,11 +248,17 @@ impl PfcController {
     }
 
     /// Restores a running state taken with [`PfcController::dynamic_state`] (from a
-    /// controller of the same configuration; observer entries past its dimension are
-    /// ignored).
+    /// controller of the same configuration; observer entries past its dimension and
+    /// estimate entries past the model's order are ignored).
     pub fn restore(&mut self, state: &DynamicState) {
+        // The estimate past the model's states is zero, as every update leaves it.
+        let mut x_hat = [0.0; MAX_ORDER];
+        for (mine, given) in x_hat.iter_mut().zip(&state.x_hat).take(self.ss.order) {
+            *mine = *given;
+        }
         self.state = DynamicState {
             observer: self.observer.running_state(&state.observer),
+            x_hat,
             ..*state
         };
     }

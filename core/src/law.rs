@@ -104,6 +104,23 @@ impl PfcLaw {
         (r - (r - y) * self.alpha_pow - px) * self.inv_h
     }
 
+    /// [`PfcLaw::control`] for a model of order `N` fixed at compile time (the law's
+    /// order), with an estimate of `O >= N` entries: the same operations in the same order.
+    #[inline(always)]
+    pub(crate) fn control_fixed<const N: usize, const O: usize>(
+        &self,
+        r: f64,
+        y: f64,
+        x_hat: &[f64; O],
+    ) -> f64 {
+        const { assert!(N <= O && N <= MAX_ORDER) };
+        let mut px = 0.0;
+        for (p, x) in self.p.iter().zip(x_hat).take(N) {
+            px += p * x;
+        }
+        (r - (r - y) * self.alpha_pow - px) * self.inv_h
+    }
+
     /// The coincidence horizon `n1` in force.
     pub fn coincidence_horizon(&self) -> usize {
         self.n1

@@ -151,6 +151,57 @@ impl Observer {
         next
     }
 
+    /// [`Observer::estimate`] with the dimensions fixed at compile time: the `O` entries of
+    /// `x^(k)` (the observed order: `n`, or `n + 1` offset-free) from the `D` entries of `z`
+    /// (`D = O` full order, `D = O - 1` reduced order). The same operations as the general
+    /// function, for the controller's fixed-order update path.
+    #[inline(always)]
+    pub(crate) fn estimate_fixed<const O: usize, const D: usize>(
+        &self,
+        z: &[f64; MAX_STATES],
+        y: f64,
+    ) -> [f64; O] {
+        const { assert!(O <= MAX_STATES && (D == O || D + 1 == O)) };
+        if D == O {
+            // Full order: x^(k) = z(k).
+            let mut x = [0.0; O];
+            for (x, z) in x.iter_mut().zip(z) {
+                *x = *z;
+            }
+            x
+        } else {
+            // Reduced order: x^(k) = [y(k); eta(k) + K y(k)].
+            let mut x = [y; O];
+            for ((x, z), k) in x.iter_mut().skip(1).zip(z).zip(&self.k) {
+                *x = z + k * y;
+            }
+            x
+        }
+    }
+
+    /// [`Observer::next_state`] for an observer of dimension `D` fixed at compile time:
+    /// `z(k+1) = M z(k) + g_y y(k) + g_u u(k)`, its `D` entries only, each summed in the
+    /// general function's order.
+    #[inline(always)]
+    pub(crate) fn next_state_fixed<const D: usize>(
+        &self,
+        z: &[f64; MAX_STATES],
+        y: f64,
+        u: f64,
+    ) -> [f64; D] {
+        const { assert!(D <= MAX_STATES) };
+        let mut next = [0.0; D];
+        let gains = self.g_y.iter().zip(&self.g_u);
+        for ((out, row), (g_y, g_u)) in next.iter_mut().zip(&self.m).zip(gains) {
+            let mut acc = g_y * y + g_u * u;
+            for (m, z) in row.iter().zip(z).take(D) {
+                acc += m * z;
+            }
+            *out = acc;
+        }
+        next
+    }
+
     /// The number of entries of the state estimate and of the running state this observer
     /// computes (the model's order, plus one offset-free; and the observer's dimension):
     /// the entries past them are zero.
