@@ -179,3 +179,206 @@ impl UpdatePath {
         }
     }
 }
+
+#[cfg(all(test, feature = "std"))]
+mod tests {
+    //! The fixed paths against the generic one, for every order the crate supports (also
+    //! those the controller does not specialise: the kernels are checked before a
+    //! configuration is given one), both observers, offset-free on and off, the hold logic
+    //! on and off: closed loops on an actuator with friction, dead band, delay and encoder
+    //! quantization, setpoint steps, measurement noise and now and then inputs that make
+    //! the update overflow. u, the refusals and the whole running state must agree bit for
+    //! bit at every sample.
+
+    use super::*;
+    use crate::actuator::{ActuatorEffects, ActuatorPlant};
+    use crate::error::InputError;
+    use crate::hold::HoldMode;
+    use crate::sim::Plant;
+    use crate::PfcConfig;
+
+    /// `update_with::<Fixed<..>>` for the controller's own order, observer and option.
+    fn fixed_update(c: &mut PfcController, r: f64, y: f64) -> Result<f64, InputError> {
+        macro_rules! orders {
+            ($($n:literal),*) => {
+                match (c.ss.order, c.config.observer, c.config.offset_free) {
+                    $(
+                        ($n, ObserverKind::FullOrder, false) => {
+                            c.update_with::<Fixed<$n, $n, $n>>(r, y)
+                        }
+                        ($n, ObserverKind::ReducedOrder, false) => {
+                            c.update_with::<Fixed<$n, $n, { $n - 1 }>>(r, y)
+                        }
+                        ($n, ObserverKind::FullOrder, true) => {
+                            c.update_with::<Fixed<$n, { $n + 1 }, { $n + 1 }>>(r, y)
+                        }
+                        ($n, ObserverKind::ReducedOrder, true) => {
+                            c.update_with::<Fixed<$n, { $n + 1 }, $n>>(r, y)
+                        }
+                    )*
+                    (order, ..) => panic!("order {order} has no fixed path"),
+                }
+            };
+        }
+        orders!(1, 2, 3, 4, 5, 6, 7, 8)
+    }
+
+    /// A stable ARX model of order `n`: poles at the first `n` of a fixed list, a positive
+    /// numerator scaled to the paper model's static gain (about 0.6 mm per unit of u, which
+    /// the actuator effects of the runs are made for).
+    fn model(n: usize) -> ([f64; MAX_ORDER], [f64; MAX_ORDER]) {
+        const POLES: [f64; MAX_ORDER] = [0.95, 0.6, -0.3, 0.4, 0.2, -0.1, 0.5, 0.3];
+        // Coefficients of prod (1 - p z^-1), highest power of z^-1 last.
+        let mut poly = [0.0; MAX_ORDER + 1];
+        poly[0] = 1.0;
+        for (i, p) in POLES.iter().take(n).enumerate() {
+            for j in (1..=i + 1).rev() {
+                poly[j] -= p * poly[j - 1];
+            }
+        }
+        let mut a = [0.0; MAX_ORDER];
+        a.copy_from_slice(&poly[1..]);
+        let mut b = [0.0; MAX_ORDER];
+        for (i, b) in b.iter_mut().take(n).enumerate() {
+            *b = 1.0 / (i + 1) as f64;
+        }
+        let scale = 0.6 * poly.iter().sum::<f64>() / b.iter().sum::<f64>();
+        for b in &mut b {
+            *b *= scale;
+        }
+        (a, b)
+    }
+
+    /// Bit patterns of the f64 fields of a running state, for exact comparison (`==` would
+    /// call 0.0 and -0.0 equal).
+    fn bits(s: &DynamicState) -> Vec<u64> {
+        let h = &s.hold;
+        s.observer
+            .iter()
+            .chain(&s.x_hat)
+            .chain(&[s.disturbance, s.u])
+            .chain(&[h.brake_start, h.rest_setpoint, h.position, h.noise, h.anchor])
+            .chain(&h.last_position)
+            .chain(&[h.rest_u, h.held_u, h.setpoint])
+            .map(|v| v.to_bits())
+            .collect()
+    }
+
+    fn result_bits(r: Result<f64, InputError>) -> Result<u64, InputError> {
+        r.map(f64::to_bits)
+    }
+
+    /// A small linear congruential generator: the same runs on every machine.
+    struct Lcg(u64);
+
+    impl Lcg {
+        /// Uniform in [0, 1).
+        fn next(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    fn configs() -> Vec<PfcConfig> {
+        let mut out = Vec::new();
+        for n in 1..=MAX_ORDER {
+            let (a, b) = model(n);
+            for observer in [ObserverKind::ReducedOrder, ObserverKind::FullOrder] {
+                for (offset_free, hold_band) in [(false, 0.0), (true, 0.0), (true, 0.01)] {
+                    out.push(PfcConfig {
+                        a,
+                        b,
+                        alpha: 0.9,
+                        coincidence_horizon: 4,
+                        observer,
+                        observer_pole: 0.4,
+                        offset_free,
+                        hold_band,
+                        ..PfcConfig::paper()
+                    });
+                }
+            }
+        }
+        // The paper's model and settings, as the FMU runs them by default.
+        for observer in [ObserverKind::ReducedOrder, ObserverKind::FullOrder] {
+            for (offset_free, hold_band) in [(false, 0.0), (true, 0.0), (true, 0.01)] {
+                out.push(PfcConfig {
+                    observer,
+                    offset_free,
+                    hold_band,
+                    ..PfcConfig::paper()
+                });
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn the_fixed_paths_match_the_generic_one_bit_for_bit() {
+        const SAMPLES: usize = 20_000;
+        let (mut cases, mut hold_cases, mut braked, mut held) = (0, 0, 0, 0);
+        for (case, config) in configs().iter().enumerate() {
+            let generic = PfcController::new(config).expect("a valid configuration");
+            let (mut fixed, mut chosen) = (generic.clone(), generic.clone());
+            let mut generic = generic;
+            generic.path = UpdatePath::Generic;
+            let order = generic.ss.order;
+            assert_eq!(
+                chosen.path != UpdatePath::Generic,
+                order == 3,
+                "case {case}: the paper's order takes a fixed path, the others the generic one"
+            );
+            let mut plant = ActuatorPlant::new(&config.a, &config.b, ActuatorEffects::REALISTIC);
+            let mut rng = Lcg(0x5eed ^ case as u64);
+            let (mut setpoint, mut refused) = (50.0, 0);
+            let mut modes = [0usize; 3];
+            for k in 0..SAMPLES {
+                if k % 400 == 0 {
+                    setpoint = 150.0 * rng.next();
+                }
+                let mut y = plant.output();
+                // Measurement noise in every other setpoint segment.
+                if (k / 400) % 2 == 1 && rng.next() < 0.2 {
+                    y += 0.02 * (rng.next() - 0.5);
+                }
+                let r = setpoint;
+                // Now and then inputs near the limits of f64: refused, nothing changes.
+                let (r, y) = if k % 997 == 500 {
+                    (1e308, -1e308)
+                } else {
+                    (r, y)
+                };
+                let want = result_bits(generic.update_with::<Generic>(r, y));
+                let context = || format!("case {case} (order {order}, {config:?}), sample {k}");
+                assert_eq!(result_bits(fixed_update(&mut fixed, r, y)), want, "{}", context());
+                assert_eq!(result_bits(chosen.update(r, y)), want, "{}", context());
+                let state = bits(&generic.state);
+                assert_eq!(bits(&fixed.state), state, "{}", context());
+                assert_eq!(bits(&chosen.state), state, "{}", context());
+                assert_eq!(fixed.state, generic.state, "{}", context());
+                assert_eq!(chosen.state, generic.state, "{}", context());
+                match want {
+                    Ok(u) => plant.advance(f64::from_bits(u)),
+                    Err(_) => refused += 1,
+                }
+                modes[generic.state.hold.mode.code() as usize] += 1;
+            }
+            assert!(refused > 0, "case {case}: the overflow refusal was exercised");
+            if config.hold_band > 0.0 {
+                hold_cases += 1;
+                braked += usize::from(modes[HoldMode::Brake.code() as usize] > 0);
+                held += usize::from(modes[HoldMode::Hold.code() as usize] > 0);
+            }
+            cases += 1;
+        }
+        assert_eq!(cases, MAX_ORDER * 2 * 3 + 6);
+        // The hold logic's other modes are run through too, not only tracking.
+        assert!(
+            braked * 4 >= hold_cases * 3 && held > 0,
+            "of {hold_cases} runs with the hold logic {braked} braked and {held} held"
+        );
+    }
+}
