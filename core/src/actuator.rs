@@ -110,6 +110,9 @@ pub struct ActuatorPlant {
     effects: ActuatorEffects,
     /// Static gain of the ARX model (mm per unit of u); friction needs it finite.
     gain: f64,
+    /// Whether friction acts ([`ActuatorPlant::friction_applies`], fixed by the effects and
+    /// the gain, so decided once).
+    friction: bool,
     /// Commands on their way to the valve (ring buffer of `delay_samples`).
     delay_line: [f64; MAX_DELAY_SAMPLES],
     delay_index: usize,
@@ -130,17 +133,20 @@ impl ActuatorPlant {
         let den: f64 = 1.0 + a.iter().sum::<f64>();
         let mut effects = effects;
         effects.delay_samples = effects.delay_samples.min(MAX_DELAY_SAMPLES);
-        ActuatorPlant {
+        let mut plant = ActuatorPlant {
             arx,
             effects,
             gain: num / den,
+            friction: false,
             delay_line: [0.0; MAX_DELAY_SAMPLES],
             delay_index: 0,
             play_output: 0.0,
             position: 0.0,
             previous: 0.0,
             stuck: effects.static_friction > 0.0,
-        }
+        };
+        plant.friction = plant.friction_applies();
+        plant
     }
 
     /// The true (unquantized) position, mm.
@@ -191,7 +197,12 @@ impl ActuatorPlant {
         }
         let out = self.delay_line[self.delay_index];
         self.delay_line[self.delay_index] = u;
-        self.delay_index = (self.delay_index + 1) % n;
+        // `(index + 1) % n` for an index below n, without the division.
+        self.delay_index = if self.delay_index + 1 >= n {
+            0
+        } else {
+            self.delay_index + 1
+        };
         out
     }
 
@@ -242,7 +253,7 @@ impl Plant for ActuatorPlant {
         let u = self.play(u);
         let u = self.dead_band(u);
         let mut next;
-        if self.friction_applies() {
+        if self.friction {
             // Net force on the piston against the spring, in units of u.
             let net = u - self.position / self.gain;
             if self.stuck && net.abs() <= self.effects.static_friction {

@@ -16,6 +16,9 @@ pub struct ArxPlant {
     y_past: [f64; MAX_ORDER],
     /// `u(k-1) .. u(k-8)`.
     u_past: [f64; MAX_ORDER],
+    /// The output `y(k)` of these histories, computed when they change (the sample that
+    /// moves the plant on needs it, and so does whoever reads it in between).
+    y: f64,
 }
 
 impl ArxPlant {
@@ -26,20 +29,43 @@ impl ArxPlant {
             b: [0.0; MAX_ORDER],
             y_past: [0.0; MAX_ORDER],
             u_past: [0.0; MAX_ORDER],
+            y: 0.0,
         };
         let (na, nb) = (a.len().min(MAX_ORDER), b.len().min(MAX_ORDER));
         plant.a[..na].copy_from_slice(&a[..na]);
         plant.b[..nb].copy_from_slice(&b[..nb]);
+        plant.y = plant.difference_equation();
         plant
     }
 
-    /// The output `y(k)`, which depends on inputs up to `u(k-1)` only.
-    pub fn output(&self) -> f64 {
+    /// `y(k) = sum_i b_i u(k-i) - a_i y(k-i)` over the histories, summed from `i = 1` on
+    /// (every `i` up to 8: the terms past the order are zero).
+    fn difference_equation(&self) -> f64 {
         let mut y = 0.0;
         for i in 0..MAX_ORDER {
             y += self.b[i] * self.u_past[i] - self.a[i] * self.y_past[i];
         }
         y
+    }
+
+    /// `y(k+1)` if `u(k)` is applied now: the difference equation over the histories
+    /// shifted by one sample (`u(k)`, `y(k)` first), the same operations in the same order
+    /// as [`ArxPlant::advance`] followed by [`ArxPlant::output`], without moving the
+    /// histories.
+    #[inline]
+    fn next_output(&self, u: f64) -> f64 {
+        let mut y = 0.0;
+        y += self.b[0] * u - self.a[0] * self.y;
+        for i in 1..MAX_ORDER {
+            y += self.b[i] * self.u_past[i - 1] - self.a[i] * self.y_past[i - 1];
+        }
+        y
+    }
+
+    /// The output `y(k)`, which depends on inputs up to `u(k-1)` only.
+    #[inline]
+    pub fn output(&self) -> f64 {
+        self.y
     }
 
     /// The output and input histories `(y(k-1..k-8), u(k-1..k-8))`: the plant's state.
@@ -51,15 +77,18 @@ impl ArxPlant {
     pub fn set_history(&mut self, y_past: [f64; MAX_ORDER], u_past: [f64; MAX_ORDER]) {
         self.y_past = y_past;
         self.u_past = u_past;
+        self.y = self.difference_equation();
     }
 
     /// Applies `u(k)` and moves to sample `k + 1`.
+    #[inline]
     pub fn advance(&mut self, u: f64) {
-        let y = self.output();
+        let next = self.next_output(u);
         self.y_past.copy_within(..MAX_ORDER - 1, 1);
         self.u_past.copy_within(..MAX_ORDER - 1, 1);
-        self.y_past[0] = y;
+        self.y_past[0] = self.y;
         self.u_past[0] = u;
+        self.y = next;
     }
 
     /// Puts the plant at rest at `position`: the output history is `position` and the input
@@ -72,13 +101,13 @@ impl ArxPlant {
         if num != 0.0 && den.is_finite() {
             self.u_past = [position * den / num; MAX_ORDER];
         }
+        self.y = self.difference_equation();
     }
 
     /// The output one sample ahead if `u` were applied now, without changing the plant.
+    #[inline]
     pub fn peek(&self, u: f64) -> f64 {
-        let mut next = *self;
-        next.advance(u);
-        next.output()
+        self.next_output(u)
     }
 }
 
@@ -115,4 +144,107 @@ pub fn run_closed_loop(
         plant.advance(u);
     }
     Ok(())
+}
+
+#[cfg(all(test, feature = "std"))]
+mod tests {
+    use super::*;
+
+    /// The plant as first written: the output recomputed from the histories whenever it is
+    /// read, a copy of the whole plant to look one sample ahead.
+    #[derive(Clone, Copy)]
+    struct Reference {
+        a: [f64; MAX_ORDER],
+        b: [f64; MAX_ORDER],
+        y_past: [f64; MAX_ORDER],
+        u_past: [f64; MAX_ORDER],
+    }
+
+    impl Reference {
+        fn output(&self) -> f64 {
+            let mut y = 0.0;
+            for i in 0..MAX_ORDER {
+                y += self.b[i] * self.u_past[i] - self.a[i] * self.y_past[i];
+            }
+            y
+        }
+
+        fn advance(&mut self, u: f64) {
+            let y = self.output();
+            self.y_past.copy_within(..MAX_ORDER - 1, 1);
+            self.u_past.copy_within(..MAX_ORDER - 1, 1);
+            self.y_past[0] = y;
+            self.u_past[0] = u;
+        }
+
+        fn peek(&self, u: f64) -> f64 {
+            let mut next = *self;
+            next.advance(u);
+            next.output()
+        }
+
+        fn hold_at(&mut self, position: f64) {
+            let num: f64 = self.b.iter().sum();
+            let den: f64 = 1.0 + self.a.iter().sum::<f64>();
+            self.y_past = [position; MAX_ORDER];
+            if num != 0.0 && den.is_finite() {
+                self.u_past = [position * den / num; MAX_ORDER];
+            }
+        }
+    }
+
+    /// The plant with its output kept up to date gives the bits of the plant that
+    /// recomputes it, through every operation, for models of every order (and inputs of
+    /// both signs and zeros, so signed zeros would show).
+    #[test]
+    fn the_kept_output_is_the_recomputed_one_bit_for_bit() {
+        let mut seed = 0x1234_5678_u64;
+        let mut next = move || {
+            seed = seed
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for order in 1..=MAX_ORDER {
+            let mut a = [0.0; MAX_ORDER];
+            let mut b = [0.0; MAX_ORDER];
+            for i in 0..order {
+                a[i] = 0.6 * (next() - 0.5) / order as f64;
+                b[i] = next() - 0.3;
+            }
+            let mut plant = ArxPlant::new(&a, &b);
+            let mut reference = Reference {
+                a,
+                b,
+                y_past: [0.0; MAX_ORDER],
+                u_past: [0.0; MAX_ORDER],
+            };
+            for k in 0..5000 {
+                let u = match k % 7 {
+                    0 => 0.0,
+                    1 => -0.0,
+                    _ => 400.0 * (next() - 0.5),
+                };
+                assert_eq!(plant.peek(u).to_bits(), reference.peek(u).to_bits());
+                match k % 101 {
+                    50 => {
+                        let position = 100.0 * next();
+                        plant.hold_at(position);
+                        reference.hold_at(position);
+                    }
+                    75 => {
+                        let (y, u) = plant.history();
+                        plant.set_history(y, u.map(|v| -v));
+                        reference.u_past = reference.u_past.map(|v| -v);
+                    }
+                    _ => {
+                        plant.advance(u);
+                        reference.advance(u);
+                    }
+                }
+                assert_eq!(plant.output().to_bits(), reference.output().to_bits());
+                assert_eq!(plant.history(), (reference.y_past, reference.u_past));
+            }
+        }
+    }
 }
