@@ -139,8 +139,13 @@ impl PfcController {
         }
     }
 
-    /// The update after the input checks, with the arithmetic of `K` ([`kernel`]).
-    #[inline(always)]
+    /// The update after the input checks, with the arithmetic of `K` ([`kernel`]). Inlined
+    /// into [`PfcController::update`], one copy per path, except on a microcontroller (no
+    /// operating system; firmware is built for size): there each path is a function of its
+    /// own, so an update needs the stack of the one path it runs, not a frame for all of
+    /// them together.
+    #[cfg_attr(not(target_os = "none"), inline(always))]
+    #[cfg_attr(target_os = "none", inline(never))]
     fn update_with<K: Kernel>(&mut self, setpoint: f64, position: f64) -> Result<f64, InputError> {
         let z = &self.state.observer;
         let estimate = K::estimate(self, z, position);

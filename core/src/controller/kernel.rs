@@ -257,7 +257,13 @@ mod tests {
             .iter()
             .chain(&s.x_hat)
             .chain(&[s.disturbance, s.u])
-            .chain(&[h.brake_start, h.rest_setpoint, h.position, h.noise, h.anchor])
+            .chain(&[
+                h.brake_start,
+                h.rest_setpoint,
+                h.position,
+                h.noise,
+                h.anchor,
+            ])
             .chain(&h.last_position)
             .chain(&[h.rest_u, h.held_u, h.setpoint])
             .map(|v| v.to_bits())
@@ -353,7 +359,12 @@ mod tests {
                 };
                 let want = result_bits(generic.update_with::<Generic>(r, y));
                 let context = || format!("case {case} (order {order}, {config:?}), sample {k}");
-                assert_eq!(result_bits(fixed_update(&mut fixed, r, y)), want, "{}", context());
+                assert_eq!(
+                    result_bits(fixed_update(&mut fixed, r, y)),
+                    want,
+                    "{}",
+                    context()
+                );
                 assert_eq!(result_bits(chosen.update(r, y)), want, "{}", context());
                 let state = bits(&generic.state);
                 assert_eq!(bits(&fixed.state), state, "{}", context());
@@ -366,7 +377,10 @@ mod tests {
                 }
                 modes[generic.state.hold.mode.code() as usize] += 1;
             }
-            assert!(refused > 0, "case {case}: the overflow refusal was exercised");
+            assert!(
+                refused > 0,
+                "case {case}: the overflow refusal was exercised"
+            );
             if config.hold_band > 0.0 {
                 hold_cases += 1;
                 braked += usize::from(modes[HoldMode::Brake.code() as usize] > 0);
