@@ -239,6 +239,7 @@ impl ActuatorPlant {
 }
 
 impl Plant for ActuatorPlant {
+    #[inline]
     fn output(&self) -> f64 {
         let q = self.effects.quantization;
         if q > 0.0 {
@@ -248,6 +249,7 @@ impl Plant for ActuatorPlant {
         }
     }
 
+    #[inline]
     fn advance(&mut self, u: f64) {
         let u = self.delayed(u);
         let u = self.play(u);
