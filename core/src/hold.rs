@@ -71,35 +71,40 @@ pub const RELEASE_FACTOR: f64 = 1.5;
 /// static gain, for the piston to count as stuck.
 pub const STUCK_FACTOR: f64 = 200.0;
 
-/// How far from the setpoint, in bands, a breakaway from a stuck rest is braked.
-pub const BRAKE_FACTOR: f64 = 50.0;
-/// A brake that lets the piston travel more than this many bands from where it broke away
-/// does not work (play in the valve absorbs it): the law takes over again.
-pub const BRAKE_TRAVEL_FACTOR: f64 = 5.0;
-/// A piston still moving this many samples after braking began is not stopped by the
-/// brake: the law takes over again.
-pub const BRAKE_STOP_SAMPLES: u32 = 4;
-/// Longest brake, samples.
-pub const BRAKE_SAMPLES: u32 = 50;
+/// How far from the setpoint, in bands, a stuck piston is positioned by pulses.
+pub const PULSE_RANGE: f64 = 50.0;
+/// The first pulse's amplitude, as a fraction of the stuck input.
+pub const FIRST_PULSE: f64 = 0.5;
+/// A pulse that moved nothing is followed by one this much larger.
+pub const PULSE_GROWTH: f64 = 1.25;
+/// A pulse that carried the piston past the setpoint is followed by one this much smaller.
+pub const PULSE_SHRINK: f64 = 0.8;
+/// Samples after a pulse before its effect is judged (the piston must also have been still
+/// for [`QUIET_SAMPLES`]).
+pub const PULSE_WAIT: u32 = 12;
+/// Samples the measurement must have stayed still before a pulse's effect is judged.
+pub const QUIET_SAMPLES: u32 = 10;
+/// A piston still moving this many samples after a pulse is not positioned by pulses: the
+/// law takes over again.
+pub const PULSE_TIMEOUT: u32 = 200;
 
 /// What the hold logic does.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum HoldMode {
     /// The law's input.
     Track,
-    /// The piston broke away from a stuck rest near the setpoint: u is back at the input of
-    /// that rest until the piston stops again.
-    Brake,
+    /// The piston is stuck near the setpoint: u is held and pulsed to move it by steps.
+    Pulse,
     /// Stuck at the setpoint: u is frozen.
     Hold,
 }
 
 impl HoldMode {
-    /// The mode's code in a saved state: 0 track, 1 brake, 2 hold.
+    /// The mode's code in a saved state: 0 track, 1 pulse, 2 hold.
     pub const fn code(self) -> u32 {
         match self {
             HoldMode::Track => 0,
-            HoldMode::Brake => 1,
+            HoldMode::Pulse => 1,
             HoldMode::Hold => 2,
         }
     }
@@ -108,7 +113,7 @@ impl HoldMode {
     pub const fn from_code(code: u32) -> Option<Self> {
         match code {
             0 => Some(HoldMode::Track),
-            1 => Some(HoldMode::Brake),
+            1 => Some(HoldMode::Pulse),
             2 => Some(HoldMode::Hold),
             _ => None,
         }
@@ -153,10 +158,14 @@ impl HoldConfig {
 pub struct HoldState {
     /// What the logic does.
     pub mode: HoldMode,
-    /// Samples since braking began.
-    pub braking: u32,
-    /// The measured position where braking began, mm.
-    pub brake_start: f64,
+    /// Samples since the last pulse.
+    pub phase: u32,
+    /// The measured position where the last pulse began, mm.
+    pub pulse_start: f64,
+    /// The amplitude of the next pulse (units of u; 0 before the first).
+    pub amplitude: f64,
+    /// The direction of the last pulse: 1 up, -1 down.
+    pub direction: f64,
     /// The setpoint in force when the current rest began, mm.
     pub rest_setpoint: f64,
     /// Whether `position` and `anchor` have been set by a first measurement.
@@ -173,9 +182,9 @@ pub struct HoldState {
     pub still: u32,
     /// The input applied when the current rest began.
     pub rest_u: f64,
-    /// The frozen input while holding.
+    /// The input held while holding or between pulses.
     pub held_u: f64,
-    /// The setpoint in force when holding began, mm.
+    /// The setpoint in force when holding or pulsing began, mm.
     pub setpoint: f64,
 }
 
@@ -183,8 +192,10 @@ impl HoldState {
     /// Before the first update: not holding, nothing measured.
     pub const AT_REST: HoldState = HoldState {
         mode: HoldMode::Track,
-        braking: 0,
-        brake_start: 0.0,
+        phase: 0,
+        pulse_start: 0.0,
+        amplitude: 0.0,
+        direction: 1.0,
         rest_setpoint: 0.0,
         started: false,
         position: 0.0,
@@ -208,15 +219,70 @@ impl HoldState {
         self.started = true;
     }
 
-    /// Starts braking at `position` with the input `stuck_u` of the rest that just ended.
+    /// Starts pulsing about the input `base`, which held the piston: the first pulse
+    /// comes at once if `now`, else after the piston has come to rest.
     #[cold]
-    fn brake(&mut self, position: f64, stuck_u: f64) -> f64 {
-        self.mode = HoldMode::Brake;
-        self.braking = 0;
-        self.brake_start = position;
-        self.held_u = stuck_u;
-        self.rest_u = stuck_u;
-        self.held_u
+    fn start_pulses(&mut self, config: &HoldConfig, setpoint: f64, position: f64, base: f64, now: bool) -> f64 {
+        self.mode = HoldMode::Pulse;
+        self.held_u = base;
+        self.setpoint = setpoint;
+        if self.amplitude <= 0.0 {
+            self.amplitude = FIRST_PULSE * config.stuck_input;
+        }
+        if now {
+            self.pulse(setpoint, position)
+        } else {
+            self.phase = 0;
+            self.pulse_start = position;
+            self.direction = 0.0;
+            base
+        }
+    }
+
+    /// A pulse towards the setpoint from `position`.
+    fn pulse(&mut self, setpoint: f64, position: f64) -> f64 {
+        self.phase = 0;
+        self.pulse_start = position;
+        self.direction = if setpoint > position { 1.0 } else { -1.0 };
+        self.held_u + self.direction * self.amplitude
+    }
+
+    /// One sample of pulsing.
+    #[cold]
+    fn pulsing(&mut self, config: &HoldConfig, setpoint: f64, position: f64, u: f64) -> f64 {
+        let band = config.band;
+        self.phase = self.phase.saturating_add(1);
+        let here = if self.noise > NOISE_FLOOR * band {
+            self.position
+        } else {
+            position
+        };
+        let error = setpoint - here;
+        if (setpoint - self.setpoint).abs() > band || error.abs() > RELEASE_FACTOR * PULSE_RANGE * band
+        {
+            self.mode = HoldMode::Track;
+            return u;
+        }
+        if self.phase < PULSE_WAIT || self.still < QUIET_SAMPLES {
+            if self.phase > PULSE_TIMEOUT {
+                self.mode = HoldMode::Track;
+                return u;
+            }
+            return self.held_u;
+        }
+        if error.abs() <= ENTRY_FACTOR * band {
+            self.mode = HoldMode::Hold;
+            return self.held_u;
+        }
+        if self.direction != 0.0 {
+            let progress = (here - self.pulse_start) * self.direction;
+            if error * self.direction < 0.0 {
+                self.amplitude *= PULSE_SHRINK;
+            } else if progress < ENTRY_FACTOR * band {
+                self.amplitude *= PULSE_GROWTH;
+            }
+        }
+        self.pulse(setpoint, here)
     }
 
     /// The input to apply this sample: the law's (clipped) input `u`, or the frozen one.
@@ -249,18 +315,6 @@ impl HoldState {
             ENTRY_FACTOR * band
         };
         let moved = (position - self.anchor).abs() > threshold;
-        if moved && self.mode == HoldMode::Track {
-            // The common case while the piston moves: a new rest position, and a brake if
-            // this ends a stuck rest near the setpoint (the general path below does the same).
-            self.anchor = position;
-            self.still = 0;
-            self.rest_u = last_u;
-            self.rest_setpoint = setpoint;
-            if was_stuck && (setpoint - position).abs() <= BRAKE_FACTOR * band {
-                return self.brake(position, stuck_u);
-            }
-            return u;
-        }
         if moved {
             self.anchor = position;
             self.still = 0;
@@ -278,36 +332,20 @@ impl HoldState {
                 }
                 self.held_u
             }
-            HoldMode::Brake => {
-                self.braking = self.braking.saturating_add(1);
-                if (position - self.brake_start).abs() > BRAKE_TRAVEL_FACTOR * band
-                    || (self.braking > BRAKE_STOP_SAMPLES && moved)
-                {
-                    self.mode = HoldMode::Track;
-                    return u;
-                }
-                if self.still >= SETTLE_SAMPLES || self.braking > BRAKE_SAMPLES {
-                    if self.still >= SETTLE_SAMPLES && error <= ENTRY_FACTOR * band {
-                        self.mode = HoldMode::Hold;
-                        self.setpoint = setpoint;
-                        return self.held_u;
-                    }
-                    self.mode = HoldMode::Track;
-                    return u;
-                }
-                self.held_u
-            }
+            HoldMode::Pulse => self.pulsing(config, setpoint, position, u),
             HoldMode::Track => {
-                if was_stuck && !moved && error <= ENTRY_FACTOR * band {
+                if !was_stuck || (setpoint - position).abs() > PULSE_RANGE * band {
+                    return u;
+                }
+                if !moved && error <= ENTRY_FACTOR * band {
                     self.mode = HoldMode::Hold;
-                    self.held_u = 0.5 * (self.rest_u + last_u);
+                    self.held_u = 0.5 * (stuck_u + last_u);
                     self.setpoint = setpoint;
                     return self.held_u;
                 }
-                if was_stuck && moved && (setpoint - self.anchor).abs() <= BRAKE_FACTOR * band {
-                    return self.brake(position, stuck_u);
-                }
-                u
+                // Stuck off the setpoint (or just broken away): pulses from the input that
+                // held the piston when the rest began.
+                self.start_pulses(config, setpoint, position, stuck_u, !moved)
             }
         }
     }

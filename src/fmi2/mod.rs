@@ -275,11 +275,13 @@ impl Model for PfcModel {
                 w.f64s(&[d.disturbance, d.u]);
                 let h = &d.hold;
                 w.u32(h.mode.code());
-                w.u32(h.braking);
+                w.u32(h.phase);
                 w.u32(h.still);
                 w.bool(h.started);
                 w.f64s(&[
-                    h.brake_start,
+                    h.pulse_start,
+                    h.amplitude,
+                    h.direction,
                     h.rest_setpoint,
                     h.position,
                     h.last_position[0],
@@ -327,10 +329,12 @@ impl Model for PfcModel {
                 hold: HoldState {
                     mode: HoldMode::from_code(r.u32()?)
                         .ok_or("FMU state holds an unknown hold mode")?,
-                    braking: r.u32()?,
+                    phase: r.u32()?,
                     still: r.u32()?,
                     started: r.bool("hold started")?,
-                    brake_start: r.f64("hold brake start")?,
+                    pulse_start: r.f64("hold pulse start")?,
+                    amplitude: r.f64("hold pulse amplitude")?,
+                    direction: r.f64("hold pulse direction")?,
                     rest_setpoint: r.f64("hold rest setpoint")?,
                     position: r.f64("hold position")?,
                     last_position: r.f64s("hold last positions")?,
@@ -341,6 +345,9 @@ impl Model for PfcModel {
                     setpoint: r.f64("hold setpoint")?,
                 },
             };
+            if state.hold.amplitude < 0.0 || ![-1.0, 0.0, 1.0].contains(&state.hold.direction) {
+                return Err("FMU state holds an invalid hold pulse".into());
+            }
             // Designed with the horizon in force: for an automatic horizon (0) a new search
             // with a retuned alpha could choose another one than initialization did.
             let in_force = PfcConfig {
