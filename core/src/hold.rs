@@ -79,6 +79,12 @@ pub const FIRST_PULSE: f64 = 0.5;
 pub const PULSE_GROWTH: f64 = 1.25;
 /// A pulse that carried the piston past the setpoint is followed by one this much smaller.
 pub const PULSE_SHRINK: f64 = 0.8;
+/// Pulses start from the input that held the piston less this many stuck inputs towards
+/// the setpoint, so that the held input does not push a piston that a pulse broke loose on.
+pub const BASE_MARGIN: f64 = 2.0;
+/// A piston that moves on after a pulse has its held input moved back by this many stuck
+/// inputs per sample of motion.
+pub const BASE_STEP: f64 = 0.5;
 /// Samples after a pulse before its effect is judged (the piston must also have been still
 /// for [`QUIET_SAMPLES`]).
 pub const PULSE_WAIT: u32 = 12;
@@ -224,7 +230,8 @@ impl HoldState {
     #[cold]
     fn start_pulses(&mut self, config: &HoldConfig, setpoint: f64, position: f64, base: f64, now: bool) -> f64 {
         self.mode = HoldMode::Pulse;
-        self.held_u = base;
+        let towards = if setpoint > position { 1.0 } else { -1.0 };
+        self.held_u = base - towards * BASE_MARGIN * config.stuck_input;
         self.setpoint = setpoint;
         if self.amplitude <= 0.0 {
             self.amplitude = FIRST_PULSE * config.stuck_input;
@@ -249,7 +256,7 @@ impl HoldState {
 
     /// One sample of pulsing.
     #[cold]
-    fn pulsing(&mut self, config: &HoldConfig, setpoint: f64, position: f64, u: f64) -> f64 {
+    fn pulsing(&mut self, config: &HoldConfig, setpoint: f64, position: f64, u: f64, moved: bool) -> f64 {
         let band = config.band;
         self.phase = self.phase.saturating_add(1);
         let here = if self.noise > NOISE_FLOOR * band {
@@ -264,6 +271,12 @@ impl HoldState {
             return u;
         }
         if self.phase < PULSE_WAIT || self.still < QUIET_SAMPLES {
+            if moved && self.phase >= PULSE_WAIT {
+                // Still moving after the pulse: the held input pushes the piston on (or
+                // it broke away backwards): move the held input against the motion.
+                let motion = if position > self.pulse_start { 1.0 } else { -1.0 };
+                self.held_u -= motion * BASE_STEP * config.stuck_input;
+            }
             if self.phase > PULSE_TIMEOUT {
                 self.mode = HoldMode::Track;
                 return u;
@@ -305,7 +318,14 @@ impl HoldState {
         self.noise += NOISE_FILTER * (curvature.abs() - self.noise);
         self.last_position = [position, self.last_position[0]];
         // Before this sample: was the piston stuck (at rest while u moved), and where.
-        let was_stuck = self.still >= SETTLE_SAMPLES
+        // Once the piston has shown that it sticks (pulses have begun: a pulse amplitude),
+        // a shorter rest is enough.
+        let settle = if self.amplitude > 0.0 {
+            QUIET_SAMPLES
+        } else {
+            SETTLE_SAMPLES
+        };
+        let was_stuck = self.still >= settle
             && (last_u - self.rest_u).abs() > config.stuck_input
             && (setpoint - self.rest_setpoint).abs() <= band;
         let stuck_u = self.rest_u;
@@ -332,7 +352,7 @@ impl HoldState {
                 }
                 self.held_u
             }
-            HoldMode::Pulse => self.pulsing(config, setpoint, position, u),
+            HoldMode::Pulse => self.pulsing(config, setpoint, position, u, moved),
             HoldMode::Track => {
                 if !was_stuck || (setpoint - position).abs() > PULSE_RANGE * band {
                     return u;
