@@ -71,6 +71,9 @@ pub const RELEASE_FACTOR: f64 = 1.5;
 /// static gain, for the piston to count as stuck.
 pub const STUCK_FACTOR: f64 = 200.0;
 
+/// Once the piston has shown that it sticks, this fraction of the stuck input is enough.
+pub const STICKY_FACTOR: f64 = 0.5;
+
 /// How far from the setpoint, in bands, a stuck piston is positioned by pulses.
 pub const PULSE_RANGE: f64 = 50.0;
 /// The first pulse's amplitude, as a fraction of the stuck input.
@@ -170,8 +173,10 @@ pub struct HoldState {
     pub pulse_start: f64,
     /// The amplitude of the next pulse (units of u; 0 before the first).
     pub amplitude: f64,
-    /// The direction of the last pulse: 1 up, -1 down.
+    /// The direction of the last pulse: 1 up, -1 down (0 before the first of a series).
     pub direction: f64,
+    /// The direction of the last measured motion: 1 up, -1 down, 0 none yet.
+    pub last_motion: f64,
     /// The setpoint in force when the current rest began, mm.
     pub rest_setpoint: f64,
     /// Whether `position` and `anchor` have been set by a first measurement.
@@ -201,7 +206,8 @@ impl HoldState {
         phase: 0,
         pulse_start: 0.0,
         amplitude: 0.0,
-        direction: 1.0,
+        direction: 0.0,
+        last_motion: 0.0,
         rest_setpoint: 0.0,
         started: false,
         position: 0.0,
@@ -230,8 +236,14 @@ impl HoldState {
     #[cold]
     fn start_pulses(&mut self, config: &HoldConfig, setpoint: f64, position: f64, base: f64, now: bool) -> f64 {
         self.mode = HoldMode::Pulse;
+        // A piston that came to rest moving towards the setpoint may have stopped with an
+        // input that would push it on once a pulse breaks it loose: start below that.
         let towards = if setpoint > position { 1.0 } else { -1.0 };
-        self.held_u = base - towards * BASE_MARGIN * config.stuck_input;
+        self.held_u = if self.last_motion == towards {
+            base - towards * BASE_MARGIN * config.stuck_input
+        } else {
+            base
+        };
         self.setpoint = setpoint;
         if self.amplitude <= 0.0 {
             self.amplitude = FIRST_PULSE * config.stuck_input;
@@ -320,13 +332,13 @@ impl HoldState {
         // Before this sample: was the piston stuck (at rest while u moved), and where.
         // Once the piston has shown that it sticks (pulses have begun: a pulse amplitude),
         // a shorter rest is enough.
-        let settle = if self.amplitude > 0.0 {
-            QUIET_SAMPLES
+        let (settle, stuck_input) = if self.amplitude > 0.0 {
+            (QUIET_SAMPLES, STICKY_FACTOR * config.stuck_input)
         } else {
-            SETTLE_SAMPLES
+            (SETTLE_SAMPLES, config.stuck_input)
         };
         let was_stuck = self.still >= settle
-            && (last_u - self.rest_u).abs() > config.stuck_input
+            && (last_u - self.rest_u).abs() > stuck_input
             && (setpoint - self.rest_setpoint).abs() <= band;
         let stuck_u = self.rest_u;
         let threshold = if self.noise > NOISE_FLOOR * band {
@@ -336,6 +348,7 @@ impl HoldState {
         };
         let moved = (position - self.anchor).abs() > threshold;
         if moved {
+            self.last_motion = if position > self.anchor { 1.0 } else { -1.0 };
             self.anchor = position;
             self.still = 0;
             self.rest_u = last_u;

@@ -282,6 +282,7 @@ impl Model for PfcModel {
                     h.pulse_start,
                     h.amplitude,
                     h.direction,
+                    h.last_motion,
                     h.rest_setpoint,
                     h.position,
                     h.last_position[0],
@@ -335,6 +336,7 @@ impl Model for PfcModel {
                     pulse_start: r.f64("hold pulse start")?,
                     amplitude: r.f64("hold pulse amplitude")?,
                     direction: r.f64("hold pulse direction")?,
+                    last_motion: r.f64("hold last motion")?,
                     rest_setpoint: r.f64("hold rest setpoint")?,
                     position: r.f64("hold position")?,
                     last_position: r.f64s("hold last positions")?,
@@ -345,7 +347,11 @@ impl Model for PfcModel {
                     setpoint: r.f64("hold setpoint")?,
                 },
             };
-            if state.hold.amplitude < 0.0 || ![-1.0, 0.0, 1.0].contains(&state.hold.direction) {
+            let sign = |v: f64| [-1.0, 0.0, 1.0].contains(&v);
+            if state.hold.amplitude < 0.0
+                || !sign(state.hold.direction)
+                || !sign(state.hold.last_motion)
+            {
                 return Err("FMU state holds an invalid hold pulse".into());
             }
             // Designed with the horizon in force: for an automatic horizon (0) a new search
