@@ -74,6 +74,9 @@ pub const STUCK_FACTOR: f64 = 200.0;
 /// Once the piston has shown that it sticks, this fraction of the stuck input is enough.
 pub const STICKY_FACTOR: f64 = 0.5;
 
+/// The first series of pulses needs this many stuck inputs of change during the rest.
+pub const FIRST_STUCK_FACTOR: f64 = 2.0;
+
 /// How far from the setpoint, in bands, a stuck piston is positioned by pulses.
 pub const PULSE_RANGE: f64 = 50.0;
 /// The first pulse's amplitude, as a fraction of the stuck input.
@@ -88,6 +91,8 @@ pub const BASE_MARGIN: f64 = 2.0;
 /// A piston that moves on after a pulse has its held input moved back by this many stuck
 /// inputs per sample of motion.
 pub const BASE_STEP: f64 = 0.5;
+/// The pulse amplitude that marks pulses as given up on (see [`HoldState::amplitude`]).
+pub const NO_PULSES: f64 = -1.0;
 /// Samples after a pulse before its effect is judged (the piston must also have been still
 /// for [`QUIET_SAMPLES`]).
 pub const PULSE_WAIT: u32 = 12;
@@ -171,7 +176,8 @@ pub struct HoldState {
     pub phase: u32,
     /// The measured position where the last pulse began, mm.
     pub pulse_start: f64,
-    /// The amplitude of the next pulse (units of u; 0 before the first).
+    /// The amplitude of the next pulse (units of u; 0 before the first, [`NO_PULSES`] once
+    /// pulses have failed).
     pub amplitude: f64,
     /// The direction of the last pulse: 1 up, -1 down (0 before the first of a series).
     pub direction: f64,
@@ -245,7 +251,7 @@ impl HoldState {
             base
         };
         self.setpoint = setpoint;
-        if self.amplitude <= 0.0 {
+        if self.amplitude == 0.0 {
             self.amplitude = FIRST_PULSE * config.stuck_input;
         }
         if now {
@@ -266,6 +272,15 @@ impl HoldState {
         self.held_u + self.direction * self.amplitude
     }
 
+    /// Pulses that carry the piston out of range or do not let it stop (play in the valve
+    /// turns a pulse into a step) do not work on this actuator: no more pulses.
+    #[cold]
+    fn give_up(&mut self, u: f64) -> f64 {
+        self.mode = HoldMode::Track;
+        self.amplitude = NO_PULSES;
+        u
+    }
+
     /// One sample of pulsing.
     #[cold]
     fn pulsing(&mut self, config: &HoldConfig, setpoint: f64, position: f64, u: f64, moved: bool) -> f64 {
@@ -277,8 +292,11 @@ impl HoldState {
             position
         };
         let error = setpoint - here;
-        if (setpoint - self.setpoint).abs() > band || error.abs() > RELEASE_FACTOR * PULSE_RANGE * band
-        {
+        if (setpoint - self.setpoint).abs() > band {
+            self.mode = HoldMode::Track;
+            return u;
+        }
+        if error.abs() > RELEASE_FACTOR * PULSE_RANGE * band {
             self.mode = HoldMode::Track;
             return u;
         }
@@ -290,8 +308,7 @@ impl HoldState {
                 self.held_u -= motion * BASE_STEP * config.stuck_input;
             }
             if self.phase > PULSE_TIMEOUT {
-                self.mode = HoldMode::Track;
-                return u;
+                return self.give_up(u);
             }
             return self.held_u;
         }
@@ -375,6 +392,13 @@ impl HoldState {
                     self.held_u = 0.5 * (stuck_u + last_u);
                     self.setpoint = setpoint;
                     return self.held_u;
+                }
+                // Pulses need a clear sign of sticking the first time: twice the stuck input.
+                if self.amplitude == NO_PULSES
+                    || (self.amplitude == 0.0
+                        && (last_u - stuck_u).abs() <= FIRST_STUCK_FACTOR * config.stuck_input)
+                {
+                    return u;
                 }
                 // Stuck off the setpoint (or just broken away): pulses from the input that
                 // held the piston when the rest began.

@@ -348,7 +348,7 @@ impl Model for PfcModel {
                 },
             };
             let sign = |v: f64| [-1.0, 0.0, 1.0].contains(&v);
-            if state.hold.amplitude < 0.0
+            if (state.hold.amplitude < 0.0 && state.hold.amplitude != pfc_core::hold::NO_PULSES)
                 || !sign(state.hold.direction)
                 || !sign(state.hold.last_motion)
             {
