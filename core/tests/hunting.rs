@@ -33,6 +33,9 @@ const TAIL: usize = 200;
 const BAND: f64 = 0.01;
 /// The encoder's resolution, mm.
 const COUNT: f64 = 0.01;
+/// Runs of the stick-slip plants without play and the realistic preset (432) allowed out of
+/// the Sse or limit-cycle bound: the one measured today (the test prints the count).
+const SSE_PP_MISSES: usize = 1;
 
 /// One plant of the family: its name, the factor on b, the effects.
 struct FamilyPlant {
@@ -228,10 +231,14 @@ fn summary(runs: &[HoldFigures]) -> Summary {
 ///
 /// - a plant without static friction or play runs exactly as before, run for run;
 /// - on every stick-slip plant without play, and on the realistic preset, more runs meet the
-///   bounds and the mean limit cycle and the mean |Sse| are smaller than before.
+///   bounds and the mean limit cycle and the mean |Sse| are smaller than before;
+/// - on those 9 plants (432 runs) the Sse and limit-cycle bounds hold on every run but at
+///   most [`SSE_PP_MISSES`]: the pulses put the piston on the setpoint's count. The overshoot
+///   bound is not asserted: it is missed on the small steps, where the law's own approach
+///   (before any pulse) carries the piston a count or more past (see `pfc_core::hold`,
+///   "Limits").
 ///
-/// The plants with play in the valve are printed; the logic does not improve them reliably
-/// (see `pfc_core::hold`, "Limits").
+/// The plants with play in the valve are printed; the logic does not improve them reliably.
 #[test]
 fn the_hold_logic_on_the_hunting_family() {
     let per_plant = ALPHAS.len() * OBSERVERS.len() * STEPS.len() * 2;
@@ -245,6 +252,7 @@ fn the_hold_logic_on_the_hunting_family() {
         "plant"
     );
     let (mut met_before, mut met_after) = (0, 0);
+    let (mut sticky_runs, mut sse_pp_misses) = (0, 0);
     let mut failures = Vec::new();
     for plant in family() {
         let before_runs = runs(&plant, 0.0);
@@ -271,6 +279,13 @@ fn the_hold_logic_on_the_hunting_family() {
         if !plant.sticks() && !plant.has_play() && after_runs != before_runs {
             failures.push(format!("{}: changed without friction or play", plant.name));
         }
+        if plant.sticks() && !plant.has_play() {
+            sticky_runs += after_runs.len();
+            sse_pp_misses += after_runs
+                .iter()
+                .filter(|f| f.sse.abs() > 0.01 + 1e-9 || f.limit_cycle > 0.02 + 1e-9)
+                .count();
+        }
         if plant.sticks()
             && !plant.has_play()
             && !(a.met > b.met
@@ -283,6 +298,14 @@ fn the_hold_logic_on_the_hunting_family() {
     let total = per_plant * family().len();
     println!(
         "runs meeting the bounds: before {met_before} of {total}, after {met_after} of {total}"
+    );
+    println!(
+        "stick-slip plants without play and the realistic preset: Sse or p-p out of bounds \
+         in {sse_pp_misses} of {sticky_runs} runs"
+    );
+    assert!(
+        sse_pp_misses <= SSE_PP_MISSES,
+        "Sse or p-p out of bounds in {sse_pp_misses} runs"
     );
     assert!(failures.is_empty(), "{failures:#?}");
 }
@@ -339,11 +362,11 @@ fn smallest_breakaway_step(plant: &FamilyPlant) -> (f64, f64) {
     (least, most)
 }
 
-/// The computed bound behind the stick-slip corners that miss: with two samples of delay,
-/// even an ideal brake lets a breakaway move the piston by more than one count (0.022 to
-/// 0.065 mm on the family), so a piston stuck a count or two off the setpoint cannot be
-/// moved onto it by a controller that does not know its friction, play and delay: any move
-/// lands at least as far off on the other side.
+/// Why the hold logic pulses instead of braking a ramped breakaway: with two samples of
+/// delay, even an ideal brake (at the first count of motion, full opposite input) lets a
+/// breakaway reached by a slow ramp move the piston by more than one count (0.022 to
+/// 0.065 mm on the family), while a planned one-sample pulse moves it by a few um whatever
+/// the delay.
 #[test]
 fn a_breakaway_moves_the_piston_by_at_least_this_much() {
     println!("smallest step a breakaway can make with an ideal brake (mm, min and max over the start position in one count)");
@@ -363,9 +386,9 @@ fn a_breakaway_moves_the_piston_by_at_least_this_much() {
 
 /// With 0.01 mm (1 sigma) measurement noise: Sse and u's peak-to-peak in the hold phase of
 /// the plain paper law, issue 6's offset-free law and the hold logic, on the realistic
-/// preset and a stick-slip plant, 10 -> 11 mm. Where the hold logic holds (u frozen, its
-/// peak-to-peak 0) the Sse bound must be met, and it must hold in 10 of the 12 runs (as it
-/// does today: in the other two the piston is still hunting at the end).
+/// preset and a stick-slip plant, 10 -> 11 mm. The hold logic must freeze u (its
+/// peak-to-peak 0, so u chatters less than with the plain law) in every run, with the Sse
+/// bound met.
 #[test]
 fn with_noise() {
     let plants = [
@@ -415,6 +438,9 @@ fn with_noise() {
                     after.sse,
                     after.u_peak_to_peak
                 );
+                if after.u_peak_to_peak > plain.u_peak_to_peak {
+                    failures.push(format!("{} {alpha} {observer:?}: u chatters", plant.name));
+                }
                 if after.u_peak_to_peak == 0.0 {
                     held += 1;
                     if after.sse.abs() > 0.01 + 1e-9 {
@@ -425,8 +451,8 @@ fn with_noise() {
         }
     }
     println!("u frozen in {held} of 12 runs");
-    assert!(failures.is_empty(), "held off the setpoint: {failures:#?}");
-    assert!(held >= 10, "u frozen in only {held} of 12 runs");
+    assert!(failures.is_empty(), "{failures:#?}");
+    assert!(held == 12, "u frozen in only {held} of 12 runs");
 }
 
 /// A refused update leaves the hold logic's state as it was, as every other part of the
