@@ -28,26 +28,39 @@
 //! their way through a transport delay). The hold ends when the filtered error exceeds
 //! [`RELEASE_FACTOR`] bands or the setpoint moves by more than a band.
 //!
-//! **Brake.** Stuck within [`BRAKE_FACTOR`] bands of the setpoint (and the setpoint
-//! unchanged since the rest began), the law ramps u on until the piston breaks away. At the
-//! first count of motion u goes back to its value at the start of the rest, which held the
-//! piston, so the net force drops by the whole ramp and the piston stops after a short
-//! move instead of sliding on until the law's estimate unwinds. The brake holds until the
-//! piston is at rest again (then: hold if within half a band, else back to the law), and is
-//! given up for the law when the piston travels more than [`BRAKE_TRAVEL_FACTOR`] bands or
-//! still moves [`BRAKE_STOP_SAMPLES`] samples after braking began (play in the valve can
-//! absorb the return), or after [`BRAKE_SAMPLES`] samples.
+//! **Pulses.** Stuck off the setpoint but within [`PULSE_RANGE`] bands of it (the first
+//! time only after [`FIRST_STUCK_FACTOR`] stuck inputs of change, so a plant that merely
+//! rests a little longer is not pulsed), the law's ramp to breakaway is replaced by
+//! open-loop pulses, the pulse-width control of stiction (Yang and Tomizuka) and the
+//! "knocker" of sticky valves (Hägglund): u is held at the input that held the piston and
+//! raised (or lowered) by an amplitude `A` for one sample. The pulse is planned, not a
+//! reaction to the measurement, so the transport delay does not lengthen it; the piston moves
+//! by the impulse of the force beyond friction, a few um. After [`PULSE_WAIT`] samples, and
+//! once the measurement has been still for [`QUIET_SAMPLES`], the effect is judged: on the
+//! setpoint's count (half a band), hold; no motion, the next pulse is [`PULSE_GROWTH`]
+//! times larger; carried past the setpoint, [`PULSE_SHRINK`] times smaller, and the other
+//! way. The first amplitude is [`FIRST_PULSE`] stuck inputs; later series start from the
+//! last amplitude. The held input must not push a piston that a pulse broke loose: if the
+//! piston came to rest moving towards the setpoint it starts [`BASE_MARGIN`] stuck inputs
+//! back, and while the piston still moves after a pulse the held input moves against the
+//! motion by [`BASE_STEP`] stuck inputs a sample. Pulses end when the setpoint moves, or
+//! the error exceeds 1.5 pulse ranges (the law takes over), and are given up for good
+//! ([`NO_PULSES`]) when the piston is still moving [`PULSE_TIMEOUT`] samples after a pulse
+//! (play in the valve turns a pulse into a step). Once the piston has shown that it sticks
+//! a rest of [`QUIET_SAMPLES`] with [`STICKY_FACTOR`] stuck inputs is enough.
 //!
 //! The observer runs on the applied input throughout, so the law resumes from a consistent
 //! estimate.
 //!
-//! **Limits** (measured by `core/tests/hunting.rs`). On stick-slip plants without play the
-//! limit cycle and the steady-state error drop by a factor of 3 to 10 or more, but the
-//! requirement's bounds are still missed on part of the runs: a breakaway moves the piston
-//! by at least 0.004 to 0.065 mm even with an ideal brake (more with a transport delay),
-//! so a piston stuck a few counts off cannot always be placed within one. On plants with
-//! play in the valve the brake mostly fails and the logic changes little (some figures get
-//! better, some worse); a play inverse would need the play's width.
+//! **Limits** (measured by `core/tests/hunting.rs`). On the stick-slip plants without play
+//! and the realistic preset the Sse and limit-cycle bounds of issue 16 hold on all but one
+//! of 432 runs. The overshoot bound (0.3 % of the step, under one count on steps of 1 mm
+//! and less) is still missed on small steps: the law's own approach carries the piston a
+//! count or more past before it first sticks, and the logic acts only on a stuck piston.
+//! Plants without friction never get stuck and run exactly as issue 6's law, so their
+//! overshoot with a gain error or delay is the law's. On plants with play in the valve the
+//! pulses mostly move the valve for good instead of for one sample; the figures change both
+//! ways.
 
 /// Samples the position must stay still before the piston counts as at rest (0.2 s at the
 /// paper's sample period).
@@ -240,7 +253,14 @@ impl HoldState {
     /// Starts pulsing about the input `base`, which held the piston: the first pulse
     /// comes at once if `now`, else after the piston has come to rest.
     #[cold]
-    fn start_pulses(&mut self, config: &HoldConfig, setpoint: f64, position: f64, base: f64, now: bool) -> f64 {
+    fn start_pulses(
+        &mut self,
+        config: &HoldConfig,
+        setpoint: f64,
+        position: f64,
+        base: f64,
+        now: bool,
+    ) -> f64 {
         self.mode = HoldMode::Pulse;
         // A piston that came to rest moving towards the setpoint may have stopped with an
         // input that would push it on once a pulse breaks it loose: start below that.
@@ -283,7 +303,14 @@ impl HoldState {
 
     /// One sample of pulsing.
     #[cold]
-    fn pulsing(&mut self, config: &HoldConfig, setpoint: f64, position: f64, u: f64, moved: bool) -> f64 {
+    fn pulsing(
+        &mut self,
+        config: &HoldConfig,
+        setpoint: f64,
+        position: f64,
+        u: f64,
+        moved: bool,
+    ) -> f64 {
         let band = config.band;
         self.phase = self.phase.saturating_add(1);
         let here = if self.noise > NOISE_FLOOR * band {
@@ -304,7 +331,11 @@ impl HoldState {
             if moved && self.phase >= PULSE_WAIT {
                 // Still moving after the pulse: the held input pushes the piston on (or
                 // it broke away backwards): move the held input against the motion.
-                let motion = if position > self.pulse_start { 1.0 } else { -1.0 };
+                let motion = if position > self.pulse_start {
+                    1.0
+                } else {
+                    -1.0
+                };
                 self.held_u -= motion * BASE_STEP * config.stuck_input;
             }
             if self.phase > PULSE_TIMEOUT {
