@@ -78,6 +78,9 @@ pub const NOISE_FLOOR: f64 = 1.0;
 pub const NOISE_FACTOR: f64 = 2.0;
 /// The error band in which the piston is held, as a fraction of `hold_band`.
 pub const ENTRY_FACTOR: f64 = 0.5;
+/// The piston is held when it stops within this many bands of the setpoint (a little over
+/// one, for the rounding of quantized positions).
+pub const HOLD_FACTOR: f64 = 1.05;
 /// Holding ends when the filtered error exceeds `RELEASE_FACTOR * hold_band`.
 pub const RELEASE_FACTOR: f64 = 1.5;
 /// How much the input must have moved during a rest, in bands of position at the model's
@@ -343,7 +346,7 @@ impl HoldState {
             }
             return self.held_u;
         }
-        if error.abs() <= ENTRY_FACTOR * band {
+        if error.abs() <= HOLD_FACTOR * band {
             self.mode = HoldMode::Hold;
             return self.held_u;
         }
@@ -407,7 +410,17 @@ impl HoldState {
         let error = (setpoint - self.position).abs();
         match self.mode {
             HoldMode::Hold => {
-                if error > RELEASE_FACTOR * band || (setpoint - self.setpoint).abs() > band {
+                if (setpoint - self.setpoint).abs() > band {
+                    // A new setpoint near a piston known to stick (pulses have worked): on
+                    // by pulses from the held input, without the law's breakaway.
+                    if self.amplitude > 0.0 && (setpoint - position).abs() <= PULSE_RANGE * band {
+                        let held = self.held_u;
+                        return self.start_pulses(config, setpoint, position, held, true);
+                    }
+                    self.mode = HoldMode::Track;
+                    return u;
+                }
+                if error > RELEASE_FACTOR * band {
                     self.mode = HoldMode::Track;
                     return u;
                 }
@@ -418,8 +431,12 @@ impl HoldState {
                 if !was_stuck || (setpoint - position).abs() > PULSE_RANGE * band {
                     return u;
                 }
-                if !moved && error <= ENTRY_FACTOR * band {
+                if !moved && error <= HOLD_FACTOR * band {
                     self.mode = HoldMode::Hold;
+                    // The piston is known to stick: pulses may come next.
+                    if self.amplitude == 0.0 {
+                        self.amplitude = FIRST_PULSE * config.stuck_input;
+                    }
                     self.held_u = 0.5 * (stuck_u + last_u);
                     self.setpoint = setpoint;
                     return self.held_u;

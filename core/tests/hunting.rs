@@ -34,8 +34,8 @@ const BAND: f64 = 0.01;
 /// The encoder's resolution, mm.
 const COUNT: f64 = 0.01;
 /// Runs of the stick-slip plants without play and the realistic preset (432) allowed out of
-/// the Sse or limit-cycle bound: the one measured today (the test prints the count).
-const SSE_PP_MISSES: usize = 1;
+/// the Sse or limit-cycle bound.
+const SSE_PP_MISSES: usize = 0;
 
 /// One plant of the family: its name, the factor on b, the effects.
 struct FamilyPlant {
@@ -232,8 +232,8 @@ fn summary(runs: &[HoldFigures]) -> Summary {
 /// - a plant without static friction or play runs exactly as before, run for run;
 /// - on every stick-slip plant without play, and on the realistic preset, more runs meet the
 ///   bounds and the mean limit cycle and the mean |Sse| are smaller than before;
-/// - on those 9 plants (432 runs) the Sse and limit-cycle bounds hold on every run but at
-///   most [`SSE_PP_MISSES`]: the pulses put the piston on the setpoint's count. The overshoot
+/// - on those 9 plants (432 runs) the Sse and limit-cycle bounds hold on every run
+///   ([`SSE_PP_MISSES`] = 0): the pulses put the piston within a count of the setpoint. The overshoot
 ///   bound is not asserted: it is missed on the small steps, where the law's own approach
 ///   (before any pulse) carries the piston a count or more past (see `pfc_core::hold`,
 ///   "Limits").
