@@ -65,6 +65,11 @@
 /// Samples the position must stay still before the piston counts as at rest (0.2 s at the
 /// paper's sample period).
 pub const SETTLE_SAMPLES: u32 = 20;
+/// Samples a piston not known to be stuck must rest on the setpoint's count, with u all but
+/// constant, before u is frozen there.
+pub const FREE_SETTLE_SAMPLES: u32 = 40;
+/// How little u may have moved over that rest, in stuck inputs.
+pub const FREE_INPUT: f64 = 0.5;
 /// Weight of a new measurement in the filtered position the band decisions use
 /// (`p += POSITION_FILTER (y - p)`, a time constant of 8 samples).
 pub const POSITION_FILTER: f64 = 0.125;
@@ -420,7 +425,14 @@ impl HoldState {
                     self.mode = HoldMode::Track;
                     return u;
                 }
-                if error > RELEASE_FACTOR * band {
+                // A piston not known to stick may drift off with u frozen: it is released
+                // as soon as it leaves the band.
+                let release = if self.amplitude > 0.0 {
+                    RELEASE_FACTOR
+                } else {
+                    HOLD_FACTOR
+                };
+                if error > release * band {
                     self.mode = HoldMode::Track;
                     return u;
                 }
@@ -428,6 +440,20 @@ impl HoldState {
             }
             HoldMode::Pulse => self.pulsing(config, setpoint, position, u, moved),
             HoldMode::Track => {
+                if !was_stuck
+                    && self.still >= FREE_SETTLE_SAMPLES
+                    && (last_u - self.rest_u).abs() <= FREE_INPUT * config.stuck_input
+                    && (setpoint - self.rest_setpoint).abs() <= band
+                    && (setpoint - position).abs() <= ENTRY_FACTOR * band
+                    && (setpoint - self.position).abs() <= ENTRY_FACTOR * band
+                {
+                    // At rest on the setpoint's count: frozen there, so that the
+                    // quantization does not make the law hunt between counts.
+                    self.mode = HoldMode::Hold;
+                    self.held_u = last_u;
+                    self.setpoint = setpoint;
+                    return self.held_u;
+                }
                 if !was_stuck || (setpoint - position).abs() > PULSE_RANGE * band {
                     return u;
                 }
