@@ -98,6 +98,13 @@ pub const STICKY_FACTOR: f64 = 0.5;
 /// The first series of pulses needs this many stuck inputs of change during the rest.
 pub const FIRST_STUCK_FACTOR: f64 = 2.0;
 
+/// Samples after a setpoint change during which a piston that has not moved is checked
+/// for sticking.
+pub const STEP_WINDOW: u32 = 30;
+/// Samples after a setpoint change a piston must not have moved (while the law moved u by
+/// the stuck input) to count as stuck.
+pub const STEP_SETTLE_SAMPLES: u32 = 8;
+
 /// How far from the setpoint, in bands, a stuck piston is positioned by pulses.
 pub const PULSE_RANGE: f64 = 50.0;
 /// The first pulse's amplitude, as a fraction of the stuck input.
@@ -106,6 +113,8 @@ pub const FIRST_PULSE: f64 = 0.5;
 pub const PULSE_GROWTH: f64 = 1.25;
 /// A pulse that carried the piston past the setpoint is followed by one this much smaller.
 pub const PULSE_SHRINK: f64 = 0.8;
+/// A pulse that moved the piston towards the setpoint is followed by one this much smaller.
+pub const PULSE_TRIM: f64 = 0.95;
 /// Pulses start from the input that held the piston less this many stuck inputs towards
 /// the setpoint, so that the held input does not push a piston that a pulse broke loose on.
 pub const BASE_MARGIN: f64 = 2.0;
@@ -193,7 +202,7 @@ impl HoldConfig {
 pub struct HoldState {
     /// What the logic does.
     pub mode: HoldMode,
-    /// Samples since the last pulse.
+    /// Samples since the last pulse (pulsing) or since the setpoint last moved (tracking).
     pub phase: u32,
     /// The measured position where the last pulse began, mm.
     pub pulse_start: f64,
@@ -357,10 +366,15 @@ impl HoldState {
         }
         if self.direction != 0.0 {
             let progress = (here - self.pulse_start) * self.direction;
-            if error * self.direction < 0.0 {
+            if error * self.direction < 0.0 || progress > error.abs() {
+                // Past the setpoint, or a move that would carry it past next time.
                 self.amplitude *= PULSE_SHRINK;
             } else if progress < ENTRY_FACTOR * band {
                 self.amplitude *= PULSE_GROWTH;
+            } else {
+                // It moved: the next pulse a little smaller, to stay near the breakaway
+                // amplitude, where the steps are smallest.
+                self.amplitude *= PULSE_TRIM;
             }
         }
         self.pulse(setpoint, here)
@@ -440,6 +454,28 @@ impl HoldState {
             }
             HoldMode::Pulse => self.pulsing(config, setpoint, position, u, moved),
             HoldMode::Track => {
+                // A new setpoint: the rest starts again, with the input that held the piston.
+                if (setpoint - self.rest_setpoint).abs() > band {
+                    self.phase = 0;
+                    self.anchor = position;
+                    self.still = 0;
+                    self.rest_setpoint = setpoint;
+                    return u;
+                }
+                self.phase = self.phase.saturating_add(1);
+                // Just after the setpoint moved, a piston that does not follow while the law
+                // moves u by the stuck input is stuck: pulses from the input that held it,
+                // before the law's ramp breaks it loose past a near setpoint.
+                if self.phase <= STEP_WINDOW
+                    && self.phase == self.still
+                    && self.still >= STEP_SETTLE_SAMPLES
+                    && (last_u - self.rest_u).abs() > config.stuck_input
+                    && (setpoint - position).abs() <= PULSE_RANGE * band
+                    && self.amplitude != NO_PULSES
+                {
+                    let base = self.rest_u;
+                    return self.start_pulses(config, setpoint, position, base, true);
+                }
                 if !was_stuck
                     && self.still >= FREE_SETTLE_SAMPLES
                     && (last_u - self.rest_u).abs() <= FREE_INPUT * config.stuck_input
