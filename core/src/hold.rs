@@ -76,8 +76,25 @@ pub const POSITION_FILTER: f64 = 0.125;
 /// Weight of a new sample in the running mean of `|y(k) - 2 y(k-1) + y(k-2)|`, the
 /// measurement noise level the rest decisions allow for (a smooth motion adds little to it).
 pub const NOISE_FILTER: f64 = 0.02;
+/// Weight of a new input in the filtered input a noisy measurement's rests are judged and
+/// held with (a time constant of 20 samples).
+pub const INPUT_FILTER: f64 = 0.05;
 /// Noise levels up to this fraction of the band are ignored (encoder counts of a motion).
 pub const NOISE_FLOOR: f64 = 1.0;
+/// Weight of a new sample in the slow running mean of `|y(k) - 2 y(k-1) + y(k-2)|` (a time
+/// constant of 5 s at the paper's sample period), which a transient raises little.
+pub const SLOW_NOISE_FILTER: f64 = 0.002;
+/// Above this slow noise level, in bands, the measurement counts as noisy: rests are judged and
+/// held with the filtered input and no pulses are made (white noise of one band's standard
+/// deviation gives a level of about two bands; a quantized motion stays under one).
+pub const NOISY_LEVEL: f64 = 1.5;
+/// With a noisy measurement, the filtered position counts as moved when it leaves the rest
+/// position by more than this multiple of the noise level (about four standard deviations
+/// of the filtered position for white noise).
+pub const NOISY_MOVE: f64 = 0.5;
+/// With a noisy measurement, holding ends only when the filtered error also exceeds this
+/// multiple of the noise level.
+pub const NOISY_RELEASE: f64 = 1.5;
 /// With a noise level above the floor, the measurement counts as moved when it leaves the
 /// rest position by more than this multiple of the level.
 pub const NOISE_FACTOR: f64 = 2.0;
@@ -131,6 +148,17 @@ pub const QUIET_SAMPLES: u32 = 10;
 /// A piston still moving this many samples after a pulse is not positioned by pulses: the
 /// law takes over again.
 pub const PULSE_TIMEOUT: u32 = 200;
+
+/// The error, in bands, within which a stuck piston is held: a little over one band (the
+/// rounding of quantized positions), or half a band with a noisy measurement, whose mean
+/// error is not that of the quantized count.
+fn hold_factor(noisy: bool) -> f64 {
+    if noisy {
+        ENTRY_FACTOR
+    } else {
+        HOLD_FACTOR
+    }
+}
 
 /// What the hold logic does.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -223,12 +251,17 @@ pub struct HoldState {
     pub last_position: [f64; 2],
     /// Running mean of `|y(k) - 2 y(k-1) + y(k-2)|`, mm.
     pub noise: f64,
+    /// The same mean over a longer time ([`SLOW_NOISE_FILTER`]), mm.
+    pub slow_noise: f64,
     /// The measured position where the current rest began, mm.
     pub anchor: f64,
     /// Samples the measurement has stayed within half a band of `anchor`.
     pub still: u32,
-    /// The input applied when the current rest began.
+    /// The input applied when the current rest began (its filtered value when the
+    /// measurement is noisy).
     pub rest_u: f64,
+    /// The applied input, low-pass filtered ([`INPUT_FILTER`]).
+    pub u_filtered: f64,
     /// The input held while holding or between pulses.
     pub held_u: f64,
     /// The setpoint in force when holding or pulsing began, mm.
@@ -249,9 +282,11 @@ impl HoldState {
         position: 0.0,
         last_position: [0.0; 2],
         noise: 0.0,
+        slow_noise: 0.0,
         anchor: 0.0,
         still: 0,
         rest_u: 0.0,
+        u_filtered: 0.0,
         held_u: 0.0,
         setpoint: 0.0,
     };
@@ -263,6 +298,7 @@ impl HoldState {
         self.last_position = [position; 2];
         self.anchor = position;
         self.rest_u = last_u;
+        self.u_filtered = last_u;
         self.rest_setpoint = setpoint;
         self.started = true;
     }
@@ -327,6 +363,7 @@ impl HoldState {
         position: f64,
         u: f64,
         moved: bool,
+        noisy: bool,
     ) -> f64 {
         let band = config.band;
         self.phase = self.phase.saturating_add(1);
@@ -360,7 +397,7 @@ impl HoldState {
             }
             return self.held_u;
         }
-        if error.abs() <= HOLD_FACTOR * band {
+        if error.abs() <= hold_factor(noisy) * band {
             self.mode = HoldMode::Hold;
             return self.held_u;
         }
@@ -398,7 +435,14 @@ impl HoldState {
         self.position += POSITION_FILTER * (position - self.position);
         let curvature = position - 2.0 * self.last_position[0] + self.last_position[1];
         self.noise += NOISE_FILTER * (curvature.abs() - self.noise);
+        self.slow_noise += SLOW_NOISE_FILTER * (curvature.abs() - self.slow_noise);
         self.last_position = [position, self.last_position[0]];
+        self.u_filtered += INPUT_FILTER * (last_u - self.u_filtered);
+        // A noisy measurement passes its noise to u through the law: rests are then judged
+        // and held with the filtered input, and no pulses are made (their effect could not
+        // be told from the noise).
+        let noisy = self.slow_noise > NOISY_LEVEL * band;
+        let last_u = if noisy { self.u_filtered } else { last_u };
         // Before this sample: was the piston stuck (at rest while u moved), and where.
         // Once the piston has shown that it sticks (pulses have begun: a pulse amplitude),
         // a shorter rest is enough.
@@ -416,10 +460,16 @@ impl HoldState {
         } else {
             ENTRY_FACTOR * band
         };
-        let moved = (position - self.anchor).abs() > threshold;
+        // A noisy measurement's rests are judged on the filtered position.
+        let (here, threshold) = if noisy {
+            (self.position, NOISY_MOVE * self.noise)
+        } else {
+            (position, threshold)
+        };
+        let moved = (here - self.anchor).abs() > threshold;
         if moved {
-            self.last_motion = if position > self.anchor { 1.0 } else { -1.0 };
-            self.anchor = position;
+            self.last_motion = if here > self.anchor { 1.0 } else { -1.0 };
+            self.anchor = here;
             self.still = 0;
             self.rest_u = last_u;
             self.rest_setpoint = setpoint;
@@ -446,13 +496,19 @@ impl HoldState {
                 } else {
                     HOLD_FACTOR
                 };
-                if error > release * band {
+                // A noisy measurement needs a margin over its noise, or the noise releases.
+                let margin = if noisy {
+                    NOISY_RELEASE * self.noise
+                } else {
+                    0.0
+                };
+                if error > (release * band).max(margin) {
                     self.mode = HoldMode::Track;
                     return u;
                 }
                 self.held_u
             }
-            HoldMode::Pulse => self.pulsing(config, setpoint, position, u, moved),
+            HoldMode::Pulse => self.pulsing(config, setpoint, position, u, moved, noisy),
             HoldMode::Track => {
                 // A new setpoint: the rest starts again, with the input that held the piston.
                 if (setpoint - self.rest_setpoint).abs() > band {
@@ -477,6 +533,7 @@ impl HoldState {
                     return self.start_pulses(config, setpoint, position, base, true);
                 }
                 if !was_stuck
+                    && !noisy
                     && self.still >= FREE_SETTLE_SAMPLES
                     && (last_u - self.rest_u).abs() <= FREE_INPUT * config.stuck_input
                     && (setpoint - self.rest_setpoint).abs() <= band
@@ -493,13 +550,17 @@ impl HoldState {
                 if !was_stuck || (setpoint - position).abs() > PULSE_RANGE * band {
                     return u;
                 }
-                if !moved && error <= HOLD_FACTOR * band {
+                if !moved && error <= hold_factor(noisy) * band {
                     self.mode = HoldMode::Hold;
                     // The piston is known to stick: pulses may come next.
                     if self.amplitude == 0.0 {
                         self.amplitude = FIRST_PULSE * config.stuck_input;
                     }
-                    self.held_u = 0.5 * (stuck_u + last_u);
+                    self.held_u = if noisy {
+                        last_u
+                    } else {
+                        0.5 * (stuck_u + last_u)
+                    };
                     self.setpoint = setpoint;
                     return self.held_u;
                 }
