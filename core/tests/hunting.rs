@@ -33,9 +33,6 @@ const TAIL: usize = 200;
 const BAND: f64 = 0.01;
 /// The encoder's resolution, mm.
 const COUNT: f64 = 0.01;
-/// Runs of the stick-slip plants without play and the realistic preset (432) allowed out of
-/// the Sse or limit-cycle bound.
-const SSE_PP_MISSES: usize = 0;
 
 /// One plant of the family: its name, the factor on b, the effects.
 struct FamilyPlant {
@@ -233,8 +230,8 @@ fn summary(runs: &[HoldFigures]) -> Summary {
 ///   setpoint's count acts), every run that met the bounds before meets them after;
 /// - on every stick-slip plant without play, and on the realistic preset, more runs meet the
 ///   bounds and the mean limit cycle and the mean |Sse| are smaller than before;
-/// - on those 9 plants (432 runs) the Sse and limit-cycle bounds hold on every run
-///   ([`SSE_PP_MISSES`] = 0): the pulses put the piston within a count of the setpoint. The overshoot
+/// - on those 9 plants (432 runs) the Sse and limit-cycle bounds hold on every run: the
+///   pulses put the piston within a count of the setpoint. The overshoot
 ///   bound is not asserted: it is missed on the small steps, where the law's own approach
 ///   (before any pulse) carries the piston a count or more past (see `pfc_core::hold`,
 ///   "Limits").
@@ -314,8 +311,8 @@ fn the_hold_logic_on_the_hunting_family() {
         "stick-slip plants without play and the realistic preset: Sse or p-p out of bounds \
          in {sse_pp_misses} of {sticky_runs} runs"
     );
-    assert!(
-        sse_pp_misses <= SSE_PP_MISSES,
+    assert_eq!(
+        sse_pp_misses, 0,
         "Sse or p-p out of bounds in {sse_pp_misses} runs"
     );
     assert!(failures.is_empty(), "{failures:#?}");
