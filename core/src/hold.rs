@@ -238,9 +238,9 @@ pub struct HoldState {
     /// pulses have failed).
     pub amplitude: f64,
     /// The direction of the last pulse: 1 up, -1 down (0 before the first of a series).
-    pub direction: f64,
+    pub direction: i8,
     /// The direction of the last measured motion: 1 up, -1 down, 0 none yet.
-    pub last_motion: f64,
+    pub last_motion: i8,
     /// The setpoint in force when the current rest began, mm.
     pub rest_setpoint: f64,
     /// Whether `position` and `anchor` have been set by a first measurement.
@@ -275,8 +275,8 @@ impl HoldState {
         phase: 0,
         pulse_start: 0.0,
         amplitude: 0.0,
-        direction: 0.0,
-        last_motion: 0.0,
+        direction: 0,
+        last_motion: 0,
         rest_setpoint: 0.0,
         started: false,
         position: 0.0,
@@ -318,7 +318,7 @@ impl HoldState {
         // A piston that came to rest moving towards the setpoint may have stopped with an
         // input that would push it on once a pulse breaks it loose: start below that.
         let towards = if setpoint > position { 1.0 } else { -1.0 };
-        self.held_u = if self.last_motion == towards {
+        self.held_u = if f64::from(self.last_motion) == towards {
             base - towards * BASE_MARGIN * config.stuck_input
         } else {
             base
@@ -332,7 +332,7 @@ impl HoldState {
         } else {
             self.phase = 0;
             self.pulse_start = position;
-            self.direction = 0.0;
+            self.direction = 0;
             base
         }
     }
@@ -341,8 +341,8 @@ impl HoldState {
     fn pulse(&mut self, setpoint: f64, position: f64) -> f64 {
         self.phase = 0;
         self.pulse_start = position;
-        self.direction = if setpoint > position { 1.0 } else { -1.0 };
-        self.held_u + self.direction * self.amplitude
+        self.direction = if setpoint > position { 1 } else { -1 };
+        self.held_u + f64::from(self.direction) * self.amplitude
     }
 
     /// Pulses that carry the piston out of range or do not let it stop (play in the valve
@@ -401,9 +401,10 @@ impl HoldState {
             self.mode = HoldMode::Hold;
             return self.held_u;
         }
-        if self.direction != 0.0 {
-            let progress = (here - self.pulse_start) * self.direction;
-            if error * self.direction < 0.0 || progress > error.abs() {
+        if self.direction != 0 {
+            let direction = f64::from(self.direction);
+            let progress = (here - self.pulse_start) * direction;
+            if error * direction < 0.0 || progress > error.abs() {
                 // Past the setpoint, or a move that would carry it past next time.
                 self.amplitude *= PULSE_SHRINK;
             } else if progress < ENTRY_FACTOR * band {
@@ -468,11 +469,17 @@ impl HoldState {
         };
         let moved = (here - self.anchor).abs() > threshold;
         if moved {
-            self.last_motion = if here > self.anchor { 1.0 } else { -1.0 };
+            self.last_motion = if here > self.anchor { 1 } else { -1 };
             self.anchor = here;
             self.still = 0;
             self.rest_u = last_u;
             self.rest_setpoint = setpoint;
+            if self.mode == HoldMode::Track && !was_stuck {
+                // The common case while the piston moves (the general path below does the
+                // same).
+                self.phase = self.phase.saturating_add(1);
+                return u;
+            }
         } else {
             self.still = self.still.saturating_add(1);
         }

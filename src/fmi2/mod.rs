@@ -281,8 +281,8 @@ impl Model for PfcModel {
                 w.f64s(&[
                     h.pulse_start,
                     h.amplitude,
-                    h.direction,
-                    h.last_motion,
+                    f64::from(h.direction),
+                    f64::from(h.last_motion),
                     h.rest_setpoint,
                     h.position,
                     h.last_position[0],
@@ -324,6 +324,15 @@ impl Model for PfcModel {
                 .ok_or(
                     "FMU state holds a coincidence horizon in force that is not the configured one",
                 )?;
+            // A direction: -1, 0 or 1, saved as a real.
+            let sign = |v: f64| -> Result<i8, String> {
+                match v {
+                    -1.0 => Ok(-1),
+                    0.0 => Ok(0),
+                    1.0 => Ok(1),
+                    _ => Err("FMU state holds an invalid hold direction".into()),
+                }
+            };
             let state = DynamicState {
                 observer: r.f64s("observer state")?,
                 x_hat: r.f64s("state estimate")?,
@@ -337,8 +346,8 @@ impl Model for PfcModel {
                     started: r.bool("hold started")?,
                     pulse_start: r.f64("hold pulse start")?,
                     amplitude: r.f64("hold pulse amplitude")?,
-                    direction: r.f64("hold pulse direction")?,
-                    last_motion: r.f64("hold last motion")?,
+                    direction: sign(r.f64("hold pulse direction")?)?,
+                    last_motion: sign(r.f64("hold last motion")?)?,
                     rest_setpoint: r.f64("hold rest setpoint")?,
                     position: r.f64("hold position")?,
                     last_position: r.f64s("hold last positions")?,
@@ -351,11 +360,7 @@ impl Model for PfcModel {
                     setpoint: r.f64("hold setpoint")?,
                 },
             };
-            let sign = |v: f64| [-1.0, 0.0, 1.0].contains(&v);
-            if (state.hold.amplitude < 0.0 && state.hold.amplitude != pfc_core::hold::NO_PULSES)
-                || !sign(state.hold.direction)
-                || !sign(state.hold.last_motion)
-            {
+            if state.hold.amplitude < 0.0 && state.hold.amplitude != pfc_core::hold::NO_PULSES {
                 return Err("FMU state holds an invalid hold pulse".into());
             }
             // Designed with the horizon in force: for an automatic horizon (0) a new search
