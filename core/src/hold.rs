@@ -16,51 +16,70 @@
 //! measurement has stayed within half a band of where it stopped for [`SETTLE_SAMPLES`]
 //! samples (within [`NOISE_FACTOR`] times the noise level instead when the measurement is
 //! noisier than [`NOISE_FLOOR`] bands: the running mean of its second difference, which a
-//! smooth motion hardly raises), and *stuck* when, over that rest, the law has moved u by more than
-//! [`STUCK_FACTOR`] bands' worth of input (`STUCK_FACTOR * hold_band / |G|`, `G` the model's
-//! static gain): a piston free to move would have followed such a change visibly. A plant
-//! without static friction or play never gets stuck, so the logic never acts on it: it runs
-//! exactly as issue 6's law.
+//! smooth motion hardly raises), and *stuck* when, over that rest, the law has moved u by
+//! more than [`STUCK_FACTOR`] bands' worth of input (the *stuck input*, `STUCK_FACTOR *
+//! hold_band / |G|`, `G` the model's static gain): a piston free to move would have
+//! followed such a change visibly. Once the piston has shown that it sticks, a rest of
+//! [`QUIET_SAMPLES`] with [`STICKY_FACTOR`] stuck inputs is enough. Just after the setpoint
+//! moves, a piston that has not moved for [`STEP_SETTLE_SAMPLES`] while the law moved u by
+//! the stuck input is stuck too (within [`STEP_WINDOW`] samples of the change).
 //!
-//! **Hold.** Stuck with the (filtered, [`POSITION_FILTER`]) error within half a band: u is
-//! frozen at the mean of the inputs at the start and at the end of the rest (both held the
-//! piston, u moved monotonically in between, and the mean stays clear of inputs still on
-//! their way through a transport delay). The hold ends when the filtered error exceeds
-//! [`RELEASE_FACTOR`] bands or the setpoint moves by more than a band.
+//! **Hold.** Stuck within [`HOLD_FACTOR`] bands of the setpoint (the filtered error,
+//! [`POSITION_FILTER`]): u is frozen at the mean of the inputs at the start and at the end
+//! of the rest (both held the piston, u moved monotonically in between, and the mean stays
+//! clear of inputs still on their way through a transport delay). The hold ends when the
+//! filtered error exceeds [`RELEASE_FACTOR`] bands or the setpoint moves by more than a band.
+//! Any plant, stuck or not, that rests [`FREE_SETTLE_SAMPLES`] on the setpoint's count while
+//! u moves by at most [`FREE_INPUT`] stuck inputs is frozen there too, so that the encoder's
+//! quantization does not make the law's integrator hunt between counts (released as soon as
+//! the filtered error leaves [`HOLD_FACTOR`] bands, as such a piston may drift).
 //!
 //! **Pulses.** Stuck off the setpoint but within [`PULSE_RANGE`] bands of it (the first
 //! time only after [`FIRST_STUCK_FACTOR`] stuck inputs of change, so a plant that merely
-//! rests a little longer is not pulsed), the law's ramp to breakaway is replaced by
-//! open-loop pulses, the pulse-width control of stiction (Yang and Tomizuka) and the
-//! "knocker" of sticky valves (Hägglund): u is held at the input that held the piston and
-//! raised (or lowered) by an amplitude `A` for one sample. The pulse is planned, not a
-//! reaction to the measurement, so the transport delay does not lengthen it; the piston moves
-//! by the impulse of the force beyond friction, a few um. After [`PULSE_WAIT`] samples, and
-//! once the measurement has been still for [`QUIET_SAMPLES`], the effect is judged: on the
-//! setpoint's count (half a band), hold; no motion, the next pulse is [`PULSE_GROWTH`]
-//! times larger; carried past the setpoint, [`PULSE_SHRINK`] times smaller, and the other
-//! way. The first amplitude is [`FIRST_PULSE`] stuck inputs; later series start from the
-//! last amplitude. The held input must not push a piston that a pulse broke loose: if the
-//! piston came to rest moving towards the setpoint it starts [`BASE_MARGIN`] stuck inputs
-//! back, and while the piston still moves after a pulse the held input moves against the
-//! motion by [`BASE_STEP`] stuck inputs a sample. Pulses end when the setpoint moves, or
-//! the error exceeds 1.5 pulse ranges (the law takes over), and are given up for good
-//! ([`NO_PULSES`]) when the piston is still moving [`PULSE_TIMEOUT`] samples after a pulse
-//! (play in the valve turns a pulse into a step). Once the piston has shown that it sticks
-//! a rest of [`QUIET_SAMPLES`] with [`STICKY_FACTOR`] stuck inputs is enough.
+//! rests a little longer is not pulsed), or held when the setpoint moves by less than that,
+//! the law's ramp to breakaway is replaced by open-loop pulses, after the pulse-width
+//! control of stiction (Yang and Tomizuka) and the "knocker" of sticky valves (Hägglund): u
+//! is held at the input that held the piston and raised (or lowered) by an amplitude `A`
+//! for one sample. The pulse is planned, not a reaction to the measurement, so the transport
+//! delay does not lengthen it; the piston moves by the impulse of the force beyond friction,
+//! a few um. After [`PULSE_WAIT`] samples, and once the measurement has been still for
+//! [`QUIET_SAMPLES`], the effect is judged: within [`HOLD_FACTOR`] bands, hold; no motion,
+//! the next pulse is [`PULSE_GROWTH`] times larger; carried past the setpoint, or by more
+//! than the error left, [`PULSE_SHRINK`] times smaller (and, past it, the other way); a move
+//! towards it, [`PULSE_TRIM`] times smaller, which keeps `A` near the breakaway amplitude,
+//! where the steps are smallest. The first amplitude is [`FIRST_PULSE`] stuck inputs; later
+//! series start from the last amplitude. The held input must not push a piston that a
+//! pulse broke loose: if the piston came to rest moving towards the setpoint it starts
+//! [`BASE_MARGIN`] stuck inputs back, and while the piston still moves after a pulse the
+//! held input moves against the motion by [`BASE_STEP`] stuck inputs a sample. Pulses end
+//! when the setpoint moves, or the error exceeds 1.5 pulse ranges (the law takes over), and
+//! are given up for good ([`NO_PULSES`]) when the piston is still moving [`PULSE_TIMEOUT`]
+//! samples after a pulse (play in the valve turns a pulse into a step).
+//!
+//! **Noise.** A measurement whose slow noise level ([`SLOW_NOISE_FILTER`], which a
+//! transient raises little) exceeds [`NOISY_LEVEL`] bands passes its noise to u through the
+//! law; its rests are then judged on the filtered position (moved by [`NOISY_MOVE`] times
+//! the noise level) and the filtered input ([`INPUT_FILTER`]), a stuck piston is held at the
+//! filtered input within half a band, released only beyond [`NOISY_RELEASE`] times the
+//! noise level, and a free piston is not frozen (its equilibrium input is not known well
+//! enough through the noise).
 //!
 //! The observer runs on the applied input throughout, so the law resumes from a consistent
 //! estimate.
 //!
 //! **Limits** (measured by `core/tests/hunting.rs`). On the stick-slip plants without play
-//! and the realistic preset the Sse and limit-cycle bounds of issue 16 hold on all but one
-//! of 432 runs. The overshoot bound (0.3 % of the step, under one count on steps of 1 mm
-//! and less) is still missed on small steps: the law's own approach carries the piston a
-//! count or more past before it first sticks, and the logic acts only on a stuck piston.
-//! Plants without friction never get stuck and run exactly as issue 6's law, so their
-//! overshoot with a gain error or delay is the law's. On plants with play in the valve the
-//! pulses mostly move the valve for good instead of for one sample; the figures change both
-//! ways.
+//! and the realistic preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs.
+//! The overshoot bound (0.3 % of the step, under one count on steps of 1 mm and less) is
+//! still missed on part of the small steps, and on the 10 and 100 mm steps down with a dead
+//! band: the law's own approach carries the piston past before it first sticks, and the
+//! logic acts only on a piston at rest. On the plants without friction or play no run that
+//! met the bounds loses them (with a 30 % gain excess and two samples of delay the law itself
+//! limit-cycles with a peak-to-peak of four counts). On plants with play in the valve the
+//! pulses mostly move the valve for good instead of for one sample: more runs within the
+//! bounds than without the logic on every plant with friction and play, but far from all,
+//! and on play without friction the figures move both ways (a play inverse would need the
+//! play's width, and the applied input the observer runs on would then differ from the
+//! valve's).
 
 /// Samples the position must stay still before the piston counts as at rest (0.2 s at the
 /// paper's sample period).
