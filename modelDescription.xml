@@ -243,7 +243,7 @@
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="hold_band" valueReference="39" causality="parameter" variability="fixed" initial="exact"
-      description="Hold band of offset-free control, 0 &lt;= hold_band &lt;= 1000 mm (0 = off): near the setpoint a piston held by static friction is kept there with u frozen, and a breakaway from such a rest is braked; set it to the encoder's resolution">
+      description="Hold band of offset-free control, 0 &lt;= hold_band &lt;= 1000 mm (0 = off): near the setpoint a piston held by static friction is kept there with u frozen, or moved onto it by input pulses; set it to the encoder's resolution">
       <Real min="0" max="1000" unit="mm" start="0"/>
     </ScalarVariable>
   </ModelVariables>

@@ -97,7 +97,7 @@
     <Float64 name="disturbance_estimate" valueReference="38" causality="output" variability="discrete" initial="exact" start="0"
       description="Input-disturbance estimate d^ in units of u (0 unless offset_free)"/>
     <Float64 name="hold_band" valueReference="39" causality="parameter" variability="fixed" initial="exact" declaredType="mm" min="0" max="1000" start="0"
-      description="Hold band of offset-free control, 0 &lt;= hold_band &lt;= 1000 mm (0 = off): near the setpoint a piston held by static friction is kept there with u frozen, and a breakaway from such a rest is braked; set it to the encoder's resolution"/>
+      description="Hold band of offset-free control, 0 &lt;= hold_band &lt;= 1000 mm (0 = off): near the setpoint a piston held by static friction is kept there with u frozen, or moved onto it by input pulses; set it to the encoder's resolution"/>
   </ModelVariables>
 
   <ModelStructure>

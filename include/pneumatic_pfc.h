@@ -152,8 +152,8 @@ typedef struct PfcConfig {
     /**
      * Hold band of offset-free control, mm, `0 <= hold_band <= 1000` (0 = off, the
      * default): near the setpoint, a piston held by static friction is kept there with u
-     * frozen, and a breakaway from such a rest is braked. Set it to the encoder's
-     * resolution. No effect unless `offset_free`.
+     * frozen, or moved onto it by input pulses. Set it to the encoder's resolution. No
+     * effect unless `offset_free`.
      */
     double hold_band;
 } PfcConfig;

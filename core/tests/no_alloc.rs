@@ -118,7 +118,7 @@ fn updates_do_not_allocate() {
         );
         assert!(
             modes.iter().all(|&n| n > 0),
-            "{observer:?}: samples in track, brake, hold mode: {modes:?}"
+            "{observer:?}: samples in track, pulse, hold mode: {modes:?}"
         );
         assert_eq!(HoldMode::from_code(2), Some(HoldMode::Hold));
         assert_eq!(

@@ -62,10 +62,10 @@ pub struct PfcConfig {
     /// Hold band of offset-free control, mm, `0 <= hold_band <= 1000`; 0 (the default)
     /// switches the hold logic off and gives issue 6's offset-free law exactly. With a band
     /// (set it to the encoder's resolution) the logic of [`crate::hold`] stops the hunting of
-    /// an actuator whose piston sticks: a piston held by static friction within half a band
-    /// of the setpoint is kept there with u frozen, and near the setpoint a breakaway from
-    /// such a rest is braked by returning u to the input of that rest. A plant that does not
-    /// stick never triggers it. Without `offset_free` it has no effect.
+    /// an actuator whose piston sticks: a piston held by static friction within a band of
+    /// the setpoint is kept there with u frozen, one stuck further off (within 50 bands) is
+    /// moved onto it by open-loop input pulses, and a piston of any plant resting on the
+    /// setpoint's count is frozen there. Without `offset_free` it has no effect.
     pub hold_band: f64,
 }
 

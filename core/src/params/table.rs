@@ -271,8 +271,8 @@ pub static PARAMETERS: [Parameter; 11] = [
         unit: Some("mm"),
         description: "Hold band of offset-free control, 0 <= hold_band <= 1000 mm (0 = off): \
                       near the setpoint a piston held by static friction is kept there with u \
-                      frozen, and a breakaway from such a rest is braked; set it to the \
-                      encoder's resolution",
+                      frozen, or moved onto it by input pulses; set it to the encoder's \
+                      resolution",
         get: |c, _| ParamValue::Real(c.hold_band),
         put: |c, _, v| c.hold_band = real(v),
     },
