@@ -145,6 +145,8 @@ pub const STEP_SETTLE_SAMPLES: u32 = 8;
 pub const PULSE_RANGE: f64 = 50.0;
 /// The first pulse's amplitude, as a fraction of the stuck input.
 pub const FIRST_PULSE: f64 = 0.5;
+/// A new series of pulses starts at this fraction of the last amplitude.
+pub const SERIES_START: f64 = 0.5;
 /// A pulse that moved nothing is followed by one this much larger.
 pub const PULSE_GROWTH: f64 = 1.25;
 /// A pulse that carried the piston past the setpoint is followed by one this much smaller.
@@ -343,9 +345,14 @@ impl HoldState {
             base
         };
         self.setpoint = setpoint;
-        if self.amplitude == 0.0 {
-            self.amplitude = FIRST_PULSE * config.stuck_input;
-        }
+        // A new series starts below the last amplitude (the breakaway amplitude depends on
+        // the held input and the direction): it grows back within a few pulses.
+        let first = FIRST_PULSE * config.stuck_input;
+        self.amplitude = if self.amplitude == 0.0 {
+            first
+        } else {
+            (SERIES_START * self.amplitude).max(first)
+        };
         if now {
             self.pulse(setpoint, position)
         } else {
