@@ -150,12 +150,12 @@ pub const SERIES_START: f64 = 0.5;
 /// A pulse that moved nothing is followed by one this much larger.
 pub const PULSE_GROWTH: f64 = 1.25;
 /// A pulse that carried the piston past the setpoint is followed by one this much smaller.
-pub const PULSE_SHRINK: f64 = 0.8;
+pub const PULSE_SHRINK: f64 = 0.6;
 /// A pulse that moved the piston towards the setpoint is followed by one this much smaller.
 pub const PULSE_TRIM: f64 = 0.95;
 /// Pulses start from the input that held the piston less this many stuck inputs towards
 /// the setpoint, so that the held input does not push a piston that a pulse broke loose on.
-pub const BASE_MARGIN: f64 = 2.0;
+pub const BASE_MARGIN: f64 = 1.0;
 /// A piston that moves on after a pulse has its held input moved back by this many stuck
 /// inputs per sample of motion.
 pub const BASE_STEP: f64 = 0.5;
