@@ -77,9 +77,9 @@
 //! limit-cycles with a peak-to-peak of four counts). On plants with play in the valve the
 //! pulses mostly move the valve for good instead of for one sample: more runs within the
 //! bounds than without the logic on every plant with friction and play, but far from all,
-//! and on play without friction the figures move both ways (a play inverse would need the
-//! play's width, and the applied input the observer runs on would then differ from the
-//! valve's).
+//! and on play without friction more runs within the bounds but a larger mean limit cycle
+//! and error on most plants (a play inverse would need the play's width, and the applied
+//! input the observer runs on would then differ from the valve's).
 
 /// Samples the position must stay still before the piston counts as at rest (0.2 s at the
 /// paper's sample period).
