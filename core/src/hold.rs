@@ -16,90 +16,188 @@
 //! measurement has stayed within half a band of where it stopped for [`SETTLE_SAMPLES`]
 //! samples (within [`NOISE_FACTOR`] times the noise level instead when the measurement is
 //! noisier than [`NOISE_FLOOR`] bands: the running mean of its second difference, which a
-//! smooth motion hardly raises), and *stuck* when, over that rest, the law has moved u by more than
-//! [`STUCK_FACTOR`] bands' worth of input (`STUCK_FACTOR * hold_band / |G|`, `G` the model's
-//! static gain): a piston free to move would have followed such a change visibly. A plant
-//! without static friction or play never gets stuck, so the logic never acts on it: it runs
-//! exactly as issue 6's law.
+//! smooth motion hardly raises), and *stuck* when, over that rest, the law has moved u by
+//! more than [`STUCK_FACTOR`] bands' worth of input (the *stuck input*, `STUCK_FACTOR *
+//! hold_band / |G|`, `G` the model's static gain): a piston free to move would have
+//! followed such a change visibly. Once the piston has shown that it sticks, a rest of
+//! [`QUIET_SAMPLES`] with [`STICKY_FACTOR`] stuck inputs is enough. Just after the setpoint
+//! moves, a piston that has not moved for [`STEP_SETTLE_SAMPLES`] while the law moved u by
+//! the stuck input is stuck too (within [`STEP_WINDOW`] samples of the change).
 //!
-//! **Hold.** Stuck with the (filtered, [`POSITION_FILTER`]) error within half a band: u is
-//! frozen at the mean of the inputs at the start and at the end of the rest (both held the
-//! piston, u moved monotonically in between, and the mean stays clear of inputs still on
-//! their way through a transport delay). The hold ends when the filtered error exceeds
-//! [`RELEASE_FACTOR`] bands or the setpoint moves by more than a band.
+//! **Hold.** Stuck within [`HOLD_FACTOR`] bands of the setpoint (the filtered error,
+//! [`POSITION_FILTER`]): u is frozen at the mean of the inputs at the start and at the end
+//! of the rest (both held the piston, u moved monotonically in between, and the mean stays
+//! clear of inputs still on their way through a transport delay). The hold ends when the
+//! filtered error exceeds [`RELEASE_FACTOR`] bands or the setpoint moves by more than a band.
+//! Any plant, stuck or not, that rests [`FREE_SETTLE_SAMPLES`] on the setpoint's count while
+//! u moves by at most [`FREE_INPUT`] stuck inputs is frozen there too, so that the encoder's
+//! quantization does not make the law's integrator hunt between counts (released as soon as
+//! the filtered error leaves [`HOLD_FACTOR`] bands, as such a piston may drift).
 //!
-//! **Brake.** Stuck within [`BRAKE_FACTOR`] bands of the setpoint (and the setpoint
-//! unchanged since the rest began), the law ramps u on until the piston breaks away. At the
-//! first count of motion u goes back to its value at the start of the rest, which held the
-//! piston, so the net force drops by the whole ramp and the piston stops after a short
-//! move instead of sliding on until the law's estimate unwinds. The brake holds until the
-//! piston is at rest again (then: hold if within half a band, else back to the law), and is
-//! given up for the law when the piston travels more than [`BRAKE_TRAVEL_FACTOR`] bands or
-//! still moves [`BRAKE_STOP_SAMPLES`] samples after braking began (play in the valve can
-//! absorb the return), or after [`BRAKE_SAMPLES`] samples.
+//! **Pulses.** Stuck off the setpoint but within [`PULSE_RANGE`] bands of it (the first
+//! time only after [`FIRST_STUCK_FACTOR`] stuck inputs of change, so a plant that merely
+//! rests a little longer is not pulsed), or held when the setpoint moves by less than that,
+//! the law's ramp to breakaway is replaced by open-loop pulses, after the pulse-width
+//! control of stiction (Yang and Tomizuka) and the "knocker" of sticky valves (Hägglund): u
+//! is held at the input that held the piston and raised (or lowered) by an amplitude `A`
+//! for one sample. The pulse is planned, not a reaction to the measurement, so the transport
+//! delay does not lengthen it; the piston moves by the impulse of the force beyond friction,
+//! a few um. After [`PULSE_WAIT`] samples, and once the measurement has been still for
+//! [`QUIET_SAMPLES`], the effect is judged: within [`HOLD_FACTOR`] bands, hold; no motion,
+//! the next pulse is [`PULSE_GROWTH`] times larger; carried past the setpoint, or by more
+//! than the error left, [`PULSE_SHRINK`] times smaller (and, past it, the other way); a move
+//! towards it, [`PULSE_TRIM`] times smaller, which keeps `A` near the breakaway amplitude,
+//! where the steps are smallest. The first amplitude is [`FIRST_PULSE`] stuck inputs; later
+//! series start from the last amplitude. The held input must not push a piston that a
+//! pulse broke loose: if the piston came to rest moving towards the setpoint it starts
+//! [`BASE_MARGIN`] stuck inputs back, and while the piston still moves after a pulse the
+//! held input moves against the motion by [`BASE_STEP`] stuck inputs a sample. Pulses end
+//! when the setpoint moves, or the error exceeds 1.5 pulse ranges (the law takes over), and
+//! are given up for good ([`NO_PULSES`]) when the piston is still moving [`PULSE_TIMEOUT`]
+//! samples after a pulse (play in the valve turns a pulse into a step).
+//!
+//! **Noise.** A measurement whose slow noise level ([`SLOW_NOISE_FILTER`], which a
+//! transient raises little) exceeds [`NOISY_LEVEL`] bands passes its noise to u through the
+//! law; its rests are then judged on the filtered position (moved by [`NOISY_MOVE`] times
+//! the noise level) and the filtered input ([`INPUT_FILTER`]), a stuck piston is held at the
+//! filtered input within half a band, released only beyond [`NOISY_RELEASE`] times the
+//! noise level, and a free piston is not frozen (its equilibrium input is not known well
+//! enough through the noise).
 //!
 //! The observer runs on the applied input throughout, so the law resumes from a consistent
 //! estimate.
 //!
-//! **Limits** (measured by `core/tests/hunting.rs`). On stick-slip plants without play the
-//! limit cycle and the steady-state error drop by a factor of 3 to 10 or more, but the
-//! requirement's bounds are still missed on part of the runs: a breakaway moves the piston
-//! by at least 0.004 to 0.065 mm even with an ideal brake (more with a transport delay),
-//! so a piston stuck a few counts off cannot always be placed within one. On plants with
-//! play in the valve the brake mostly fails and the logic changes little (some figures get
-//! better, some worse); a play inverse would need the play's width.
+//! **Limits** (measured by `core/tests/hunting.rs`). On the stick-slip plants without play
+//! and the realistic preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs.
+//! The overshoot bound (0.3 % of the step, under one count on steps of 1 mm and less) is
+//! still missed on part of the small steps, and on the 10 and 100 mm steps down with a dead
+//! band: the law's own approach carries the piston past before it first sticks, and the
+//! logic acts only on a piston at rest. On the plants without friction or play no run that
+//! met the bounds loses them (with a 30 % gain excess and two samples of delay the law itself
+//! limit-cycles with a peak-to-peak of four counts). On plants with play in the valve the
+//! pulses mostly move the valve for good instead of for one sample: more runs within the
+//! bounds than without the logic on every plant with friction and play, but far from all,
+//! and on play without friction more runs within the bounds but a larger mean limit cycle
+//! and error on most plants (a play inverse would need the play's width, and the applied
+//! input the observer runs on would then differ from the valve's).
 
 /// Samples the position must stay still before the piston counts as at rest (0.2 s at the
 /// paper's sample period).
 pub const SETTLE_SAMPLES: u32 = 20;
+/// Samples a piston not known to be stuck must rest on the setpoint's count, with u all but
+/// constant, before u is frozen there.
+pub const FREE_SETTLE_SAMPLES: u32 = 40;
+/// How little u may have moved over that rest, in stuck inputs.
+pub const FREE_INPUT: f64 = 0.5;
 /// Weight of a new measurement in the filtered position the band decisions use
 /// (`p += POSITION_FILTER (y - p)`, a time constant of 8 samples).
 pub const POSITION_FILTER: f64 = 0.125;
 /// Weight of a new sample in the running mean of `|y(k) - 2 y(k-1) + y(k-2)|`, the
 /// measurement noise level the rest decisions allow for (a smooth motion adds little to it).
 pub const NOISE_FILTER: f64 = 0.02;
+/// Weight of a new input in the filtered input a noisy measurement's rests are judged and
+/// held with (a time constant of 20 samples).
+pub const INPUT_FILTER: f64 = 0.05;
 /// Noise levels up to this fraction of the band are ignored (encoder counts of a motion).
 pub const NOISE_FLOOR: f64 = 1.0;
+/// Weight of a new sample in the slow running mean of `|y(k) - 2 y(k-1) + y(k-2)|` (a time
+/// constant of 5 s at the paper's sample period), which a transient raises little.
+pub const SLOW_NOISE_FILTER: f64 = 0.002;
+/// Above this slow noise level, in bands, the measurement counts as noisy: rests are judged and
+/// held with the filtered input and no pulses are made (white noise of one band's standard
+/// deviation gives a level of about two bands; a quantized motion stays under one).
+pub const NOISY_LEVEL: f64 = 1.5;
+/// With a noisy measurement, the filtered position counts as moved when it leaves the rest
+/// position by more than this multiple of the noise level (about four standard deviations
+/// of the filtered position for white noise).
+pub const NOISY_MOVE: f64 = 0.5;
+/// With a noisy measurement, holding ends only when the filtered error also exceeds this
+/// multiple of the noise level.
+pub const NOISY_RELEASE: f64 = 1.5;
 /// With a noise level above the floor, the measurement counts as moved when it leaves the
 /// rest position by more than this multiple of the level.
 pub const NOISE_FACTOR: f64 = 2.0;
 /// The error band in which the piston is held, as a fraction of `hold_band`.
 pub const ENTRY_FACTOR: f64 = 0.5;
+/// The piston is held when it stops within this many bands of the setpoint (a little over
+/// one, for the rounding of quantized positions).
+pub const HOLD_FACTOR: f64 = 1.05;
 /// Holding ends when the filtered error exceeds `RELEASE_FACTOR * hold_band`.
 pub const RELEASE_FACTOR: f64 = 1.5;
 /// How much the input must have moved during a rest, in bands of position at the model's
 /// static gain, for the piston to count as stuck.
 pub const STUCK_FACTOR: f64 = 200.0;
 
-/// How far from the setpoint, in bands, a breakaway from a stuck rest is braked.
-pub const BRAKE_FACTOR: f64 = 50.0;
-/// A brake that lets the piston travel more than this many bands from where it broke away
-/// does not work (play in the valve absorbs it): the law takes over again.
-pub const BRAKE_TRAVEL_FACTOR: f64 = 5.0;
-/// A piston still moving this many samples after braking began is not stopped by the
-/// brake: the law takes over again.
-pub const BRAKE_STOP_SAMPLES: u32 = 4;
-/// Longest brake, samples.
-pub const BRAKE_SAMPLES: u32 = 50;
+/// Once the piston has shown that it sticks, this fraction of the stuck input is enough.
+pub const STICKY_FACTOR: f64 = 0.5;
+
+/// The first series of pulses needs this many stuck inputs of change during the rest.
+pub const FIRST_STUCK_FACTOR: f64 = 2.0;
+
+/// Samples after a setpoint change during which a piston that has not moved is checked
+/// for sticking.
+pub const STEP_WINDOW: u32 = 30;
+/// Samples after a setpoint change a piston must not have moved (while the law moved u by
+/// the stuck input) to count as stuck.
+pub const STEP_SETTLE_SAMPLES: u32 = 8;
+
+/// How far from the setpoint, in bands, a stuck piston is positioned by pulses.
+pub const PULSE_RANGE: f64 = 50.0;
+/// The first pulse's amplitude, as a fraction of the stuck input.
+pub const FIRST_PULSE: f64 = 0.5;
+/// A new series of pulses starts at this fraction of the last amplitude.
+pub const SERIES_START: f64 = 0.5;
+/// A pulse that moved nothing is followed by one this much larger.
+pub const PULSE_GROWTH: f64 = 1.25;
+/// A pulse that carried the piston past the setpoint is followed by one this much smaller.
+pub const PULSE_SHRINK: f64 = 0.6;
+/// A pulse that moved the piston towards the setpoint is followed by one this much smaller.
+pub const PULSE_TRIM: f64 = 0.95;
+/// Pulses start from the input that held the piston less this many stuck inputs towards
+/// the setpoint, so that the held input does not push a piston that a pulse broke loose on.
+pub const BASE_MARGIN: f64 = 1.0;
+/// A piston that moves on after a pulse has its held input moved back by this many stuck
+/// inputs per sample of motion.
+pub const BASE_STEP: f64 = 0.5;
+/// The pulse amplitude that marks pulses as given up on (see [`HoldState::amplitude`]).
+pub const NO_PULSES: f64 = -1.0;
+/// Samples after a pulse before its effect is judged (the piston must also have been still
+/// for [`QUIET_SAMPLES`]).
+pub const PULSE_WAIT: u32 = 12;
+/// Samples the measurement must have stayed still before a pulse's effect is judged.
+pub const QUIET_SAMPLES: u32 = 10;
+/// A piston still moving this many samples after a pulse is not positioned by pulses: the
+/// law takes over again.
+pub const PULSE_TIMEOUT: u32 = 200;
+
+/// The error, in bands, within which a stuck piston is held: a little over one band (the
+/// rounding of quantized positions), or half a band with a noisy measurement, whose mean
+/// error is not that of the quantized count.
+fn hold_factor(noisy: bool) -> f64 {
+    if noisy {
+        ENTRY_FACTOR
+    } else {
+        HOLD_FACTOR
+    }
+}
 
 /// What the hold logic does.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum HoldMode {
     /// The law's input.
     Track,
-    /// The piston broke away from a stuck rest near the setpoint: u is back at the input of
-    /// that rest until the piston stops again.
-    Brake,
+    /// The piston is stuck near the setpoint: u is held and pulsed to move it by steps.
+    Pulse,
     /// Stuck at the setpoint: u is frozen.
     Hold,
 }
 
 impl HoldMode {
-    /// The mode's code in a saved state: 0 track, 1 brake, 2 hold.
+    /// The mode's code in a saved state: 0 track, 1 pulse, 2 hold.
     pub const fn code(self) -> u32 {
         match self {
             HoldMode::Track => 0,
-            HoldMode::Brake => 1,
+            HoldMode::Pulse => 1,
             HoldMode::Hold => 2,
         }
     }
@@ -108,7 +206,7 @@ impl HoldMode {
     pub const fn from_code(code: u32) -> Option<Self> {
         match code {
             0 => Some(HoldMode::Track),
-            1 => Some(HoldMode::Brake),
+            1 => Some(HoldMode::Pulse),
             2 => Some(HoldMode::Hold),
             _ => None,
         }
@@ -153,10 +251,17 @@ impl HoldConfig {
 pub struct HoldState {
     /// What the logic does.
     pub mode: HoldMode,
-    /// Samples since braking began.
-    pub braking: u32,
-    /// The measured position where braking began, mm.
-    pub brake_start: f64,
+    /// Samples since the last pulse (pulsing) or since the setpoint last moved (tracking).
+    pub phase: u32,
+    /// The measured position where the last pulse began, mm.
+    pub pulse_start: f64,
+    /// The amplitude of the next pulse (units of u; 0 before the first, [`NO_PULSES`] once
+    /// pulses have failed).
+    pub amplitude: f64,
+    /// The direction of the last pulse: 1 up, -1 down (0 before the first of a series).
+    pub direction: i8,
+    /// The direction of the last measured motion: 1 up, -1 down, 0 none yet.
+    pub last_motion: i8,
     /// The setpoint in force when the current rest began, mm.
     pub rest_setpoint: f64,
     /// Whether `position` and `anchor` have been set by a first measurement.
@@ -167,15 +272,20 @@ pub struct HoldState {
     pub last_position: [f64; 2],
     /// Running mean of `|y(k) - 2 y(k-1) + y(k-2)|`, mm.
     pub noise: f64,
+    /// The same mean over a longer time ([`SLOW_NOISE_FILTER`]), mm.
+    pub slow_noise: f64,
     /// The measured position where the current rest began, mm.
     pub anchor: f64,
     /// Samples the measurement has stayed within half a band of `anchor`.
     pub still: u32,
-    /// The input applied when the current rest began.
+    /// The input applied when the current rest began (its filtered value when the
+    /// measurement is noisy).
     pub rest_u: f64,
-    /// The frozen input while holding.
+    /// The applied input, low-pass filtered ([`INPUT_FILTER`]).
+    pub u_filtered: f64,
+    /// The input held while holding or between pulses.
     pub held_u: f64,
-    /// The setpoint in force when holding began, mm.
+    /// The setpoint in force when holding or pulsing began, mm.
     pub setpoint: f64,
 }
 
@@ -183,16 +293,21 @@ impl HoldState {
     /// Before the first update: not holding, nothing measured.
     pub const AT_REST: HoldState = HoldState {
         mode: HoldMode::Track,
-        braking: 0,
-        brake_start: 0.0,
+        phase: 0,
+        pulse_start: 0.0,
+        amplitude: 0.0,
+        direction: 0,
+        last_motion: 0,
         rest_setpoint: 0.0,
         started: false,
         position: 0.0,
         last_position: [0.0; 2],
         noise: 0.0,
+        slow_noise: 0.0,
         anchor: 0.0,
         still: 0,
         rest_u: 0.0,
+        u_filtered: 0.0,
         held_u: 0.0,
         setpoint: 0.0,
     };
@@ -204,19 +319,129 @@ impl HoldState {
         self.last_position = [position; 2];
         self.anchor = position;
         self.rest_u = last_u;
+        self.u_filtered = last_u;
         self.rest_setpoint = setpoint;
         self.started = true;
     }
 
-    /// Starts braking at `position` with the input `stuck_u` of the rest that just ended.
+    /// Starts pulsing about the input `base`, which held the piston: the first pulse
+    /// comes at once if `now`, else after the piston has come to rest.
     #[cold]
-    fn brake(&mut self, position: f64, stuck_u: f64) -> f64 {
-        self.mode = HoldMode::Brake;
-        self.braking = 0;
-        self.brake_start = position;
-        self.held_u = stuck_u;
-        self.rest_u = stuck_u;
-        self.held_u
+    fn start_pulses(
+        &mut self,
+        config: &HoldConfig,
+        setpoint: f64,
+        position: f64,
+        base: f64,
+        now: bool,
+    ) -> f64 {
+        self.mode = HoldMode::Pulse;
+        // A piston that came to rest moving towards the setpoint may have stopped with an
+        // input that would push it on once a pulse breaks it loose: start below that.
+        let towards = if setpoint > position { 1.0 } else { -1.0 };
+        self.held_u = if f64::from(self.last_motion) == towards {
+            base - towards * BASE_MARGIN * config.stuck_input
+        } else {
+            base
+        };
+        self.setpoint = setpoint;
+        // A new series starts below the last amplitude (the breakaway amplitude depends on
+        // the held input and the direction): it grows back within a few pulses.
+        let first = FIRST_PULSE * config.stuck_input;
+        self.amplitude = if self.amplitude == 0.0 {
+            first
+        } else {
+            (SERIES_START * self.amplitude).max(first)
+        };
+        if now {
+            self.pulse(setpoint, position)
+        } else {
+            self.phase = 0;
+            self.pulse_start = position;
+            self.direction = 0;
+            base
+        }
+    }
+
+    /// A pulse towards the setpoint from `position`.
+    fn pulse(&mut self, setpoint: f64, position: f64) -> f64 {
+        self.phase = 0;
+        self.pulse_start = position;
+        self.direction = if setpoint > position { 1 } else { -1 };
+        self.held_u + f64::from(self.direction) * self.amplitude
+    }
+
+    /// Pulses that carry the piston out of range or do not let it stop (play in the valve
+    /// turns a pulse into a step) do not work on this actuator: no more pulses.
+    #[cold]
+    fn give_up(&mut self, u: f64) -> f64 {
+        self.mode = HoldMode::Track;
+        self.amplitude = NO_PULSES;
+        u
+    }
+
+    /// One sample of pulsing.
+    #[cold]
+    fn pulsing(
+        &mut self,
+        config: &HoldConfig,
+        setpoint: f64,
+        position: f64,
+        u: f64,
+        moved: bool,
+        noisy: bool,
+    ) -> f64 {
+        let band = config.band;
+        self.phase = self.phase.saturating_add(1);
+        let here = if self.noise > NOISE_FLOOR * band {
+            self.position
+        } else {
+            position
+        };
+        let error = setpoint - here;
+        if (setpoint - self.setpoint).abs() > band {
+            self.mode = HoldMode::Track;
+            return u;
+        }
+        if error.abs() > RELEASE_FACTOR * PULSE_RANGE * band {
+            self.mode = HoldMode::Track;
+            return u;
+        }
+        if self.phase < PULSE_WAIT || self.still < QUIET_SAMPLES {
+            if moved && self.phase >= PULSE_WAIT {
+                // Still moving after the pulse: the held input pushes the piston on (or
+                // it broke away backwards): move the held input against the motion.
+                let motion = if position > self.pulse_start {
+                    1.0
+                } else {
+                    -1.0
+                };
+                self.held_u -= motion * BASE_STEP * config.stuck_input;
+            }
+            if self.phase > PULSE_TIMEOUT {
+                return self.give_up(u);
+            }
+            return self.held_u;
+        }
+        if error.abs() <= hold_factor(noisy) * band {
+            self.mode = HoldMode::Hold;
+            return self.held_u;
+        }
+        if self.direction != 0 {
+            let direction = f64::from(self.direction);
+            let progress = (here - self.pulse_start) * direction;
+            if error * direction < 0.0 || progress > error.abs() {
+                // Past the setpoint, or a move that would carry it past next time.
+                self.amplitude *= PULSE_SHRINK;
+            } else if progress < ENTRY_FACTOR * band {
+                self.amplitude *= PULSE_GROWTH;
+            } else {
+                // It moved: the next pulse a little smaller, to stay near the breakaway
+                // amplitude, where the steps are smallest.
+                self.amplitude *= PULSE_TRIM;
+            }
+        }
+        self.pulse(setpoint, here)
     }
 
     /// The input to apply this sample: the law's (clipped) input `u`, or the frozen one.
@@ -237,10 +462,24 @@ impl HoldState {
         self.position += POSITION_FILTER * (position - self.position);
         let curvature = position - 2.0 * self.last_position[0] + self.last_position[1];
         self.noise += NOISE_FILTER * (curvature.abs() - self.noise);
+        self.slow_noise += SLOW_NOISE_FILTER * (curvature.abs() - self.slow_noise);
         self.last_position = [position, self.last_position[0]];
+        self.u_filtered += INPUT_FILTER * (last_u - self.u_filtered);
+        // A noisy measurement passes its noise to u through the law: rests are then judged
+        // and held with the filtered input, and no pulses are made (their effect could not
+        // be told from the noise).
+        let noisy = self.slow_noise > NOISY_LEVEL * band;
+        let last_u = if noisy { self.u_filtered } else { last_u };
         // Before this sample: was the piston stuck (at rest while u moved), and where.
-        let was_stuck = self.still >= SETTLE_SAMPLES
-            && (last_u - self.rest_u).abs() > config.stuck_input
+        // Once the piston has shown that it sticks (pulses have begun: a pulse amplitude),
+        // a shorter rest is enough.
+        let (settle, stuck_input) = if self.amplitude > 0.0 {
+            (QUIET_SAMPLES, STICKY_FACTOR * config.stuck_input)
+        } else {
+            (SETTLE_SAMPLES, config.stuck_input)
+        };
+        let was_stuck = self.still >= settle
+            && (last_u - self.rest_u).abs() > stuck_input
             && (setpoint - self.rest_setpoint).abs() <= band;
         let stuck_u = self.rest_u;
         let threshold = if self.noise > NOISE_FLOOR * band {
@@ -248,66 +487,126 @@ impl HoldState {
         } else {
             ENTRY_FACTOR * band
         };
-        let moved = (position - self.anchor).abs() > threshold;
-        if moved && self.mode == HoldMode::Track {
-            // The common case while the piston moves: a new rest position, and a brake if
-            // this ends a stuck rest near the setpoint (the general path below does the same).
-            self.anchor = position;
-            self.still = 0;
-            self.rest_u = last_u;
-            self.rest_setpoint = setpoint;
-            if was_stuck && (setpoint - position).abs() <= BRAKE_FACTOR * band {
-                return self.brake(position, stuck_u);
-            }
-            return u;
-        }
+        // A noisy measurement's rests are judged on the filtered position.
+        let (here, threshold) = if noisy {
+            (self.position, NOISY_MOVE * self.noise)
+        } else {
+            (position, threshold)
+        };
+        let moved = (here - self.anchor).abs() > threshold;
         if moved {
-            self.anchor = position;
+            self.last_motion = if here > self.anchor { 1 } else { -1 };
+            self.anchor = here;
             self.still = 0;
             self.rest_u = last_u;
             self.rest_setpoint = setpoint;
+            if self.mode == HoldMode::Track && !was_stuck {
+                // The common case while the piston moves (the general path below does the
+                // same).
+                self.phase = self.phase.saturating_add(1);
+                return u;
+            }
         } else {
             self.still = self.still.saturating_add(1);
         }
         let error = (setpoint - self.position).abs();
         match self.mode {
             HoldMode::Hold => {
-                if error > RELEASE_FACTOR * band || (setpoint - self.setpoint).abs() > band {
-                    self.mode = HoldMode::Track;
-                    return u;
-                }
-                self.held_u
-            }
-            HoldMode::Brake => {
-                self.braking = self.braking.saturating_add(1);
-                if (position - self.brake_start).abs() > BRAKE_TRAVEL_FACTOR * band
-                    || (self.braking > BRAKE_STOP_SAMPLES && moved)
-                {
-                    self.mode = HoldMode::Track;
-                    return u;
-                }
-                if self.still >= SETTLE_SAMPLES || self.braking > BRAKE_SAMPLES {
-                    if self.still >= SETTLE_SAMPLES && error <= ENTRY_FACTOR * band {
-                        self.mode = HoldMode::Hold;
-                        self.setpoint = setpoint;
-                        return self.held_u;
+                if (setpoint - self.setpoint).abs() > band {
+                    // A new setpoint near a piston known to stick (pulses have worked): on
+                    // by pulses from the held input, without the law's breakaway.
+                    if self.amplitude > 0.0 && (setpoint - position).abs() <= PULSE_RANGE * band {
+                        let held = self.held_u;
+                        return self.start_pulses(config, setpoint, position, held, true);
                     }
                     self.mode = HoldMode::Track;
                     return u;
                 }
+                // A piston not known to stick may drift off with u frozen: it is released
+                // as soon as it leaves the band.
+                let release = if self.amplitude > 0.0 {
+                    RELEASE_FACTOR
+                } else {
+                    HOLD_FACTOR
+                };
+                // A noisy measurement needs a margin over its noise, or the noise releases.
+                let margin = if noisy {
+                    NOISY_RELEASE * self.noise
+                } else {
+                    0.0
+                };
+                if error > (release * band).max(margin) {
+                    self.mode = HoldMode::Track;
+                    return u;
+                }
                 self.held_u
             }
+            HoldMode::Pulse => self.pulsing(config, setpoint, position, u, moved, noisy),
             HoldMode::Track => {
-                if was_stuck && !moved && error <= ENTRY_FACTOR * band {
+                // A new setpoint: the rest starts again, with the input that held the piston.
+                if (setpoint - self.rest_setpoint).abs() > band {
+                    self.phase = 0;
+                    self.anchor = position;
+                    self.still = 0;
+                    self.rest_setpoint = setpoint;
+                    return u;
+                }
+                self.phase = self.phase.saturating_add(1);
+                // Just after the setpoint moved, a piston that does not follow while the law
+                // moves u by the stuck input is stuck: pulses from the input that held it,
+                // before the law's ramp breaks it loose past a near setpoint.
+                if self.phase <= STEP_WINDOW
+                    && self.phase == self.still
+                    && self.still >= STEP_SETTLE_SAMPLES
+                    && (last_u - self.rest_u).abs() > config.stuck_input
+                    && (setpoint - position).abs() <= PULSE_RANGE * band
+                    && self.amplitude != NO_PULSES
+                {
+                    let base = self.rest_u;
+                    return self.start_pulses(config, setpoint, position, base, true);
+                }
+                if !was_stuck
+                    && !noisy
+                    && self.still >= FREE_SETTLE_SAMPLES
+                    && (last_u - self.rest_u).abs() <= FREE_INPUT * config.stuck_input
+                    && (setpoint - self.rest_setpoint).abs() <= band
+                    && (setpoint - position).abs() <= ENTRY_FACTOR * band
+                    && (setpoint - self.position).abs() <= ENTRY_FACTOR * band
+                {
+                    // At rest on the setpoint's count: frozen there, so that the
+                    // quantization does not make the law hunt between counts.
                     self.mode = HoldMode::Hold;
-                    self.held_u = 0.5 * (self.rest_u + last_u);
+                    self.held_u = last_u;
                     self.setpoint = setpoint;
                     return self.held_u;
                 }
-                if was_stuck && moved && (setpoint - self.anchor).abs() <= BRAKE_FACTOR * band {
-                    return self.brake(position, stuck_u);
+                if !was_stuck || (setpoint - position).abs() > PULSE_RANGE * band {
+                    return u;
                 }
-                u
+                if !moved && error <= hold_factor(noisy) * band {
+                    self.mode = HoldMode::Hold;
+                    // The piston is known to stick: pulses may come next.
+                    if self.amplitude == 0.0 {
+                        self.amplitude = FIRST_PULSE * config.stuck_input;
+                    }
+                    self.held_u = if noisy {
+                        last_u
+                    } else {
+                        0.5 * (stuck_u + last_u)
+                    };
+                    self.setpoint = setpoint;
+                    return self.held_u;
+                }
+                // Pulses need a clear sign of sticking the first time: twice the stuck input.
+                if self.amplitude == NO_PULSES
+                    || (self.amplitude == 0.0
+                        && (last_u - stuck_u).abs() <= FIRST_STUCK_FACTOR * config.stuck_input)
+                {
+                    return u;
+                }
+                // Stuck off the setpoint (or just broken away): pulses from the input that
+                // held the piston when the rest began.
+                self.start_pulses(config, setpoint, position, stuck_u, !moved)
             }
         }
     }

@@ -226,12 +226,17 @@ fn summary(runs: &[HoldFigures]) -> Summary {
 
 /// The family table, before and after, and what the hold logic must do on it:
 ///
-/// - a plant without static friction or play runs exactly as before, run for run;
+/// - on a plant without static friction or play (where only the hold at rest on the
+///   setpoint's count acts), every run that met the bounds before meets them after;
 /// - on every stick-slip plant without play, and on the realistic preset, more runs meet the
-///   bounds and the mean limit cycle and the mean |Sse| are smaller than before.
+///   bounds and the mean limit cycle and the mean |Sse| are smaller than before;
+/// - on those 9 plants (432 runs) the Sse and limit-cycle bounds hold on every run: the
+///   pulses put the piston within a count of the setpoint. The overshoot
+///   bound is not asserted: it is missed on the small steps, where the law's own approach
+///   (before any pulse) carries the piston a count or more past (see `pfc_core::hold`,
+///   "Limits").
 ///
-/// The plants with play in the valve are printed; the logic does not improve them reliably
-/// (see `pfc_core::hold`, "Limits").
+/// The plants with play in the valve are printed; the logic does not improve them reliably.
 #[test]
 fn the_hold_logic_on_the_hunting_family() {
     let per_plant = ALPHAS.len() * OBSERVERS.len() * STEPS.len() * 2;
@@ -245,6 +250,7 @@ fn the_hold_logic_on_the_hunting_family() {
         "plant"
     );
     let (mut met_before, mut met_after) = (0, 0);
+    let (mut sticky_runs, mut sse_pp_misses) = (0, 0);
     let mut failures = Vec::new();
     for plant in family() {
         let before_runs = runs(&plant, 0.0);
@@ -268,8 +274,25 @@ fn the_hold_logic_on_the_hunting_family() {
             a.mean_limit_cycle,
             a.met,
         );
-        if !plant.sticks() && !plant.has_play() && after_runs != before_runs {
-            failures.push(format!("{}: changed without friction or play", plant.name));
+        if !plant.sticks() && !plant.has_play() {
+            let lost = before_runs
+                .iter()
+                .zip(&after_runs)
+                .filter(|(b, a)| b.meets_the_bounds() && !a.meets_the_bounds())
+                .count();
+            if lost > 0 || a.met < b.met {
+                failures.push(format!(
+                    "{}: without friction or play, {lost} runs lost the bounds",
+                    plant.name
+                ));
+            }
+        }
+        if plant.sticks() && !plant.has_play() {
+            sticky_runs += after_runs.len();
+            sse_pp_misses += after_runs
+                .iter()
+                .filter(|f| f.sse.abs() > 0.01 + 1e-9 || f.limit_cycle > 0.02 + 1e-9)
+                .count();
         }
         if plant.sticks()
             && !plant.has_play()
@@ -283,6 +306,14 @@ fn the_hold_logic_on_the_hunting_family() {
     let total = per_plant * family().len();
     println!(
         "runs meeting the bounds: before {met_before} of {total}, after {met_after} of {total}"
+    );
+    println!(
+        "stick-slip plants without play and the realistic preset: Sse or p-p out of bounds \
+         in {sse_pp_misses} of {sticky_runs} runs"
+    );
+    assert_eq!(
+        sse_pp_misses, 0,
+        "Sse or p-p out of bounds in {sse_pp_misses} runs"
     );
     assert!(failures.is_empty(), "{failures:#?}");
 }
@@ -339,11 +370,11 @@ fn smallest_breakaway_step(plant: &FamilyPlant) -> (f64, f64) {
     (least, most)
 }
 
-/// The computed bound behind the stick-slip corners that miss: with two samples of delay,
-/// even an ideal brake lets a breakaway move the piston by more than one count (0.022 to
-/// 0.065 mm on the family), so a piston stuck a count or two off the setpoint cannot be
-/// moved onto it by a controller that does not know its friction, play and delay: any move
-/// lands at least as far off on the other side.
+/// Why the hold logic pulses instead of braking a ramped breakaway: with two samples of
+/// delay, even an ideal brake (at the first count of motion, full opposite input) lets a
+/// breakaway reached by a slow ramp move the piston by more than one count (0.022 to
+/// 0.065 mm on the family), while a planned one-sample pulse moves it by a few um whatever
+/// the delay.
 #[test]
 fn a_breakaway_moves_the_piston_by_at_least_this_much() {
     println!("smallest step a breakaway can make with an ideal brake (mm, min and max over the start position in one count)");
@@ -363,9 +394,11 @@ fn a_breakaway_moves_the_piston_by_at_least_this_much() {
 
 /// With 0.01 mm (1 sigma) measurement noise: Sse and u's peak-to-peak in the hold phase of
 /// the plain paper law, issue 6's offset-free law and the hold logic, on the realistic
-/// preset and a stick-slip plant, 10 -> 11 mm. Where the hold logic holds (u frozen, its
-/// peak-to-peak 0) the Sse bound must be met, and it must hold in 10 of the 12 runs (as it
-/// does today: in the other two the piston is still hunting at the end).
+/// preset and a stick-slip plant, 10 -> 11 mm. The hold logic must freeze u (its
+/// peak-to-peak 0, below the plain law's) in 11 of the 12 runs, as it does today, with the
+/// Sse bound met wherever it does, and u must nowhere chatter more than with issue 6's law.
+/// (In the twelfth run, the realistic preset at alpha 0.99 with the full-order observer,
+/// the piston is never seen stuck through the noise: the run is issue 6's.)
 #[test]
 fn with_noise() {
     let plants = [
@@ -415,6 +448,12 @@ fn with_noise() {
                     after.sse,
                     after.u_peak_to_peak
                 );
+                if after.u_peak_to_peak > before.u_peak_to_peak {
+                    failures.push(format!(
+                        "{} {alpha} {observer:?}: u chatters more than without the logic",
+                        plant.name
+                    ));
+                }
                 if after.u_peak_to_peak == 0.0 {
                     held += 1;
                     if after.sse.abs() > 0.01 + 1e-9 {
@@ -425,8 +464,77 @@ fn with_noise() {
         }
     }
     println!("u frozen in {held} of 12 runs");
-    assert!(failures.is_empty(), "held off the setpoint: {failures:#?}");
-    assert!(held >= 10, "u frozen in only {held} of 12 runs");
+    assert!(failures.is_empty(), "{failures:#?}");
+    assert!(held >= 11, "u frozen in only {held} of 12 runs");
+}
+
+/// With 0.01 mm (1 sigma) measurement noise on the whole family: steps of 1 and 0.1 mm up,
+/// alpha 0.90, 0.95, 0.99, both observers (12 runs per plant); per plant, the runs within
+/// the Sse bound for issue 6's law ("before") and with the hold logic ("after"), and the
+/// runs where u's peak-to-peak in the hold phase is at most the plain paper law's. On every
+/// plant without play, at least as many runs meet the Sse bound after as before.
+#[test]
+fn with_noise_on_the_family() {
+    println!("noise 0.01 mm (1 sigma), steps 1 and 0.1 mm up, 12 runs per plant");
+    println!(
+        "{:<40} | Sse <= 0.01: before after | u p-p <= paper law's: before after",
+        "plant"
+    );
+    let mut failures = Vec::new();
+    let mut totals = [0usize; 4];
+    for plant in family() {
+        let mut counts = [0usize; 4];
+        for alpha in ALPHAS {
+            for observer in OBSERVERS {
+                for step in [1.0, 0.1] {
+                    let paper = PfcConfig {
+                        alpha,
+                        observer,
+                        ..PfcConfig::paper()
+                    };
+                    let plain = run(&paper, &plant, BASE, BASE + step, 0.01);
+                    let before = run(
+                        &config(alpha, observer, 0.0),
+                        &plant,
+                        BASE,
+                        BASE + step,
+                        0.01,
+                    );
+                    let after = run(
+                        &config(alpha, observer, BAND),
+                        &plant,
+                        BASE,
+                        BASE + step,
+                        0.01,
+                    );
+                    for (i, f) in [before, after].iter().enumerate() {
+                        if f.sse.abs() <= 0.01 + 1e-9 {
+                            counts[i] += 1;
+                        }
+                        if f.u_peak_to_peak <= plain.u_peak_to_peak {
+                            counts[2 + i] += 1;
+                        }
+                    }
+                }
+            }
+        }
+        println!(
+            "{:<40} | {:>18} {:>5} | {:>28} {:>5}",
+            plant.name, counts[0], counts[1], counts[2], counts[3]
+        );
+        if !plant.has_play() && counts[1] < counts[0] {
+            failures.push(format!("{}: {counts:?}", plant.name));
+        }
+        for (t, c) in totals.iter_mut().zip(counts) {
+            *t += c;
+        }
+    }
+    let runs = 12 * family().len();
+    println!(
+        "of {runs} runs: Sse within the bound before {}, after {}; u p-p at most the paper law's before {}, after {}",
+        totals[0], totals[1], totals[2], totals[3]
+    );
+    assert!(failures.is_empty(), "{failures:#?}");
 }
 
 /// A refused update leaves the hold logic's state as it was, as every other part of the
