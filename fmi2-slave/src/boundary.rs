@@ -51,6 +51,51 @@ pub fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
     Some(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
 }
 
+/// Whether two C array pointers are both non-NULL and aligned, in a few instructions: the
+/// test of a fast path, which leaves any other case (NULL with `n = 0` included) to its
+/// full path.
+#[inline(always)]
+fn both_usable<A, B>(a: *const A, b: *const B) -> bool {
+    let misaligned = (a as usize & (align_of::<A>() - 1)) | (b as usize & (align_of::<B>() - 1));
+    misaligned == 0 && !a.is_null() && !b.is_null()
+}
+
+/// Two C arrays of `n` elements each as slices, for a fast path: `None` when either pointer
+/// is NULL or misaligned, whatever `n` (the full path, with [`slice`], then decides what
+/// that means: NULL is fine for `n = 0`).
+#[inline(always)]
+pub fn slices<'a, A, B>(a: *const A, b: *const B, n: usize) -> Option<(&'a [A], &'a [B])> {
+    if !both_usable(a, b) {
+        return None;
+    }
+    // SAFETY: the C contract makes non-NULL `a` and `b` point to `n` readable elements
+    // each that live for the call; NULL and misalignment were excluded above.
+    Some(unsafe {
+        (
+            std::slice::from_raw_parts(a, n),
+            std::slice::from_raw_parts(b, n),
+        )
+    })
+}
+
+/// [`slices`] with the second array writable (for the fast path of a getter; the full path
+/// uses [`slice`] and [`slice_mut`]).
+#[inline(always)]
+pub fn slices_mut<'a, A, B>(a: *const A, b: *mut B, n: usize) -> Option<(&'a [A], &'a mut [B])> {
+    if !both_usable(a, b) {
+        return None;
+    }
+    // SAFETY: the C contract makes non-NULL `a` point to `n` readable elements and `b` to
+    // `n` writable ones, borrowed for the call only; NULL and misalignment were excluded
+    // above.
+    Some(unsafe {
+        (
+            std::slice::from_raw_parts(a, n),
+            std::slice::from_raw_parts_mut(b, n),
+        )
+    })
+}
+
 /// Writes `value` through an out-pointer; false (nothing written) when it is NULL or
 /// misaligned.
 #[inline]

@@ -81,13 +81,44 @@ pub fn with_instance<M: Model>(
         f(instance)
     })) {
         Ok(status) => status.to_fmi2(),
-        Err(_) => {
-            if let Some(instance) = instance_mut::<M>(c) {
-                instance.set_fatal(function);
-            }
-            Status::Fatal.to_fmi2()
-        }
+        Err(_) => fatal::<M>(c, function),
     }
+}
+
+/// The fast path of a call, inside the same panic boundary as [`with_instance`]: `f` runs
+/// on the instance behind `c` and returns `None` when the call must take its full path
+/// (through [`with_instance`]), which then does everything again; `None` also for NULL or
+/// a pointer that is not a live instance, for the full path to refuse. A panic gives
+/// fmi2Fatal and leaves the instance in the fatal state, as in [`with_instance`].
+///
+/// With `f` inlined and free of calls, the boundary costs nothing and the fast path needs
+/// no stack frame: the full path is called after it, outside it.
+#[inline(always)]
+pub fn try_with_instance<M: Model>(
+    c: fmi2::fmi2Component,
+    function: &str,
+    f: impl FnOnce(&mut Instance<M>) -> Option<Status>,
+) -> Option<fmi2::fmi2Status> {
+    let instance = instance_mut::<M>(c)?;
+    match catch_unwind(AssertUnwindSafe(|| {
+        #[cfg(feature = "fault-injection")]
+        crate::fault::trip(function);
+        f(instance)
+    })) {
+        Ok(status) => status.map(Status::to_fmi2),
+        Err(_) => Some(fatal::<M>(c, function)),
+    }
+}
+
+/// After a panic in a call of `function` on `c`: the instance, if still recognisable, is
+/// marked fatal; fmi2Fatal.
+#[cold]
+#[inline(never)]
+fn fatal<M: Model>(c: fmi2::fmi2Component, function: &str) -> fmi2::fmi2Status {
+    if let Some(instance) = instance_mut::<M>(c) {
+        instance.set_fatal(function);
+    }
+    Status::Fatal.to_fmi2()
 }
 
 /// Moves a snapshot to the heap, registers it with `instance` and returns it as an

@@ -135,6 +135,22 @@ pub trait Model: Clone + core::fmt::Debug + PartialEq + Sized + 'static {
     fn check(&self, variable: Var<Self>, value: Value) -> Result<(), String>;
     /// Stores a checked value.
     fn set(&mut self, variable: Var<Self>, value: Value);
+    /// The fast path of fmi2GetReal: the value of a Real `variable` without the [`Value`]
+    /// round trip, or `None` to leave it to the full path (which asks [`Model::get`]).
+    /// `Some(v)` only where `get` gives `Ok(Value::Real(v))`. The default leaves every
+    /// variable to the full path.
+    #[inline(always)]
+    fn get_real(&self, _variable: Var<Self>) -> Option<f64> {
+        None
+    }
+    /// The fast path of fmi2SetReal: where a Real input is stored, if setting it to any
+    /// finite value is that store and nothing else (`check` accepts every finite value, `set`
+    /// stores it there); `None` to leave it to the full path ([`Model::check`],
+    /// [`Model::set`]). The default leaves every variable to the full path.
+    #[inline(always)]
+    fn real_input(&mut self, _variable: Var<Self>) -> Option<&mut f64> {
+        None
+    }
     /// fmi2ExitInitializationMode: validate the parameters and build what `sample` needs.
     fn initialize(&mut self) -> Result<(), String>;
     /// Whether [`Model::initialize`] has succeeded.

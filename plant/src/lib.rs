@@ -149,6 +149,27 @@ impl Model for IpaModel {
         })
     }
 
+    /// [`IpaModel::get`] of the Reals a master reads at every step; `None` for the others,
+    /// which `get` answers.
+    #[inline(always)]
+    fn get_real(&self, variable: Variable) -> Option<f64> {
+        match variable {
+            Variable::U => Some(self.u),
+            Variable::Position => Some(self.published.0),
+            Variable::TruePosition => Some(self.published.1),
+            _ => None,
+        }
+    }
+
+    /// The input `u`: stored as it is (the glue has refused non-finite values).
+    #[inline(always)]
+    fn real_input(&mut self, variable: Variable) -> Option<&mut f64> {
+        match variable {
+            Variable::U => Some(&mut self.u),
+            _ => None,
+        }
+    }
+
     #[inline]
     fn check(&self, variable: Variable, value: Value) -> Result<(), String> {
         match (variable, value) {

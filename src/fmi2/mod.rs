@@ -182,6 +182,35 @@ impl Model for PfcModel {
         })
     }
 
+    /// [`PfcModel::get`] of the Reals the master reads at every step (the inputs and the
+    /// estimates); `None` for the others, which `get` answers.
+    #[inline(always)]
+    fn get_real(&self, variable: Variable) -> Option<f64> {
+        let ctrl = self.controller.as_ref();
+        match variable {
+            Variable::Setpoint => Some(self.setpoint),
+            Variable::Position => Some(self.position),
+            Variable::U => Some(ctrl.map_or(0.0, |c| c.last_input())),
+            Variable::PositionEstimate => Some(ctrl.map_or(0.0, |c| c.position_estimate())),
+            Variable::XHat(i) => match ctrl {
+                Some(c) => c.state_estimate().get(i).copied(),
+                None => Some(0.0),
+            },
+            Variable::DisturbanceEstimate => Some(ctrl.map_or(0.0, |c| c.disturbance_estimate())),
+            _ => None,
+        }
+    }
+
+    /// The inputs: stored as they are (the glue has refused non-finite values).
+    #[inline(always)]
+    fn real_input(&mut self, variable: Variable) -> Option<&mut f64> {
+        match variable {
+            Variable::Setpoint => Some(&mut self.setpoint),
+            Variable::Position => Some(&mut self.position),
+            _ => None,
+        }
+    }
+
     /// Refuses a parameter value that is invalid on its own (its range in the table), with
     /// the message naming the parameter and its range; inputs are checked by the glue.
     #[inline(always)]

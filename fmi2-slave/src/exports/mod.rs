@@ -33,6 +33,8 @@ use crate::state::Call;
 use crate::{Model, Status};
 
 /// Refuses a call whose pointer argument is NULL.
+#[cold]
+#[inline(never)]
 fn null_argument<M: Model>(instance: &Instance<M>, call: Call, what: &str) -> Status {
     instance.refuse(call, format_args!("argument {what} is NULL"))
 }

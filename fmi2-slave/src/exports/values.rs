@@ -8,13 +8,6 @@ use crate::variables::Kind;
 use crate::{ffi, Model, Value};
 use fmi::fmi2::binding::*;
 
-fn real_of(v: Value) -> Option<fmi2Real> {
-    match v {
-        Value::Real(x) => Some(x),
-        _ => None,
-    }
-}
-
 fn integer_of(v: Value) -> Option<fmi2Integer> {
     match v {
         Value::Integer(x) => Some(x),
@@ -27,10 +20,6 @@ fn boolean_of(v: Value) -> Option<fmi2Boolean> {
         Value::Boolean(x) => Some(fmi2Boolean::from(x)),
         _ => None,
     }
-}
-
-fn is_real(k: Kind) -> bool {
-    k == Kind::Real
 }
 
 fn is_boolean(k: Kind) -> bool {
@@ -89,7 +78,34 @@ pub unsafe fn fmi2GetReal<M: Model>(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    get::<M, _>(Call::GetReal, c, vr, nvr, value, is_real, real_of)
+    let fast = ffi::try_with_instance::<M>(c, "fmi2GetReal", |inst| {
+        let (vrs, out) = boundary::slices_mut(vr, value, nvr)?;
+        inst.try_get_reals(Call::GetReal, vrs, out)
+    });
+    match fast {
+        Some(status) => status,
+        None => get_reals::<M>(c, vr, nvr, value),
+    }
+}
+
+/// The full path of fmi2GetReal: every check, log and refusal.
+#[inline(never)]
+fn get_reals<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    let call = Call::GetReal;
+    ffi::with_instance::<M>(c, call.name(), |inst| {
+        if let Some(refused) = illegal(inst, call) {
+            return refused;
+        }
+        match (boundary::slice(vr, nvr), boundary::slice_mut(value, nvr)) {
+            (Some(vrs), Some(out)) => inst.get_reals_in_legal_state(call, vrs, out),
+            _ => null_argument(inst, call, "vr or value"),
+        }
+    })
 }
 
 /// `fmi2GetInteger` (integers and enumerations).
@@ -140,7 +156,34 @@ pub unsafe fn fmi2SetReal<M: Model>(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    set::<M, _>(Call::SetReal, c, vr, nvr, value, is_real, Value::Real)
+    let fast = ffi::try_with_instance::<M>(c, "fmi2SetReal", |inst| {
+        let (vrs, values) = boundary::slices(vr, value, nvr)?;
+        inst.try_set_reals(Call::SetReal, vrs, values)
+    });
+    match fast {
+        Some(status) => status,
+        None => set_reals::<M>(c, vr, nvr, value),
+    }
+}
+
+/// The full path of fmi2SetReal: every check, log and refusal.
+#[inline(never)]
+fn set_reals<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    let call = Call::SetReal;
+    ffi::with_instance::<M>(c, call.name(), |inst| {
+        if let Some(refused) = illegal(inst, call) {
+            return refused;
+        }
+        match (boundary::slice(vr, nvr), boundary::slice(value, nvr)) {
+            (Some(vrs), Some(values)) => inst.set_reals_in_legal_state(call, vrs, values),
+            _ => null_argument(inst, call, "vr or value"),
+        }
+    })
 }
 
 /// `fmi2SetInteger` (integers and enumerations).

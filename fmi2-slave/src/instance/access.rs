@@ -87,16 +87,123 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.check_call(call) {
             return s;
         }
-        let kinds = Access::<Var<M>>::kinds(accepts);
+        self.read_values(
+            vrs,
+            out,
+            Access::<Var<M>>::kinds(accepts),
+            |model, variable| model.get(variable).ok().and_then(convert),
+            |vr| self.refuse_get(call, vr, accepts, convert),
+        )
+    }
+
+    /// fmi2GetReal (or another version's getter of FMI 2 Reals): [`Instance::get`] of
+    /// Reals, through the fast path ([`Model::get_real`]) where it applies. Same statuses
+    /// and messages.
+    #[inline]
+    pub fn get_reals(&self, call: Call, vrs: &[u32], out: &mut [f64]) -> Status {
+        match self.try_get_reals(call, vrs, out) {
+            Some(status) => status,
+            None => self.get(call, vrs, out, is_real, real_of),
+        }
+    }
+
+    /// [`Instance::get`] of Reals once the caller has found `call` legal in the current
+    /// state (the fmi2GetReal export checks the state before its pointer arguments): logs
+    /// the call and reads.
+    #[inline(always)]
+    pub(crate) fn get_reals_in_legal_state(
+        &self,
+        call: Call,
+        vrs: &[u32],
+        out: &mut [f64],
+    ) -> Status {
+        self.log_call_if_enabled(call);
+        self.read_values(
+            vrs,
+            out,
+            Access::<Var<M>>::REAL,
+            |model, variable| model.get(variable).ok().and_then(real_of),
+            |vr| self.refuse_get(call, vr, is_real, real_of),
+        )
+    }
+
+    /// The fast path of fmi2GetReal (`call`), for a call that is legal now with `logCalls` off:
+    /// every value reference a Real in the direct table whose value [`Model::get_real`]
+    /// gives. `None` when any of that does not hold: the call must then take its full path
+    /// ([`Instance::get`]), which does everything again (the values written here are the
+    /// ones it writes, in the same order), so this path decides nothing on its own.
+    #[inline(always)]
+    pub(crate) fn try_get_reals(&self, call: Call, vrs: &[u32], out: &mut [f64]) -> Option<Status> {
+        if !self.fast_path_open(call) {
+            return None;
+        }
         let model = &self.sim.model;
-        let read = |vr: u32| match self.access.get(vr) {
-            Some(a) if a.flags & kinds != 0 => model.get(a.variable).ok().and_then(convert),
-            _ => None,
-        };
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            match read(vr) {
+            let a = self.access.direct(vr)?;
+            if a.flags & Access::<Var<M>>::REAL == 0 {
+                return None;
+            }
+            *slot = model.get_real(a.variable)?;
+        }
+        Some(Status::Ok)
+    }
+
+    /// The fast path of fmi2SetReal (`call`), for a call that is legal now with `logCalls`
+    /// off: every value reference a Real input in the direct table (no parameter, so no
+    /// retuning and no state rule) that the model stores in a plain place
+    /// ([`Model::real_input`]), every value finite; then all are stored. `None`, with
+    /// nothing changed, when any of that does not hold: the call must then take its full
+    /// path ([`Instance::set`]), which decides and reports everything.
+    #[inline(always)]
+    pub(crate) fn try_set_reals(
+        &mut self,
+        call: Call,
+        vrs: &[u32],
+        values: &[f64],
+    ) -> Option<Status> {
+        const INPUT: u8 = Access::<()>::REAL | Access::<()>::SETTABLE;
+        if !self.fast_path_open(call) {
+            return None;
+        }
+        let model = &mut self.sim.model;
+        for (&vr, &v) in vrs.iter().zip(values) {
+            let a = self.access.direct(vr)?;
+            if a.flags != INPUT || !finite_real(v) || model.real_input(a.variable).is_none() {
+                return None;
+            }
+        }
+        for (&vr, &v) in vrs.iter().zip(values) {
+            if let Some(slot) = self
+                .access
+                .direct(vr)
+                .and_then(|a| model.real_input(a.variable))
+            {
+                *slot = v;
+            }
+        }
+        Some(Status::Ok)
+    }
+
+    /// The loop of every getter: each value reference's flags tested against `kinds`, its
+    /// value read by `read`; the first one refused is refused by `refuse`.
+    #[inline(always)]
+    fn read_values<T>(
+        &self,
+        vrs: &[u32],
+        out: &mut [T],
+        kinds: u8,
+        read: impl Fn(&M, Var<M>) -> Option<T>,
+        refuse: impl FnOnce(u32) -> Status,
+    ) -> Status {
+        let model = &self.sim.model;
+        for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let value = match self.access.get(vr) {
+                Some(a) if a.flags & kinds != 0 => read(model, a.variable),
+                _ => None,
+            };
+            match value {
                 Some(v) => *slot = v,
-                None => return self.refuse_get(call, vr, accepts, convert),
+                None => return refuse(vr),
             }
         }
         Status::Ok
@@ -142,38 +249,117 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.check_call(call) {
             return s;
         }
+        self.write_values(
+            call,
+            vrs,
+            values,
+            Access::<Var<M>>::kinds(accepts),
+            |model, variable, v| {
+                let value = wrap(v);
+                finite(value) && model.check(variable, value).is_ok()
+            },
+            |model, variable, v| model.set(variable, wrap(v)),
+            |inst, i| inst.refuse_set(call, vrs, values, i, accepts, wrap),
+        )
+    }
+
+    /// fmi2SetReal (or another version's setter of FMI 2 Reals): [`Instance::set`] of
+    /// Reals, through the fast path ([`Model::real_input`]) where it applies. Same
+    /// statuses, messages and all-or-nothing rule.
+    #[inline]
+    pub fn set_reals(&mut self, call: Call, vrs: &[u32], values: &[f64]) -> Status {
+        match self.try_set_reals(call, vrs, values) {
+            Some(status) => status,
+            None => self.set(call, vrs, values, is_real, Value::Real),
+        }
+    }
+
+    /// [`Instance::set`] of Reals once the caller has found `call` legal in the current
+    /// state (the fmi2SetReal export checks the state before its pointer arguments): logs
+    /// the call, checks and writes.
+    #[inline(always)]
+    pub(crate) fn set_reals_in_legal_state(
+        &mut self,
+        call: Call,
+        vrs: &[u32],
+        values: &[f64],
+    ) -> Status {
+        self.log_call_if_enabled(call);
+        self.write_values(
+            call,
+            vrs,
+            values,
+            Access::<Var<M>>::REAL,
+            |model, variable, v: f64| {
+                v.is_finite() && model.check(variable, Value::Real(v)).is_ok()
+            },
+            |model, variable, v| model.set(variable, Value::Real(v)),
+            |inst, i| inst.refuse_set(call, vrs, values, i, is_real, Value::Real),
+        )
+    }
+
+    /// The body of every setter once the call is legal: each value's flags tested against
+    /// `kinds` and settability now, then `accepts`; the first one refused is refused by
+    /// `refuse` (with its index) and nothing is written. Otherwise every value is stored by
+    /// `store`, into a copy of the model that must pass [`Model::retune`] if a parameter
+    /// is set while stepping.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn write_values<T: Copy>(
+        &mut self,
+        call: Call,
+        vrs: &[u32],
+        values: &[T],
+        kinds: u8,
+        accepts: impl Fn(&M, Var<M>, T) -> bool,
+        store: impl Fn(&mut M, Var<M>, T) + Copy,
+        refuse: impl FnOnce(&Self, usize) -> Status,
+    ) -> Status {
         let stepping = self.sim.phase == FmiState::StepComplete;
         let settable = if stepping {
             Access::<Var<M>>::SETTABLE
         } else {
             Access::<Var<M>>::SETTABLE | Access::<Var<M>>::SETTABLE_BEFORE_STEPPING
         };
-        let kinds = Access::<Var<M>>::kinds(accepts);
         let mut parameters = 0;
         let model = &self.sim.model;
-        let refused = vrs.iter().zip(values).position(|(&vr, &v)| {
-            let value = wrap(v);
-            match self.access.get(vr) {
-                Some(a) if a.flags & kinds != 0 && a.flags & settable != 0 && finite(value) => {
+        let refused = vrs
+            .iter()
+            .zip(values)
+            .position(|(&vr, &v)| match self.access.get(vr) {
+                Some(a) if a.flags & kinds != 0 && a.flags & settable != 0 => {
                     parameters |= a.flags;
-                    model.check(a.variable, value).is_err()
+                    !accepts(model, a.variable, v)
                 }
                 _ => true,
-            }
-        });
+            });
         if let Some(i) = refused {
-            return self.refuse_set(call, vrs, values, i, accepts, wrap);
+            return refuse(self, i);
         }
         if stepping && parameters & Access::<Var<M>>::PARAMETER != 0 {
-            let mut model = self.sim.model.clone();
-            store(&mut model, &self.access, vrs, values, wrap);
-            if let Err(e) = model.retune() {
-                return self.refuse(call, format_args!("{e}; nothing was changed"));
-            }
-            self.sim.model = model;
-        } else {
-            store(&mut self.sim.model, &self.access, vrs, values, wrap);
+            return self.retune_with(call, vrs, values, store);
         }
+        store_all(&mut self.sim.model, &self.access, vrs, values, store);
+        Status::Ok
+    }
+
+    /// The checked values of a set while stepping that includes a parameter: stored into
+    /// a copy of the model, which replaces it only if [`Model::retune`] accepts them.
+    #[cold]
+    #[inline(never)]
+    fn retune_with<T: Copy>(
+        &mut self,
+        call: Call,
+        vrs: &[u32],
+        values: &[T],
+        store: impl Fn(&mut M, Var<M>, T),
+    ) -> Status {
+        let mut model = self.sim.model.clone();
+        store_all(&mut model, &self.access, vrs, values, store);
+        if let Err(e) = model.retune() {
+            return self.refuse(call, format_args!("{e}; nothing was changed"));
+        }
+        self.sim.model = model;
         Status::Ok
     }
 
@@ -210,19 +396,39 @@ fn finite(value: Value) -> bool {
     }
 }
 
-/// Writes checked values into `model`.
+/// Writes checked values into `model` through `store`.
 #[inline(always)]
-fn store<M: Model, T: Copy>(
+fn store_all<M: Model, T: Copy>(
     model: &mut M,
     access: &AccessTable<Var<M>>,
     vrs: &[u32],
     values: &[T],
-    wrap: impl Fn(T) -> Value,
+    store: impl Fn(&mut M, Var<M>, T),
 ) {
     for (&vr, &v) in vrs.iter().zip(values) {
         if let Some(a) = access.get(vr) {
-            model.set(a.variable, wrap(v));
+            store(model, a.variable, v);
         }
+    }
+}
+
+/// Whether `v` is finite, as [`f64::is_finite`], with floating-point instructions only (no
+/// integer constants to keep in registers on a fast path).
+#[inline(always)]
+fn finite_real(v: f64) -> bool {
+    v.abs() <= f64::MAX
+}
+
+/// The kinds fmi2GetReal and fmi2SetReal accept (for their refusals' messages).
+fn is_real(kind: Kind) -> bool {
+    kind == Kind::Real
+}
+
+/// A Real value (for fmi2GetReal's refusal messages).
+fn real_of(value: Value) -> Option<f64> {
+    match value {
+        Value::Real(v) => Some(v),
+        _ => None,
     }
 }
 

@@ -129,6 +129,14 @@ impl<V: Copy> AccessTable<V> {
         }
     }
 
+    /// The access to value reference `vr` in the direct table only (flags 0 where the model
+    /// has no variable); `None` past it. For fast paths that leave anything else to the
+    /// full path.
+    #[inline(always)]
+    pub fn direct(&self, vr: u32) -> Option<&Access<V>> {
+        self.direct.get(vr as usize)
+    }
+
     /// [`AccessTable::get`] past the direct table.
     #[cold]
     #[inline(never)]

@@ -97,14 +97,28 @@ impl<M: Model> Instance<M> {
     /// On every call's hot path: inlined, with the logging and the refusal out of line.
     #[inline(always)]
     pub fn check_call(&self, call: Call) -> Result<(), Status> {
-        if self.logger.is_enabled(Category::Calls) {
-            self.log_call(call);
-        }
+        self.log_call_if_enabled(call);
         if allowed(call, self.sim.phase) {
             Ok(())
         } else {
             Err(self.refuse_illegal(call))
         }
+    }
+
+    /// The logging half of [`Instance::check_call`], for an export that has checked the
+    /// state itself (before its arguments): logs `call` if `logCalls` is on.
+    #[inline(always)]
+    pub(crate) fn log_call_if_enabled(&self, call: Call) {
+        if self.logger.is_enabled(Category::Calls) {
+            self.log_call(call);
+        }
+    }
+
+    /// Whether a fast path may take `call`: it is legal now and `logCalls` is off (so the
+    /// full path would neither refuse it for the state nor log it).
+    #[inline(always)]
+    pub(crate) fn fast_path_open(&self, call: Call) -> bool {
+        allowed(call, self.sim.phase) && !self.logger.is_enabled(Category::Calls)
     }
 
     /// Logs `call` in the `logCalls` category.
