@@ -118,3 +118,55 @@ pub fn c_str<'a>(ptr: *const c_char) -> Option<&'a str> {
     // SAFETY: the C contract makes a non-NULL string NUL-terminated and alive for the call.
     unsafe { CStr::from_ptr(ptr) }.to_str().ok()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// An address as a pointer, for the tests of the pointer checks (never dereferenced).
+    fn at<T>(addr: usize) -> *const T {
+        std::ptr::without_provenance(addr)
+    }
+
+    #[test]
+    fn both_usable_takes_aligned_non_null_pairs_only() {
+        let addresses = [
+            0usize,
+            1,
+            2,
+            3,
+            4,
+            5,
+            6,
+            7,
+            8,
+            12,
+            16,
+            0x7fff_fff8,
+            0x7fff_fffc,
+        ];
+        for &x in &addresses {
+            for &y in &addresses {
+                let expected = x != 0 && x % 4 == 0 && y != 0 && y % 8 == 0;
+                assert_eq!(
+                    both_usable(at::<u32>(x), at::<f64>(y)),
+                    expected,
+                    "u32 at {x:#x}, f64 at {y:#x}"
+                );
+                let expected = x != 0 && x % 8 == 0 && y != 0 && y % 4 == 0;
+                assert_eq!(
+                    both_usable(at::<f64>(x), at::<u32>(y)),
+                    expected,
+                    "f64 at {x:#x}, u32 at {y:#x}"
+                );
+            }
+        }
+        let (vrs, values) = ([1u32, 2], [1.0f64, 2.0]);
+        assert!(both_usable(vrs.as_ptr(), values.as_ptr()));
+        assert_eq!(
+            slices(vrs.as_ptr(), values.as_ptr(), 2),
+            Some((&vrs[..], &values[..]))
+        );
+        assert_eq!(slices(std::ptr::null::<u32>(), values.as_ptr(), 0), None);
+    }
+}

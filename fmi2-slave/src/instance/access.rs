@@ -149,11 +149,13 @@ impl<M: Model> Instance<M> {
     }
 
     /// The fast path of fmi2SetReal (`call`), for a call that is legal now with `logCalls`
-    /// off: every value reference a Real input in the direct table (no parameter, so no
-    /// retuning and no state rule) that the model stores in a plain place
-    /// ([`Model::real_input`]), every value finite; then all are stored. `None`, with
-    /// nothing changed, when any of that does not hold: the call must then take its full
-    /// path ([`Instance::set`]), which decides and reports everything.
+    /// off and at most [`FAST_SET_MAX`] values: every value reference a Real input in the
+    /// direct table (no parameter, so no retuning and no state rule) that the model stores
+    /// in a plain place ([`Model::real_input`]), every value finite. Each value is stored as
+    /// it is checked, its predecessor kept; at the first that does not qualify the stored
+    /// ones are put back (in reverse order, so a value reference given twice is restored
+    /// too) and `None` sends the call, with nothing changed, to its full path
+    /// ([`Instance::set`]), which decides and reports everything.
     #[inline(always)]
     pub(crate) fn try_set_reals(
         &mut self,
@@ -162,17 +164,38 @@ impl<M: Model> Instance<M> {
         values: &[f64],
     ) -> Option<Status> {
         const INPUT: u8 = Access::<()>::REAL | Access::<()>::SETTABLE;
-        if !self.fast_path_open(call) {
+        if !self.fast_path_open(call) || vrs.len() > FAST_SET_MAX {
             return None;
         }
-        let model = &mut self.sim.model;
-        for (&vr, &v) in vrs.iter().zip(values) {
-            let a = self.access.direct(vr)?;
-            if a.flags != INPUT || !finite_real(v) || model.real_input(a.variable).is_none() {
-                return None;
+        let mut before = [0.0; FAST_SET_MAX];
+        for (i, (&vr, &v)) in vrs.iter().zip(values).enumerate() {
+            let slot = match self.access.direct(vr) {
+                Some(a) if a.flags == INPUT && finite_real(v) => {
+                    self.sim.model.real_input(a.variable)
+                }
+                _ => None,
+            };
+            match (slot, before.get_mut(i)) {
+                (Some(slot), Some(kept)) => {
+                    *kept = *slot;
+                    *slot = v;
+                }
+                _ => {
+                    self.restore_real_inputs(vrs, &before[..i.min(FAST_SET_MAX)]);
+                    return None;
+                }
             }
         }
-        for (&vr, &v) in vrs.iter().zip(values) {
+        Some(Status::Ok)
+    }
+
+    /// Undoes the first `before.len()` stores of [`Instance::try_set_reals`] to `vrs`:
+    /// each input gets back the value it had, the last store undone first.
+    #[cold]
+    #[inline(never)]
+    fn restore_real_inputs(&mut self, vrs: &[u32], before: &[f64]) {
+        for (&vr, &v) in vrs.iter().zip(before).rev() {
+            let model = &mut self.sim.model;
             if let Some(slot) = self
                 .access
                 .direct(vr)
@@ -181,7 +204,6 @@ impl<M: Model> Instance<M> {
                 *slot = v;
             }
         }
-        Some(Status::Ok)
     }
 
     /// The loop of every getter: each value reference's flags tested against `kinds`, its
@@ -411,6 +433,10 @@ fn store_all<M: Model, T: Copy>(
         }
     }
 }
+
+/// The most values the fast path of fmi2SetReal takes in one call (a master that sets
+/// more at once takes the full path).
+const FAST_SET_MAX: usize = 4;
 
 /// Whether `v` is finite, as [`f64::is_finite`], with floating-point instructions only (no
 /// integer constants to keep in registers on a fast path).

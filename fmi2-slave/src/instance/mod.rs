@@ -275,6 +275,7 @@ impl<M: Model> Instance<M> {
         if !(h > 0.0 && h <= f64::MAX) {
             return self.refuse_step_size(h);
         }
+        let ts = self.sim.model.sample_period();
         let tol = self.time_tolerance(h);
         // Also refuses a t that is not finite: the current time and `tol` are finite, so
         // `|t - time|` is NaN or infinite then.
@@ -286,36 +287,42 @@ impl<M: Model> Instance<M> {
         // the instants `start + k * Ts` are no longer exact and `k` itself would overflow (a
         // step of 1e300 s, or a subnormal sample period, would loop without end). An end
         // that is not finite gives an infinite index here.
-        let samples_to_end = (t + h - self.sim.start_time) / self.sim.model.sample_period();
+        let t_end = t + h;
+        let samples_to_end = (t_end - self.sim.start_time) / ts;
         let countable = samples_to_end <= MAX_SAMPLE_INDEX;
         if !countable {
             return self.refuse_step_end(t, h);
         }
-        let end = t + h - tol;
+        let end = t_end - tol;
         let first = self.sim.next_sample;
         let t_first = self.instant(first);
-        let t_second = self.instant(first + 1);
         // The first sample instant not performed by this step.
         let t_next = if t_first >= end {
             // A step shorter than the sample period between two samples.
             t_first
-        } else if t_second >= end {
-            // One sample: a refused sample leaves the model unchanged, so no copy is needed.
-            if let Err(e) = self.sim.model.sample() {
-                return self.refuse_sample(t, t_first, &e);
-            }
-            self.sim.next_sample = first + 1;
-            t_second
         } else {
-            match self.samples(t, end) {
-                Ok(t_next) => t_next,
-                Err(refused) => return refused,
+            let t_second = self.instant(first + 1);
+            if t_second >= end {
+                // One sample: a refused sample leaves the model unchanged, so no copy is
+                // needed.
+                if let Err(e) = self.sim.model.sample() {
+                    return self.refuse_sample(t, t_first, &e);
+                }
+                self.sim.next_sample = first + 1;
+                t_second
+            } else {
+                match self.samples(t, end) {
+                    Ok(t_next) => t_next,
+                    Err(refused) => return refused,
+                }
             }
         };
-        let next_reached = t_next <= t + h + tol;
+        let next_reached = t_next <= t_end + tol;
         self.sim.model.end_of_step(next_reached);
-        self.sim.time = t + h;
-        if h > self.sim.model.sample_period() + tol && !self.long_step_warned {
+        self.sim.time = t_end;
+        // `h <= ts` never is a long step (`ts + tol >= ts`): the test most steps end with.
+        let ts = self.sim.model.sample_period();
+        if h > ts && h > ts + tol && !self.long_step_warned {
             let updates = self.sim.next_sample - first;
             return self.warn_long_step(t, h, updates);
         }
