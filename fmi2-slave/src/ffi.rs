@@ -91,8 +91,8 @@ pub fn with_instance<M: Model>(
 /// a pointer that is not a live instance, for the full path to refuse. A panic gives
 /// fmi2Fatal and leaves the instance in the fatal state, as in [`with_instance`].
 ///
-/// With `f` inlined and free of calls, the boundary costs nothing and the fast path needs
-/// no stack frame: the full path is called after it, outside it.
+/// With `f` inlined and free of calls that can unwind, the boundary costs nothing (no
+/// landing pad on the way through); the full path is called after it, outside it.
 #[inline(always)]
 pub fn try_with_instance<M: Model>(
     c: fmi2::fmi2Component,
