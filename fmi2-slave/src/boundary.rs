@@ -61,7 +61,7 @@ fn both_usable<A, B>(a: *const A, b: *const B) -> bool {
 }
 
 /// Two C arrays of `n` elements each as slices, for a fast path: `None` when either pointer
-/// is NULL or misaligned, whatever `n` (the full path, with [`slice`], then decides what
+/// is NULL or misaligned, whatever `n` (the full path, with [`slice()`], then decides what
 /// that means: NULL is fine for `n = 0`).
 #[inline(always)]
 pub fn slices<'a, A, B>(a: *const A, b: *const B, n: usize) -> Option<(&'a [A], &'a [B])> {
@@ -79,7 +79,7 @@ pub fn slices<'a, A, B>(a: *const A, b: *const B, n: usize) -> Option<(&'a [A], 
 }
 
 /// [`slices`] with the second array writable (for the fast path of a getter; the full path
-/// uses [`slice`] and [`slice_mut`]).
+/// uses [`slice()`] and [`slice_mut`]).
 #[inline(always)]
 pub fn slices_mut<'a, A, B>(a: *const A, b: *mut B, n: usize) -> Option<(&'a [A], &'a mut [B])> {
     if !both_usable(a, b) {
