@@ -190,9 +190,9 @@ impl<M: Model> Instance<M> {
     }
 
     /// Undoes the first `before.len()` stores of [`Instance::try_set_reals`] to `vrs`:
-    /// each input gets back the value it had, the last store undone first.
-    #[cold]
-    #[inline(never)]
+    /// each input gets back the value it had, the last store undone first. Inlined: a call
+    /// here would make the fast path save registers on every call.
+    #[inline(always)]
     fn restore_real_inputs(&mut self, vrs: &[u32], before: &[f64]) {
         for (&vr, &v) in vrs.iter().zip(before).rev() {
             let model = &mut self.sim.model;
