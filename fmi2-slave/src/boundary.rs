@@ -56,8 +56,10 @@ pub fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
 /// full path.
 #[inline(always)]
 fn both_usable<A, B>(a: *const A, b: *const B) -> bool {
-    let misaligned = (a as usize & (align_of::<A>() - 1)) | (b as usize & (align_of::<B>() - 1));
-    misaligned == 0 && !a.is_null() && !b.is_null()
+    let (x, y) = (a as usize, b as usize);
+    let misaligned = (x & (align_of::<A>() - 1)) | (y & (align_of::<B>() - 1));
+    // Neither is NULL: the smaller address is not 0.
+    misaligned == 0 && x.min(y) != 0
 }
 
 /// Two C arrays of `n` elements each as slices, for a fast path: `None` when either pointer
