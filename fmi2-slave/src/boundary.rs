@@ -51,6 +51,53 @@ pub fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
     Some(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
 }
 
+/// Whether two C array pointers are both non-NULL and aligned, in a few instructions: the
+/// test of a fast path, which leaves any other case (NULL with `n = 0` included) to its
+/// full path.
+#[inline(always)]
+fn both_usable<A, B>(a: *const A, b: *const B) -> bool {
+    let (x, y) = (a as usize, b as usize);
+    let misaligned = (x & (align_of::<A>() - 1)) | (y & (align_of::<B>() - 1));
+    // Neither is NULL: the smaller address is not 0.
+    misaligned == 0 && x.min(y) != 0
+}
+
+/// Two C arrays of `n` elements each as slices, for a fast path: `None` when either pointer
+/// is NULL or misaligned, whatever `n` (the full path, with [`slice()`], then decides what
+/// that means: NULL is fine for `n = 0`).
+#[inline(always)]
+pub fn slices<'a, A, B>(a: *const A, b: *const B, n: usize) -> Option<(&'a [A], &'a [B])> {
+    if !both_usable(a, b) {
+        return None;
+    }
+    // SAFETY: the C contract makes non-NULL `a` and `b` point to `n` readable elements
+    // each that live for the call; NULL and misalignment were excluded above.
+    Some(unsafe {
+        (
+            std::slice::from_raw_parts(a, n),
+            std::slice::from_raw_parts(b, n),
+        )
+    })
+}
+
+/// [`slices`] with the second array writable (for the fast path of a getter; the full path
+/// uses [`slice()`] and [`slice_mut`]).
+#[inline(always)]
+pub fn slices_mut<'a, A, B>(a: *const A, b: *mut B, n: usize) -> Option<(&'a [A], &'a mut [B])> {
+    if !both_usable(a, b) {
+        return None;
+    }
+    // SAFETY: the C contract makes non-NULL `a` point to `n` readable elements and `b` to
+    // `n` writable ones, borrowed for the call only; NULL and misalignment were excluded
+    // above.
+    Some(unsafe {
+        (
+            std::slice::from_raw_parts(a, n),
+            std::slice::from_raw_parts_mut(b, n),
+        )
+    })
+}
+
 /// Writes `value` through an out-pointer; false (nothing written) when it is NULL or
 /// misaligned.
 #[inline]
@@ -72,4 +119,56 @@ pub fn c_str<'a>(ptr: *const c_char) -> Option<&'a str> {
     }
     // SAFETY: the C contract makes a non-NULL string NUL-terminated and alive for the call.
     unsafe { CStr::from_ptr(ptr) }.to_str().ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// An address as a pointer, for the tests of the pointer checks (never dereferenced).
+    fn at<T>(addr: usize) -> *const T {
+        std::ptr::without_provenance(addr)
+    }
+
+    #[test]
+    fn both_usable_takes_aligned_non_null_pairs_only() {
+        let addresses = [
+            0usize,
+            1,
+            2,
+            3,
+            4,
+            5,
+            6,
+            7,
+            8,
+            12,
+            16,
+            0x7fff_fff8,
+            0x7fff_fffc,
+        ];
+        for &x in &addresses {
+            for &y in &addresses {
+                let expected = x != 0 && x % 4 == 0 && y != 0 && y % 8 == 0;
+                assert_eq!(
+                    both_usable(at::<u32>(x), at::<f64>(y)),
+                    expected,
+                    "u32 at {x:#x}, f64 at {y:#x}"
+                );
+                let expected = x != 0 && x % 8 == 0 && y != 0 && y % 4 == 0;
+                assert_eq!(
+                    both_usable(at::<f64>(x), at::<u32>(y)),
+                    expected,
+                    "f64 at {x:#x}, u32 at {y:#x}"
+                );
+            }
+        }
+        let (vrs, values) = ([1u32, 2], [1.0f64, 2.0]);
+        assert!(both_usable(vrs.as_ptr(), values.as_ptr()));
+        assert_eq!(
+            slices(vrs.as_ptr(), values.as_ptr(), 2),
+            Some((&vrs[..], &values[..]))
+        );
+        assert_eq!(slices(std::ptr::null::<u32>(), values.as_ptr(), 0), None);
+    }
 }
