@@ -446,6 +446,9 @@ impl HoldState {
 
     /// The input to apply this sample: the law's (clipped) input `u`, or the frozen one.
     /// `last_u` is the input applied the sample before. Updates the state.
+    ///
+    /// The common case, the law tracking a piston in motion, takes a short path: the
+    /// filters, the motion test and the new rest; everything else is in [`Self::decide`].
     #[inline]
     pub fn apply(
         &mut self,
@@ -460,16 +463,53 @@ impl HoldState {
             self.start(setpoint, position, last_u);
         }
         self.position += POSITION_FILTER * (position - self.position);
-        let curvature = position - 2.0 * self.last_position[0] + self.last_position[1];
-        self.noise += NOISE_FILTER * (curvature.abs() - self.noise);
-        self.slow_noise += SLOW_NOISE_FILTER * (curvature.abs() - self.slow_noise);
+        let curvature = (position - 2.0 * self.last_position[0] + self.last_position[1]).abs();
+        self.noise += NOISE_FILTER * (curvature - self.noise);
+        self.slow_noise += SLOW_NOISE_FILTER * (curvature - self.slow_noise);
         self.last_position = [position, self.last_position[0]];
         self.u_filtered += INPUT_FILTER * (last_u - self.u_filtered);
         // A noisy measurement passes its noise to u through the law: rests are then judged
         // and held with the filtered input, and no pulses are made (their effect could not
-        // be told from the noise).
+        // be told from the noise). Its rests are judged on the filtered position.
         let noisy = self.slow_noise > NOISY_LEVEL * band;
-        let last_u = if noisy { self.u_filtered } else { last_u };
+        let (here, threshold, last_u) = if noisy {
+            (self.position, NOISY_MOVE * self.noise, self.u_filtered)
+        } else if self.noise > NOISE_FLOOR * band {
+            (position, NOISE_FACTOR * self.noise, last_u)
+        } else {
+            (position, ENTRY_FACTOR * band, last_u)
+        };
+        let moved = (here - self.anchor).abs() > threshold;
+        // Tracking a piston that moved this sample and the one before: it was not stuck
+        // (no rest of even [`QUIET_SAMPLES`]), and nothing is decided but the new rest.
+        if moved && self.still == 0 && self.mode == HoldMode::Track {
+            self.last_motion = if here > self.anchor { 1 } else { -1 };
+            self.anchor = here;
+            self.rest_u = last_u;
+            self.rest_setpoint = setpoint;
+            self.phase = self.phase.saturating_add(1);
+            return u;
+        }
+        self.decide(config, setpoint, position, u, last_u, noisy, here, moved)
+    }
+
+    /// The decisions of [`Self::apply`] after the filters: `last_u` is the input the rests
+    /// are judged with (filtered when `noisy`), `here` the position they are judged on and
+    /// `moved` whether it left the rest this sample.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(never)]
+    fn decide(
+        &mut self,
+        config: &HoldConfig,
+        setpoint: f64,
+        position: f64,
+        u: f64,
+        last_u: f64,
+        noisy: bool,
+        here: f64,
+        moved: bool,
+    ) -> f64 {
+        let band = config.band;
         // Before this sample: was the piston stuck (at rest while u moved), and where.
         // Once the piston has shown that it sticks (pulses have begun: a pulse amplitude),
         // a shorter rest is enough.
@@ -482,18 +522,6 @@ impl HoldState {
             && (last_u - self.rest_u).abs() > stuck_input
             && (setpoint - self.rest_setpoint).abs() <= band;
         let stuck_u = self.rest_u;
-        let threshold = if self.noise > NOISE_FLOOR * band {
-            NOISE_FACTOR * self.noise
-        } else {
-            ENTRY_FACTOR * band
-        };
-        // A noisy measurement's rests are judged on the filtered position.
-        let (here, threshold) = if noisy {
-            (self.position, NOISY_MOVE * self.noise)
-        } else {
-            (position, threshold)
-        };
-        let moved = (here - self.anchor).abs() > threshold;
         if moved {
             self.last_motion = if here > self.anchor { 1 } else { -1 };
             self.anchor = here;
@@ -501,8 +529,6 @@ impl HoldState {
             self.rest_u = last_u;
             self.rest_setpoint = setpoint;
             if self.mode == HoldMode::Track && !was_stuck {
-                // The common case while the piston moves (the general path below does the
-                // same).
                 self.phase = self.phase.saturating_add(1);
                 return u;
             }
