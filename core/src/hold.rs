@@ -81,6 +81,13 @@
 //! and error on most plants (a play inverse would need the play's width, and the applied
 //! input the observer runs on would then differ from the valve's).
 
+/// Distance from the setpoint, in bands, within which the approach governor acts.
+pub const GOVERNOR_RANGE: f64 = 50.0;
+/// The largest step, in bands, the approach governor acts on.
+pub const GOVERNOR_STEP: f64 = 1500.0;
+/// The approach governor's allowance, as a multiple of the input of the error left.
+pub const GOVERNOR_GAIN: f64 = 4.0;
+
 /// Samples the position must stay still before the piston counts as at rest (0.2 s at the
 /// paper's sample period).
 pub const SETTLE_SAMPLES: u32 = 20;
@@ -220,6 +227,10 @@ pub struct HoldConfig {
     pub band: f64,
     /// The input change during a rest that shows the piston is stuck (units of u).
     pub stuck_input: f64,
+    /// The model's static gain, mm per unit of u.
+    pub gain: f64,
+    /// Its inverse, units of u per mm.
+    pub inv_gain: f64,
 }
 
 impl HoldConfig {
@@ -228,7 +239,12 @@ impl HoldConfig {
     pub fn new(band: f64, gain: f64) -> Self {
         let stuck_input = STUCK_FACTOR * band / gain.abs();
         if band > 0.0 && stuck_input.is_finite() {
-            HoldConfig { band, stuck_input }
+            HoldConfig {
+                band,
+                stuck_input,
+                gain,
+                inv_gain: 1.0 / gain,
+            }
         } else {
             HoldConfig::OFF
         }
@@ -238,6 +254,8 @@ impl HoldConfig {
     pub const OFF: HoldConfig = HoldConfig {
         band: 0.0,
         stuck_input: 0.0,
+        gain: 0.0,
+        inv_gain: 0.0,
     };
 
     /// Whether the logic runs.
@@ -376,6 +394,7 @@ impl HoldState {
     #[cold]
     fn give_up(&mut self, u: f64) -> f64 {
         self.mode = HoldMode::Track;
+        self.direction = 0;
         self.amplitude = NO_PULSES;
         u
     }
@@ -401,10 +420,12 @@ impl HoldState {
         let error = setpoint - here;
         if (setpoint - self.setpoint).abs() > band {
             self.mode = HoldMode::Track;
+            self.direction = 0;
             return u;
         }
         if error.abs() > RELEASE_FACTOR * PULSE_RANGE * band {
             self.mode = HoldMode::Track;
+            self.direction = 0;
             return u;
         }
         if self.phase < PULSE_WAIT || self.still < QUIET_SAMPLES {
@@ -488,9 +509,57 @@ impl HoldState {
             self.rest_u = last_u;
             self.rest_setpoint = setpoint;
             self.phase = self.phase.saturating_add(1);
-            return u;
+            return self.govern(config, setpoint, position, u);
         }
         self.decide(config, setpoint, position, u, last_u, noisy, here, moved)
+    }
+
+    /// Arms the approach governor for a step to `setpoint` from a piston at rest at
+    /// `position` with the input `base`.
+    fn arm(&mut self, config: &HoldConfig, setpoint: f64, position: f64, base: f64, noisy: bool) {
+        let step = setpoint - position;
+        if step.abs() > config.band
+            && step.abs() <= GOVERNOR_STEP * config.band
+            && self.amplitude > 0.0
+            && !noisy
+        {
+            self.direction = if step > 0.0 { 1 } else { -1 };
+            self.held_u = base + step * config.inv_gain;
+        } else {
+            self.direction = 0;
+        }
+    }
+
+    /// The approach governor: in an approach after a setpoint change (`direction` the
+    /// side the setpoint lies on), within [`GOVERNOR_RANGE`] bands of the setpoint, u may
+    /// push beyond the estimated equilibrium input `held_u` only by the input of
+    /// [`GOVERNOR_GAIN`] times the error left.
+    #[inline(always)]
+    fn govern(&mut self, config: &HoldConfig, setpoint: f64, position: f64, u: f64) -> f64 {
+        if self.direction == 0 {
+            return u;
+        }
+        if self.still >= QUIET_SAMPLES || self.last_motion == -self.direction {
+            self.direction = 0;
+            return u;
+        }
+        let s = f64::from(self.direction);
+        let left = (setpoint - position) * s;
+        if left <= 0.0 {
+            self.direction = 0;
+            return u;
+        }
+        if left > GOVERNOR_RANGE * config.band {
+            return u;
+        }
+        // Where u would hold the piston, at the model's gain, beyond the estimate's
+        // setpoint (mm): at most GOVERNOR_GAIN times the error left.
+        let allowed = GOVERNOR_GAIN * left;
+        if (u - self.held_u) * config.gain * s > allowed {
+            self.held_u + s * allowed * config.inv_gain
+        } else {
+            u
+        }
     }
 
     /// The decisions of [`Self::apply`] after the filters: `last_u` is the input the rests
@@ -530,7 +599,7 @@ impl HoldState {
             self.rest_setpoint = setpoint;
             if self.mode == HoldMode::Track && !was_stuck {
                 self.phase = self.phase.saturating_add(1);
-                return u;
+                return self.govern(config, setpoint, position, u);
             }
         } else {
             self.still = self.still.saturating_add(1);
@@ -545,7 +614,13 @@ impl HoldState {
                         let held = self.held_u;
                         return self.start_pulses(config, setpoint, position, held, true);
                     }
+                    let held = self.held_u;
                     self.mode = HoldMode::Track;
+                    self.rest_setpoint = setpoint;
+                    self.phase = 0;
+                    self.anchor = position;
+                    self.still = 0;
+                    self.arm(config, setpoint, position, held, noisy);
                     return u;
                 }
                 // A piston not known to stick may drift off with u frozen: it is released
@@ -563,6 +638,7 @@ impl HoldState {
                 };
                 if error > (release * band).max(margin) {
                     self.mode = HoldMode::Track;
+                    self.direction = 0;
                     return u;
                 }
                 self.held_u
@@ -575,6 +651,7 @@ impl HoldState {
                     self.anchor = position;
                     self.still = 0;
                     self.rest_setpoint = setpoint;
+                    self.arm(config, setpoint, position, last_u, noisy);
                     return u;
                 }
                 self.phase = self.phase.saturating_add(1);
@@ -607,7 +684,7 @@ impl HoldState {
                     return self.held_u;
                 }
                 if !was_stuck || (setpoint - position).abs() > PULSE_RANGE * band {
-                    return u;
+                    return self.govern(config, setpoint, position, u);
                 }
                 if !moved && error <= hold_factor(noisy) * band {
                     self.mode = HoldMode::Hold;
@@ -628,7 +705,7 @@ impl HoldState {
                     || (self.amplitude == 0.0
                         && (last_u - stuck_u).abs() <= FIRST_STUCK_FACTOR * config.stuck_input)
                 {
-                    return u;
+                    return self.govern(config, setpoint, position, u);
                 }
                 // Stuck off the setpoint (or just broken away): pulses from the input that
                 // held the piston when the rest began.
