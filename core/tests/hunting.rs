@@ -224,6 +224,29 @@ fn summary(runs: &[HoldFigures]) -> Summary {
     }
 }
 
+/// The classes of plant the family table sums the runs meeting the bounds over.
+const CLASSES: [&str; 5] = [
+    "no friction, no play",
+    "stick-slip, no play",
+    "realistic preset",
+    "play, no friction",
+    "stick-slip and play",
+];
+
+/// The index in [`CLASSES`] of a plant's class.
+fn class_of(plant: &FamilyPlant) -> usize {
+    if plant.name == "realistic preset" {
+        2
+    } else {
+        match (plant.sticks(), plant.has_play()) {
+            (false, false) => 0,
+            (true, false) => 1,
+            (false, true) => 3,
+            (true, true) => 4,
+        }
+    }
+}
+
 /// The family table, before and after, and what the hold logic must do on it:
 ///
 /// - on a plant without static friction or play (where only the hold at rest on the
@@ -232,9 +255,9 @@ fn summary(runs: &[HoldFigures]) -> Summary {
 ///   bounds and the mean limit cycle and the mean |Sse| are smaller than before;
 /// - on those 9 plants (432 runs) the Sse and limit-cycle bounds hold on every run: the
 ///   pulses put the piston within a count of the setpoint. The overshoot
-///   bound is not asserted: it is missed on the small steps, where the law's own approach
-///   (before any pulse) carries the piston a count or more past (see `pfc_core::hold`,
-///   "Limits").
+///   bound is not asserted run by run: it is missed on part of the small steps, where the
+///   law's own approach carries the piston a count or more past (see `pfc_core::hold`,
+///   "Limits"); on each of those plants at least five runs in six meet all three bounds.
 ///
 /// The plants with play in the valve are printed; the logic does not improve them reliably.
 #[test]
@@ -252,12 +275,18 @@ fn the_hold_logic_on_the_hunting_family() {
     let (mut met_before, mut met_after) = (0, 0);
     let (mut sticky_runs, mut sse_pp_misses) = (0, 0);
     let mut failures = Vec::new();
+    // Runs meeting the bounds per class of plant: [before, after, runs].
+    let mut classes = [[0usize; 3]; 5];
     for plant in family() {
         let before_runs = runs(&plant, 0.0);
         let after_runs = runs(&plant, BAND);
         let (b, a) = (summary(&before_runs), summary(&after_runs));
         met_before += b.met;
         met_after += a.met;
+        let class = &mut classes[class_of(&plant)];
+        class[0] += b.met;
+        class[1] += a.met;
+        class[2] += after_runs.len();
         println!(
             "{:<40} | {:>13.4} {:>7.3} {:>5.0} | {:>9.4} {:>8.4} | {:>3} | {:>12.4} {:>7.3} {:>5.0} | {:>9.4} {:>8.4} | {:>3}",
             plant.name,
@@ -302,11 +331,22 @@ fn the_hold_logic_on_the_hunting_family() {
         {
             failures.push(format!("{}: not better: {b:?} -> {a:?}", plant.name));
         }
+        if plant.sticks() && !plant.has_play() && a.met * 6 < after_runs.len() * 5 {
+            failures.push(format!(
+                "{}: only {} of {} runs within all three bounds",
+                plant.name,
+                a.met,
+                after_runs.len()
+            ));
+        }
     }
     let total = per_plant * family().len();
     println!(
         "runs meeting the bounds: before {met_before} of {total}, after {met_after} of {total}"
     );
+    for (name, [before, after, n]) in CLASSES.iter().zip(classes) {
+        println!("{name:<32} before {before:>3} of {n}, after {after:>3} of {n}");
+    }
     println!(
         "stick-slip plants without play and the realistic preset: Sse or p-p out of bounds \
          in {sse_pp_misses} of {sticky_runs} runs"
