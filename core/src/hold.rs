@@ -64,22 +64,41 @@
 //! noise level, and a free piston is not frozen (its equilibrium input is not known well
 //! enough through the noise).
 //!
+//! **Approach.** Positioning practice slows the last part of an approach (a creep zone
+//! before the target) so that a piston that sticks does not land past it. After a step of
+//! at most [`GOVERNOR_STEP`] bands on a piston known to stick (pulses have been used on
+//! it), from a rest with input `u0` at `y0`, the logic estimates the setpoint's
+//! equilibrium input `u0 + (r - y0) / G`. Within [`GOVERNOR_RANGE`] bands of the setpoint,
+//! u may lie beyond that estimate (towards the setpoint) only by the input of
+//! [`GOVERNOR_GAIN`] times the error left, at the model's gain. The estimate is off by the
+//! gain error times the step, so the governor may stop the piston short: it lets go for the
+//! rest of the approach as soon as the piston rests [`QUIET_SAMPLES`], moves back or passes
+//! the setpoint, and the pulses finish the positioning. Larger steps (an estimate further
+//! off than the pulses reach) and noisy measurements are not governed.
+//!
 //! The observer runs on the applied input throughout, so the law resumes from a consistent
 //! estimate.
 //!
+//! **Cost.** The common case, the law tracking a piston in motion, runs the filters, the
+//! motion test and the governor's test of whether it is armed, and returns; the decisions
+//! are in a function of their own.
+//!
 //! **Limits** (measured by `core/tests/hunting.rs`). On the stick-slip plants without play
-//! and the realistic preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs.
-//! The overshoot bound (0.3 % of the step, under one count on steps of 1 mm and less) is
-//! still missed on part of the small steps, and on the 10 and 100 mm steps down with a dead
-//! band: the law's own approach carries the piston past before it first sticks, and the
-//! logic acts only on a piston at rest. On the plants without friction or play no run that
-//! met the bounds loses them (with a 30 % gain excess and two samples of delay the law itself
-//! limit-cycles with a peak-to-peak of four counts). On plants with play in the valve the
-//! pulses mostly move the valve for good instead of for one sample: more runs within the
-//! bounds than without the logic on every plant with friction and play, but far from all,
-//! and on play without friction more runs within the bounds but a larger mean limit cycle
-//! and error on most plants (a play inverse would need the play's width, and the applied
-//! input the observer runs on would then differ from the valve's).
+//! and the realistic preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs,
+//! and 406 of them meet the overshoot bound too (0.3 % of the step, under one count on steps
+//! of 1 mm and less). It is still missed on part of the small steps and of the 10 and 100 mm
+//! steps down with a dead band: the law's own approach carries the piston past before it
+//! first sticks, or before it comes within the governor's range. On the plants without
+//! friction or play no run that met the bounds loses them; the governor does not act there
+//! (a piston that does not stick is not known to need it, and on these plants it gains
+//! some runs and loses others that met the bounds), and with a 30 % gain excess and two
+//! samples of delay the law itself limit-cycles with a peak-to-peak of four counts and
+//! overshoots by a count. On plants with play in the valve the pulses mostly move the valve
+//! for good instead of for one sample: more runs within the bounds than without the logic
+//! on every plant with friction and play, but far from all, and on play without friction
+//! more runs within the bounds but a larger mean limit cycle and error on most plants (a
+//! play inverse would need the play's width, and the applied input the observer runs on
+//! would then differ from the valve's).
 
 /// Distance from the setpoint, in bands, within which the approach governor acts.
 pub const GOVERNOR_RANGE: f64 = 50.0;
@@ -277,6 +296,8 @@ pub struct HoldState {
     /// pulses have failed).
     pub amplitude: f64,
     /// The direction of the last pulse: 1 up, -1 down (0 before the first of a series).
+    /// While tracking: the side of the setpoint the approach governor acts towards (0: not
+    /// armed).
     pub direction: i8,
     /// The direction of the last measured motion: 1 up, -1 down, 0 none yet.
     pub last_motion: i8,
@@ -301,7 +322,8 @@ pub struct HoldState {
     pub rest_u: f64,
     /// The applied input, low-pass filtered ([`INPUT_FILTER`]).
     pub u_filtered: f64,
-    /// The input held while holding or between pulses.
+    /// The input held while holding or between pulses; while tracking with the approach
+    /// governor armed, the estimated equilibrium input at the setpoint.
     pub held_u: f64,
     /// The setpoint in force when holding or pulsing began, mm.
     pub setpoint: f64,
