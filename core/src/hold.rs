@@ -491,7 +491,7 @@ impl HoldState {
     /// `last_u` is the input applied the sample before. Updates the state.
     ///
     /// The common case, the law tracking a piston in motion, takes a short path: the
-    /// filters, the motion test and the new rest; everything else is in [`Self::decide`].
+    /// filters, the motion test and the new rest; everything else is decided in a function of its own.
     #[inline]
     pub fn apply(
         &mut self,
