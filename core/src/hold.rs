@@ -491,7 +491,8 @@ impl HoldState {
     /// `last_u` is the input applied the sample before. Updates the state.
     ///
     /// The common case, the law tracking a piston in motion, takes a short path: the
-    /// filters, the motion test and the new rest; everything else is decided in a function of its own.
+    /// filters, the motion test, the new rest and the approach governor; everything else
+    /// is decided in a function of its own.
     #[inline]
     pub fn apply(
         &mut self,
