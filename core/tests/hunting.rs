@@ -349,7 +349,8 @@ fn the_hold_logic_on_the_hunting_family() {
     }
     println!(
         "stick-slip plants without play and the realistic preset: Sse or p-p out of bounds \
-         in {sse_pp_misses} of {sticky_runs} runs"
+         in {sse_pp_misses} of {sticky_runs} runs, all three bounds met in {}",
+        classes[1][1] + classes[2][1]
     );
     assert_eq!(
         sse_pp_misses, 0,
