@@ -64,22 +64,48 @@
 //! noise level, and a free piston is not frozen (its equilibrium input is not known well
 //! enough through the noise).
 //!
+//! **Approach.** Positioning practice slows the last part of an approach (a creep zone
+//! before the target) so that a piston that sticks does not land past it. After a step of
+//! at most [`GOVERNOR_STEP`] bands on a piston known to stick (pulses have been used on
+//! it), from a rest with input `u0` at `y0`, the logic estimates the setpoint's
+//! equilibrium input `u0 + (r - y0) / G`. Within [`GOVERNOR_RANGE`] bands of the setpoint,
+//! u may lie beyond that estimate (towards the setpoint) only by the input of
+//! [`GOVERNOR_GAIN`] times the error left, at the model's gain. The estimate is off by the
+//! gain error times the step, so the governor may stop the piston short: it lets go for the
+//! rest of the approach as soon as the piston rests [`QUIET_SAMPLES`], moves back or passes
+//! the setpoint, and the pulses finish the positioning. Larger steps (an estimate further
+//! off than the pulses reach) and noisy measurements are not governed.
+//!
 //! The observer runs on the applied input throughout, so the law resumes from a consistent
 //! estimate.
 //!
+//! **Cost.** The common case, the law tracking a piston in motion, runs the filters, the
+//! motion test and the governor's test of whether it is armed, and returns; the decisions
+//! are in a function of their own.
+//!
 //! **Limits** (measured by `core/tests/hunting.rs`). On the stick-slip plants without play
-//! and the realistic preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs.
-//! The overshoot bound (0.3 % of the step, under one count on steps of 1 mm and less) is
-//! still missed on part of the small steps, and on the 10 and 100 mm steps down with a dead
-//! band: the law's own approach carries the piston past before it first sticks, and the
-//! logic acts only on a piston at rest. On the plants without friction or play no run that
-//! met the bounds loses them (with a 30 % gain excess and two samples of delay the law itself
-//! limit-cycles with a peak-to-peak of four counts). On plants with play in the valve the
-//! pulses mostly move the valve for good instead of for one sample: more runs within the
-//! bounds than without the logic on every plant with friction and play, but far from all,
-//! and on play without friction more runs within the bounds but a larger mean limit cycle
-//! and error on most plants (a play inverse would need the play's width, and the applied
-//! input the observer runs on would then differ from the valve's).
+//! and the realistic preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs,
+//! and 406 of them meet the overshoot bound too (0.3 % of the step, under one count on steps
+//! of 1 mm and less). It is still missed on part of the small steps and of the 10 and 100 mm
+//! steps down with a dead band: the law's own approach carries the piston past before it
+//! first sticks, or before it comes within the governor's range. On the plants without
+//! friction or play no run that met the bounds loses them; the governor does not act there
+//! (a piston that does not stick is not known to need it, and on these plants it gains
+//! some runs and loses others that met the bounds), and with a 30 % gain excess and two
+//! samples of delay the law itself limit-cycles with a peak-to-peak of four counts and
+//! overshoots by a count. On plants with play in the valve the pulses mostly move the valve
+//! for good instead of for one sample: more runs within the bounds than without the logic
+//! on every plant with friction and play, but far from all, and on play without friction
+//! more runs within the bounds but a larger mean limit cycle and error on most plants (a
+//! play inverse would need the play's width, and the applied input the observer runs on
+//! would then differ from the valve's).
+
+/// Distance from the setpoint, in bands, within which the approach governor acts.
+pub const GOVERNOR_RANGE: f64 = 50.0;
+/// The largest step, in bands, the approach governor acts on.
+pub const GOVERNOR_STEP: f64 = 1500.0;
+/// The approach governor's allowance, as a multiple of the input of the error left.
+pub const GOVERNOR_GAIN: f64 = 4.0;
 
 /// Samples the position must stay still before the piston counts as at rest (0.2 s at the
 /// paper's sample period).
@@ -220,6 +246,10 @@ pub struct HoldConfig {
     pub band: f64,
     /// The input change during a rest that shows the piston is stuck (units of u).
     pub stuck_input: f64,
+    /// The model's static gain, mm per unit of u.
+    pub gain: f64,
+    /// Its inverse, units of u per mm.
+    pub inv_gain: f64,
 }
 
 impl HoldConfig {
@@ -228,7 +258,12 @@ impl HoldConfig {
     pub fn new(band: f64, gain: f64) -> Self {
         let stuck_input = STUCK_FACTOR * band / gain.abs();
         if band > 0.0 && stuck_input.is_finite() {
-            HoldConfig { band, stuck_input }
+            HoldConfig {
+                band,
+                stuck_input,
+                gain,
+                inv_gain: 1.0 / gain,
+            }
         } else {
             HoldConfig::OFF
         }
@@ -238,6 +273,8 @@ impl HoldConfig {
     pub const OFF: HoldConfig = HoldConfig {
         band: 0.0,
         stuck_input: 0.0,
+        gain: 0.0,
+        inv_gain: 0.0,
     };
 
     /// Whether the logic runs.
@@ -259,6 +296,8 @@ pub struct HoldState {
     /// pulses have failed).
     pub amplitude: f64,
     /// The direction of the last pulse: 1 up, -1 down (0 before the first of a series).
+    /// While tracking: the side of the setpoint the approach governor acts towards (0: not
+    /// armed).
     pub direction: i8,
     /// The direction of the last measured motion: 1 up, -1 down, 0 none yet.
     pub last_motion: i8,
@@ -283,7 +322,8 @@ pub struct HoldState {
     pub rest_u: f64,
     /// The applied input, low-pass filtered ([`INPUT_FILTER`]).
     pub u_filtered: f64,
-    /// The input held while holding or between pulses.
+    /// The input held while holding or between pulses; while tracking with the approach
+    /// governor armed, the estimated equilibrium input at the setpoint.
     pub held_u: f64,
     /// The setpoint in force when holding or pulsing began, mm.
     pub setpoint: f64,
@@ -376,6 +416,7 @@ impl HoldState {
     #[cold]
     fn give_up(&mut self, u: f64) -> f64 {
         self.mode = HoldMode::Track;
+        self.direction = 0;
         self.amplitude = NO_PULSES;
         u
     }
@@ -401,10 +442,12 @@ impl HoldState {
         let error = setpoint - here;
         if (setpoint - self.setpoint).abs() > band {
             self.mode = HoldMode::Track;
+            self.direction = 0;
             return u;
         }
         if error.abs() > RELEASE_FACTOR * PULSE_RANGE * band {
             self.mode = HoldMode::Track;
+            self.direction = 0;
             return u;
         }
         if self.phase < PULSE_WAIT || self.still < QUIET_SAMPLES {
@@ -446,6 +489,10 @@ impl HoldState {
 
     /// The input to apply this sample: the law's (clipped) input `u`, or the frozen one.
     /// `last_u` is the input applied the sample before. Updates the state.
+    ///
+    /// The common case, the law tracking a piston in motion, takes a short path: the
+    /// filters, the motion test, the new rest and the approach governor; everything else
+    /// is decided in a function of its own.
     #[inline]
     pub fn apply(
         &mut self,
@@ -460,16 +507,101 @@ impl HoldState {
             self.start(setpoint, position, last_u);
         }
         self.position += POSITION_FILTER * (position - self.position);
-        let curvature = position - 2.0 * self.last_position[0] + self.last_position[1];
-        self.noise += NOISE_FILTER * (curvature.abs() - self.noise);
-        self.slow_noise += SLOW_NOISE_FILTER * (curvature.abs() - self.slow_noise);
+        let curvature = (position - 2.0 * self.last_position[0] + self.last_position[1]).abs();
+        self.noise += NOISE_FILTER * (curvature - self.noise);
+        self.slow_noise += SLOW_NOISE_FILTER * (curvature - self.slow_noise);
         self.last_position = [position, self.last_position[0]];
         self.u_filtered += INPUT_FILTER * (last_u - self.u_filtered);
         // A noisy measurement passes its noise to u through the law: rests are then judged
         // and held with the filtered input, and no pulses are made (their effect could not
-        // be told from the noise).
+        // be told from the noise). Its rests are judged on the filtered position.
         let noisy = self.slow_noise > NOISY_LEVEL * band;
-        let last_u = if noisy { self.u_filtered } else { last_u };
+        let (here, threshold, last_u) = if noisy {
+            (self.position, NOISY_MOVE * self.noise, self.u_filtered)
+        } else if self.noise > NOISE_FLOOR * band {
+            (position, NOISE_FACTOR * self.noise, last_u)
+        } else {
+            (position, ENTRY_FACTOR * band, last_u)
+        };
+        let moved = (here - self.anchor).abs() > threshold;
+        // Tracking a piston that moved this sample and the one before: it was not stuck
+        // (no rest of even [`QUIET_SAMPLES`]), and nothing is decided but the new rest.
+        if moved && self.still == 0 && self.mode == HoldMode::Track {
+            self.last_motion = if here > self.anchor { 1 } else { -1 };
+            self.anchor = here;
+            self.rest_u = last_u;
+            self.rest_setpoint = setpoint;
+            self.phase = self.phase.saturating_add(1);
+            return self.govern(config, setpoint, position, u);
+        }
+        self.decide(config, setpoint, position, u, last_u, noisy, here, moved)
+    }
+
+    /// Arms the approach governor for a step to `setpoint` from a piston at rest at
+    /// `position` with the input `base`.
+    fn arm(&mut self, config: &HoldConfig, setpoint: f64, position: f64, base: f64, noisy: bool) {
+        let step = setpoint - position;
+        if step.abs() > config.band
+            && step.abs() <= GOVERNOR_STEP * config.band
+            && self.amplitude > 0.0
+            && !noisy
+        {
+            self.direction = if step > 0.0 { 1 } else { -1 };
+            self.held_u = base + step * config.inv_gain;
+        } else {
+            self.direction = 0;
+        }
+    }
+
+    /// The approach governor: in an approach after a setpoint change (`direction` the
+    /// side the setpoint lies on), within [`GOVERNOR_RANGE`] bands of the setpoint, u may
+    /// push beyond the estimated equilibrium input `held_u` only by the input of
+    /// [`GOVERNOR_GAIN`] times the error left.
+    #[inline(always)]
+    fn govern(&mut self, config: &HoldConfig, setpoint: f64, position: f64, u: f64) -> f64 {
+        if self.direction == 0 {
+            return u;
+        }
+        if self.still >= QUIET_SAMPLES || self.last_motion == -self.direction {
+            self.direction = 0;
+            return u;
+        }
+        let s = f64::from(self.direction);
+        let left = (setpoint - position) * s;
+        if left <= 0.0 {
+            self.direction = 0;
+            return u;
+        }
+        if left > GOVERNOR_RANGE * config.band {
+            return u;
+        }
+        // Where u would hold the piston, at the model's gain, beyond the estimate's
+        // setpoint (mm): at most GOVERNOR_GAIN times the error left.
+        let allowed = GOVERNOR_GAIN * left;
+        if (u - self.held_u) * config.gain * s > allowed {
+            self.held_u + s * allowed * config.inv_gain
+        } else {
+            u
+        }
+    }
+
+    /// The decisions of [`Self::apply`] after the filters: `last_u` is the input the rests
+    /// are judged with (filtered when `noisy`), `here` the position they are judged on and
+    /// `moved` whether it left the rest this sample.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(never)]
+    fn decide(
+        &mut self,
+        config: &HoldConfig,
+        setpoint: f64,
+        position: f64,
+        u: f64,
+        last_u: f64,
+        noisy: bool,
+        here: f64,
+        moved: bool,
+    ) -> f64 {
+        let band = config.band;
         // Before this sample: was the piston stuck (at rest while u moved), and where.
         // Once the piston has shown that it sticks (pulses have begun: a pulse amplitude),
         // a shorter rest is enough.
@@ -482,18 +614,6 @@ impl HoldState {
             && (last_u - self.rest_u).abs() > stuck_input
             && (setpoint - self.rest_setpoint).abs() <= band;
         let stuck_u = self.rest_u;
-        let threshold = if self.noise > NOISE_FLOOR * band {
-            NOISE_FACTOR * self.noise
-        } else {
-            ENTRY_FACTOR * band
-        };
-        // A noisy measurement's rests are judged on the filtered position.
-        let (here, threshold) = if noisy {
-            (self.position, NOISY_MOVE * self.noise)
-        } else {
-            (position, threshold)
-        };
-        let moved = (here - self.anchor).abs() > threshold;
         if moved {
             self.last_motion = if here > self.anchor { 1 } else { -1 };
             self.anchor = here;
@@ -501,10 +621,8 @@ impl HoldState {
             self.rest_u = last_u;
             self.rest_setpoint = setpoint;
             if self.mode == HoldMode::Track && !was_stuck {
-                // The common case while the piston moves (the general path below does the
-                // same).
                 self.phase = self.phase.saturating_add(1);
-                return u;
+                return self.govern(config, setpoint, position, u);
             }
         } else {
             self.still = self.still.saturating_add(1);
@@ -519,7 +637,13 @@ impl HoldState {
                         let held = self.held_u;
                         return self.start_pulses(config, setpoint, position, held, true);
                     }
+                    let held = self.held_u;
                     self.mode = HoldMode::Track;
+                    self.rest_setpoint = setpoint;
+                    self.phase = 0;
+                    self.anchor = position;
+                    self.still = 0;
+                    self.arm(config, setpoint, position, held, noisy);
                     return u;
                 }
                 // A piston not known to stick may drift off with u frozen: it is released
@@ -537,6 +661,7 @@ impl HoldState {
                 };
                 if error > (release * band).max(margin) {
                     self.mode = HoldMode::Track;
+                    self.direction = 0;
                     return u;
                 }
                 self.held_u
@@ -549,6 +674,7 @@ impl HoldState {
                     self.anchor = position;
                     self.still = 0;
                     self.rest_setpoint = setpoint;
+                    self.arm(config, setpoint, position, last_u, noisy);
                     return u;
                 }
                 self.phase = self.phase.saturating_add(1);
@@ -581,7 +707,7 @@ impl HoldState {
                     return self.held_u;
                 }
                 if !was_stuck || (setpoint - position).abs() > PULSE_RANGE * band {
-                    return u;
+                    return self.govern(config, setpoint, position, u);
                 }
                 if !moved && error <= hold_factor(noisy) * band {
                     self.mode = HoldMode::Hold;
@@ -602,7 +728,7 @@ impl HoldState {
                     || (self.amplitude == 0.0
                         && (last_u - stuck_u).abs() <= FIRST_STUCK_FACTOR * config.stuck_input)
                 {
-                    return u;
+                    return self.govern(config, setpoint, position, u);
                 }
                 // Stuck off the setpoint (or just broken away): pulses from the input that
                 // held the piston when the rest began.
