@@ -258,14 +258,16 @@ mod tests {
             .chain(&s.x_hat)
             .chain(&[s.disturbance, s.u])
             .chain(&[
-                h.brake_start,
+                h.pulse_start,
+                h.amplitude,
                 h.rest_setpoint,
                 h.position,
                 h.noise,
+                h.slow_noise,
                 h.anchor,
             ])
             .chain(&h.last_position)
-            .chain(&[h.rest_u, h.held_u, h.setpoint])
+            .chain(&[h.rest_u, h.u_filtered, h.held_u, h.setpoint])
             .map(|v| v.to_bits())
             .collect()
     }
@@ -325,7 +327,7 @@ mod tests {
     #[test]
     fn the_fixed_paths_match_the_generic_one_bit_for_bit() {
         const SAMPLES: usize = 20_000;
-        let (mut cases, mut hold_cases, mut braked, mut held) = (0, 0, 0, 0);
+        let (mut cases, mut hold_cases, mut pulsed, mut held) = (0, 0, 0, 0);
         for (case, config) in configs().iter().enumerate() {
             let generic = PfcController::new(config).expect("a valid configuration");
             let (mut fixed, mut chosen) = (generic.clone(), generic.clone());
@@ -383,7 +385,7 @@ mod tests {
             );
             if config.hold_band > 0.0 {
                 hold_cases += 1;
-                braked += usize::from(modes[HoldMode::Brake.code() as usize] > 0);
+                pulsed += usize::from(modes[HoldMode::Pulse.code() as usize] > 0);
                 held += usize::from(modes[HoldMode::Hold.code() as usize] > 0);
             }
             cases += 1;
@@ -391,8 +393,8 @@ mod tests {
         assert_eq!(cases, MAX_ORDER * 2 * 3 + 6);
         // The hold logic's other modes are run through too, not only tracking.
         assert!(
-            braked * 4 >= hold_cases * 3 && held > 0,
-            "of {hold_cases} runs with the hold logic {braked} braked and {held} held"
+            pulsed * 4 >= hold_cases * 3 && held > 0,
+            "of {hold_cases} runs with the hold logic {pulsed} pulsed and {held} held"
         );
     }
 }
