@@ -157,14 +157,43 @@ impl PfcController {
         // limits of f64): the update is refused below. `clip` passes NaN through.
         let mut u = clip(unconstrained, self.config.u_min, self.config.u_max);
         // The hold logic (offset-free only; see `crate::hold`), kept only if the update is.
-        // Off, its state is neither read nor written.
-        let mut hold = None;
-        if self.hold.is_on() {
+        // Off, its state is neither read nor written. (Without offset-free control it is
+        // always off, which `K` knows at compile time.) The rest of the update is written
+        // out for either case, so that the path without the logic keeps its values in
+        // registers instead of saving them around the logic's call.
+        if K::OFFSET_FREE && self.hold.is_on() {
+            // (The logic is given a copy of its parameters: a reference into the controller
+            // would let the compiler keep none of the controller's fields in registers.)
+            let config = self.hold;
             let mut next = self.state.hold;
-            u = next.apply(&self.hold, setpoint, position, u, self.state.u);
-            hold = Some(next);
+            u = next.apply(&config, setpoint, position, u, self.state.u);
+            self.finish::<K>(
+                position,
+                &estimate,
+                disturbance,
+                unconstrained,
+                u,
+                Some(next),
+            )
+        } else {
+            self.finish::<K>(position, &estimate, disturbance, unconstrained, u, None)
         }
-        let next = K::next_state(self, z, position, u);
+    }
+
+    /// The end of [`PfcController::update_with`] for the applied input `u`: advances the
+    /// observer, refuses an update that overflowed, else stores the running state (with the
+    /// hold logic's next state `hold` when it ran).
+    #[inline(always)]
+    fn finish<K: Kernel>(
+        &mut self,
+        position: f64,
+        estimate: &K::Estimate,
+        disturbance: f64,
+        unconstrained: f64,
+        u: f64,
+        hold: Option<HoldState>,
+    ) -> Result<f64, InputError> {
+        let next = K::next_state(self, &self.state.observer, position, u);
         // The estimate needs no test of its own: a non-finite entry of it makes `P x^` (a
         // non-finite product is never finite again in a sum), or the disturbance, and so the
         // unconstrained control non-finite.
@@ -172,7 +201,7 @@ impl PfcController {
             return Err(InputError::StateOverflow);
         }
         let state = &mut self.state;
-        K::store(self.ss.order, state, &estimate, &next);
+        K::store(self.ss.order, state, estimate, &next);
         state.disturbance = disturbance;
         state.u = u;
         if let Some(hold) = hold {

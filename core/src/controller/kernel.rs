@@ -31,6 +31,8 @@ pub(super) trait Kernel {
     type Estimate;
     /// The observer's next running state `z(k+1)`.
     type Next;
+    /// Whether the path may be offset-free (only then can the hold logic be on).
+    const OFFSET_FREE: bool;
     /// `x^(k)` from the running state `z(k)` and the measurement `y(k)`.
     fn estimate(c: &PfcController, z: &[f64; MAX_STATES], y: f64) -> Self::Estimate;
     /// `d^(k)`: the entry of `x^(k)` after the model's states offset-free, else 0.
@@ -53,6 +55,7 @@ pub(super) struct Generic;
 impl Kernel for Generic {
     type Estimate = [f64; MAX_STATES];
     type Next = [f64; MAX_STATES];
+    const OFFSET_FREE: bool = true;
 
     #[inline(always)]
     fn estimate(c: &PfcController, z: &[f64; MAX_STATES], y: f64) -> Self::Estimate {
@@ -110,6 +113,7 @@ pub(super) struct Fixed<const N: usize, const O: usize, const D: usize>;
 impl<const N: usize, const O: usize, const D: usize> Kernel for Fixed<N, O, D> {
     type Estimate = [f64; O];
     type Next = [f64; D];
+    const OFFSET_FREE: bool = O > N;
 
     #[inline(always)]
     fn estimate(c: &PfcController, z: &[f64; MAX_STATES], y: f64) -> Self::Estimate {
@@ -135,8 +139,15 @@ impl<const N: usize, const O: usize, const D: usize> Kernel for Fixed<N, O, D> {
 
     #[inline(always)]
     fn overflow(_: &PfcController, unconstrained: f64, next: &Self::Next) -> f64 {
-        next.iter()
-            .fold(unconstrained * 0.0, |acc, v| acc + v * 0.0)
+        // Two running sums, of the even and the odd entries: pairs of entries, as `next`
+        // holds them, make vector operations. The verdict does not depend on the order of
+        // the sum (zeros sum to zero, a NaN anywhere makes it NaN), so it is the generic
+        // path's.
+        let mut sums = [unconstrained * 0.0, 0.0];
+        for (i, v) in next.iter().enumerate() {
+            sums[i % 2] += v * 0.0;
+        }
+        sums[0] + sums[1]
     }
 
     #[inline(always)]
