@@ -106,7 +106,7 @@ impl PfcController {
             law,
             observer,
             hold,
-            path: UpdatePath::select(ss.order, config.observer, config.offset_free),
+            path: UpdatePath::select(ss.order, config.observer, config.offset_free, hold.is_on()),
             state: DynamicState::AT_REST,
         })
     }
@@ -132,9 +132,13 @@ impl PfcController {
             UpdatePath::Reduced3 => self.update_with::<Fixed<3, 3, 2>>(setpoint, position),
             UpdatePath::Full3 => self.update_with::<Fixed<3, 3, 3>>(setpoint, position),
             UpdatePath::Reduced3OffsetFree => {
-                self.update_with::<Fixed<3, 4, 3>>(setpoint, position)
+                self.update_with::<Fixed<3, 4, 3, false>>(setpoint, position)
             }
-            UpdatePath::Full3OffsetFree => self.update_with::<Fixed<3, 4, 4>>(setpoint, position),
+            UpdatePath::Full3OffsetFree => {
+                self.update_with::<Fixed<3, 4, 4, false>>(setpoint, position)
+            }
+            UpdatePath::Reduced3Hold => self.update_with::<Fixed<3, 4, 3>>(setpoint, position),
+            UpdatePath::Full3Hold => self.update_with::<Fixed<3, 4, 4>>(setpoint, position),
             UpdatePath::Generic => self.update_with::<Generic>(setpoint, position),
         }
     }
@@ -158,10 +162,11 @@ impl PfcController {
         let mut u = clip(unconstrained, self.config.u_min, self.config.u_max);
         // The hold logic (offset-free only; see `crate::hold`), kept only if the update is.
         // Off, its state is neither read nor written. (Without offset-free control it is
-        // always off, which `K` knows at compile time.) The rest of the update is written
+        // always off; the path of a controller whose logic is off knows it at compile time,
+        // `K::HOLD` false.) The rest of the update is written
         // out for either case, so that the path without the logic keeps its values in
         // registers instead of saving them around the logic's call.
-        if K::OFFSET_FREE && self.hold.is_on() {
+        if K::HOLD && self.hold.is_on() {
             // (The logic is given a copy of its parameters: a reference into the controller
             // would let the compiler keep none of the controller's fields in registers.)
             let config = self.hold;

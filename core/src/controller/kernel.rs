@@ -31,8 +31,9 @@ pub(super) trait Kernel {
     type Estimate;
     /// The observer's next running state `z(k+1)`.
     type Next;
-    /// Whether the path may be offset-free (only then can the hold logic be on).
-    const OFFSET_FREE: bool;
+    /// Whether the path runs the hold logic when it is on (only offset-free can it be on):
+    /// false for the paths of controllers whose logic is off.
+    const HOLD: bool;
     /// `x^(k)` from the running state `z(k)` and the measurement `y(k)`.
     fn estimate(c: &PfcController, z: &[f64; MAX_STATES], y: f64) -> Self::Estimate;
     /// `d^(k)`: the entry of `x^(k)` after the model's states offset-free, else 0.
@@ -55,7 +56,7 @@ pub(super) struct Generic;
 impl Kernel for Generic {
     type Estimate = [f64; MAX_STATES];
     type Next = [f64; MAX_STATES];
-    const OFFSET_FREE: bool = true;
+    const HOLD: bool = true;
 
     #[inline(always)]
     fn estimate(c: &PfcController, z: &[f64; MAX_STATES], y: f64) -> Self::Estimate {
@@ -107,13 +108,16 @@ impl Kernel for Generic {
 
 /// The update for a model of order `N` with an estimate of `O` entries (`N`, or `N + 1`
 /// offset-free) and an observer of dimension `D` (`O` full order, `O - 1` reduced order),
-/// all known at compile time.
-pub(super) struct Fixed<const N: usize, const O: usize, const D: usize>;
+/// all known at compile time. Offset-free, the hold logic runs when it is on, unless `HOLD`
+/// is false: then the path is for a controller whose logic is off, and has no code of it.
+pub(super) struct Fixed<const N: usize, const O: usize, const D: usize, const HOLD: bool = true>;
 
-impl<const N: usize, const O: usize, const D: usize> Kernel for Fixed<N, O, D> {
+impl<const N: usize, const O: usize, const D: usize, const HOLD: bool> Kernel
+    for Fixed<N, O, D, HOLD>
+{
     type Estimate = [f64; O];
     type Next = [f64; D];
-    const OFFSET_FREE: bool = O > N;
+    const HOLD: bool = O > N && HOLD;
 
     #[inline(always)]
     fn estimate(c: &PfcController, z: &[f64; MAX_STATES], y: f64) -> Self::Estimate {
@@ -139,11 +143,18 @@ impl<const N: usize, const O: usize, const D: usize> Kernel for Fixed<N, O, D> {
 
     #[inline(always)]
     fn overflow(_: &PfcController, unconstrained: f64, next: &Self::Next) -> f64 {
-        // Two running sums, of the even and the odd entries: pairs of entries, as `next`
+        // Two running sums, of the even and the odd entries of `next`, `unconstrained` with
+        // the even ones for an even `D`, else with the odd ones: pairs of entries, as `next`
         // holds them, make vector operations. The verdict does not depend on the order of
         // the sum (zeros sum to zero, a NaN anywhere makes it NaN), so it is the generic
-        // path's.
-        let mut sums = [unconstrained * 0.0, 0.0];
+        // path's. (The empty sum starts at 0, or at -0, which adding leaves out; these
+        // choices gave the fewest instructions on the paper's paths,
+        // `bench/update_instructions.sh`.)
+        let mut sums = if D % 2 == 0 {
+            [unconstrained * 0.0, 0.0]
+        } else {
+            [-0.0, unconstrained * 0.0]
+        };
         for (i, v) in next.iter().enumerate() {
             sums[i % 2] += v * 0.0;
         }
@@ -163,7 +174,7 @@ impl<const N: usize, const O: usize, const D: usize> Kernel for Fixed<N, O, D> {
 
 /// Which arithmetic a controller's updates run: a [`Fixed`] path for the specialised
 /// configurations (the paper's third-order model with either observer, plain or
-/// offset-free), [`Generic`] for every other.
+/// offset-free, with and without the hold logic), [`Generic`] for every other.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum UpdatePath {
     /// Any order, observer and option.
@@ -172,20 +183,27 @@ pub(super) enum UpdatePath {
     Reduced3,
     /// `n = 3`, full-order observer (`d = 3`).
     Full3,
-    /// `n = 3`, reduced-order observer, offset-free (`d = 3`).
+    /// `n = 3`, reduced-order observer, offset-free (`d = 3`), the hold logic off.
     Reduced3OffsetFree,
-    /// `n = 3`, full-order observer, offset-free (`d = 4`).
+    /// `n = 3`, full-order observer, offset-free (`d = 4`), the hold logic off.
     Full3OffsetFree,
+    /// `n = 3`, reduced-order observer, offset-free, the hold logic on.
+    Reduced3Hold,
+    /// `n = 3`, full-order observer, offset-free, the hold logic on.
+    Full3Hold,
 }
 
 impl UpdatePath {
-    /// The path for a model of `order` with observer `kind`, offset-free or not.
-    pub(super) fn select(order: usize, kind: ObserverKind, offset_free: bool) -> Self {
-        match (order, kind, offset_free) {
-            (3, ObserverKind::ReducedOrder, false) => UpdatePath::Reduced3,
-            (3, ObserverKind::FullOrder, false) => UpdatePath::Full3,
-            (3, ObserverKind::ReducedOrder, true) => UpdatePath::Reduced3OffsetFree,
-            (3, ObserverKind::FullOrder, true) => UpdatePath::Full3OffsetFree,
+    /// The path for a model of `order` with observer `kind`, offset-free or not, the hold
+    /// logic on (`hold`) or off.
+    pub(super) fn select(order: usize, kind: ObserverKind, offset_free: bool, hold: bool) -> Self {
+        match (order, kind, offset_free, hold) {
+            (3, ObserverKind::ReducedOrder, false, _) => UpdatePath::Reduced3,
+            (3, ObserverKind::FullOrder, false, _) => UpdatePath::Full3,
+            (3, ObserverKind::ReducedOrder, true, false) => UpdatePath::Reduced3OffsetFree,
+            (3, ObserverKind::FullOrder, true, false) => UpdatePath::Full3OffsetFree,
+            (3, ObserverKind::ReducedOrder, true, true) => UpdatePath::Reduced3Hold,
+            (3, ObserverKind::FullOrder, true, true) => UpdatePath::Full3Hold,
             _ => UpdatePath::Generic,
         }
     }
