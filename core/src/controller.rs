@@ -26,6 +26,12 @@ fn clip(x: f64, lo: f64, hi: f64) -> f64 {
     }
 }
 
+/// Whether the offset-free paths of controllers whose hold logic is off have its code (and
+/// test it at run time): only on a microcontroller (no operating system; firmware is built
+/// for size), where two more copies of the update would cost about 3.5 KB of flash.
+/// Elsewhere they leave it out, which lets them keep their values in registers.
+const HOLD_CODE_WHEN_OFF: bool = cfg!(target_os = "none");
+
 fn design_law(ss: &StateSpace, alpha: f64, n1: usize) -> Result<PfcLaw, ConfigError> {
     if n1 == 0 {
         automatic_horizon(ss, alpha)
@@ -132,10 +138,10 @@ impl PfcController {
             UpdatePath::Reduced3 => self.update_with::<Fixed<3, 3, 2>>(setpoint, position),
             UpdatePath::Full3 => self.update_with::<Fixed<3, 3, 3>>(setpoint, position),
             UpdatePath::Reduced3OffsetFree => {
-                self.update_with::<Fixed<3, 4, 3, false>>(setpoint, position)
+                self.update_with::<Fixed<3, 4, 3, HOLD_CODE_WHEN_OFF>>(setpoint, position)
             }
             UpdatePath::Full3OffsetFree => {
-                self.update_with::<Fixed<3, 4, 4, false>>(setpoint, position)
+                self.update_with::<Fixed<3, 4, 4, HOLD_CODE_WHEN_OFF>>(setpoint, position)
             }
             UpdatePath::Reduced3Hold => self.update_with::<Fixed<3, 4, 3>>(setpoint, position),
             UpdatePath::Full3Hold => self.update_with::<Fixed<3, 4, 4>>(setpoint, position),
@@ -163,9 +169,9 @@ impl PfcController {
         // The hold logic (offset-free only; see `crate::hold`), kept only if the update is.
         // Off, its state is neither read nor written. (Without offset-free control it is
         // always off; the path of a controller whose logic is off knows it at compile time,
-        // `K::HOLD` false.) The rest of the update is written
-        // out for either case, so that the path without the logic keeps its values in
-        // registers instead of saving them around the logic's call.
+        // `K::HOLD` false.) The rest of the update is written out for either case, so that
+        // the path without the logic keeps its values in registers instead of saving them
+        // around the logic's call.
         if K::HOLD && self.hold.is_on() {
             // (The logic is given a copy of its parameters: a reference into the controller
             // would let the compiler keep none of the controller's fields in registers.)

@@ -149,9 +149,13 @@ impl<const N: usize, const O: usize, const D: usize, const HOLD: bool> Kernel
         // the sum (zeros sum to zero, a NaN anywhere makes it NaN), so it is the generic
         // path's. (The empty sum starts at 0, or at -0, which adding leaves out; these
         // choices gave the fewest instructions on the paper's paths,
-        // `bench/update_instructions.sh`.)
+        // `bench/update_instructions.sh`. On a microcontroller, where every addition of
+        // doubles is a library call, always at -0.)
         let mut sums = if D % 2 == 0 {
-            [unconstrained * 0.0, 0.0]
+            [
+                unconstrained * 0.0,
+                if cfg!(target_os = "none") { -0.0 } else { 0.0 },
+            ]
         } else {
             [-0.0, unconstrained * 0.0]
         };
@@ -351,6 +355,34 @@ mod tests {
             }
         }
         out
+    }
+
+    #[test]
+    fn offset_free_controllers_without_the_hold_logic_take_the_paths_without_it() {
+        for (observer, off, on) in [
+            (
+                ObserverKind::ReducedOrder,
+                UpdatePath::Reduced3OffsetFree,
+                UpdatePath::Reduced3Hold,
+            ),
+            (
+                ObserverKind::FullOrder,
+                UpdatePath::Full3OffsetFree,
+                UpdatePath::Full3Hold,
+            ),
+        ] {
+            for (hold_band, want) in [(0.0, off), (0.01, on)] {
+                let config = PfcConfig {
+                    observer,
+                    offset_free: true,
+                    hold_band,
+                    ..PfcConfig::paper()
+                };
+                let c = PfcController::new(&config).expect("a valid configuration");
+                assert_eq!(c.path, want, "{config:?}");
+                assert_eq!(c.hold.is_on(), hold_band > 0.0, "{config:?}");
+            }
+        }
     }
 
     #[test]
