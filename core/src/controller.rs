@@ -169,26 +169,23 @@ impl PfcController {
         // The hold logic (offset-free only; see `crate::hold`), kept only if the update is.
         // Off, its state is neither read nor written. (Without offset-free control it is
         // always off; the path of a controller whose logic is off knows it at compile time,
-        // `K::HOLD` false.) The rest of the update is written out for either case, so that
-        // the path without the logic keeps its values in registers instead of saving them
-        // around the logic's call.
+        // `K::HOLD` false.) Except on a microcontroller (built for size), the rest of the
+        // update is written out for either case, so that the path without the logic keeps
+        // its values in registers instead of saving them around the logic's call.
+        let mut hold = None;
         if K::HOLD && self.hold.is_on() {
             // (The logic is given a copy of its parameters: a reference into the controller
             // would let the compiler keep none of the controller's fields in registers.)
             let config = self.hold;
             let mut next = self.state.hold;
             u = next.apply(&config, setpoint, position, u, self.state.u);
-            self.finish::<K>(
-                position,
-                &estimate,
-                disturbance,
-                unconstrained,
-                u,
-                Some(next),
-            )
-        } else {
-            self.finish::<K>(position, &estimate, disturbance, unconstrained, u, None)
+            if !cfg!(target_os = "none") {
+                let hold = Some(next);
+                return self.finish::<K>(position, &estimate, disturbance, unconstrained, u, hold);
+            }
+            hold = Some(next);
         }
+        self.finish::<K>(position, &estimate, disturbance, unconstrained, u, hold)
     }
 
     /// The end of [`PfcController::update_with`] for the applied input `u`: advances the

@@ -143,19 +143,22 @@ impl<const N: usize, const O: usize, const D: usize, const HOLD: bool> Kernel
 
     #[inline(always)]
     fn overflow(_: &PfcController, unconstrained: f64, next: &Self::Next) -> f64 {
+        if cfg!(target_os = "none") {
+            // On a microcontroller, where every operation on doubles is a library call, one
+            // sum in order, as the generic path's.
+            return next
+                .iter()
+                .fold(unconstrained * 0.0, |acc, v| acc + v * 0.0);
+        }
         // Two running sums, of the even and the odd entries of `next`, `unconstrained` with
         // the even ones for an even `D`, else with the odd ones: pairs of entries, as `next`
         // holds them, make vector operations. The verdict does not depend on the order of
         // the sum (zeros sum to zero, a NaN anywhere makes it NaN), so it is the generic
         // path's. (The empty sum starts at 0, or at -0, which adding leaves out; these
         // choices gave the fewest instructions on the paper's paths,
-        // `bench/update_instructions.sh`. On a microcontroller, where every addition of
-        // doubles is a library call, always at -0.)
+        // `bench/update_instructions.sh`.)
         let mut sums = if D % 2 == 0 {
-            [
-                unconstrained * 0.0,
-                if cfg!(target_os = "none") { -0.0 } else { 0.0 },
-            ]
+            [unconstrained * 0.0, 0.0]
         } else {
             [-0.0, unconstrained * 0.0]
         };
