@@ -26,6 +26,12 @@ fn clip(x: f64, lo: f64, hi: f64) -> f64 {
     }
 }
 
+/// Whether the offset-free paths of controllers whose hold logic is off have its code (and
+/// test it at run time): only on a microcontroller (no operating system; firmware is built
+/// for size), where two more copies of the update would cost about 3.5 KB of flash.
+/// Elsewhere they leave it out, which lets them keep their values in registers.
+const HOLD_CODE_WHEN_OFF: bool = cfg!(target_os = "none");
+
 fn design_law(ss: &StateSpace, alpha: f64, n1: usize) -> Result<PfcLaw, ConfigError> {
     if n1 == 0 {
         automatic_horizon(ss, alpha)
@@ -106,7 +112,7 @@ impl PfcController {
             law,
             observer,
             hold,
-            path: UpdatePath::select(ss.order, config.observer, config.offset_free),
+            path: UpdatePath::select(ss.order, config.observer, config.offset_free, hold.is_on()),
             state: DynamicState::AT_REST,
         })
     }
@@ -132,9 +138,13 @@ impl PfcController {
             UpdatePath::Reduced3 => self.update_with::<Fixed<3, 3, 2>>(setpoint, position),
             UpdatePath::Full3 => self.update_with::<Fixed<3, 3, 3>>(setpoint, position),
             UpdatePath::Reduced3OffsetFree => {
-                self.update_with::<Fixed<3, 4, 3>>(setpoint, position)
+                self.update_with::<Fixed<3, 4, 3, HOLD_CODE_WHEN_OFF>>(setpoint, position)
             }
-            UpdatePath::Full3OffsetFree => self.update_with::<Fixed<3, 4, 4>>(setpoint, position),
+            UpdatePath::Full3OffsetFree => {
+                self.update_with::<Fixed<3, 4, 4, HOLD_CODE_WHEN_OFF>>(setpoint, position)
+            }
+            UpdatePath::Reduced3Hold => self.update_with::<Fixed<3, 4, 3>>(setpoint, position),
+            UpdatePath::Full3Hold => self.update_with::<Fixed<3, 4, 4>>(setpoint, position),
             UpdatePath::Generic => self.update_with::<Generic>(setpoint, position),
         }
     }
@@ -157,14 +167,41 @@ impl PfcController {
         // limits of f64): the update is refused below. `clip` passes NaN through.
         let mut u = clip(unconstrained, self.config.u_min, self.config.u_max);
         // The hold logic (offset-free only; see `crate::hold`), kept only if the update is.
-        // Off, its state is neither read nor written.
+        // Off, its state is neither read nor written. (Without offset-free control it is
+        // always off; the path of a controller whose logic is off knows it at compile time,
+        // `K::HOLD` false.) Except on a microcontroller (built for size), the rest of the
+        // update is written out for either case, so that the path without the logic keeps
+        // its values in registers instead of saving them around the logic's call.
         let mut hold = None;
-        if self.hold.is_on() {
+        if K::HOLD && self.hold.is_on() {
+            // (The logic is given a copy of its parameters: a reference into the controller
+            // would let the compiler keep none of the controller's fields in registers.)
+            let config = self.hold;
             let mut next = self.state.hold;
-            u = next.apply(&self.hold, setpoint, position, u, self.state.u);
+            u = next.apply(&config, setpoint, position, u, self.state.u);
+            if !cfg!(target_os = "none") {
+                let hold = Some(next);
+                return self.finish::<K>(position, &estimate, disturbance, unconstrained, u, hold);
+            }
             hold = Some(next);
         }
-        let next = K::next_state(self, z, position, u);
+        self.finish::<K>(position, &estimate, disturbance, unconstrained, u, hold)
+    }
+
+    /// The end of [`PfcController::update_with`] for the applied input `u`: advances the
+    /// observer, refuses an update that overflowed, else stores the running state (with the
+    /// hold logic's next state `hold` when it ran).
+    #[inline(always)]
+    fn finish<K: Kernel>(
+        &mut self,
+        position: f64,
+        estimate: &K::Estimate,
+        disturbance: f64,
+        unconstrained: f64,
+        u: f64,
+        hold: Option<HoldState>,
+    ) -> Result<f64, InputError> {
+        let next = K::next_state(self, &self.state.observer, position, u);
         // The estimate needs no test of its own: a non-finite entry of it makes `P x^` (a
         // non-finite product is never finite again in a sum), or the disturbance, and so the
         // unconstrained control non-finite.
@@ -172,7 +209,7 @@ impl PfcController {
             return Err(InputError::StateOverflow);
         }
         let state = &mut self.state;
-        K::store(self.ss.order, state, &estimate, &next);
+        K::store(self.ss.order, state, estimate, &next);
         state.disturbance = disturbance;
         state.u = u;
         if let Some(hold) = hold {
