@@ -178,7 +178,13 @@ impl PfcController {
             // would let the compiler keep none of the controller's fields in registers.)
             let config = self.hold;
             let mut next = self.state.hold;
-            u = next.apply(&config, setpoint, position, u, self.state.u);
+            // Clipped again: a pulse, or a frozen input restored from a saved state, never
+            // takes the applied input past the limits.
+            u = clip(
+                next.apply(&config, setpoint, position, u, self.state.u),
+                self.config.u_min,
+                self.config.u_max,
+            );
             if !cfg!(target_os = "none") {
                 let hold = Some(next);
                 return self.finish::<K>(position, &estimate, disturbance, unconstrained, u, hold);

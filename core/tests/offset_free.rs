@@ -206,3 +206,38 @@ fn disturbance_estimate_stays_bounded_with_the_input_saturated() {
         );
     }
 }
+
+/// The hold logic's frozen input is clipped to the input limits like the law's: a held input
+/// restored from a saved state (any finite value) cannot take u past them.
+#[test]
+fn a_held_input_beyond_the_limits_is_clipped() {
+    use pfc_core::hold::HoldMode;
+    let config = PfcConfig {
+        offset_free: true,
+        hold_band: 0.01,
+        ..PfcConfig::paper()
+    };
+    // A controller holding a piston at rest at the setpoint, 10 mm, with the input `held`.
+    let held_at = |held: f64| {
+        let mut pfc = PfcController::new(&config).expect("valid configuration");
+        let mut state = pfc.dynamic_state();
+        let hold = &mut state.hold;
+        hold.mode = HoldMode::Hold;
+        hold.started = true;
+        hold.held_u = held;
+        hold.setpoint = 10.0;
+        hold.rest_setpoint = 10.0;
+        hold.position = 10.0;
+        hold.anchor = 10.0;
+        hold.last_position = [10.0; 2];
+        hold.still = 100;
+        pfc.restore(&state);
+        pfc.update(10.0, 10.0).expect("finite")
+    };
+    // Within the limits the held input is applied as it is (the hold path is taken) ...
+    assert_eq!(held_at(-100.0), -100.0);
+    assert_eq!(held_at(100.0), 100.0);
+    // ... beyond them it is clipped.
+    assert_eq!(held_at(-1e6), config.u_min);
+    assert_eq!(held_at(1e6), config.u_max);
+}
