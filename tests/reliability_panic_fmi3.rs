@@ -104,14 +104,22 @@ fn a_panic_in_an_fmi3_export_or_in_the_instance_it_drives_is_fatal_and_contained
     // "Instance::…": the trip points of the bodies' calls of the FMI 2 instance (the
     // model's work), after every FMI 3 check has passed; GetFloat64 reads the array x_hat
     // (value references translated), GetU the scalar u and SetFloat64 the two inputs (both
-    // passed to the instance as they are), GetInt32 the scalar coincidence_horizon_used.
+    // passed to the instance as they are, on the fast paths of fmi3GetFloat64 and
+    // fmi3SetFloat64, whose own trip points are the FMI 3 names), GetInt32 the scalar
+    // coincidence_horizon_used. "Instance::get_reals" and "Instance::set_reals" trip inside
+    // the instance's Real accessors, which the scalar accesses and the array read call.
     for (armed, call) in [
         ("fmi3DoStep", "DoStep"),
         ("Instance::do_step", "DoStep"),
         ("fmi3GetFloat64", "GetFloat64"),
         ("Instance::get", "GetFloat64"),
         ("Instance::get", "GetU"),
+        ("Instance::get_reals", "GetU"),
+        ("Instance::get_reals", "GetFloat64"),
+        ("fmi3GetFloat64", "GetU"),
         ("Instance::set", "SetFloat64"),
+        ("Instance::set_reals", "SetFloat64"),
+        ("fmi3SetFloat64", "SetFloat64"),
         ("Instance::get", "GetInt32"),
         ("fmi3GetFMUState", "GetFMUState"),
         ("fmi3Terminate", "Terminate"),

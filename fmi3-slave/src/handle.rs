@@ -12,7 +12,7 @@
 //! | Terminated                         | terminated             |
 #![allow(unsafe_code)]
 
-use crate::state::{allowed, Call, Fmi3State};
+use crate::state::{allowed, allowed_outside_configuration, Call, Fmi3State};
 use crate::Fmi3Model;
 use fmi2_slave::binding::fmi2Component;
 use fmi2_slave::{ffi, Instance, Status, VariableTable};
@@ -189,14 +189,7 @@ pub fn with_handle<M: Fmi3Model>(
     }));
     let status = match result {
         Ok(status) => status,
-        Err(_) => {
-            if let Some(handle) = handle_mut::<M>(instance) {
-                // The panic may have left `f` inside `Handle::fmi2`.
-                handle.instance = find_instance(handle.inner);
-                handle.instance().set_fatal(function);
-            }
-            Status::Fatal
-        }
+        Err(_) => return panicked::<M>(instance, function),
     };
     if status == Status::Fatal {
         if let Some(handle) = handle_mut::<M>(instance) {
@@ -204,4 +197,61 @@ pub fn with_handle<M: Fmi3Model>(
         }
     }
     status.to_fmi3()
+}
+
+/// The fast path of a call that reaches the FMI 2 instance (fmi3GetFloat64, fmi3SetFloat64,
+/// fmi3DoStep), inside the same panic boundary as [`with_handle`]: `f` runs on the handle
+/// behind `instance` once `call` is found legal in its FMI 3 state, that state not a
+/// configuration mode (see [`allowed_outside_configuration`]), and returns `None` when
+/// the call must take its full path (through `with_handle`), which then does everything
+/// again, so `f` must have changed nothing then; `None` also for NULL, a foreign pointer, an
+/// illegal call or a configuration mode, for the full path to refuse. A panic gives fmi3Fatal and the fatal
+/// state, as in `with_handle`, and so does a fatal status of the FMI 2 instance.
+///
+/// Such a call is logged in `logCalls` by the FMI 2 instance, so nothing is logged here.
+/// With `f` inlined, the boundary costs nothing on the way through; the full path is called
+/// after it, outside it.
+#[inline(always)]
+pub fn try_with_handle<M: Fmi3Model>(
+    instance: *mut c_void,
+    function: &str,
+    call: Call,
+    f: impl FnOnce(&mut Handle<M>) -> Option<Status>,
+) -> Option<fmi::fmi3::binding::fmi3Status> {
+    if !reaches_the_fmi2_instance(Some(call)) {
+        // A call logged by `with_handle` itself: no fast path (decided at compile time).
+        return None;
+    }
+    let handle = handle_mut::<M>(instance)?;
+    if !allowed_outside_configuration(call, handle.state) {
+        return None;
+    }
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        #[cfg(feature = "fault-injection")]
+        fmi2_slave::fault::trip(function);
+        f(&mut *handle)
+    }));
+    match result {
+        Ok(Some(Status::Fatal)) => {
+            handle.state = Fmi3State::Fatal;
+            Some(Status::Fatal.to_fmi3())
+        }
+        Ok(Some(status)) => Some(status.to_fmi3()),
+        Ok(None) => None,
+        Err(_) => Some(panicked::<M>(instance, function)),
+    }
+}
+
+/// After a panic in a call of `function` on `instance`: the FMI 2 instance, if the handle is
+/// still recognisable, and the FMI 3 state are made fatal; fmi3Fatal.
+#[cold]
+#[inline(never)]
+fn panicked<M: Fmi3Model>(instance: *mut c_void, function: &str) -> fmi::fmi3::binding::fmi3Status {
+    if let Some(handle) = handle_mut::<M>(instance) {
+        // The panic may have left the body inside `Handle::fmi2`.
+        handle.instance = find_instance(handle.inner);
+        handle.instance().set_fatal(function);
+        handle.state = Fmi3State::Fatal;
+    }
+    Status::Fatal.to_fmi3()
 }

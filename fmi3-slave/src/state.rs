@@ -150,6 +150,22 @@ const fn states(states: &[Fmi3State]) -> u16 {
 /// repository's FMUs), and fmi3EnterEventMode without `eventModeUsed`.
 #[inline]
 pub fn allowed(call: Call, state: Fmi3State) -> bool {
+    legal_states(call) & state.bit() != 0
+}
+
+/// Whether `call` is legal in `state` and `state` is not a configuration mode (where only
+/// structural parameters are accessible): the one bit test of a fast path, which leaves
+/// every other case to its full path.
+#[inline(always)]
+pub fn allowed_outside_configuration(call: Call, state: Fmi3State) -> bool {
+    const CONFIGURING: u16 =
+        states(&[Fmi3State::ConfigurationMode, Fmi3State::ReconfigurationMode]);
+    legal_states(call) & !CONFIGURING & state.bit() != 0
+}
+
+/// The states in which `call` is legal (see [`allowed`]), as a set of state bits.
+#[inline(always)]
+fn legal_states(call: Call) -> u16 {
     use Fmi3State::*;
     const LIVE: u16 = states(&[
         Instantiated,
@@ -183,7 +199,7 @@ pub fn allowed(call: Call, state: Fmi3State) -> bool {
         StepMode,
         ReconfigurationMode,
     ]);
-    let legal = match call {
+    match call {
         Call::SetDebugLogging | Call::Reset => LIVE,
         Call::EnterConfigurationMode => states(&[Instantiated, StepMode]),
         Call::ExitConfigurationMode => states(&[ConfigurationMode, ReconfigurationMode]),
@@ -201,8 +217,7 @@ pub fn allowed(call: Call, state: Fmi3State) -> bool {
         | Call::SerializedFmuStateSize
         | Call::SerializeFmuState
         | Call::DeserializeFmuState => FMU_STATE_SETTABLE,
-    };
-    legal & state.bit() != 0
+    }
 }
 
 /// The FMI 3 function that makes each call of the FMI 2 instance it drives, for that
@@ -415,6 +430,24 @@ mod tests {
                     legal.contains(&state),
                     "{call:?} in {state:?}"
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn the_fast_path_test_is_the_state_table_outside_the_configuration_modes() {
+        for (call, legal) in &table() {
+            for state in STATES {
+                let configuring = matches!(
+                    state,
+                    Fmi3State::ConfigurationMode | Fmi3State::ReconfigurationMode
+                );
+                assert_eq!(
+                    allowed_outside_configuration(*call, state),
+                    legal.contains(&state) && !configuring,
+                    "{call:?} in {state:?}"
+                );
+                assert_eq!(state.is_configuring(), configuring, "{state:?}");
             }
         }
     }

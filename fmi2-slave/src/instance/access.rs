@@ -99,12 +99,24 @@ impl<M: Model> Instance<M> {
     /// fmi2GetReal (or another version's getter of FMI 2 Reals): [`Instance::get`] of
     /// Reals, through the fast path ([`Model::get_real`]) where it applies. Same statuses
     /// and messages.
+    ///
+    /// With the test-only feature `fault-injection`, this is the trip point
+    /// `"Instance::get_reals"` (see [`crate::fault`]).
     #[inline]
     pub fn get_reals(&self, call: Call, vrs: &[u32], out: &mut [f64]) -> Status {
+        #[cfg(feature = "fault-injection")]
+        crate::fault::trip("Instance::get_reals");
         match self.try_get_reals(call, vrs, out) {
             Some(status) => status,
-            None => self.get(call, vrs, out, is_real, real_of),
+            None => self.get_reals_full(call, vrs, out),
         }
+    }
+
+    /// The full path of [`Instance::get_reals`], out of line so that its caller's fast path
+    /// carries none of it.
+    #[inline(never)]
+    fn get_reals_full(&self, call: Call, vrs: &[u32], out: &mut [f64]) -> Status {
+        self.get(call, vrs, out, is_real, real_of)
     }
 
     /// [`Instance::get`] of Reals once the caller has found `call` legal in the current
@@ -288,12 +300,24 @@ impl<M: Model> Instance<M> {
     /// fmi2SetReal (or another version's setter of FMI 2 Reals): [`Instance::set`] of
     /// Reals, through the fast path ([`Model::real_input`]) where it applies. Same
     /// statuses, messages and all-or-nothing rule.
+    ///
+    /// With the test-only feature `fault-injection`, this is the trip point
+    /// `"Instance::set_reals"` (see [`crate::fault`]).
     #[inline]
     pub fn set_reals(&mut self, call: Call, vrs: &[u32], values: &[f64]) -> Status {
+        #[cfg(feature = "fault-injection")]
+        crate::fault::trip("Instance::set_reals");
         match self.try_set_reals(call, vrs, values) {
             Some(status) => status,
-            None => self.set(call, vrs, values, is_real, Value::Real),
+            None => self.set_reals_full(call, vrs, values),
         }
+    }
+
+    /// The full path of [`Instance::set_reals`], out of line so that its caller's fast path
+    /// carries none of it.
+    #[inline(never)]
+    fn set_reals_full(&mut self, call: Call, vrs: &[u32], values: &[f64]) -> Status {
+        self.set(call, vrs, values, is_real, Value::Real)
     }
 
     /// [`Instance::set`] of Reals once the caller has found `call` legal in the current

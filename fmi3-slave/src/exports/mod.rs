@@ -6,10 +6,12 @@
 //! `nValues`, `fmi3Boolean`, enumerations as Int64, the independent variable `time`, the
 //! out-arguments of fmi3DoStep) and has the FMI 2 instance do the rest as it does for FMI 2:
 //! the calls of every co-simulation cycle (the get and set functions, fmi3DoStep) call the
-//! [`Instance`] methods that the fmi2* bodies call (`get`, `set`, `do_step`: the instance's
-//! own FMI 2 state check and work) inside the one panic boundary of `with_handle`, an access
-//! to scalars only without translating its value references; the other calls go through
-//! the FMI 2 body of `fmi2_slave::exports` ([`Handle::fmi2`]).
+//! [`Instance`] methods that the fmi2* bodies call (`get_reals`, `set_reals`, `get`, `set`,
+//! `do_step`: the instance's own FMI 2 state check and work) inside one panic boundary, an
+//! access to scalars only without translating its value references; the other calls go
+//! through the FMI 2 body of `fmi2_slave::exports` ([`Handle::fmi2`]). fmi3GetFloat64,
+//! fmi3SetFloat64 and fmi3DoStep have a fast path ([`handle::try_with_handle`]) for a legal
+//! scalar access or step, and a full path (`with_handle`) for everything else.
 //!
 //! By job: [`lifecycle`] (instantiation, the mode changes, terminate, reset), [`values`]
 //! (get and set, arrays and `nValues`), [`fmu_state`], [`step`] (`fmi3DoStep`); here the

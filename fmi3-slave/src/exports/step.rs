@@ -6,6 +6,10 @@ use super::*;
 /// check and sampling, as for fmi2DoStep); no event handling is ever
 /// needed, the FMU never asks to terminate and never returns early; `lastSuccessfulTime`
 /// is the communication point after the call (unchanged by a refused step).
+///
+/// A legal call with its out-arguments is the whole step on the fast path of
+/// [`handle::try_with_handle`]; the full path refuses the others.
+#[inline(always)]
 pub unsafe fn fmi3DoStep<M: Fmi3Model>(
     instance: fmi3Instance,
     t: fmi3Float64,
@@ -16,27 +20,69 @@ pub unsafe fn fmi3DoStep<M: Fmi3Model>(
     early_return: *mut fmi3Boolean,
     last_successful_time: *mut fmi3Float64,
 ) -> fmi3Status {
-    const NAME: &str = "fmi3DoStep";
-    handle::with_handle::<M>(instance, NAME, Some(Call::DoStep), |h| {
-        // Whether any is NULL, as the least address (three compares, where testing each
-        // pointer becomes a dozen vector instructions).
-        let least = (event_handling_needed as usize)
-            .min(terminate_simulation as usize)
-            .min(early_return as usize)
-            .min(last_successful_time as usize);
-        if least == 0 {
-            return h.refuse(NAME, format_args!("an output argument is NULL"));
+    let out = Out {
+        event_handling_needed,
+        terminate_simulation,
+        early_return,
+        last_successful_time,
+    };
+    let fast =
+        handle::try_with_handle::<M>(instance, DO_STEP, Call::DoStep, |h| step(h, t, h_step, out));
+    match fast {
+        Some(status) => status,
+        None => step_full::<M>(instance, t, h_step, out),
+    }
+}
+
+const DO_STEP: &str = "fmi3DoStep";
+
+/// The out-arguments of fmi3DoStep.
+#[derive(Clone, Copy)]
+struct Out {
+    event_handling_needed: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+    early_return: *mut fmi3Boolean,
+    last_successful_time: *mut fmi3Float64,
+}
+
+/// The step of a legal call, and its out-arguments written; `None` (nothing done) when one
+/// of them is NULL.
+#[inline(always)]
+fn step<M: Fmi3Model>(h: &mut Handle<M>, t: f64, h_step: f64, out: Out) -> Option<Status> {
+    // Whether any is NULL, as the least address (three compares, where testing each
+    // pointer becomes a dozen vector instructions).
+    let least = (out.event_handling_needed as usize)
+        .min(out.terminate_simulation as usize)
+        .min(out.early_return as usize)
+        .min(out.last_successful_time as usize);
+    if least == 0 {
+        return None;
+    }
+    let inner = h.instance_for("Instance::do_step");
+    let status = inner.do_step(t, h_step);
+    // SAFETY: the flags are not NULL (tested above), and a boolean needs no alignment;
+    // the FMI contract makes them writable.
+    unsafe {
+        out.event_handling_needed.write(false);
+        out.terminate_simulation.write(false);
+        out.early_return.write(false);
+    }
+    // Not NULL (tested above): written if aligned, as `boundary::write` would.
+    if out.last_successful_time.is_aligned() {
+        // SAFETY: not NULL and aligned; the FMI contract makes it writable.
+        unsafe { out.last_successful_time.write(inner.fmu_state().time) };
+    }
+    Some(status)
+}
+
+/// The full path of fmi3DoStep: the state check's and the NULL out-arguments' refusals
+/// (and, should it come here legal with its out-arguments, the step).
+#[inline(never)]
+fn step_full<M: Fmi3Model>(instance: fmi3Instance, t: f64, h_step: f64, out: Out) -> fmi3Status {
+    handle::with_handle::<M>(instance, DO_STEP, Some(Call::DoStep), |h| {
+        match step(h, t, h_step, out) {
+            Some(status) => status,
+            None => h.refuse(DO_STEP, format_args!("an output argument is NULL")),
         }
-        let inner = h.instance_for("Instance::do_step");
-        let status = inner.do_step(t, h_step);
-        // SAFETY: the flags are not NULL (tested above), and a boolean needs no alignment;
-        // the FMI contract makes them writable.
-        unsafe {
-            event_handling_needed.write(false);
-            terminate_simulation.write(false);
-            early_return.write(false);
-        }
-        boundary::write(last_successful_time, inner.fmu_state().time);
-        status
     })
 }

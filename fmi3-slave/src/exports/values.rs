@@ -91,20 +91,32 @@ fn direct<M: Fmi3Model>(h: &Handle<M>, vrs: &[u32], ty: Type, n_values: usize) -
             .all(|&vr| <M::Fmi3Table as Fmi3Table>::is_direct(vr, ty))
 }
 
-/// The FMI 2 accessors' type test and conversions.
-fn is_real(k: Kind) -> bool {
-    k == Kind::Real
+/// The value references and values (made by `arrays`, [`boundary::slices`] or
+/// [`boundary::slices_mut`]) of an access that [`direct`] passes to the FMI 2 instance as it
+/// is, for a fast path outside the configuration modes (which
+/// [`handle::try_with_handle`] leaves to the full path): `None` when it is not such an
+/// access, and when either array is NULL or misaligned whatever `nValues` (the full path
+/// then decides everything: NULL is fine for no values). The one test of the lengths is
+/// `nValues == nvr`, the count of a scalar access.
+#[inline(always)]
+fn direct_arrays<'a, M: Fmi3Model, V>(
+    ty: Type,
+    nvr: usize,
+    n_values: usize,
+    arrays: impl FnOnce() -> Option<(&'a [u32], V)>,
+) -> Option<(&'a [u32], V)> {
+    if n_values != nvr {
+        return None;
+    }
+    let (vrs, values) = arrays()?;
+    vrs.iter()
+        .all(|&vr| <M::Fmi3Table as Fmi3Table>::is_direct(vr, ty))
+        .then_some((vrs, values))
 }
 
+/// The FMI 2 accessors' type test and conversions.
 fn is_boolean(k: Kind) -> bool {
     k == Kind::Boolean
-}
-
-fn real_of(v: Value) -> Option<f64> {
-    match v {
-        Value::Real(x) => Some(x),
-        _ => None,
-    }
 }
 
 fn integer_of(v: Value) -> Option<i32> {
@@ -121,8 +133,34 @@ fn boolean_of(v: Value) -> Option<i32> {
     }
 }
 
-/// `fmi3GetFloat64`: scalars and the elements of arrays, `nValues` in all.
+/// `fmi3GetFloat64`: scalars and the elements of arrays, `nValues` in all. An access to
+/// scalars only ([`direct_arrays`]) is the FMI 2 instance's
+/// [`get_reals`](Instance::get_reals) on the fast path of [`handle::try_with_handle`];
+/// everything else, refusals included, takes the full path.
+#[inline(always)]
 pub unsafe fn fmi3GetFloat64<M: Fmi3Model>(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3Float64,
+    n_values: usize,
+) -> fmi3Status {
+    let fast = handle::try_with_handle::<M>(instance, GET_FLOAT64, Call::GetValues, |h| {
+        let (vrs, out) = direct_arrays::<M, _>(Type::Float64, nvr, n_values, || {
+            boundary::slices_mut(vr, values, nvr)
+        })?;
+        Some(h.instance_for(GET).get_reals(Fmi2Call::GetReal, vrs, out))
+    });
+    match fast {
+        Some(status) => status,
+        // SAFETY: the caller's contract is this function's.
+        None => unsafe { get_float64_full::<M>(instance, vr, nvr, values, n_values) },
+    }
+}
+
+/// The full path of fmi3GetFloat64: every check, translation and refusal.
+#[inline(never)]
+unsafe fn get_float64_full<M: Fmi3Model>(
     instance: fmi3Instance,
     vr: *const fmi3ValueReference,
     nvr: usize,
@@ -140,9 +178,7 @@ pub unsafe fn fmi3GetFloat64<M: Fmi3Model>(
             );
         };
         if direct(h, vrs, Type::Float64, n_values) {
-            return h
-                .instance_for(GET)
-                .get(Fmi2Call::GetReal, vrs, out, is_real, real_of);
+            return h.instance_for(GET).get_reals(Fmi2Call::GetReal, vrs, out);
         }
         get_float64_translated(h, vrs, out)
     })
@@ -159,9 +195,7 @@ fn get_float64_translated<M: Fmi3Model>(h: &mut Handle<M>, vrs: &[u32], out: &mu
     };
     if !time {
         let list = std::mem::take(&mut h.vrs);
-        let status = h
-            .instance_for(GET)
-            .get(Fmi2Call::GetReal, &list, out, is_real, real_of);
+        let status = h.instance_for(GET).get_reals(Fmi2Call::GetReal, &list, out);
         h.vrs = list;
         return status;
     }
@@ -177,13 +211,9 @@ fn get_float64_translated<M: Fmi3Model>(h: &mut Handle<M>, vrs: &[u32], out: &mu
             continue;
         }
         let n = v.elements.len();
-        let s = h.instance_for(GET).get(
-            Fmi2Call::GetReal,
-            v.elements,
-            &mut out[at..at + n],
-            is_real,
-            real_of,
-        );
+        let s = h
+            .instance_for(GET)
+            .get_reals(Fmi2Call::GetReal, v.elements, &mut out[at..at + n]);
         if s != Status::Ok {
             return s;
         }
@@ -193,7 +223,33 @@ fn get_float64_translated<M: Fmi3Model>(h: &mut Handle<M>, vrs: &[u32], out: &mu
 }
 
 /// `fmi3SetFloat64`: all values are checked first; if any is refused, nothing is written.
+/// An access to scalars only ([`direct_arrays`]) is the FMI 2 instance's
+/// [`set_reals`](Instance::set_reals) on the fast path of [`handle::try_with_handle`];
+/// everything else, refusals included, takes the full path.
+#[inline(always)]
 pub unsafe fn fmi3SetFloat64<M: Fmi3Model>(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Float64,
+    n_values: usize,
+) -> fmi3Status {
+    let fast = handle::try_with_handle::<M>(instance, SET_FLOAT64, Call::SetValues, |h| {
+        let (vrs, input) = direct_arrays::<M, _>(Type::Float64, nvr, n_values, || {
+            boundary::slices(vr, values, nvr)
+        })?;
+        Some(h.instance_for(SET).set_reals(Fmi2Call::SetReal, vrs, input))
+    });
+    match fast {
+        Some(status) => status,
+        // SAFETY: the caller's contract is this function's.
+        None => unsafe { set_float64_full::<M>(instance, vr, nvr, values, n_values) },
+    }
+}
+
+/// The full path of fmi3SetFloat64: every check, translation and refusal.
+#[inline(never)]
+unsafe fn set_float64_full<M: Fmi3Model>(
     instance: fmi3Instance,
     vr: *const fmi3ValueReference,
     nvr: usize,
@@ -210,9 +266,7 @@ pub unsafe fn fmi3SetFloat64<M: Fmi3Model>(
             );
         };
         if direct(h, vrs, Type::Float64, n_values) {
-            return h
-                .instance_for(SET)
-                .set(Fmi2Call::SetReal, vrs, input, is_real, Value::Real);
+            return h.instance_for(SET).set_reals(Fmi2Call::SetReal, vrs, input);
         }
         set_float64_translated(h, vrs, input)
     })
@@ -230,9 +284,9 @@ fn set_float64_translated<M: Fmi3Model>(h: &mut Handle<M>, vrs: &[u32], input: &
         ),
         Ok(false) => {
             let list = std::mem::take(&mut h.vrs);
-            let status =
-                h.instance_for(SET)
-                    .set(Fmi2Call::SetReal, &list, input, is_real, Value::Real);
+            let status = h
+                .instance_for(SET)
+                .set_reals(Fmi2Call::SetReal, &list, input);
             h.vrs = list;
             status
         }
