@@ -205,8 +205,9 @@ pub fn with_handle<M: Fmi3Model>(
 /// configuration mode (see [`allowed_outside_configuration`]), and returns `None` when
 /// the call must take its full path (through `with_handle`), which then does everything
 /// again, so `f` must have changed nothing then; `None` also for NULL, a foreign pointer, an
-/// illegal call or a configuration mode, for the full path to refuse. A panic gives fmi3Fatal and the fatal
-/// state, as in `with_handle`, and so does a fatal status of the FMI 2 instance.
+/// illegal call or a configuration mode, for the full path to refuse. A panic gives
+/// fmi3Fatal and the fatal state, as in `with_handle`, and so does a fatal status of the
+/// FMI 2 instance.
 ///
 /// Such a call is logged in `logCalls` by the FMI 2 instance, so nothing is logged here.
 /// With `f` inlined, the boundary costs nothing on the way through; the full path is called

@@ -101,7 +101,7 @@ impl<M: Model> Instance<M> {
     /// and messages.
     ///
     /// With the test-only feature `fault-injection`, this is the trip point
-    /// `"Instance::get_reals"` (see [`crate::fault`]).
+    /// `"Instance::get_reals"` (the test-only module `fault`).
     #[inline]
     pub fn get_reals(&self, call: Call, vrs: &[u32], out: &mut [f64]) -> Status {
         #[cfg(feature = "fault-injection")]
@@ -302,7 +302,7 @@ impl<M: Model> Instance<M> {
     /// statuses, messages and all-or-nothing rule.
     ///
     /// With the test-only feature `fault-injection`, this is the trip point
-    /// `"Instance::set_reals"` (see [`crate::fault`]).
+    /// `"Instance::set_reals"` (the test-only module `fault`).
     #[inline]
     pub fn set_reals(&mut self, call: Call, vrs: &[u32], values: &[f64]) -> Status {
         #[cfg(feature = "fault-injection")]

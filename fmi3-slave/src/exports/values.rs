@@ -134,9 +134,9 @@ fn boolean_of(v: Value) -> Option<i32> {
 }
 
 /// `fmi3GetFloat64`: scalars and the elements of arrays, `nValues` in all. An access to
-/// scalars only ([`direct_arrays`]) is the FMI 2 instance's
-/// [`get_reals`](Instance::get_reals) on the fast path of [`handle::try_with_handle`];
-/// everything else, refusals included, takes the full path.
+/// scalars only (each value reference its FMI 2 one, `nValues == nvr`) is the FMI 2
+/// instance's [`get_reals`](Instance::get_reals) on the fast path of
+/// [`handle::try_with_handle`]; everything else, refusals included, takes the full path.
 #[inline(always)]
 pub unsafe fn fmi3GetFloat64<M: Fmi3Model>(
     instance: fmi3Instance,
@@ -223,9 +223,9 @@ fn get_float64_translated<M: Fmi3Model>(h: &mut Handle<M>, vrs: &[u32], out: &mu
 }
 
 /// `fmi3SetFloat64`: all values are checked first; if any is refused, nothing is written.
-/// An access to scalars only ([`direct_arrays`]) is the FMI 2 instance's
-/// [`set_reals`](Instance::set_reals) on the fast path of [`handle::try_with_handle`];
-/// everything else, refusals included, takes the full path.
+/// An access to scalars only (each value reference its FMI 2 one, `nValues == nvr`) is the
+/// FMI 2 instance's [`set_reals`](Instance::set_reals) on the fast path of
+/// [`handle::try_with_handle`]; everything else, refusals included, takes the full path.
 #[inline(always)]
 pub unsafe fn fmi3SetFloat64<M: Fmi3Model>(
     instance: fmi3Instance,
