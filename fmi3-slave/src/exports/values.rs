@@ -91,27 +91,32 @@ fn direct<M: Fmi3Model>(h: &Handle<M>, vrs: &[u32], ty: Type, n_values: usize) -
             .all(|&vr| <M::Fmi3Table as Fmi3Table>::is_direct(vr, ty))
 }
 
-/// The value references and values (made by `arrays`, [`boundary::slices`] or
-/// [`boundary::slices_mut`]) of an access that [`direct`] passes to the FMI 2 instance as it
-/// is, for a fast path outside the configuration modes (which
-/// [`handle::try_with_handle`] leaves to the full path): `None` when it is not such an
-/// access, and when either array is NULL or misaligned whatever `nValues` (the full path
-/// then decides everything: NULL is fine for no values). The one test of the lengths is
+/// The fast path of an access that [`direct`] passes to the FMI 2 instance as it is, outside
+/// the configuration modes (which [`handle::try_with_handle`] leaves to the full path):
+/// `access` of the value references and values (made by `arrays`, [`boundary::slices`] or
+/// [`boundary::slices_mut`]). `None`, with nothing done, when it is not such an access, and
+/// when either array is NULL or misaligned whatever `nValues` (the full path then decides
+/// everything: NULL is fine for no values). The one test of the lengths is
 /// `nValues == nvr`, the count of a scalar access.
 #[inline(always)]
-fn direct_arrays<'a, M: Fmi3Model, V>(
+fn direct_access<'a, M: Fmi3Model, V>(
     ty: Type,
     nvr: usize,
     n_values: usize,
     arrays: impl FnOnce() -> Option<(&'a [u32], V)>,
-) -> Option<(&'a [u32], V)> {
+    access: impl FnOnce(&'a [u32], V) -> Status,
+) -> Option<Status> {
     if n_values != nvr {
         return None;
     }
     let (vrs, values) = arrays()?;
-    vrs.iter()
+    if !vrs
+        .iter()
         .all(|&vr| <M::Fmi3Table as Fmi3Table>::is_direct(vr, ty))
-        .then_some((vrs, values))
+    {
+        return None;
+    }
+    Some(access(vrs, values))
 }
 
 /// The FMI 2 accessors' type test and conversions.
@@ -146,10 +151,13 @@ pub unsafe fn fmi3GetFloat64<M: Fmi3Model>(
     n_values: usize,
 ) -> fmi3Status {
     let fast = handle::try_with_handle::<M>(instance, GET_FLOAT64, Call::GetValues, |h| {
-        let (vrs, out) = direct_arrays::<M, _>(Type::Float64, nvr, n_values, || {
-            boundary::slices_mut(vr, values, nvr)
-        })?;
-        Some(h.instance_for(GET).get_reals(Fmi2Call::GetReal, vrs, out))
+        direct_access::<M, _>(
+            Type::Float64,
+            nvr,
+            n_values,
+            || boundary::slices_mut(vr, values, nvr),
+            |vrs, out| h.instance_for(GET).get_reals(Fmi2Call::GetReal, vrs, out),
+        )
     });
     match fast {
         Some(status) => status,
@@ -235,10 +243,13 @@ pub unsafe fn fmi3SetFloat64<M: Fmi3Model>(
     n_values: usize,
 ) -> fmi3Status {
     let fast = handle::try_with_handle::<M>(instance, SET_FLOAT64, Call::SetValues, |h| {
-        let (vrs, input) = direct_arrays::<M, _>(Type::Float64, nvr, n_values, || {
-            boundary::slices(vr, values, nvr)
-        })?;
-        Some(h.instance_for(SET).set_reals(Fmi2Call::SetReal, vrs, input))
+        direct_access::<M, _>(
+            Type::Float64,
+            nvr,
+            n_values,
+            || boundary::slices(vr, values, nvr),
+            |vrs, input| h.instance_for(SET).set_reals(Fmi2Call::SetReal, vrs, input),
+        )
     });
     match fast {
         Some(status) => status,
