@@ -14,6 +14,15 @@ use crate::state::{allowed, Call, FmiState};
 use crate::{Model, Status, Var, VariableTable};
 use access_table::AccessTable;
 
+/// Whether `x` is positive and finite, `0 < x <= f64::MAX` (NaN is not), as one integer
+/// comparison of its bits: the positive finite doubles, subnormals included, are the bit
+/// patterns `1..=f64::MAX.to_bits()`; zero is 0, the negatives (and -0, negative NaNs) have
+/// the sign bit set, and infinity and the positive NaNs lie above `f64::MAX`.
+#[inline(always)]
+fn positive_finite(x: f64) -> bool {
+    x.to_bits().wrapping_sub(1) < f64::MAX.to_bits()
+}
+
 /// One FMU instance of model `M`.
 #[derive(Debug)]
 pub struct Instance<M: Model> {
@@ -271,8 +280,7 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.check_call(Call::DoStep) {
             return s;
         }
-        // `0 < h <= f64::MAX`: positive and finite (NaN fails both).
-        if !(h > 0.0 && h <= f64::MAX) {
+        if !positive_finite(h) {
             return self.refuse_step_size(h);
         }
         let ts = self.sim.model.sample_period();
@@ -463,5 +471,53 @@ impl<M: Model> Instance<M> {
         }
         self.sim = snapshot.0.clone();
         Status::Ok
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::positive_finite;
+
+    /// The bit test decides as `0 < x <= f64::MAX` at every boundary and special value.
+    #[test]
+    fn positive_finite_is_the_float_comparison() {
+        let specials = [
+            0.0,
+            -0.0,
+            f64::from_bits(1),
+            -f64::from_bits(1),
+            f64::MIN_POSITIVE,
+            1e-300,
+            0.01,
+            1.0,
+            -1.0,
+            1e300,
+            f64::MAX,
+            -f64::MAX,
+            f64::from_bits(f64::MAX.to_bits() - 1),
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+            f64::from_bits(0x7ff0_0000_0000_0001),
+            f64::from_bits(u64::MAX),
+        ];
+        for x in specials {
+            assert_eq!(
+                positive_finite(x),
+                x > 0.0 && x <= f64::MAX,
+                "{x:e} ({:#x})",
+                x.to_bits()
+            );
+        }
+        // A spread of bit patterns over the whole range (both signs, every exponent).
+        let mut bits: u64 = 0x9e37_79b9_7f4a_7c15;
+        for _ in 0..100_000 {
+            bits = bits
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            let x = f64::from_bits(bits);
+            assert_eq!(positive_finite(x), x > 0.0 && x <= f64::MAX, "{:#x}", bits);
+        }
     }
 }
