@@ -158,7 +158,9 @@ pub trait Model: Clone + core::fmt::Debug + PartialEq + Sized + 'static {
     /// Applies tunable parameters set while stepping; on error the glue discards this
     /// (cloned) model, so nothing changes.
     fn retune(&mut self) -> Result<(), String>;
-    /// The sample period, s (positive once initialised).
+    /// The sample period, s (positive once initialised). It changes only with the model's
+    /// parameters (fmi2Set*, FMU states, fmi2Reset), never in [`Model::sample`] or
+    /// [`Model::end_of_step`]: fmi2DoStep reuses the sample instants it computed from it.
     fn sample_period(&self) -> f64;
     /// Why a sample was refused (for a model that never refuses one:
     /// [`core::convert::Infallible`]). Its text is the log message: it names the inputs and

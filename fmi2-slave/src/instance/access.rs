@@ -362,6 +362,9 @@ impl<M: Model> Instance<M> {
             return self.retune_with(call, vrs, values, store);
         }
         store_all(&mut self.sim.model, &self.access, vrs, values, store);
+        if parameters & Access::<Var<M>>::PARAMETER != 0 {
+            self.forget_step_cache();
+        }
         Status::Ok
     }
 
@@ -382,6 +385,7 @@ impl<M: Model> Instance<M> {
             return self.refuse(call, format_args!("{e}; nothing was changed"));
         }
         self.sim.model = model;
+        self.forget_step_cache();
         Status::Ok
     }
 

@@ -41,6 +41,48 @@ pub struct Instance<M: Model> {
     /// The name of a call in messages: the FMI 2 one ([`Call::name`]), or the one of
     /// another FMI version's glue that drives this instance ([`Instance::with_call_names`]).
     call_name: fn(Call) -> &'static str,
+    /// What the fast path of fmi2DoStep needs, from the last step of the full path.
+    step_cache: StepCache,
+}
+
+/// What the fast path of fmi2DoStep ([`Instance::do_step`]) reuses from the last step of
+/// its full path: values that path computed from the start time, the sample period, the
+/// sample index and the step size, each exactly as it computes them, so that the fast path's
+/// decisions are the full path's. Emptied ([`StepCache::EMPTY`]) whenever the start time,
+/// the model or the whole FMU state may change outside fmi2DoStep; empty, its NaNs fail
+/// every comparison of the fast path, which then leaves the step to the full path.
+///
+/// The instants are those of the next sample index: every step that changes the index
+/// either refills the cache (the full path) or moves it on (the fast path), and every
+/// other change of the index (initialization, fmi2Reset, fmi2SetFMUstate) empties it.
+#[derive(Debug, Clone, Copy)]
+struct StepCache {
+    /// The bits of the step size `h` the entries below hold for (a step of another size
+    /// takes the full path). Only a step of at most one sample period is cached, so the
+    /// fast path never is a long step.
+    h_bits: u64,
+    /// `1e-6 * min(h, sample_period)`: the part of [`Instance::time_tolerance`] that does
+    /// not depend on the time.
+    tol_h: f64,
+    /// Every step end `t + h <= end_bound` is countable (below sample index 2^53): the
+    /// full path's test `(t + h - start) / sample_period <= 2^53` was passed by
+    /// `end_bound` itself, and both its operations are monotone.
+    end_bound: f64,
+    /// [`Instance::instant`] of the next sample index `k`.
+    t_k: f64,
+    /// [`Instance::instant`] of `k + 1`.
+    t_k1: f64,
+}
+
+impl StepCache {
+    /// No entries: every fmi2DoStep takes the full path (which fills the cache).
+    const EMPTY: StepCache = StepCache {
+        h_bits: f64::NAN.to_bits(),
+        tol_h: f64::NAN,
+        end_bound: f64::NAN,
+        t_k: f64::NAN,
+        t_k1: f64::NAN,
+    };
 }
 
 impl<M: Model> Instance<M> {
@@ -61,6 +103,7 @@ impl<M: Model> Instance<M> {
             long_step_warned: false,
             access: AccessTable::new(<M::Table as VariableTable>::all()),
             call_name: Call::name,
+            step_cache: StepCache::EMPTY,
         }
     }
 
@@ -192,6 +235,7 @@ impl<M: Model> Instance<M> {
         }
         self.sim.start_time = start_time;
         self.sim.time = start_time;
+        self.step_cache = StepCache::EMPTY;
         Status::Ok
     }
 
@@ -225,6 +269,7 @@ impl<M: Model> Instance<M> {
         self.sim.time = self.sim.start_time;
         self.sim.next_sample = 0;
         self.sim.phase = FmiState::StepComplete;
+        self.step_cache = StepCache::EMPTY;
         Status::Ok
     }
 
@@ -245,6 +290,7 @@ impl<M: Model> Instance<M> {
         self.sim = FmuState::new(self.start.clone());
         self.logger.reset(self.logging_on);
         self.long_step_warned = false;
+        self.step_cache = StepCache::EMPTY;
         Status::Ok
     }
 
@@ -280,6 +326,16 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.check_call(Call::DoStep) {
             return s;
         }
+        match self.fast_step(t, h) {
+            Some(status) => status,
+            None => self.full_step(t, h),
+        }
+    }
+
+    /// [`Instance::do_step`] once the call is legal, with every check, refusal and warning
+    /// (out of line: the steps of a master that steps by a constant size take the fast path).
+    #[inline(never)]
+    fn full_step(&mut self, t: f64, h: f64) -> Status {
         if !positive_finite(h) {
             return self.refuse_step_size(h);
         }
@@ -328,6 +384,7 @@ impl<M: Model> Instance<M> {
         let next_reached = t_next <= t_end + tol;
         self.sim.model.end_of_step(next_reached);
         self.sim.time = t_end;
+        self.fill_step_cache(h);
         // `h <= ts` never is a long step (`ts + tol >= ts`): the test most steps end with.
         let ts = self.sim.model.sample_period();
         if h > ts && h > ts + tol && !self.long_step_warned {
@@ -335,6 +392,78 @@ impl<M: Model> Instance<M> {
             return self.warn_long_step(t, h, updates);
         }
         Status::Ok
+    }
+
+    /// The fast path of [`Instance::do_step`] once the call is legal: a step of the size of
+    /// the last one of the full path, from the current time, of at most one sample, decided
+    /// with the values of [`StepCache`] instead of computing them again. `None` sends the
+    /// step, unchanged, to the full path, which decides everything; every test here is one
+    /// the full path makes, on the same values, so where this path decides, the full path
+    /// decides the same and changes the instance the same way.
+    #[inline(always)]
+    fn fast_step(&mut self, t: f64, h: f64) -> Option<Status> {
+        let cache = self.step_cache;
+        // Same bits as a step size the full path accepted (so positive and finite), for
+        // which `tol_h` holds, and at most one sample period (so never a long step).
+        if h.to_bits() != cache.h_bits {
+            return None;
+        }
+        // `time_tolerance(h)`, with its first term from the cache.
+        let tol = cache.tol_h + 1e-12 * self.sim.time.abs();
+        // At the current time, and an end known countable (NaN fails both).
+        let at_current_time = (t - self.sim.time).abs() <= tol;
+        let t_end = t + h;
+        let countable = t_end <= cache.end_bound;
+        if !(at_current_time && countable) {
+            return None;
+        }
+        let end = t_end - tol;
+        let t_next = if cache.t_k >= end {
+            cache.t_k
+        } else if cache.t_k1 >= end {
+            if let Err(e) = self.sim.model.sample() {
+                return Some(self.refuse_sample(t, cache.t_k, &e));
+            }
+            // Below 2^53 - 1: `t_k < end <= end_bound`, 2^52 sample periods from the start.
+            let k = self.sim.next_sample + 1;
+            self.sim.next_sample = k;
+            self.step_cache.t_k = cache.t_k1;
+            self.step_cache.t_k1 = self.instant(k + 1);
+            cache.t_k1
+        } else {
+            return None;
+        };
+        self.sim.model.end_of_step(t_next <= t_end + tol);
+        self.sim.time = t_end;
+        Some(Status::Ok)
+    }
+
+    /// Fills the [`StepCache`] after a step of size `h` of the full path (empty for a step
+    /// longer than the sample period, which the fast path never takes).
+    #[inline(never)]
+    fn fill_step_cache(&mut self, h: f64) {
+        let ts = self.sim.model.sample_period();
+        let start = self.sim.start_time;
+        // 2^52 sample periods from the start; used as a bound only if it passes the
+        // full path's own test.
+        let bound = start + 4_503_599_627_370_496.0 * ts;
+        let k = self.sim.next_sample;
+        self.step_cache = if h <= ts && (bound - start) / ts <= MAX_SAMPLE_INDEX && k < 1 << 53 {
+            StepCache {
+                h_bits: h.to_bits(),
+                tol_h: 1e-6 * if h < ts { h } else { ts },
+                end_bound: bound,
+                t_k: self.instant(k),
+                t_k1: self.instant(k + 1),
+            }
+        } else {
+            StepCache::EMPTY
+        };
+    }
+
+    /// Empties the [`StepCache`]: the model changed outside fmi2DoStep.
+    pub(crate) fn forget_step_cache(&mut self) {
+        self.step_cache = StepCache::EMPTY;
     }
 
     /// The samples of a step of more than one sample, from `next_sample` to the last
@@ -470,6 +599,7 @@ impl<M: Model> Instance<M> {
             return s;
         }
         self.sim = snapshot.0.clone();
+        self.step_cache = StepCache::EMPTY;
         Status::Ok
     }
 }

@@ -53,6 +53,7 @@ impl<M: Model> Instance<M> {
         }
         self.start = model.clone();
         self.sim.model = model;
+        self.forget_step_cache();
         Ok(())
     }
 }
