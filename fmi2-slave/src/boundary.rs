@@ -51,6 +51,17 @@ pub fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
     Some(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
 }
 
+/// Whether `ptr` is non-NULL and aligned, as one comparison: rotated right by the bits of
+/// the alignment, an aligned address is its quotient by the alignment (0 only for NULL),
+/// below `usize::MAX >> bits`, and a misaligned one has its remainder in the top bits, at
+/// or above `2^(usize::BITS - bits)`; so the pointer is usable exactly when the rotated
+/// address minus one (wrapping: NULL gives `usize::MAX`) is below `usize::MAX >> bits`.
+#[inline(always)]
+pub fn usable<T>(ptr: *const T) -> bool {
+    let bits = align_of::<T>().trailing_zeros();
+    (ptr as usize).rotate_right(bits).wrapping_sub(1) < usize::MAX >> bits
+}
+
 /// Whether two C array pointers are both non-NULL and aligned, in a few instructions: the
 /// test of a fast path, which leaves any other case (NULL with `n = 0` included) to its
 /// full path.
@@ -170,5 +181,36 @@ mod tests {
             Some((&vrs[..], &values[..]))
         );
         assert_eq!(slices(std::ptr::null::<u32>(), values.as_ptr(), 0), None);
+    }
+
+    /// `usable` is `!is_null() && is_aligned()` for types of every alignment, at NULL, at
+    /// every small address, around each power of two and at the top of the address space.
+    #[test]
+    fn usable_is_non_null_and_aligned() {
+        #[repr(align(4096))]
+        struct Page;
+        fn check<T>(addr: usize) {
+            let p = at::<T>(addr);
+            assert_eq!(
+                usable(p),
+                !p.is_null() && p.is_aligned(),
+                "{} at {addr:#x}",
+                std::any::type_name::<T>()
+            );
+        }
+        let mut addresses: Vec<usize> = (0..=64).collect();
+        for b in 0..usize::BITS {
+            let p = 1usize << b;
+            addresses.extend([p - 1, p, p + 1, p.wrapping_neg(), p.wrapping_neg() - 1]);
+        }
+        addresses.extend([usize::MAX, usize::MAX - 7, usize::MAX - 8, 0x7fff_fff8]);
+        for addr in addresses {
+            check::<u8>(addr);
+            check::<u16>(addr);
+            check::<u32>(addr);
+            check::<f64>(addr);
+            check::<u128>(addr);
+            check::<Page>(addr);
+        }
     }
 }

@@ -50,7 +50,7 @@ pub fn free_component<M: Model>(c: fmi2::fmi2Component) {
 
 fn component_mut<'a, M: Model>(c: fmi2::fmi2Component) -> Option<&'a mut Component<M>> {
     let ptr = c.cast::<Component<M>>();
-    if ptr.is_null() || !ptr.is_aligned() {
+    if !crate::boundary::usable(ptr) {
         return None;
     }
     // SAFETY: a non-NULL component pointer is one we handed out (FMI forbids anything

@@ -313,6 +313,14 @@ impl<M: Model> Instance<M> {
         self.sim.start_time + k * self.sim.model.sample_period()
     }
 
+    /// [`Instance::instant`] of a sample index `k < 2^60`, where its clamp does nothing:
+    /// the same value, without the clamp's instructions.
+    #[inline(always)]
+    fn instant_below_2_60(&self, k: u64) -> f64 {
+        debug_assert!(k < 1 << 60);
+        self.sim.start_time + (k as i64 as f64) * self.sim.model.sample_period()
+    }
+
     /// fmi2DoStep: performs every sample whose instant `t_k = start + k * sample_period`
     /// lies in `[t, t + h)`, with the inputs as set before this call.
     ///
@@ -428,7 +436,7 @@ impl<M: Model> Instance<M> {
             let k = self.sim.next_sample + 1;
             self.sim.next_sample = k;
             self.step_cache.t_k = cache.t_k1;
-            self.step_cache.t_k1 = self.instant(k + 1);
+            self.step_cache.t_k1 = self.instant_below_2_60(k + 1);
             cache.t_k1
         } else {
             return None;
