@@ -386,6 +386,9 @@ impl<M: Model> Instance<M> {
             return self.retune_with(call, vrs, values, store);
         }
         store_all(&mut self.sim.model, &self.access, vrs, values, store);
+        if parameters & Access::<Var<M>>::PARAMETER != 0 {
+            self.forget_step_cache();
+        }
         Status::Ok
     }
 
@@ -406,6 +409,7 @@ impl<M: Model> Instance<M> {
             return self.refuse(call, format_args!("{e}; nothing was changed"));
         }
         self.sim.model = model;
+        self.forget_step_cache();
         Status::Ok
     }
 
