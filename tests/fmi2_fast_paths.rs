@@ -9,7 +9,7 @@
 #[path = "support/mod.rs"]
 mod support;
 
-use fmi::fmi2::binding::{self as fmi2, fmi2Component};
+use fmi::fmi2::binding as fmi2;
 use pneumatic_pfc::fmi2::exports::*;
 use support::vr;
 
@@ -34,51 +34,32 @@ fn errors() -> Vec<String> {
         .collect()
 }
 
+use support::Running;
+
+/// An initialised instance "fast" with `logging_on`, read by value-reference names.
 struct Fmu {
-    c: fmi2Component,
-    _callbacks: Box<fmi2::fmi2CallbackFunctions>,
+    running: Running,
 }
 
 impl Fmu {
-    /// Instantiated with `logging_on`, set up at t = 0 and initialised.
+    /// Instantiated with `logging_on`, set up at t = 0 and initialised; the log read.
     fn running(logging_on: bool) -> Self {
         take_log();
-        let callbacks = support::callbacks();
-        let guid = std::ffi::CString::new(pneumatic_pfc::fmi2::variables::GUID).unwrap();
-        let c = unsafe {
-            fmi2Instantiate(
-                c"fast".as_ptr(),
-                fmi2::fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &*callbacks,
-                0,
-                i32::from(logging_on),
-            )
-        };
-        assert!(!c.is_null());
-        unsafe {
-            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
-            assert_eq!(fmi2EnterInitializationMode(c), OK);
-            assert_eq!(fmi2ExitInitializationMode(c), OK);
-        }
+        let running = Running::named("fast", logging_on);
         take_log();
-        Fmu {
-            c,
-            _callbacks: callbacks,
-        }
+        Fmu { running }
     }
 
     fn set(&self, names: &[&str], values: &[f64]) -> fmi2::fmi2Status {
         let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
         assert_eq!(vrs.len(), values.len());
-        unsafe { fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
+        unsafe { fmi2SetReal(self.running.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
     }
 
     fn get(&self, names: &[&str]) -> Vec<f64> {
         let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
         let mut out = vec![f64::NAN; vrs.len()];
-        let s = unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        let s = unsafe { fmi2GetReal(self.running.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         assert_eq!(s, OK, "fmi2GetReal of {names:?}");
         out
     }
@@ -88,12 +69,6 @@ impl Fmu {
             .iter()
             .map(|v| v.to_bits())
             .collect()
-    }
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) };
     }
 }
 
@@ -116,9 +91,9 @@ fn inputs_set_and_read_back_on_the_fast_path() {
     assert_eq!(f.set(&names, &[1.0, 2.0, 3.0, 4.0, 5.0]), OK);
     assert_eq!(f.get(&["setpoint", "position"]), [5.0, 4.0]);
     // Zero values: nothing to do, and NULL arrays are fine then.
-    let s = unsafe { fmi2SetReal(f.c, std::ptr::null(), 0, std::ptr::null()) };
+    let s = unsafe { fmi2SetReal(f.running.c, std::ptr::null(), 0, std::ptr::null()) };
     assert_eq!(s, OK);
-    let s = unsafe { fmi2GetReal(f.c, std::ptr::null(), 0, std::ptr::null_mut()) };
+    let s = unsafe { fmi2GetReal(f.running.c, std::ptr::null(), 0, std::ptr::null_mut()) };
     assert_eq!(s, OK);
     assert!(errors().is_empty());
 }
@@ -153,7 +128,7 @@ fn a_refused_value_after_accepted_ones_changes_nothing() {
     // An unknown value reference after a valid input.
     let vrs = [vr("setpoint"), 1_000_000];
     let values = [5.0, 6.0];
-    let s = unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, values.as_ptr()) };
+    let s = unsafe { fmi2SetReal(f.running.c, vrs.as_ptr(), 2, values.as_ptr()) };
     assert_eq!(s, ERROR);
     assert_eq!(errors(), ["fmi2SetReal: unknown value reference 1000000"]);
     assert_eq!(f.inputs(), before);
@@ -176,7 +151,7 @@ fn parameters_outputs_and_logging_take_the_full_path() {
     assert_eq!(f.get(&["sample_period"]), [0.01]);
     // Reading an Integer with fmi2GetReal is refused with the type in the message.
     let (n1, mut out) = (vr("coincidence_horizon_used"), f64::NAN);
-    assert_eq!(unsafe { fmi2GetReal(f.c, &n1, 1, &mut out) }, ERROR);
+    assert_eq!(unsafe { fmi2GetReal(f.running.c, &n1, 1, &mut out) }, ERROR);
     assert!(out.is_nan(), "nothing written");
     take_log();
 
@@ -199,10 +174,10 @@ fn null_and_misaligned_arrays_and_illegal_calls_are_refused_as_before() {
     let f = Fmu::running(false);
     let vrs = [vr("setpoint"), vr("position")];
     let values = [1.0, 2.0];
-    let s = unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, std::ptr::null()) };
+    let s = unsafe { fmi2SetReal(f.running.c, vrs.as_ptr(), 2, std::ptr::null()) };
     assert_eq!(s, ERROR);
     assert_eq!(errors(), ["fmi2SetReal: argument vr or value is NULL"]);
-    let s = unsafe { fmi2GetReal(f.c, std::ptr::null(), 2, [0.0; 2].as_mut_ptr()) };
+    let s = unsafe { fmi2GetReal(f.running.c, std::ptr::null(), 2, [0.0; 2].as_mut_ptr()) };
     assert_eq!(s, ERROR);
     assert_eq!(errors(), ["fmi2GetReal: argument vr or value is NULL"]);
     // A misaligned value array is refused as NULL is (and nothing is read through it).
@@ -213,14 +188,14 @@ fn null_and_misaligned_arrays_and_illegal_calls_are_refused_as_before() {
     } else {
         misaligned
     };
-    let s = unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, misaligned) };
+    let s = unsafe { fmi2SetReal(f.running.c, vrs.as_ptr(), 2, misaligned) };
     assert_eq!(s, ERROR);
     assert_eq!(errors(), ["fmi2SetReal: argument vr or value is NULL"]);
     assert_eq!(f.set(&["setpoint", "position"], &values), OK);
     // After fmi2Terminate, fmi2SetReal is illegal (and reported as such before its
     // arguments); fmi2GetReal is still legal.
-    assert_eq!(unsafe { fmi2Terminate(f.c) }, OK);
-    let s = unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, std::ptr::null()) };
+    assert_eq!(unsafe { fmi2Terminate(f.running.c) }, OK);
+    let s = unsafe { fmi2SetReal(f.running.c, vrs.as_ptr(), 2, std::ptr::null()) };
     assert_eq!(s, ERROR);
     assert_eq!(
         errors(),

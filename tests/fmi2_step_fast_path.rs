@@ -12,9 +12,9 @@
 #[path = "support/mod.rs"]
 mod support;
 
-use fmi::fmi2::binding::{self as fmi2, fmi2Component, fmi2FMUstate};
+use fmi::fmi2::binding as fmi2;
 use pneumatic_pfc::fmi2::exports::*;
-use support::{vr, OUTPUTS};
+use support::vr;
 
 const OK: fmi2::fmi2Status = fmi2::fmi2Status_fmi2OK;
 const WARNING: fmi2::fmi2Status = fmi2::fmi2Status_fmi2Warning;
@@ -29,99 +29,14 @@ fn take_log() -> Vec<(log::Level, String)> {
     log_capture::take_log()
 }
 
-struct Fmu {
-    c: fmi2Component,
-    _callbacks: Box<fmi2::fmi2CallbackFunctions>,
-}
+use support::Running as Fmu;
 
-impl Fmu {
-    /// Instantiated (logging off), set up at t = 0 and initialised.
-    fn running() -> Self {
-        take_log();
-        let callbacks = support::callbacks();
-        let guid = std::ffi::CString::new(pneumatic_pfc::fmi2::variables::GUID).unwrap();
-        let c = unsafe {
-            fmi2Instantiate(
-                c"step".as_ptr(),
-                fmi2::fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &*callbacks,
-                0,
-                0,
-            )
-        };
-        assert!(!c.is_null());
-        let f = Fmu {
-            c,
-            _callbacks: callbacks,
-        };
-        f.init();
-        f
-    }
-
-    fn init(&self) {
-        unsafe {
-            assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), OK);
-            assert_eq!(fmi2EnterInitializationMode(self.c), OK);
-            assert_eq!(fmi2ExitInitializationMode(self.c), OK);
-        }
-    }
-
-    fn inputs(&self, setpoint: f64, position: f64) {
-        let vrs = [vr("setpoint"), vr("position")];
-        let v = [setpoint, position];
-        assert_eq!(
-            unsafe { fmi2SetReal(self.c, vrs.as_ptr(), 2, v.as_ptr()) },
-            OK
-        );
-    }
-
-    fn time(&self) -> f64 {
-        let mut t = f64::NAN;
-        let s = unsafe {
-            fmi2GetRealStatus(self.c, fmi2::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t)
-        };
-        assert_eq!(s, OK);
-        t
-    }
-
-    /// Every output, as bits.
-    fn outputs(&self) -> Vec<u64> {
-        let mut v = [0.0; OUTPUTS.len()];
-        let s = unsafe { fmi2GetReal(self.c, OUTPUTS.as_ptr(), OUTPUTS.len(), v.as_mut_ptr()) };
-        assert_eq!(s, OK);
-        v.iter().map(|x| x.to_bits()).collect()
-    }
-
-    fn snapshot(&self) -> fmi2FMUstate {
-        let mut s: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(unsafe { fmi2GetFMUstate(self.c, &mut s) }, OK);
-        s
-    }
-
-    fn restore(&self, s: fmi2FMUstate) {
-        assert_eq!(unsafe { fmi2SetFMUstate(self.c, s) }, OK);
-    }
-
-    fn free(&self, mut s: fmi2FMUstate) {
-        assert_eq!(unsafe { fmi2FreeFMUstate(self.c, &mut s) }, OK);
-    }
-
-    /// Puts the instance back into its own current state: nothing changes but what the
-    /// fast path of fmi2DoStep reuses, which is emptied, so the next step takes the full
-    /// path.
-    fn forget(&self) {
-        let s = self.snapshot();
-        self.restore(s);
-        self.free(s);
-    }
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) };
-    }
+/// Puts `f` back into its own current state: nothing changes but what the fast path of
+/// fmi2DoStep reuses, which is emptied, so the next step takes the full path.
+fn forget(f: &Fmu) {
+    let s = f.snapshot();
+    f.restore(s);
+    f.free(s);
 }
 
 /// The pair: `fast` stepped as a master steps it, `full` sent to the full path at every
@@ -133,9 +48,10 @@ struct Pair {
 
 impl Pair {
     fn new() -> Self {
+        take_log();
         Pair {
-            fast: Fmu::running(),
-            full: Fmu::running(),
+            fast: Fmu::named("step", false),
+            full: Fmu::named("step", false),
         }
     }
 
@@ -159,7 +75,7 @@ impl Pair {
     /// status.
     fn step_at(&self, t: f64, h: f64) -> fmi2::fmi2Status {
         take_log();
-        self.full.forget();
+        forget(&self.full);
         let fast = unsafe { fmi2DoStep(self.fast.c, t, h, 1) };
         let fast_log = take_log();
         let full = unsafe { fmi2DoStep(self.full.c, t, h, 1) };
