@@ -64,13 +64,18 @@ pub fn usable<T>(ptr: *const T) -> bool {
 
 /// Whether two C array pointers are both non-NULL and aligned, in a few instructions: the
 /// test of a fast path, which leaves any other case (NULL with `n = 0` included) to its
-/// full path.
+/// full path. The alignments are powers of two, so the address of the less aligned array
+/// is aligned exactly when, multiplied by the ratio of the two alignments (a shift), it is
+/// a multiple of the larger one: one test of the low bits then checks both.
 #[inline(always)]
 fn both_usable<A, B>(a: *const A, b: *const B) -> bool {
     let (x, y) = (a as usize, b as usize);
-    let misaligned = (x & (align_of::<A>() - 1)) | (y & (align_of::<B>() - 1));
-    // Neither is NULL: the smaller address is not 0.
-    misaligned == 0 && x.min(y) != 0
+    let (wide, narrow, ratio, align) = if align_of::<A>() >= align_of::<B>() {
+        (x, y, align_of::<A>() / align_of::<B>(), align_of::<A>())
+    } else {
+        (y, x, align_of::<B>() / align_of::<A>(), align_of::<B>())
+    };
+    (wide | narrow.wrapping_mul(ratio)) & (align - 1) == 0 && x != 0 && y != 0
 }
 
 /// Two C arrays of `n` elements each as slices, for a fast path: `None` when either pointer

@@ -143,12 +143,20 @@ pub trait Model: Clone + core::fmt::Debug + PartialEq + Sized + 'static {
     fn get_real(&self, _variable: Var<Self>) -> Option<f64> {
         None
     }
-    /// The fast path of fmi2SetReal: where a Real input is stored, if setting it to any
-    /// finite value is that store and nothing else (`check` accepts every finite value, `set`
-    /// stores it there); `None` to leave it to the full path ([`Model::check`],
-    /// [`Model::set`]). The default leaves every variable to the full path.
+    /// The fast path of fmi2SetReal: the Real inputs that are stored as they are (for
+    /// each, `check` accepts every finite value and `set` stores it in its element here and
+    /// does nothing else), as one array; [`Model::real_input_index`] says which element is
+    /// which variable. Its length must not change. The default has none, so every set takes
+    /// the full path ([`Model::check`], [`Model::set`]).
     #[inline(always)]
-    fn real_input(&mut self, _variable: Var<Self>) -> Option<&mut f64> {
+    fn real_inputs(&mut self) -> &mut [f64] {
+        &mut []
+    }
+    /// The element of [`Model::real_inputs`] that holds the Real input `variable`, or `None`
+    /// to leave its sets to the full path. Asked once per instance, for its table of value
+    /// references (an index past the array also leaves them to the full path). The default
+    /// leaves every variable to the full path.
+    fn real_input_index(_variable: Var<Self>) -> Option<usize> {
         None
     }
     /// fmi2ExitInitializationMode: validate the parameters and build what `sample` needs.

@@ -163,9 +163,13 @@ impl Model for IpaModel {
 
     /// The input `u`: stored as it is (the glue has refused non-finite values).
     #[inline(always)]
-    fn real_input(&mut self, variable: Variable) -> Option<&mut f64> {
+    fn real_inputs(&mut self) -> &mut [f64] {
+        core::slice::from_mut(&mut self.u)
+    }
+
+    fn real_input_index(variable: Variable) -> Option<usize> {
         match variable {
-            Variable::U => Some(&mut self.u),
+            Variable::U => Some(0),
             _ => None,
         }
     }

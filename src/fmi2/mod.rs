@@ -80,10 +80,10 @@ pub struct PfcModel {
     /// The parameters as set: each value checked on its own when set, the combination at
     /// fmi2ExitInitializationMode.
     pub config: PfcConfig,
-    /// Input `setpoint`, mm.
-    pub setpoint: f64,
-    /// Input `position`, mm.
-    pub position: f64,
+    /// The inputs `setpoint` and `position` (mm), at [`PfcModel::SETPOINT`] and
+    /// [`PfcModel::POSITION`]: one array, where the FMU's fast path of fmi2SetReal stores
+    /// them.
+    pub inputs: [f64; 2],
     /// The controller, from fmi2ExitInitializationMode on.
     pub controller: Option<PfcController>,
 }
@@ -108,6 +108,21 @@ fn check_parameter(variable: Variable, value: Value) -> Result<(), String> {
 }
 
 impl PfcModel {
+    /// The element of [`PfcModel::inputs`] that is the setpoint.
+    pub const SETPOINT: usize = 0;
+    /// The element of [`PfcModel::inputs`] that is the measured position.
+    pub const POSITION: usize = 1;
+
+    /// Input `setpoint`, mm.
+    pub fn setpoint(&self) -> f64 {
+        self.inputs[Self::SETPOINT]
+    }
+
+    /// Input `position`, mm.
+    pub fn position(&self) -> f64 {
+        self.inputs[Self::POSITION]
+    }
+
     /// The value of a controller parameter (out of line: not on the hot path of the
     /// outputs); an error for a variable that is neither a parameter nor handled by `get`.
     #[inline(never)]
@@ -149,8 +164,7 @@ impl Model for PfcModel {
     fn new() -> Self {
         PfcModel {
             config: PfcConfig::paper(),
-            setpoint: 0.0,
-            position: 0.0,
+            inputs: [0.0; 2],
             controller: None,
         }
     }
@@ -159,8 +173,8 @@ impl Model for PfcModel {
     fn get(&self, variable: Variable) -> Result<Value, String> {
         let ctrl = self.controller.as_ref();
         Ok(match variable {
-            Variable::Setpoint => Value::Real(self.setpoint),
-            Variable::Position => Value::Real(self.position),
+            Variable::Setpoint => Value::Real(self.setpoint()),
+            Variable::Position => Value::Real(self.position()),
             Variable::U => Value::Real(ctrl.map_or(0.0, |c| c.last_input())),
             Variable::PositionEstimate => Value::Real(ctrl.map_or(0.0, |c| c.position_estimate())),
             Variable::XHat(i) => Value::Real(ctrl.map_or(0.0, |c| c.state_estimate()[i])),
@@ -188,8 +202,8 @@ impl Model for PfcModel {
     fn get_real(&self, variable: Variable) -> Option<f64> {
         let ctrl = self.controller.as_ref();
         match variable {
-            Variable::Setpoint => Some(self.setpoint),
-            Variable::Position => Some(self.position),
+            Variable::Setpoint => Some(self.setpoint()),
+            Variable::Position => Some(self.position()),
             Variable::U => Some(ctrl.map_or(0.0, |c| c.last_input())),
             Variable::PositionEstimate => Some(ctrl.map_or(0.0, |c| c.position_estimate())),
             Variable::XHat(i) => match ctrl {
@@ -203,10 +217,14 @@ impl Model for PfcModel {
 
     /// The inputs: stored as they are (the glue has refused non-finite values).
     #[inline(always)]
-    fn real_input(&mut self, variable: Variable) -> Option<&mut f64> {
+    fn real_inputs(&mut self) -> &mut [f64] {
+        &mut self.inputs
+    }
+
+    fn real_input_index(variable: Variable) -> Option<usize> {
         match variable {
-            Variable::Setpoint => Some(&mut self.setpoint),
-            Variable::Position => Some(&mut self.position),
+            Variable::Setpoint => Some(Self::SETPOINT),
+            Variable::Position => Some(Self::POSITION),
             _ => None,
         }
     }
@@ -224,8 +242,8 @@ impl Model for PfcModel {
     #[inline(always)]
     fn set(&mut self, variable: Variable, value: Value) {
         match (variable, value) {
-            (Variable::Setpoint, Value::Real(v)) => self.setpoint = v,
-            (Variable::Position, Value::Real(v)) => self.position = v,
+            (Variable::Setpoint, Value::Real(v)) => self.inputs[Self::SETPOINT] = v,
+            (Variable::Position, Value::Real(v)) => self.inputs[Self::POSITION] = v,
             (other, value) => {
                 // Outputs and calculated parameters are refused by the glue before they get
                 // here, and parameter values were checked by `check`, so this stores.
@@ -267,13 +285,14 @@ impl Model for PfcModel {
     /// core, which then changes nothing, and the glue refuses the step.
     #[inline]
     fn sample(&mut self) -> Result<(), RefusedUpdate> {
+        let [setpoint, position] = self.inputs;
         match self.controller.as_mut() {
-            Some(c) => match c.update(self.setpoint, self.position) {
+            Some(c) => match c.update(setpoint, position) {
                 Ok(_) => Ok(()),
                 Err(error) => Err(RefusedUpdate {
                     error,
-                    setpoint: self.setpoint,
-                    position: self.position,
+                    setpoint,
+                    position,
                 }),
             },
             None => Ok(()),
@@ -290,7 +309,7 @@ impl Model for PfcModel {
                 }
             }
         }
-        w.f64s(&[self.setpoint, self.position]);
+        w.f64s(&self.inputs);
         match &self.controller {
             None => w.bool(false),
             Some(ctrl) => {
@@ -406,8 +425,7 @@ impl Model for PfcModel {
         };
         Ok(PfcModel {
             config,
-            setpoint,
-            position,
+            inputs: [setpoint, position],
             controller,
         })
     }
@@ -427,9 +445,9 @@ mod tests {
             let mut sim = FmuState::new(PfcModel::new());
             sim.model.config.offset_free = offset_free;
             sim.model.initialize().unwrap();
-            sim.model.setpoint = 100.0;
+            sim.model.inputs[PfcModel::SETPOINT] = 100.0;
             for k in 0..50 {
-                sim.model.position = k as f64;
+                sim.model.inputs[PfcModel::POSITION] = k as f64;
                 sim.model.sample().unwrap();
             }
             sim.phase = FmiState::StepComplete;

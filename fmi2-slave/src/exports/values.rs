@@ -78,6 +78,28 @@ pub unsafe fn fmi2GetReal<M: Model>(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
+    if nvr != 1 {
+        return get_many_reals::<M>(c, vr, nvr, value);
+    }
+    let fast = ffi::try_with_instance::<M>(c, "fmi2GetReal", |inst| {
+        let (vrs, out) = boundary::slices_mut(vr, value, 1)?;
+        inst.try_get_real(Call::GetReal, *vrs.first()?, out.first_mut()?)
+    });
+    match fast {
+        Some(status) => status,
+        None => get_reals::<M>(c, vr, nvr, value),
+    }
+}
+
+/// fmi2GetReal of any number of values but one: the fast path's loop, else the full path.
+/// Out of line, so that a call that reads one value keeps none of its registers.
+#[inline(never)]
+fn get_many_reals<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     let fast = ffi::try_with_instance::<M>(c, "fmi2GetReal", |inst| {
         let (vrs, out) = boundary::slices_mut(vr, value, nvr)?;
         inst.try_get_reals(Call::GetReal, vrs, out)

@@ -149,25 +149,43 @@ impl<M: Model> Instance<M> {
         if !self.fast_path_open(call) {
             return None;
         }
-        let model = &self.sim.model;
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            let a = self.access.direct(vr)?;
-            if a.flags & Access::<Var<M>>::REAL == 0 {
-                return None;
-            }
-            *slot = model.get_real(a.variable)?;
+            *slot = self.fast_real(vr)?;
         }
         Some(Status::Ok)
     }
 
+    /// [`Instance::try_get_reals`] of one value reference, `vr`, into `out`: the same
+    /// decisions and value without a loop (whose setup, hoisted out of it by the compiler,
+    /// a call that reads one value would pay for).
+    #[inline(always)]
+    pub(crate) fn try_get_real(&self, call: Call, vr: u32, out: &mut f64) -> Option<Status> {
+        if !self.fast_path_open(call) {
+            return None;
+        }
+        *out = self.fast_real(vr)?;
+        Some(Status::Ok)
+    }
+
+    /// The value of `vr` for [`Instance::try_get_reals`]: a Real in the direct table that
+    /// [`Model::get_real`] gives; `None` otherwise.
+    #[inline(always)]
+    fn fast_real(&self, vr: u32) -> Option<f64> {
+        let a = self.access.direct(vr)?;
+        if a.flags & Access::<Var<M>>::REAL == 0 {
+            return None;
+        }
+        self.sim.model.get_real(a.variable)
+    }
+
     /// The fast path of fmi2SetReal (`call`), for a call that is legal now with `logCalls`
-    /// off and at most [`FAST_SET_MAX`] values: every value reference a Real input in the
+    /// off and 1 to [`FAST_SET_MAX`] values: every value reference a Real input in the
     /// direct table (no parameter, so no retuning and no state rule) that the model stores
-    /// in a plain place ([`Model::real_input`]), every value finite. Each value is stored as
-    /// it is checked, its predecessor kept; at the first that does not qualify the stored
-    /// ones are put back (in reverse order, so a value reference given twice is restored
-    /// too) and `None` sends the call, with nothing changed, to its full path
-    /// ([`Instance::set`]), which decides and reports everything.
+    /// as it is, in its array [`Model::real_inputs`], every value finite. All of that is
+    /// checked first, with nothing stored; only then is every value stored, in the order
+    /// given (so of a value reference given twice the last value stays, as on the full
+    /// path). At the first value that does not qualify, `None` sends the call, with nothing
+    /// changed, to its full path ([`Instance::set`]), which decides and reports everything.
     #[inline(always)]
     pub(crate) fn try_set_reals(
         &mut self,
@@ -175,47 +193,32 @@ impl<M: Model> Instance<M> {
         vrs: &[u32],
         values: &[f64],
     ) -> Option<Status> {
-        const INPUT: u8 = Access::<()>::REAL | Access::<()>::SETTABLE;
-        if !self.fast_path_open(call) || vrs.len() > FAST_SET_MAX {
+        // One test for 1 to FAST_SET_MAX values (none: the full path answers).
+        if !self.fast_path_open(call) || vrs.len().wrapping_sub(1) >= FAST_SET_MAX {
             return None;
         }
-        let mut before = [0.0; FAST_SET_MAX];
-        for (i, (&vr, &v)) in vrs.iter().zip(values).enumerate() {
-            let slot = match self.access.direct(vr) {
-                Some(a) if a.flags == INPUT && finite_real(v) => {
-                    self.sim.model.real_input(a.variable)
-                }
-                _ => None,
+        let inputs = self.sim.model.real_inputs().len();
+        let mut elements = [0u8; FAST_SET_MAX];
+        for ((&vr, &v), element) in vrs.iter().zip(values).zip(&mut elements) {
+            // `real_input` is NO_REAL_INPUT (255, past every array of inputs) for anything
+            // but an input stored as it is, so this one test also refuses every other
+            // variable.
+            let i = self.access.direct(vr)?.real_input;
+            if usize::from(i) >= inputs || !finite_real(v) {
+                return None;
+            }
+            *element = i;
+        }
+        let inputs = self.sim.model.real_inputs();
+        for k in 0..FAST_SET_MAX {
+            let (Some(&i), Some(&v)) = (elements.get(k), values.get(k)) else {
+                break;
             };
-            match (slot, before.get_mut(i)) {
-                (Some(slot), Some(kept)) => {
-                    *kept = *slot;
-                    *slot = v;
-                }
-                _ => {
-                    self.restore_real_inputs(vrs, &before[..i.min(FAST_SET_MAX)]);
-                    return None;
-                }
+            if let Some(input) = inputs.get_mut(usize::from(i)) {
+                *input = v;
             }
         }
         Some(Status::Ok)
-    }
-
-    /// Undoes the first `before.len()` stores of [`Instance::try_set_reals`] to `vrs`:
-    /// each input gets back the value it had, the last store undone first. Inlined: a call
-    /// here would make the fast path save registers on every call.
-    #[inline(always)]
-    fn restore_real_inputs(&mut self, vrs: &[u32], before: &[f64]) {
-        for (&vr, &v) in vrs.iter().zip(before).rev() {
-            let model = &mut self.sim.model;
-            if let Some(slot) = self
-                .access
-                .direct(vr)
-                .and_then(|a| model.real_input(a.variable))
-            {
-                *slot = v;
-            }
-        }
     }
 
     /// The loop of every getter: each value reference's flags tested against `kinds`, its

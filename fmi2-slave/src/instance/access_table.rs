@@ -18,6 +18,9 @@ pub struct Access<V> {
     pub variable: V,
     /// [`Access::REAL`] ... [`Access::PARAMETER`].
     pub flags: u8,
+    /// For a Real input the model stores as it is: its element of
+    /// [`crate::Model::real_inputs`]; [`Access::NO_REAL_INPUT`] for every other variable.
+    pub real_input: u8,
 }
 
 impl<V: Copy> Access<V> {
@@ -35,6 +38,9 @@ impl<V: Copy> Access<V> {
     pub const SETTABLE_BEFORE_STEPPING: u8 = 1 << 5;
     /// A parameter: setting it while stepping retunes the model.
     pub const PARAMETER: u8 = 1 << 6;
+    /// [`Access::real_input`] of a variable that is not a Real input stored as it is (past
+    /// every array of inputs, whose indices the table holds below 255).
+    pub const NO_REAL_INPUT: u8 = u8::MAX;
 
     /// The flag of a variable of `kind`.
     pub const fn kind_flag(kind: Kind) -> u8 {
@@ -71,7 +77,21 @@ impl<V: Copy> Access<V> {
         Access {
             variable: info.variable,
             flags: Self::kind_flag(info.kind) | setting | parameter,
+            real_input: Self::NO_REAL_INPUT,
         }
+    }
+
+    /// [`Access::of`] with the element `index` gives (of the model's array of Real inputs
+    /// stored as they are) for a Real input: [`Access::real_input`] is that element if it
+    /// is below 255, else [`Access::NO_REAL_INPUT`], as for every other variable.
+    pub fn with_real_input(info: &VariableInfo<V>, index: impl Fn(V) -> Option<usize>) -> Self {
+        let mut access = Self::of(info);
+        if access.flags == Self::REAL | Self::SETTABLE {
+            access.real_input = index(info.variable)
+                .and_then(|i| u8::try_from(i).ok())
+                .unwrap_or(Self::NO_REAL_INPUT);
+        }
+        access
     }
 }
 
@@ -86,8 +106,19 @@ pub struct AccessTable<V: 'static> {
 }
 
 impl<V: Copy> AccessTable<V> {
-    /// The table of the variables `all`.
+    /// The table of the variables `all`, with no Real input stored as it is (every set
+    /// takes the full path).
     pub fn new(all: &'static [VariableInfo<V>]) -> Self {
+        Self::with_real_inputs(all, |_| None)
+    }
+
+    /// The table of the variables `all`; `index` gives the element of the model's array of
+    /// Real inputs stored as they are of each Real input that is one
+    /// ([`crate::Model::real_input_index`]).
+    pub fn with_real_inputs(
+        all: &'static [VariableInfo<V>],
+        index: impl Fn(V) -> Option<usize>,
+    ) -> Self {
         let Some(first) = all.first() else {
             return AccessTable {
                 direct: Box::new([]),
@@ -103,13 +134,15 @@ impl<V: Copy> AccessTable<V> {
         let absent = Access {
             variable: first.variable,
             flags: 0,
+            real_input: Access::<V>::NO_REAL_INPUT,
         };
         let mut direct = vec![absent; len].into_boxed_slice();
         let mut sparse = Vec::new();
         for info in all {
+            let access = Access::with_real_input(info, &index);
             match direct.get_mut(info.value_reference as usize) {
-                Some(slot) => *slot = Access::of(info),
-                None => sparse.push((info.value_reference, Access::of(info))),
+                Some(slot) => *slot = access,
+                None => sparse.push((info.value_reference, access)),
             }
         }
         sparse.sort_by_key(|&(vr, _)| vr);

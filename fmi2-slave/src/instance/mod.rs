@@ -43,6 +43,28 @@ pub struct Instance<M: Model> {
     call_name: fn(Call) -> &'static str,
     /// What the fast path of fmi2DoStep needs, from the last step of the full path.
     step_cache: StepCache,
+    /// Bit `i` for call `FAST_CALLS[i]` if a fast path may take it now:
+    /// legal in the current state, with `logCalls` off ([`Instance::fast_path_open`]).
+    /// Recomputed by [`Instance::refresh_fast_calls`] wherever the state or the log
+    /// categories change.
+    fast_calls: u8,
+}
+
+/// The calls with a fast path: fmi2GetReal, fmi2SetReal and fmi2DoStep.
+const FAST_CALLS: [Call; 3] = [Call::GetReal, Call::SetReal, Call::DoStep];
+
+/// The bit of `call` in [`Instance::fast_calls`]: `1 << i` for `FAST_CALLS[i]`, 0 for a
+/// call without a fast path (constant once inlined).
+#[inline(always)]
+const fn call_bit(call: Call) -> u8 {
+    let mut i = 0;
+    while i < FAST_CALLS.len() {
+        if FAST_CALLS[i] as u8 == call as u8 {
+            return 1 << i;
+        }
+        i += 1;
+    }
+    0
 }
 
 /// What the fast path of fmi2DoStep ([`Instance::do_step`]) reuses from the last step of
@@ -101,10 +123,31 @@ impl<M: Model> Instance<M> {
             sim: FmuState::new(start),
             snapshots: SnapshotRegistry::default(),
             long_step_warned: false,
-            access: AccessTable::new(<M::Table as VariableTable>::all()),
+            access: AccessTable::with_real_inputs(
+                <M::Table as VariableTable>::all(),
+                M::real_input_index,
+            ),
             call_name: Call::name,
             step_cache: StepCache::EMPTY,
+            fast_calls: 0,
         }
+        .with_fast_calls()
+    }
+
+    /// This instance with [`Instance::fast_calls`] computed.
+    fn with_fast_calls(mut self) -> Self {
+        self.refresh_fast_calls();
+        self
+    }
+
+    /// Recomputes [`Instance::fast_calls`]: after every change of the state or of the log
+    /// categories.
+    fn refresh_fast_calls(&mut self) {
+        let calls_logged = self.logger.is_enabled(Category::Calls);
+        self.fast_calls = FAST_CALLS
+            .into_iter()
+            .filter(|&call| allowed(call, self.sim.phase) && !calls_logged)
+            .fold(0, |bits, call| bits | call_bit(call));
     }
 
     /// This instance with `names` naming its calls in messages (the FMI 3 glue gives the
@@ -166,11 +209,20 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Whether a fast path may take `call`: it is legal now and `logCalls` is off (so the
-    /// full path would neither refuse it for the state nor log it).
+    /// Whether a fast path may take `call` (one of [`FAST_CALLS`]): it is legal now and
+    /// `logCalls` is off (so the full path would neither refuse it for the state nor log
+    /// it). One bit test, of the bits [`Instance::refresh_fast_calls`] keeps.
     #[inline(always)]
     pub(crate) fn fast_path_open(&self, call: Call) -> bool {
-        allowed(call, self.sim.phase) && !self.logger.is_enabled(Category::Calls)
+        let open = self.fast_calls & call_bit(call) != 0;
+        debug_assert_eq!(
+            open,
+            FAST_CALLS.contains(&call)
+                && allowed(call, self.sim.phase)
+                && !self.logger.is_enabled(Category::Calls),
+            "fast_calls out of date for {call:?}"
+        );
+        open
     }
 
     /// Logs `call` in the `logCalls` category.
@@ -200,6 +252,7 @@ impl<M: Model> Instance<M> {
     /// Marks the instance unusable after an internal failure.
     pub fn set_fatal(&mut self, what: &str) {
         self.sim.phase = FmiState::Fatal;
+        self.refresh_fast_calls();
         self.logger.log(
             Status::Fatal,
             Category::Fatal,
@@ -212,7 +265,9 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.check_call(Call::SetDebugLogging) {
             return s;
         }
-        match self.logger.set_categories(on, categories) {
+        let result = self.logger.set_categories(on, categories);
+        self.refresh_fast_calls();
+        match result {
             Ok(()) => Status::Ok,
             Err(name) => self.refuse(
                 Call::SetDebugLogging,
@@ -245,6 +300,7 @@ impl<M: Model> Instance<M> {
             return s;
         }
         self.sim.phase = FmiState::InitializationMode;
+        self.refresh_fast_calls();
         Status::Ok
     }
 
@@ -270,6 +326,7 @@ impl<M: Model> Instance<M> {
         self.sim.next_sample = 0;
         self.sim.phase = FmiState::StepComplete;
         self.step_cache = StepCache::EMPTY;
+        self.refresh_fast_calls();
         Status::Ok
     }
 
@@ -279,6 +336,7 @@ impl<M: Model> Instance<M> {
             return s;
         }
         self.sim.phase = FmiState::Terminated;
+        self.refresh_fast_calls();
         Status::Ok
     }
 
@@ -291,6 +349,7 @@ impl<M: Model> Instance<M> {
         self.logger.reset(self.logging_on);
         self.long_step_warned = false;
         self.step_cache = StepCache::EMPTY;
+        self.refresh_fast_calls();
         Status::Ok
     }
 
@@ -331,18 +390,27 @@ impl<M: Model> Instance<M> {
     /// many samples it performed with held inputs.
     #[inline(always)]
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
+        if self.fast_path_open(Call::DoStep) {
+            if let Some(status) = self.fast_step(t, h) {
+                return status;
+            }
+        }
+        self.do_step_full(t, h)
+    }
+
+    /// The full path of [`Instance::do_step`]: the state-machine check and the call's log,
+    /// then [`Instance::full_step`] (out of line: the steps of a master that steps by a
+    /// constant size take the fast path).
+    #[inline(never)]
+    fn do_step_full(&mut self, t: f64, h: f64) -> Status {
         if let Err(s) = self.check_call(Call::DoStep) {
             return s;
         }
-        match self.fast_step(t, h) {
-            Some(status) => status,
-            None => self.full_step(t, h),
-        }
+        self.full_step(t, h)
     }
 
-    /// [`Instance::do_step`] once the call is legal, with every check, refusal and warning
-    /// (out of line: the steps of a master that steps by a constant size take the fast path).
-    #[inline(never)]
+    /// [`Instance::do_step`] once the call is legal, with every check, refusal and warning.
+    #[inline(always)]
     fn full_step(&mut self, t: f64, h: f64) -> Status {
         if !positive_finite(h) {
             return self.refuse_step_size(h);
@@ -402,7 +470,8 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
-    /// The fast path of [`Instance::do_step`] once the call is legal: a step of the size of
+    /// The fast path of [`Instance::do_step`] for a call that is legal now with `logCalls`
+    /// off ([`Instance::fast_path_open`]): a step of the size of
     /// the last one of the full path, from the current time, of at most one sample, decided
     /// with the values of [`StepCache`] instead of computing them again. `None` sends the
     /// step, unchanged, to the full path, which decides everything; every test here is one
@@ -608,6 +677,7 @@ impl<M: Model> Instance<M> {
         }
         self.sim = snapshot.0.clone();
         self.step_cache = StepCache::EMPTY;
+        self.refresh_fast_calls();
         Status::Ok
     }
 }
