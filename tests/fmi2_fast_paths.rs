@@ -206,3 +206,53 @@ fn null_and_misaligned_arrays_and_illegal_calls_are_refused_as_before() {
     let s = unsafe { fmi2SetReal(std::ptr::null_mut(), vrs.as_ptr(), 2, values.as_ptr()) };
     assert_eq!(s, ERROR);
 }
+
+/// The fast paths follow the log categories and the state as they change on a running
+/// instance: with `logCalls` switched on by fmi2SetDebugLogging, fmi2SetReal, fmi2GetReal
+/// (of one value and of several) and fmi2DoStep are logged, so they take their full paths;
+/// switched off, none is. After fmi2Reset (logging as instantiated, so on) the state's rules
+/// hold again: fmi2SetReal is legal and logged, fmi2GetReal and fmi2DoStep are refused.
+#[test]
+fn logging_and_state_changes_open_and_close_the_fast_paths() {
+    let f = Fmu::running(true);
+    let set_logging = |on: bool, categories: &[&std::ffi::CStr]| {
+        let ptrs: Vec<fmi2::fmi2String> = categories.iter().map(|c| c.as_ptr()).collect();
+        let s = unsafe { fmi2SetDebugLogging(f.running.c, on.into(), ptrs.len(), ptrs.as_ptr()) };
+        assert_eq!(s, OK);
+        take_log();
+    };
+    let (h, mut t) = (0.01, 0.0);
+    let mut cycle = |expected: &[&str]| {
+        assert_eq!(f.set(&["setpoint", "position"], &[5.0, 1.0]), OK);
+        assert_eq!(f.get(&["position"]), [1.0]);
+        assert_eq!(f.get(&["setpoint", "position"]), [5.0, 1.0]);
+        assert_eq!(unsafe { fmi2DoStep(f.running.c, t, h, 1) }, OK);
+        t += h;
+        let log: Vec<String> = take_log().into_iter().map(|(_, m)| m).collect();
+        assert_eq!(log, expected);
+    };
+    set_logging(false, &[]);
+    cycle(&[]);
+    set_logging(true, &[c"logCalls"]);
+    cycle(&["fmi2SetReal", "fmi2GetReal", "fmi2GetReal", "fmi2DoStep"]);
+    set_logging(false, &[c"logCalls"]);
+    cycle(&[]);
+    assert_eq!(unsafe { fmi2Reset(f.running.c) }, OK);
+    take_log();
+    assert_eq!(f.set(&["setpoint"], &[2.0]), OK);
+    let (vu, mut u) = (vr("u"), f64::NAN);
+    assert_eq!(unsafe { fmi2GetReal(f.running.c, &vu, 1, &mut u) }, ERROR);
+    assert!(u.is_nan(), "nothing written");
+    assert_eq!(unsafe { fmi2DoStep(f.running.c, 0.0, h, 1) }, ERROR);
+    let log: Vec<String> = take_log().into_iter().map(|(_, m)| m).collect();
+    assert_eq!(
+        log,
+        [
+            "fmi2SetReal",
+            "fmi2GetReal",
+            "fmi2GetReal: illegal call sequence: not allowed in state instantiated",
+            "fmi2DoStep",
+            "fmi2DoStep: illegal call sequence: not allowed in state instantiated",
+        ]
+    );
+}
