@@ -78,6 +78,69 @@ fn both_usable<A, B>(a: *const A, b: *const B) -> bool {
     (wide | narrow.wrapping_mul(ratio)) & (align - 1) == 0 && x != 0 && y != 0
 }
 
+/// Whether `c` (the pointer to an instance) and two C array pointers are all non-NULL and
+/// aligned: [`both_usable`] of the arrays and the instance in one test of the low bits (the
+/// instance, at least as aligned as either array, needs no shift) and three of zero.
+#[inline(always)]
+fn all_usable<C, A, B>(c: *const C, a: *const A, b: *const B) -> bool {
+    let (x, y) = (a as usize, b as usize);
+    let (wide, narrow, ratio, align) = if align_of::<A>() >= align_of::<B>() {
+        (x, y, align_of::<A>() / align_of::<B>(), align_of::<A>())
+    } else {
+        (y, x, align_of::<B>() / align_of::<A>(), align_of::<B>())
+    };
+    let z = c as usize;
+    if align_of::<C>() < align {
+        return both_usable(a, b) && usable(c);
+    }
+    (z & (align_of::<C>() - 1)) | ((wide | narrow.wrapping_mul(ratio)) & (align - 1)) == 0
+        && x != 0
+        && y != 0
+        && z != 0
+}
+
+/// [`slices`], and `c` tested with the arrays ([`all_usable`]): `None` also when `c` is
+/// NULL or misaligned. For the fast path of a call on an instance
+/// ([`crate::ffi::try_with_instance_and_slices`]).
+#[inline(always)]
+pub fn slices_with<'a, C, A, B>(
+    c: *const C,
+    a: *const A,
+    b: *const B,
+    n: usize,
+) -> Option<(&'a [A], &'a [B])> {
+    if !all_usable(c, a, b) {
+        return None;
+    }
+    // SAFETY: as in `slices`: NULL and misalignment were excluded above.
+    Some(unsafe {
+        (
+            std::slice::from_raw_parts(a, n),
+            std::slice::from_raw_parts(b, n),
+        )
+    })
+}
+
+/// [`slices_with`] with the second array writable.
+#[inline(always)]
+pub fn slices_mut_with<'a, C, A, B>(
+    c: *const C,
+    a: *const A,
+    b: *mut B,
+    n: usize,
+) -> Option<(&'a [A], &'a mut [B])> {
+    if !all_usable(c, a, b) {
+        return None;
+    }
+    // SAFETY: as in `slices_mut`: NULL and misalignment were excluded above.
+    Some(unsafe {
+        (
+            std::slice::from_raw_parts(a, n),
+            std::slice::from_raw_parts_mut(b, n),
+        )
+    })
+}
+
 /// Two C arrays of `n` elements each as slices, for a fast path: `None` when either pointer
 /// is NULL or misaligned, whatever `n` (the full path, with [`slice()`], then decides what
 /// that means: NULL is fine for `n = 0`).
@@ -147,7 +210,7 @@ mod tests {
     }
 
     #[test]
-    fn both_usable_takes_aligned_non_null_pairs_only() {
+    fn both_and_all_usable_take_aligned_non_null_pointers_only() {
         let addresses = [
             0usize,
             1,
@@ -177,6 +240,25 @@ mod tests {
                     expected,
                     "f64 at {x:#x}, u32 at {y:#x}"
                 );
+            }
+        }
+        for &z in &addresses {
+            for &x in &addresses {
+                for &y in &addresses {
+                    let expected =
+                        z != 0 && z % 8 == 0 && x != 0 && x % 4 == 0 && y != 0 && y % 8 == 0;
+                    assert_eq!(
+                        all_usable(at::<u64>(z), at::<u32>(x), at::<f64>(y)),
+                        expected,
+                        "u64 at {z:#x}, u32 at {x:#x}, f64 at {y:#x}"
+                    );
+                    let expected = z != 0 && z % 2 == 0 && both_usable(at::<u32>(x), at::<f64>(y));
+                    assert_eq!(
+                        all_usable(at::<u16>(z), at::<u32>(x), at::<f64>(y)),
+                        expected,
+                        "u16 at {z:#x}, u32 at {x:#x}, f64 at {y:#x}"
+                    );
+                }
             }
         }
         let (vrs, values) = ([1u32, 2], [1.0f64, 2.0]);

@@ -110,6 +110,40 @@ pub fn try_with_instance<M: Model>(
     }
 }
 
+/// [`try_with_instance`] for a fast path that takes two C arrays of `n` elements, `a` and
+/// `b` (writable): the pointers of the instance and of both arrays are tested together
+/// ([`crate::boundary::slices_mut_with`]), then the instance's marker; `f` gets the arrays
+/// as slices. `None` also when any pointer is NULL or misaligned, for the full path to
+/// decide.
+#[inline(always)]
+pub fn try_with_instance_and_slices<M: Model, A, B>(
+    c: fmi2::fmi2Component,
+    a: *const A,
+    b: *mut B,
+    n: usize,
+    function: &str,
+    f: impl FnOnce(&mut Instance<M>, &[A], &mut [B]) -> Option<Status>,
+) -> Option<fmi2::fmi2Status> {
+    let ptr = c.cast::<Component<M>>();
+    let (a, b) = crate::boundary::slices_mut_with(ptr, a, b, n)?;
+    // SAFETY: `ptr` is non-NULL and aligned (tested with the arrays); a non-NULL component
+    // pointer is one we handed out (FMI forbids anything else), and the magic guards
+    // against most stale pointers, as in `component_mut`.
+    let component = unsafe { &mut *ptr };
+    if component.magic != Component::<M>::MAGIC {
+        return None;
+    }
+    let instance = &mut component.instance;
+    match catch_unwind(AssertUnwindSafe(|| {
+        #[cfg(feature = "fault-injection")]
+        crate::fault::trip(function);
+        f(instance, a, b)
+    })) {
+        Ok(status) => status.map(Status::to_fmi2),
+        Err(_) => Some(fatal::<M>(c, function)),
+    }
+}
+
 /// After a panic in a call of `function` on `c`: the instance, if still recognisable, is
 /// marked fatal; fmi2Fatal.
 #[cold]

@@ -81,10 +81,14 @@ pub unsafe fn fmi2GetReal<M: Model>(
     if nvr != 1 {
         return get_many_reals::<M>(c, vr, nvr, value);
     }
-    let fast = ffi::try_with_instance::<M>(c, "fmi2GetReal", |inst| {
-        let (vrs, out) = boundary::slices_mut(vr, value, 1)?;
-        inst.try_get_real(Call::GetReal, *vrs.first()?, out.first_mut()?)
-    });
+    let fast = ffi::try_with_instance_and_slices::<M, _, _>(
+        c,
+        vr,
+        value,
+        1,
+        "fmi2GetReal",
+        |inst, vrs, out| inst.try_get_real(Call::GetReal, *vrs.first()?, out.first_mut()?),
+    );
     match fast {
         Some(status) => status,
         None => get_reals::<M>(c, vr, nvr, value),
@@ -178,10 +182,15 @@ pub unsafe fn fmi2SetReal<M: Model>(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    let fast = ffi::try_with_instance::<M>(c, "fmi2SetReal", |inst| {
-        let (vrs, values) = boundary::slices(vr, value, nvr)?;
-        inst.try_set_reals(Call::SetReal, vrs, values)
-    });
+    // The value array as writable for the shared pointer test: only read.
+    let fast = ffi::try_with_instance_and_slices::<M, _, _>(
+        c,
+        vr,
+        value.cast_mut(),
+        nvr,
+        "fmi2SetReal",
+        |inst, vrs, values| inst.try_set_reals(Call::SetReal, vrs, values),
+    );
     match fast {
         Some(status) => status,
         None => set_reals::<M>(c, vr, nvr, value),
