@@ -103,8 +103,8 @@ fn a_refused_value_after_accepted_ones_changes_nothing() {
     let f = Fmu::running(false);
     assert_eq!(f.set(&["setpoint", "position"], &[10.0, 20.0]), OK);
     let before = f.inputs();
-    // Valid inputs stored by the fast path, then an output it does not take: the inputs
-    // are put back and the full path refuses the call with its message.
+    // Valid inputs checked by the fast path, then an output it does not take: nothing is
+    // stored and the full path refuses the call with its message.
     assert_eq!(
         f.set(&["setpoint", "position", "u"], &[1.0, 2.0, 3.0]),
         ERROR

@@ -99,7 +99,7 @@ fn all_usable<C, A, B>(c: *const C, a: *const A, b: *const B) -> bool {
         && z != 0
 }
 
-/// [`slices`], and `c` tested with the arrays ([`all_usable`]): `None` also when `c` is
+/// [`slices`], and `c` tested with the arrays in the same test: `None` also when `c` is
 /// NULL or misaligned. For the fast path of a call on an instance
 /// ([`crate::ffi::try_with_instance_and_slices`]).
 #[inline(always)]

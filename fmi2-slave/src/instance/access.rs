@@ -301,7 +301,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2SetReal (or another version's setter of FMI 2 Reals): [`Instance::set`] of
-    /// Reals, through the fast path ([`Model::real_input`]) where it applies. Same
+    /// Reals, through the fast path ([`Model::real_inputs`]) where it applies. Same
     /// statuses, messages and all-or-nothing rule.
     ///
     /// With the test-only feature `fault-injection`, this is the trip point
