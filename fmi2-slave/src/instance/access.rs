@@ -198,13 +198,13 @@ impl<M: Model> Instance<M> {
             return None;
         }
         let inputs = self.sim.model.real_inputs().len();
-        let mut elements = [0u8; FAST_SET_MAX];
+        let mut elements = [0usize; FAST_SET_MAX];
         for ((&vr, &v), element) in vrs.iter().zip(values).zip(&mut elements) {
             // `real_input` is NO_REAL_INPUT (255, past every array of inputs) for anything
             // but an input stored as it is, so this one test also refuses every other
             // variable.
-            let i = self.access.direct(vr)?.real_input;
-            if usize::from(i) >= inputs || !finite_real(v) {
+            let i = usize::from(self.access.direct(vr)?.real_input);
+            if i >= inputs || !finite_real(v) {
                 return None;
             }
             *element = i;
@@ -214,7 +214,7 @@ impl<M: Model> Instance<M> {
             let (Some(&i), Some(&v)) = (elements.get(k), values.get(k)) else {
                 break;
             };
-            if let Some(input) = inputs.get_mut(usize::from(i)) {
+            if let Some(input) = inputs.get_mut(i) {
                 *input = v;
             }
         }
