@@ -258,6 +258,32 @@ fn arrays_time_and_another_type_take_the_full_path() {
         ["fmi3SetFloat64: value reference 14 (coincidence_horizon) is of type Int32, not accessible with this function"]
     );
     assert_eq!(f.inputs(), before);
+    // The value reference that is not its FMI 2 one first of two, and last of three.
+    let (s, out) = f.get_n(&[X_HAT, SETPOINT], 2);
+    assert_eq!(s, ERROR);
+    assert!(out.iter().all(|v| v.is_nan()), "nothing written");
+    assert_eq!(
+        errors(),
+        ["fmi3GetFloat64: nValues = 2, but the 2 value references have 9 values"]
+    );
+    assert_eq!(f.set(&[TIME, SETPOINT], &[1.0, 3.0]), ERROR);
+    assert_eq!(
+        errors(),
+        ["fmi3SetFloat64: time (independent) cannot be set"]
+    );
+    assert_eq!(f.set(&[SETPOINT, POSITION, TIME], &[3.0, 4.0, 1.0]), ERROR);
+    assert_eq!(
+        errors(),
+        ["fmi3SetFloat64: time (independent) cannot be set"]
+    );
+    assert_eq!(f.inputs(), before);
+    let (s, out) = f.get_n(&[SETPOINT, POSITION, X_HAT], 3);
+    assert_eq!(s, ERROR);
+    assert!(out.iter().all(|v| v.is_nan()), "nothing written");
+    assert_eq!(
+        errors(),
+        ["fmi3GetFloat64: nValues = 3, but the 3 value references have 10 values"]
+    );
     // An unknown value reference after a valid input.
     assert_eq!(f.set(&[SETPOINT, 1_000_000], &[5.0, 6.0]), ERROR);
     assert_eq!(
@@ -558,7 +584,20 @@ fn do_step_refusals_and_out_arguments() {
         assert_eq!(errors(), ["fmi3DoStep: an output argument is NULL"]);
     }
     assert!(last.is_nan(), "nothing written");
+    assert!(event && stop && early, "no flag written");
     assert_eq!(f.get(&[TIME]), [0.0], "no step taken");
+    // A step the FMI 2 instance refuses: the flags are written all the same.
+    let (mut event, mut stop, mut early, mut last) = (true, true, true, f64::NAN);
+    // SAFETY: a live instance, pointers to locals.
+    let s = unsafe {
+        fmi3DoStep(
+            f.i, 0.5, 0.01, true, &mut event, &mut stop, &mut early, &mut last,
+        )
+    };
+    assert_eq!(s, ERROR);
+    assert!(!event && !stop && !early, "flags written on a refused step");
+    assert_eq!(last, 0.0);
+    assert_eq!(errors().len(), 1);
     // Refused steps write the flags and lastSuccessfulTime (the unchanged time).
     let mut last = f64::NAN;
     assert_eq!(f.step_with(0.5, 0.01, Some(&mut last)), ERROR);

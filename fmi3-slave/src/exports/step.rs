@@ -59,7 +59,8 @@ fn step<M: Fmi3Model>(h: &mut Handle<M>, t: f64, h_step: f64, out: Out) -> Optio
         return None;
     }
     let inner = h.instance_for("Instance::do_step");
-    let status = inner.do_step(t, h_step);
+    // The flags are false whatever the step does, so they are written before it: their
+    // pointers need not outlive the step.
     // SAFETY: the flags are not NULL (tested above), and a boolean needs no alignment;
     // the FMI contract makes them writable.
     unsafe {
@@ -67,6 +68,7 @@ fn step<M: Fmi3Model>(h: &mut Handle<M>, t: f64, h_step: f64, out: Out) -> Optio
         out.terminate_simulation.write(false);
         out.early_return.write(false);
     }
+    let status = inner.do_step(t, h_step);
     // Not NULL (tested above): written if aligned, as `boundary::write` would.
     if out.last_successful_time.is_aligned() {
         // SAFETY: not NULL and aligned; the FMI contract makes it writable.

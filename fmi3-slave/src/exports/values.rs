@@ -110,13 +110,23 @@ fn direct_access<'a, M: Fmi3Model, V>(
         return None;
     }
     let (vrs, values) = arrays()?;
-    if !vrs
-        .iter()
-        .all(|&vr| <M::Fmi3Table as Fmi3Table>::is_direct(vr, ty))
-    {
+    if !all_direct::<M>(vrs, ty) {
         return None;
     }
     Some(access(vrs, values))
+}
+
+/// Whether every value reference of `vrs` is [`Fmi3Table::is_direct`] for type `ty`: one
+/// and two value references (a master's usual output and inputs) tested one by one, without
+/// the loop's counting, any other number in a loop.
+#[inline(always)]
+fn all_direct<M: Fmi3Model>(vrs: &[u32], ty: Type) -> bool {
+    let direct = |vr: u32| <M::Fmi3Table as Fmi3Table>::is_direct(vr, ty);
+    match *vrs {
+        [a] => direct(a),
+        [a, b] => direct(a) && direct(b),
+        _ => vrs.iter().all(|&vr| direct(vr)),
+    }
 }
 
 /// The FMI 2 accessors' type test and conversions.
