@@ -112,6 +112,20 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// The fast path of [`Instance::get_reals`] alone, for the glue of another FMI version
+    /// that has a full path of its own: `None`, with nothing done, where `get_reals` would
+    /// take its full path (which the caller then takes through its own). Nothing here can
+    /// unwind, so the caller's panic boundary costs nothing on the way through.
+    ///
+    /// With the test-only feature `fault-injection`, this is the trip point
+    /// `"Instance::get_reals"`, as `get_reals` is.
+    #[inline(always)]
+    pub fn fast_get_reals(&self, call: Call, vrs: &[u32], out: &mut [f64]) -> Option<Status> {
+        #[cfg(feature = "fault-injection")]
+        crate::fault::trip("Instance::get_reals");
+        self.try_get_reals(call, vrs, out)
+    }
+
     /// The full path of [`Instance::get_reals`], out of line so that its caller's fast path
     /// carries none of it.
     #[inline(never)]
@@ -311,6 +325,20 @@ impl<M: Model> Instance<M> {
             Some(status) => status,
             None => self.set_reals_full(call, vrs, values),
         }
+    }
+
+    /// The fast path of [`Instance::set_reals`] alone, for the glue of another FMI version
+    /// that has a full path of its own: `None`, with nothing changed, where `set_reals`
+    /// would take its full path (which the caller then takes through its own). Nothing here
+    /// can unwind, so the caller's panic boundary costs nothing on the way through.
+    ///
+    /// With the test-only feature `fault-injection`, this is the trip point
+    /// `"Instance::set_reals"`, as `set_reals` is.
+    #[inline(always)]
+    pub fn fast_set_reals(&mut self, call: Call, vrs: &[u32], values: &[f64]) -> Option<Status> {
+        #[cfg(feature = "fault-injection")]
+        crate::fault::trip("Instance::set_reals");
+        self.try_set_reals(call, vrs, values)
     }
 
     /// The full path of [`Instance::set_reals`], out of line so that its caller's fast path
