@@ -96,15 +96,16 @@ fn direct<M: Fmi3Model>(h: &Handle<M>, vrs: &[u32], ty: Type, n_values: usize) -
 /// `access` of the value references and values (made by `arrays`, [`boundary::slices`] or
 /// [`boundary::slices_mut`]). `None`, with nothing done, when it is not such an access, and
 /// when either array is NULL or misaligned whatever `nValues` (the full path then decides
-/// everything: NULL is fine for no values). The one test of the lengths is
-/// `nValues == nvr`, the count of a scalar access.
+/// everything: NULL is fine for no values), and when `access`, the FMI 2 instance's own fast
+/// path, declines with nothing done (the full path then hands the call to its full
+/// accessor). The one test of the lengths is `nValues == nvr`, the count of a scalar access.
 #[inline(always)]
 fn direct_access<'a, M: Fmi3Model, V>(
     ty: Type,
     nvr: usize,
     n_values: usize,
     arrays: impl FnOnce() -> Option<(&'a [u32], V)>,
-    access: impl FnOnce(&'a [u32], V) -> Status,
+    access: impl FnOnce(&'a [u32], V) -> Option<Status>,
 ) -> Option<Status> {
     if n_values != nvr {
         return None;
@@ -113,7 +114,7 @@ fn direct_access<'a, M: Fmi3Model, V>(
     if !all_direct::<M>(vrs, ty) {
         return None;
     }
-    Some(access(vrs, values))
+    access(vrs, values)
 }
 
 /// Whether every value reference of `vrs` is [`Fmi3Table::is_direct`] for type `ty`: one
@@ -150,8 +151,9 @@ fn boolean_of(v: Value) -> Option<i32> {
 
 /// `fmi3GetFloat64`: scalars and the elements of arrays, `nValues` in all. An access to
 /// scalars only (each value reference its FMI 2 one, `nValues == nvr`) is the FMI 2
-/// instance's [`get_reals`](Instance::get_reals) on the fast path of
-/// [`handle::try_with_handle`]; everything else, refusals included, takes the full path.
+/// instance's own fast path ([`fast_get_reals`](Instance::fast_get_reals)) on the fast path
+/// of [`handle::try_with_handle`]; everything else, refusals included, takes the full path
+/// (the instance's [`get_reals`](Instance::get_reals) for such an access).
 #[inline(always)]
 pub unsafe fn fmi3GetFloat64<M: Fmi3Model>(
     instance: fmi3Instance,
@@ -166,7 +168,10 @@ pub unsafe fn fmi3GetFloat64<M: Fmi3Model>(
             nvr,
             n_values,
             || boundary::slices_mut(vr, values, nvr),
-            |vrs, out| h.instance_for(GET).get_reals(Fmi2Call::GetReal, vrs, out),
+            |vrs, out| {
+                h.instance_for(GET)
+                    .fast_get_reals(Fmi2Call::GetReal, vrs, out)
+            },
         )
     });
     match fast {
@@ -242,8 +247,9 @@ fn get_float64_translated<M: Fmi3Model>(h: &mut Handle<M>, vrs: &[u32], out: &mu
 
 /// `fmi3SetFloat64`: all values are checked first; if any is refused, nothing is written.
 /// An access to scalars only (each value reference its FMI 2 one, `nValues == nvr`) is the
-/// FMI 2 instance's [`set_reals`](Instance::set_reals) on the fast path of
-/// [`handle::try_with_handle`]; everything else, refusals included, takes the full path.
+/// FMI 2 instance's own fast path ([`fast_set_reals`](Instance::fast_set_reals)) on the
+/// fast path of [`handle::try_with_handle`]; everything else, refusals included, takes the
+/// full path (the instance's [`set_reals`](Instance::set_reals) for such an access).
 #[inline(always)]
 pub unsafe fn fmi3SetFloat64<M: Fmi3Model>(
     instance: fmi3Instance,
@@ -258,7 +264,10 @@ pub unsafe fn fmi3SetFloat64<M: Fmi3Model>(
             nvr,
             n_values,
             || boundary::slices(vr, values, nvr),
-            |vrs, input| h.instance_for(SET).set_reals(Fmi2Call::SetReal, vrs, input),
+            |vrs, input| {
+                h.instance_for(SET)
+                    .fast_set_reals(Fmi2Call::SetReal, vrs, input)
+            },
         )
     });
     match fast {
