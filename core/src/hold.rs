@@ -54,7 +54,23 @@
 //! held input moves against the motion by [`BASE_STEP`] stuck inputs a sample. Pulses end
 //! when the setpoint moves, or the error exceeds 1.5 pulse ranges (the law takes over), and
 //! are given up for good ([`NO_PULSES`]) when the piston is still moving [`PULSE_TIMEOUT`]
-//! samples after a pulse (play in the valve turns a pulse into a step).
+//! samples after a pulse.
+//!
+//! **Play.** Play (backlash) between the input and the valve turns a one-sample pulse into
+//! a step: the valve follows the pulse out and stays there when the input comes back inside
+//! the play, so a series of growing pulses ratchets the force up until the piston breaks
+//! loose and slides on. The logic keeps an estimate `w` of the play's half-width (0 at
+//! first) and of the valve behind it (the applied input through a play operator of
+//! half-width `w`), and pulses through a backlash inverse (Tao and Kokotović): between
+//! pulses in direction `s` the input rests on the far edge of the play, `V - s w` for the
+//! valve `V`, and a pulse goes out by its amplitude beyond the near edge, `V + s (A + w)`,
+//! and back across the play, so that the valve returns where it was. Alternating between
+//! two fixed inputs, the valve cannot ratchet however far `w` is off: it only rests off by
+//! the error. `w` is learned from the pulses: a piston still moving on in the pulse's
+//! direction [`PULSE_WAIT`] samples after it (the valve did not come back) widens `w` by
+//! [`PLAY_LEARN`] times each sample's move of the held input against the motion, and a
+//! piston that moves back after a pulse (the resting input pushed it) narrows it by
+//! [`PLAY_SHRINK`]. Until then (`w` = 0) the pulses are the plain ones.
 //!
 //! **Noise.** A measurement whose slow noise level ([`SLOW_NOISE_FILTER`], which a
 //! transient raises little) exceeds [`NOISY_LEVEL`] bands passes its noise to u through the
@@ -195,6 +211,11 @@ pub const QUIET_SAMPLES: u32 = 10;
 /// A piston still moving this many samples after a pulse is not positioned by pulses: the
 /// law takes over again.
 pub const PULSE_TIMEOUT: u32 = 200;
+/// A piston carried on after a pulse widens the estimated play by this fraction of each
+/// sample's move of the held input against the motion.
+pub const PLAY_LEARN: f64 = 0.5;
+/// A piston moved back after a pulse narrows the estimated play by this factor.
+pub const PLAY_SHRINK: f64 = 0.5;
 
 /// The error, in bands, within which a stuck piston is held: a little over one band (the
 /// rounding of quantized positions), or half a band with a noisy measurement, whose mean
@@ -327,6 +348,12 @@ pub struct HoldState {
     pub held_u: f64,
     /// The setpoint in force when holding or pulsing began, mm.
     pub setpoint: f64,
+    /// The estimated valve position: the applied input through a play operator of
+    /// half-width `play` (units of u).
+    pub valve: f64,
+    /// The estimated half-width of the play between the input and the valve (units of u; 0
+    /// until a pulse has shown play).
+    pub play: f64,
 }
 
 impl HoldState {
@@ -350,6 +377,8 @@ impl HoldState {
         u_filtered: 0.0,
         held_u: 0.0,
         setpoint: 0.0,
+        valve: 0.0,
+        play: 0.0,
     };
 
     /// The first measurement: the filters and the rest start there.
@@ -360,6 +389,7 @@ impl HoldState {
         self.anchor = position;
         self.rest_u = last_u;
         self.u_filtered = last_u;
+        self.valve = last_u;
         self.rest_setpoint = setpoint;
         self.started = true;
     }
@@ -376,6 +406,8 @@ impl HoldState {
         now: bool,
     ) -> f64 {
         self.mode = HoldMode::Pulse;
+        // A new series: the valve is taken from its estimate (see [`Self::pulse`]).
+        self.direction = 0;
         // A piston that came to rest moving towards the setpoint may have stopped with an
         // input that would push it on once a pulse breaks it loose: start below that.
         let towards = if setpoint > position { 1.0 } else { -1.0 };
@@ -399,16 +431,31 @@ impl HoldState {
             self.phase = 0;
             self.pulse_start = position;
             self.direction = 0;
-            base
+            self.held_u
         }
     }
 
-    /// A pulse towards the setpoint from `position`.
+    /// A pulse towards the setpoint from `position`: out by the amplitude beyond the
+    /// play's edge, and back across the play, so that the valve returns where it was.
     fn pulse(&mut self, setpoint: f64, position: f64) -> f64 {
+        let play = self.play;
+        // The valve the held input leaves in place: with the last pulse's direction, at
+        // the edge of the play the held input was put on; before the first, the estimate.
+        let valve = match self.direction {
+            0 => {
+                let lo = self.held_u - play;
+                let hi = self.held_u + play;
+                self.valve.max(lo).min(hi)
+            }
+            d => self.held_u + f64::from(d) * play,
+        };
         self.phase = 0;
         self.pulse_start = position;
         self.direction = if setpoint > position { 1 } else { -1 };
-        self.held_u + f64::from(self.direction) * self.amplitude
+        let d = f64::from(self.direction);
+        // Between pulses the input rests on the far edge of the play: the valve stays.
+        self.held_u = valve - d * play;
+        self.held_u + d * (self.amplitude + 2.0 * play)
     }
 
     /// Pulses that carry the piston out of range or do not let it stop (play in the valve
@@ -460,6 +507,12 @@ impl HoldState {
                     -1.0
                 };
                 self.held_u -= motion * BASE_STEP * config.stuck_input;
+                if motion == f64::from(self.direction) && self.noise <= NOISE_FLOOR * band {
+                    // Carried on in the pulse's direction (a clean measurement: noise does
+                    // not count as motion): the valve did not come back, the play is wider
+                    // than estimated.
+                    self.play += PLAY_LEARN * BASE_STEP * config.stuck_input;
+                }
             }
             if self.phase > PULSE_TIMEOUT {
                 return self.give_up(u);
@@ -473,6 +526,10 @@ impl HoldState {
         if self.direction != 0 {
             let direction = f64::from(self.direction);
             let progress = (here - self.pulse_start) * direction;
+            if progress < -ENTRY_FACTOR * band {
+                // Moved back: the input between pulses pushed it, the play is narrower.
+                self.play *= PLAY_SHRINK;
+            }
             if error * direction < 0.0 || progress > error.abs() {
                 // Past the setpoint, or a move that would carry it past next time.
                 self.amplitude *= PULSE_SHRINK;
@@ -512,6 +569,12 @@ impl HoldState {
         self.slow_noise += SLOW_NOISE_FILTER * (curvature - self.slow_noise);
         self.last_position = [position, self.last_position[0]];
         self.u_filtered += INPUT_FILTER * (last_u - self.u_filtered);
+        // The valve behind the play (not `clamp`, which panics on NaN bounds).
+        if self.valve < last_u - self.play {
+            self.valve = last_u - self.play;
+        } else if self.valve > last_u + self.play {
+            self.valve = last_u + self.play;
+        }
         // A noisy measurement passes its noise to u through the law: rests are then judged
         // and held with the filtered input, and no pulses are made (their effect could not
         // be told from the noise). Its rests are judged on the filtered position.

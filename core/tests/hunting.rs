@@ -259,7 +259,11 @@ fn class_of(plant: &FamilyPlant) -> usize {
 ///   law's own approach carries the piston a count or more past (see `pfc_core::hold`,
 ///   "Limits"); on each of those plants at least five runs in six meet all three bounds.
 ///
-/// The plants with play in the valve are printed; the logic does not improve them reliably.
+/// - on every plant with static friction and play in the valve, more runs meet the bounds
+///   than before (the pulses' play inverse, `pfc_core::hold`, "Play").
+///
+/// The plants with play but no friction are printed; the logic does not improve them
+/// reliably. A breakdown per class, step and direction prints which bounds the runs miss.
 #[test]
 fn the_hold_logic_on_the_hunting_family() {
     let per_plant = ALPHAS.len() * OBSERVERS.len() * STEPS.len() * 2;
@@ -277,12 +281,30 @@ fn the_hold_logic_on_the_hunting_family() {
     let mut failures = Vec::new();
     // Runs meeting the bounds per class of plant: [before, after, runs].
     let mut classes = [[0usize; 3]; 5];
+    // After, per class, step and direction (up, down): [runs, all three met, Sse missed,
+    // p-p missed, overshoot missed].
+    let mut breakdown = [[[[0usize; 5]; 2]; STEPS.len()]; 5];
     for plant in family() {
         let before_runs = runs(&plant, 0.0);
         let after_runs = runs(&plant, BAND);
         let (b, a) = (summary(&before_runs), summary(&after_runs));
         met_before += b.met;
         met_after += a.met;
+        for (i, f) in after_runs.iter().enumerate() {
+            // `runs` orders the runs alpha, observer, step, direction.
+            let cell = &mut breakdown[class_of(&plant)][(i / 2) % STEPS.len()][i % 2];
+            cell[0] += 1;
+            cell[1] += usize::from(f.meets_the_bounds());
+            cell[2] += usize::from(f.sse.abs() > 0.01 + 1e-9);
+            cell[3] += usize::from(f.limit_cycle > 0.02 + 1e-9);
+            cell[4] += usize::from(f.overshoot > 0.3);
+        }
+        if plant.sticks() && plant.has_play() && a.met <= b.met {
+            failures.push(format!(
+                "{}: with friction and play, {} runs within the bounds, {} before",
+                plant.name, a.met, b.met
+            ));
+        }
         let class = &mut classes[class_of(&plant)];
         class[0] += b.met;
         class[1] += a.met;
@@ -346,6 +368,20 @@ fn the_hold_logic_on_the_hunting_family() {
     );
     for (name, [before, after, n]) in CLASSES.iter().zip(classes) {
         println!("{name:<32} before {before:>3} of {n}, after {after:>3} of {n}");
+    }
+    println!(
+        "after, per class, step and direction: runs meeting all three bounds of the runs, \
+         and runs missing Sse / p-p / %OS"
+    );
+    for (name, steps) in CLASSES.iter().zip(&breakdown) {
+        for (step, directions) in STEPS.iter().zip(steps) {
+            for (direction, c) in ["up", "down"].iter().zip(directions) {
+                println!(
+                    "{name:<32} {step:>5} mm {direction:<4} met {:>3} of {:>3} | Sse {:>3} p-p {:>3} %OS {:>3}",
+                    c[1], c[0], c[2], c[3], c[4]
+                );
+            }
+        }
     }
     println!(
         "stick-slip plants without play and the realistic preset: Sse or p-p out of bounds \

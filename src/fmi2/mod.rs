@@ -323,6 +323,8 @@ impl Model for PfcModel {
                     h.u_filtered,
                     h.held_u,
                     h.setpoint,
+                    h.valve,
+                    h.play,
                 ]);
             }
         }
@@ -387,10 +389,15 @@ impl Model for PfcModel {
                     u_filtered: r.f64("hold filtered input")?,
                     held_u: r.f64("hold input")?,
                     setpoint: r.f64("hold setpoint")?,
+                    valve: r.f64("hold valve estimate")?,
+                    play: r.f64("hold play estimate")?,
                 },
             };
             if state.hold.amplitude < 0.0 && state.hold.amplitude != pfc_core::hold::NO_PULSES {
                 return Err("FMU state holds an invalid hold pulse".into());
+            }
+            if state.hold.play < 0.0 {
+                return Err("FMU state holds an invalid hold play estimate".into());
             }
             // Designed with the horizon in force: for an automatic horizon (0) a new search
             // with a retuned alpha could choose another one than initialization did.

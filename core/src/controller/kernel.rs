@@ -303,7 +303,14 @@ mod tests {
                 h.anchor,
             ])
             .chain(&h.last_position)
-            .chain(&[h.rest_u, h.u_filtered, h.held_u, h.setpoint])
+            .chain(&[
+                h.rest_u,
+                h.u_filtered,
+                h.held_u,
+                h.setpoint,
+                h.valve,
+                h.play,
+            ])
             .map(|v| v.to_bits())
             .collect()
     }
