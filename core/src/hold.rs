@@ -352,8 +352,9 @@ pub struct HoldState {
     /// half-width `play` (units of u).
     pub valve: f64,
     /// The estimated half-width of the play between the input and the valve (units of u; 0
-    /// until a pulse has shown play).
-    pub play: f64,
+    /// until a pulse has shown play). Single precision, ample for it, keeps the state
+    /// within 128 bytes, which the update copies in registers rather than by a call.
+    pub play: f32,
 }
 
 impl HoldState {
@@ -438,7 +439,7 @@ impl HoldState {
     /// A pulse towards the setpoint from `position`: out by the amplitude beyond the
     /// play's edge, and back across the play, so that the valve returns where it was.
     fn pulse(&mut self, setpoint: f64, position: f64) -> f64 {
-        let play = self.play;
+        let play = f64::from(self.play);
         // The valve the held input leaves in place: with the last pulse's direction, at
         // the edge of the play the held input was put on; before the first, the estimate.
         let valve = match self.direction {
@@ -511,7 +512,8 @@ impl HoldState {
                     // Carried on in the pulse's direction (a clean measurement: noise does
                     // not count as motion): the valve did not come back, the play is wider
                     // than estimated.
-                    self.play += PLAY_LEARN * BASE_STEP * config.stuck_input;
+                    let wider = f64::from(self.play) + PLAY_LEARN * BASE_STEP * config.stuck_input;
+                    self.play = wider as f32;
                 }
             }
             if self.phase > PULSE_TIMEOUT {
@@ -528,7 +530,7 @@ impl HoldState {
             let progress = (here - self.pulse_start) * direction;
             if progress < -ENTRY_FACTOR * band {
                 // Moved back: the input between pulses pushed it, the play is narrower.
-                self.play *= PLAY_SHRINK;
+                self.play = (f64::from(self.play) * PLAY_SHRINK) as f32;
             }
             if error * direction < 0.0 || progress > error.abs() {
                 // Past the setpoint, or a move that would carry it past next time.
@@ -570,10 +572,11 @@ impl HoldState {
         self.last_position = [position, self.last_position[0]];
         self.u_filtered += INPUT_FILTER * (last_u - self.u_filtered);
         // The valve behind the play (not `clamp`, which panics on NaN bounds).
-        if self.valve < last_u - self.play {
-            self.valve = last_u - self.play;
-        } else if self.valve > last_u + self.play {
-            self.valve = last_u + self.play;
+        let play = f64::from(self.play);
+        if self.valve < last_u - play {
+            self.valve = last_u - play;
+        } else if self.valve > last_u + play {
+            self.valve = last_u + play;
         }
         // A noisy measurement passes its noise to u through the law: rests are then judged
         // and held with the filtered input, and no pulses are made (their effect could not

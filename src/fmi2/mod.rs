@@ -324,7 +324,7 @@ impl Model for PfcModel {
                     h.held_u,
                     h.setpoint,
                     h.valve,
-                    h.play,
+                    f64::from(h.play),
                 ]);
             }
         }
@@ -390,14 +390,17 @@ impl Model for PfcModel {
                     held_u: r.f64("hold input")?,
                     setpoint: r.f64("hold setpoint")?,
                     valve: r.f64("hold valve estimate")?,
-                    play: r.f64("hold play estimate")?,
+                    play: {
+                        let play = r.f64("hold play estimate")?;
+                        if !(0.0..=f64::from(f32::MAX)).contains(&play) {
+                            return Err("FMU state holds an invalid hold play estimate".into());
+                        }
+                        play as f32
+                    },
                 },
             };
             if state.hold.amplitude < 0.0 && state.hold.amplitude != pfc_core::hold::NO_PULSES {
                 return Err("FMU state holds an invalid hold pulse".into());
-            }
-            if state.hold.play < 0.0 {
-                return Err("FMU state holds an invalid hold play estimate".into());
             }
             // Designed with the horizon in force: for an automatic horizon (0) a new search
             // with a retuned alpha could choose another one than initialization did.

@@ -309,7 +309,7 @@ mod tests {
                 h.held_u,
                 h.setpoint,
                 h.valve,
-                h.play,
+                f64::from(h.play),
             ])
             .map(|v| v.to_bits())
             .collect()
