@@ -206,6 +206,10 @@ pub const NO_PULSES: f64 = -1.0;
 /// Samples after a pulse before its effect is judged (the piston must also have been still
 /// for [`QUIET_SAMPLES`]).
 pub const PULSE_WAIT: u32 = 12;
+/// A piston carried this many bands from where a pulse began is pushed on by the held input
+/// (or the valve, through play), not by the pulse, which moves it by a few um: the held
+/// input is moved against the motion at once, without waiting for [`PULSE_WAIT`].
+pub const CARRIED_BANDS: f64 = 4.0;
 /// Samples the measurement must have stayed still before a pulse's effect is judged.
 pub const QUIET_SAMPLES: u32 = 10;
 /// A piston still moving this many samples after a pulse is not positioned by pulses: the
@@ -499,9 +503,14 @@ impl HoldState {
             return u;
         }
         if self.phase < PULSE_WAIT || self.still < QUIET_SAMPLES {
-            if moved && self.phase >= PULSE_WAIT {
-                // Still moving after the pulse: the held input pushes the piston on (or
-                // it broke away backwards): move the held input against the motion.
+            if moved
+                && (self.phase >= PULSE_WAIT
+                    || (self.noise <= NOISE_FLOOR * band
+                        && (position - self.pulse_start).abs() > CARRIED_BANDS * band))
+            {
+                // Still moving after the pulse, or carried further than a pulse moves it:
+                // the held input (or the valve, through play) pushes the piston on, or it
+                // broke away backwards: move the held input against the motion.
                 let motion = if position > self.pulse_start {
                     1.0
                 } else {
