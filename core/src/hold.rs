@@ -50,8 +50,10 @@
 //! where the steps are smallest. The first amplitude is [`FIRST_PULSE`] stuck inputs; later
 //! series start from the last amplitude. The held input must not push a piston that a
 //! pulse broke loose: if the piston came to rest moving towards the setpoint it starts
-//! [`BASE_MARGIN`] stuck inputs back, and while the piston still moves after a pulse the
-//! held input moves against the motion by [`BASE_STEP`] stuck inputs a sample. Pulses end
+//! [`BASE_MARGIN`] stuck inputs back, and while the piston still moves after a pulse
+//! (from [`PULSE_WAIT`] samples on, or at once once it is carried more than
+//! [`CARRIED_BANDS`] from where the pulse began, further than a pulse moves it) the held
+//! input moves against the motion by [`BASE_STEP`] stuck inputs a sample. Pulses end
 //! when the setpoint moves, or the error exceeds 1.5 pulse ranges (the law takes over), and
 //! are given up for good ([`NO_PULSES`]) when the piston is still moving [`PULSE_TIMEOUT`]
 //! samples after a pulse.
@@ -68,7 +70,9 @@
 //! two fixed inputs, the valve cannot ratchet however far `w` is off: it only rests off by
 //! the error. `w` is learned from the pulses: a piston still moving on in the pulse's
 //! direction [`PULSE_WAIT`] samples after it (the valve did not come back) widens `w` by
-//! [`PLAY_LEARN`] times each sample's move of the held input against the motion, and a
+//! [`PLAY_LEARN`] times each sample's move of the held input against the motion (only in
+//! the samples after the pulse in which that could add up to [`PLAY_LEARN_WINDOW`]
+//! amplitudes: a piston without friction drifts on for seconds after the valve moved), and a
 //! piston that moves back after a pulse (the resting input pushed it) narrows it by
 //! [`PLAY_SHRINK`]. Until then (`w` = 0) the pulses are the plain ones.
 //!
@@ -99,22 +103,27 @@
 //! motion test and the governor's test of whether it is armed, and returns; the decisions
 //! are in a function of their own.
 //!
-//! **Limits** (measured by `core/tests/hunting.rs`). On the stick-slip plants without play
-//! and the realistic preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs,
-//! and 406 of them meet the overshoot bound too (0.3 % of the step, under one count on steps
-//! of 1 mm and less). It is still missed on part of the small steps and of the 10 and 100 mm
-//! steps down with a dead band: the law's own approach carries the piston past before it
-//! first sticks, or before it comes within the governor's range. On the plants without
-//! friction or play no run that met the bounds loses them; the governor does not act there
-//! (a piston that does not stick is not known to need it, and on these plants it gains
-//! some runs and loses others that met the bounds), and with a 30 % gain excess and two
-//! samples of delay the law itself limit-cycles with a peak-to-peak of four counts and
-//! overshoots by a count. On plants with play in the valve the pulses mostly move the valve
-//! for good instead of for one sample: more runs within the bounds than without the logic
-//! on every plant with friction and play, but far from all, and on play without friction
-//! more runs within the bounds but a larger mean limit cycle and error on most plants (a
-//! play inverse would need the play's width, and the applied input the observer runs on
-//! would then differ from the valve's).
+//! **Limits** (measured by `core/tests/hunting.rs`, which prints a breakdown per class of
+//! plant, step and direction). On the stick-slip plants without play and the realistic
+//! preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs, and 410 of them
+//! meet the overshoot bound too (0.3 % of the step, under one count on steps of 1 mm and
+//! less). It is still missed on part of the 10 and 100 mm steps down and of the small
+//! steps: the law's own approach carries the piston past before it first sticks, or before
+//! it comes within the governor's range. On the plants without friction or play no run that
+//! met the bounds loses them; the governor does not act there (a piston that does not
+//! stick is not known to need it, and on these plants it gains some runs and loses others
+//! that met the bounds), and with a 30 % gain excess and two samples of delay the law
+//! itself limit-cycles with a peak-to-peak of four counts and overshoots by a count. On the
+//! plants with friction and play the play inverse makes the pulses work once the play is
+//! learned (224 of 384 runs within all three bounds, 35 without the logic), but the first
+//! series of pulses after a step does not know the play yet and ratchets the valve until
+//! the piston breaks loose (in the runs traced): most of the runs left there overshoot,
+//! mostly on steps of 1 and 0.1 mm down. On play without friction the piston never comes
+//! to rest after the step:
+//! the law's own limit cycle through the play goes on, and the logic, which acts on a
+//! piston at rest, changes little (32 of 384 runs, 18 without it); the observer runs on
+//! the applied input, so a play inverse inside the law's loop would be undone by the
+//! disturbance estimate.
 
 /// Distance from the setpoint, in bands, within which the approach governor acts.
 pub const GOVERNOR_RANGE: f64 = 50.0;
@@ -218,6 +227,9 @@ pub const PULSE_TIMEOUT: u32 = 200;
 /// A piston carried on after a pulse widens the estimated play by this fraction of each
 /// sample's move of the held input against the motion.
 pub const PLAY_LEARN: f64 = 0.5;
+/// After a pulse the play is widened only during the samples in which the widening (one
+/// step a sample since the pulse) could add up to this many pulse amplitudes.
+pub const PLAY_LEARN_WINDOW: f64 = 2.0;
 /// A piston moved back after a pulse narrows the estimated play by this factor.
 pub const PLAY_SHRINK: f64 = 0.5;
 
@@ -517,12 +529,17 @@ impl HoldState {
                     -1.0
                 };
                 self.held_u -= motion * BASE_STEP * config.stuck_input;
-                if motion == f64::from(self.direction) && self.noise <= NOISE_FLOOR * band {
-                    // Carried on in the pulse's direction (a clean measurement: noise does
-                    // not count as motion): the valve did not come back, the play is wider
-                    // than estimated.
-                    let wider = f64::from(self.play) + PLAY_LEARN * BASE_STEP * config.stuck_input;
-                    self.play = wider as f32;
+                // Carried on in the pulse's direction (a clean measurement: noise does not
+                // count as motion): the valve did not come back, the play is wider than
+                // estimated. Only for as long as the widening stays within
+                // [`PLAY_LEARN_WINDOW`] pulse amplitudes: a piston without friction drifts
+                // on for seconds towards wherever the valve was left.
+                let step = PLAY_LEARN * BASE_STEP * config.stuck_input;
+                if motion == f64::from(self.direction)
+                    && self.noise <= NOISE_FLOOR * band
+                    && f64::from(self.phase) * step <= PLAY_LEARN_WINDOW * self.amplitude
+                {
+                    self.play = (f64::from(self.play) + step) as f32;
                 }
             }
             if self.phase > PULSE_TIMEOUT {
