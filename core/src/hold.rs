@@ -115,13 +115,13 @@
 //! that met the bounds), and with a 30 % gain excess and two samples of delay the law
 //! itself limit-cycles with a peak-to-peak of four counts and overshoots by a count. On the
 //! plants with friction and play the play inverse makes the pulses work once the play is
-//! learned (224 of 384 runs within all three bounds, 35 without the logic), but the first
+//! learned (225 of 384 runs within all three bounds, 35 without the logic), but the first
 //! series of pulses after a step does not know the play yet and ratchets the valve until
 //! the piston breaks loose (in the runs traced): most of the runs left there overshoot,
 //! mostly on steps of 1 and 0.1 mm down. On play without friction the piston never comes
 //! to rest after the step:
 //! the law's own limit cycle through the play goes on, and the logic, which acts on a
-//! piston at rest, changes little (32 of 384 runs, 18 without it); the observer runs on
+//! piston at rest, changes little (33 of 384 runs, 18 without it); the observer runs on
 //! the applied input, so a play inverse inside the law's loop would be undone by the
 //! disturbance estimate.
 
