@@ -50,11 +50,31 @@
 //! where the steps are smallest. The first amplitude is [`FIRST_PULSE`] stuck inputs; later
 //! series start from the last amplitude. The held input must not push a piston that a
 //! pulse broke loose: if the piston came to rest moving towards the setpoint it starts
-//! [`BASE_MARGIN`] stuck inputs back, and while the piston still moves after a pulse the
-//! held input moves against the motion by [`BASE_STEP`] stuck inputs a sample. Pulses end
+//! [`BASE_MARGIN`] stuck inputs back, and while the piston still moves after a pulse
+//! (from [`PULSE_WAIT`] samples on, or at once once it is carried more than
+//! [`CARRIED_BANDS`] from where the pulse began, further than a pulse moves it) the held
+//! input moves against the motion by [`BASE_STEP`] stuck inputs a sample. Pulses end
 //! when the setpoint moves, or the error exceeds 1.5 pulse ranges (the law takes over), and
 //! are given up for good ([`NO_PULSES`]) when the piston is still moving [`PULSE_TIMEOUT`]
-//! samples after a pulse (play in the valve turns a pulse into a step).
+//! samples after a pulse.
+//!
+//! **Play.** Play (backlash) between the input and the valve turns a one-sample pulse into
+//! a step: the valve follows the pulse out and stays there when the input comes back inside
+//! the play, so a series of growing pulses ratchets the force up until the piston breaks
+//! loose and slides on. The logic keeps an estimate `w` of the play's half-width (0 at
+//! first) and of the valve behind it (the applied input through a play operator of
+//! half-width `w`), and pulses through a backlash inverse (Tao and Kokotović): between
+//! pulses in direction `s` the input rests on the far edge of the play, `V - s w` for the
+//! valve `V`, and a pulse goes out by its amplitude beyond the near edge, `V + s (A + w)`,
+//! and back across the play, so that the valve returns where it was. Alternating between
+//! two fixed inputs, the valve cannot ratchet however far `w` is off: it only rests off by
+//! the error. `w` is learned from the pulses: a piston still moving on in the pulse's
+//! direction [`PULSE_WAIT`] samples after it (the valve did not come back) widens `w` by
+//! [`PLAY_LEARN`] times each sample's move of the held input against the motion (only in
+//! the samples after the pulse in which that could add up to [`PLAY_LEARN_WINDOW`]
+//! amplitudes: a piston without friction drifts on for seconds after the valve moved), and a
+//! piston that moves back after a pulse (the resting input pushed it) narrows it by
+//! [`PLAY_SHRINK`]. Until then (`w` = 0) the pulses are the plain ones.
 //!
 //! **Noise.** A measurement whose slow noise level ([`SLOW_NOISE_FILTER`], which a
 //! transient raises little) exceeds [`NOISY_LEVEL`] bands passes its noise to u through the
@@ -83,22 +103,27 @@
 //! motion test and the governor's test of whether it is armed, and returns; the decisions
 //! are in a function of their own.
 //!
-//! **Limits** (measured by `core/tests/hunting.rs`). On the stick-slip plants without play
-//! and the realistic preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs,
-//! and 406 of them meet the overshoot bound too (0.3 % of the step, under one count on steps
-//! of 1 mm and less). It is still missed on part of the small steps and of the 10 and 100 mm
-//! steps down with a dead band: the law's own approach carries the piston past before it
-//! first sticks, or before it comes within the governor's range. On the plants without
-//! friction or play no run that met the bounds loses them; the governor does not act there
-//! (a piston that does not stick is not known to need it, and on these plants it gains
-//! some runs and loses others that met the bounds), and with a 30 % gain excess and two
-//! samples of delay the law itself limit-cycles with a peak-to-peak of four counts and
-//! overshoots by a count. On plants with play in the valve the pulses mostly move the valve
-//! for good instead of for one sample: more runs within the bounds than without the logic
-//! on every plant with friction and play, but far from all, and on play without friction
-//! more runs within the bounds but a larger mean limit cycle and error on most plants (a
-//! play inverse would need the play's width, and the applied input the observer runs on
-//! would then differ from the valve's).
+//! **Limits** (measured by `core/tests/hunting.rs`, which prints a breakdown per class of
+//! plant, step and direction). On the stick-slip plants without play and the realistic
+//! preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs, and 410 of them
+//! meet the overshoot bound too (0.3 % of the step, under one count on steps of 1 mm and
+//! less). It is still missed on part of the 10 and 100 mm steps down and of the small
+//! steps: the law's own approach carries the piston past before it first sticks, or before
+//! it comes within the governor's range. On the plants without friction or play no run that
+//! met the bounds loses them; the governor does not act there (a piston that does not
+//! stick is not known to need it, and on these plants it gains some runs and loses others
+//! that met the bounds), and with a 30 % gain excess and two samples of delay the law
+//! itself limit-cycles with a peak-to-peak of four counts and overshoots by a count. On the
+//! plants with friction and play the play inverse makes the pulses work once the play is
+//! learned (225 of 384 runs within all three bounds, 35 without the logic), but the first
+//! series of pulses after a step does not know the play yet and ratchets the valve until
+//! the piston breaks loose (in the runs traced): most of the runs left there overshoot,
+//! mostly on steps of 1 and 0.1 mm down. On play without friction the piston never comes
+//! to rest after the step:
+//! the law's own limit cycle through the play goes on, and the logic, which acts on a
+//! piston at rest, changes little (33 of 384 runs, 18 without it); the observer runs on
+//! the applied input, so a play inverse inside the law's loop would be undone by the
+//! disturbance estimate.
 
 /// Distance from the setpoint, in bands, within which the approach governor acts.
 pub const GOVERNOR_RANGE: f64 = 50.0;
@@ -190,11 +215,23 @@ pub const NO_PULSES: f64 = -1.0;
 /// Samples after a pulse before its effect is judged (the piston must also have been still
 /// for [`QUIET_SAMPLES`]).
 pub const PULSE_WAIT: u32 = 12;
+/// A piston carried this many bands from where a pulse began is pushed on by the held input
+/// (or the valve, through play), not by the pulse, which moves it by a few um: the held
+/// input is moved against the motion at once, without waiting for [`PULSE_WAIT`].
+pub const CARRIED_BANDS: f64 = 4.0;
 /// Samples the measurement must have stayed still before a pulse's effect is judged.
 pub const QUIET_SAMPLES: u32 = 10;
 /// A piston still moving this many samples after a pulse is not positioned by pulses: the
 /// law takes over again.
 pub const PULSE_TIMEOUT: u32 = 200;
+/// A piston carried on after a pulse widens the estimated play by this fraction of each
+/// sample's move of the held input against the motion.
+pub const PLAY_LEARN: f64 = 0.5;
+/// After a pulse the play is widened only during the samples in which the widening (one
+/// step a sample since the pulse) could add up to this many pulse amplitudes.
+pub const PLAY_LEARN_WINDOW: f64 = 2.0;
+/// A piston moved back after a pulse narrows the estimated play by this factor.
+pub const PLAY_SHRINK: f64 = 0.5;
 
 /// The error, in bands, within which a stuck piston is held: a little over one band (the
 /// rounding of quantized positions), or half a band with a noisy measurement, whose mean
@@ -327,6 +364,13 @@ pub struct HoldState {
     pub held_u: f64,
     /// The setpoint in force when holding or pulsing began, mm.
     pub setpoint: f64,
+    /// The estimated valve position: the applied input through a play operator of
+    /// half-width `play` (units of u).
+    pub valve: f64,
+    /// The estimated half-width of the play between the input and the valve (units of u; 0
+    /// until a pulse has shown play). Single precision, ample for it, keeps the state
+    /// within 128 bytes, which the update copies in registers rather than by a call.
+    pub play: f32,
 }
 
 impl HoldState {
@@ -350,6 +394,8 @@ impl HoldState {
         u_filtered: 0.0,
         held_u: 0.0,
         setpoint: 0.0,
+        valve: 0.0,
+        play: 0.0,
     };
 
     /// The first measurement: the filters and the rest start there.
@@ -360,6 +406,7 @@ impl HoldState {
         self.anchor = position;
         self.rest_u = last_u;
         self.u_filtered = last_u;
+        self.valve = last_u;
         self.rest_setpoint = setpoint;
         self.started = true;
     }
@@ -376,6 +423,8 @@ impl HoldState {
         now: bool,
     ) -> f64 {
         self.mode = HoldMode::Pulse;
+        // A new series: the valve is taken from its estimate (see [`Self::pulse`]).
+        self.direction = 0;
         // A piston that came to rest moving towards the setpoint may have stopped with an
         // input that would push it on once a pulse breaks it loose: start below that.
         let towards = if setpoint > position { 1.0 } else { -1.0 };
@@ -399,16 +448,31 @@ impl HoldState {
             self.phase = 0;
             self.pulse_start = position;
             self.direction = 0;
-            base
+            self.held_u
         }
     }
 
-    /// A pulse towards the setpoint from `position`.
+    /// A pulse towards the setpoint from `position`: out by the amplitude beyond the
+    /// play's edge, and back across the play, so that the valve returns where it was.
     fn pulse(&mut self, setpoint: f64, position: f64) -> f64 {
+        let play = f64::from(self.play);
+        // The valve the held input leaves in place: with the last pulse's direction, at
+        // the edge of the play the held input was put on; before the first, the estimate.
+        let valve = match self.direction {
+            0 => {
+                let lo = self.held_u - play;
+                let hi = self.held_u + play;
+                self.valve.max(lo).min(hi)
+            }
+            d => self.held_u + f64::from(d) * play,
+        };
         self.phase = 0;
         self.pulse_start = position;
         self.direction = if setpoint > position { 1 } else { -1 };
-        self.held_u + f64::from(self.direction) * self.amplitude
+        let d = f64::from(self.direction);
+        // Between pulses the input rests on the far edge of the play: the valve stays.
+        self.held_u = valve - d * play;
+        self.held_u + d * (self.amplitude + 2.0 * play)
     }
 
     /// Pulses that carry the piston out of range or do not let it stop (play in the valve
@@ -451,15 +515,32 @@ impl HoldState {
             return u;
         }
         if self.phase < PULSE_WAIT || self.still < QUIET_SAMPLES {
-            if moved && self.phase >= PULSE_WAIT {
-                // Still moving after the pulse: the held input pushes the piston on (or
-                // it broke away backwards): move the held input against the motion.
+            if moved
+                && (self.phase >= PULSE_WAIT
+                    || (self.noise <= NOISE_FLOOR * band
+                        && (position - self.pulse_start).abs() > CARRIED_BANDS * band))
+            {
+                // Still moving after the pulse, or carried further than a pulse moves it:
+                // the held input (or the valve, through play) pushes the piston on, or it
+                // broke away backwards: move the held input against the motion.
                 let motion = if position > self.pulse_start {
                     1.0
                 } else {
                     -1.0
                 };
                 self.held_u -= motion * BASE_STEP * config.stuck_input;
+                // Carried on in the pulse's direction (a clean measurement: noise does not
+                // count as motion): the valve did not come back, the play is wider than
+                // estimated. Only for as long as the widening stays within
+                // [`PLAY_LEARN_WINDOW`] pulse amplitudes: a piston without friction drifts
+                // on for seconds towards wherever the valve was left.
+                let step = PLAY_LEARN * BASE_STEP * config.stuck_input;
+                if motion == f64::from(self.direction)
+                    && self.noise <= NOISE_FLOOR * band
+                    && f64::from(self.phase) * step <= PLAY_LEARN_WINDOW * self.amplitude
+                {
+                    self.play = (f64::from(self.play) + step) as f32;
+                }
             }
             if self.phase > PULSE_TIMEOUT {
                 return self.give_up(u);
@@ -473,6 +554,10 @@ impl HoldState {
         if self.direction != 0 {
             let direction = f64::from(self.direction);
             let progress = (here - self.pulse_start) * direction;
+            if progress < -ENTRY_FACTOR * band {
+                // Moved back: the input between pulses pushed it, the play is narrower.
+                self.play = (f64::from(self.play) * PLAY_SHRINK) as f32;
+            }
             if error * direction < 0.0 || progress > error.abs() {
                 // Past the setpoint, or a move that would carry it past next time.
                 self.amplitude *= PULSE_SHRINK;
@@ -512,6 +597,13 @@ impl HoldState {
         self.slow_noise += SLOW_NOISE_FILTER * (curvature - self.slow_noise);
         self.last_position = [position, self.last_position[0]];
         self.u_filtered += INPUT_FILTER * (last_u - self.u_filtered);
+        // The valve behind the play (not `clamp`, which panics on NaN bounds).
+        let play = f64::from(self.play);
+        if self.valve < last_u - play {
+            self.valve = last_u - play;
+        } else if self.valve > last_u + play {
+            self.valve = last_u + play;
+        }
         // A noisy measurement passes its noise to u through the law: rests are then judged
         // and held with the filtered input, and no pulses are made (their effect could not
         // be told from the noise). Its rests are judged on the filtered position.

@@ -342,6 +342,8 @@ impl Model for PfcModel {
                     h.u_filtered,
                     h.held_u,
                     h.setpoint,
+                    h.valve,
+                    f64::from(h.play),
                 ]);
             }
         }
@@ -406,6 +408,14 @@ impl Model for PfcModel {
                     u_filtered: r.f64("hold filtered input")?,
                     held_u: r.f64("hold input")?,
                     setpoint: r.f64("hold setpoint")?,
+                    valve: r.f64("hold valve estimate")?,
+                    play: {
+                        let play = r.f64("hold play estimate")?;
+                        if !(0.0..=f64::from(f32::MAX)).contains(&play) {
+                            return Err("FMU state holds an invalid hold play estimate".into());
+                        }
+                        play as f32
+                    },
                 },
             };
             if state.hold.amplitude < 0.0 && state.hold.amplitude != pfc_core::hold::NO_PULSES {
