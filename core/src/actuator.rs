@@ -113,6 +113,9 @@ pub struct ActuatorPlant {
     /// Whether friction acts ([`ActuatorPlant::friction_applies`], fixed by the effects and
     /// the gain, so decided once).
     friction: bool,
+    /// Whether no effect acts on the input but a dead band of width 0 (no delay, no play,
+    /// no friction, no stroke; decided once): then a sample is the ARX model's.
+    linear: bool,
     /// Commands on their way to the valve (ring buffer of `delay_samples`).
     delay_line: [f64; MAX_DELAY_SAMPLES],
     delay_index: usize,
@@ -138,6 +141,7 @@ impl ActuatorPlant {
             effects,
             gain: num / den,
             friction: false,
+            linear: false,
             delay_line: [0.0; MAX_DELAY_SAMPLES],
             delay_index: 0,
             play_output: 0.0,
@@ -146,6 +150,13 @@ impl ActuatorPlant {
             stuck: effects.static_friction > 0.0,
         };
         plant.friction = plant.friction_applies();
+        // Each test as the sample makes it (`h > 0.0` is false for a NaN, and so on).
+        let e = &plant.effects;
+        plant.linear = e.delay_samples == 0
+            && !(e.hysteresis > 0.0)
+            && e.dead_band == 0.0
+            && !plant.friction
+            && !(e.stroke > 0.0);
         plant
     }
 
@@ -251,6 +262,14 @@ impl Plant for ActuatorPlant {
 
     #[inline]
     fn advance(&mut self, u: f64) {
+        if self.linear {
+            // The dead band of width 0 maps -0 to +0 and leaves every other input as it is,
+            // as `u + 0.0` does.
+            let next = self.arx.advance_to(u + 0.0);
+            self.previous = self.position;
+            self.position = next;
+            return;
+        }
         let u = self.delayed(u);
         let u = self.play(u);
         let u = self.dead_band(u);
@@ -269,15 +288,15 @@ impl Plant for ActuatorPlant {
                     velocity.signum()
                 };
                 self.stuck = false;
-                next = self.arx.peek(u - self.effects.coulomb_friction * direction);
+                let driving = u - self.effects.coulomb_friction * direction;
+                next = self.arx.peek(driving);
                 if (next - self.position) * direction < 0.0 {
                     // The velocity reversed: friction holds the piston where it is.
                     next = self.position;
                     self.arx.hold_at(next);
                     self.stuck = self.effects.static_friction > 0.0;
                 } else {
-                    self.arx
-                        .advance(u - self.effects.coulomb_friction * direction);
+                    self.arx.shift_in(driving, next);
                 }
             }
         } else {

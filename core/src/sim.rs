@@ -19,6 +19,9 @@ pub struct ArxPlant {
     /// The output `y(k)` of these histories, computed when they change (the sample that
     /// moves the plant on needs it, and so does whoever reads it in between).
     y: f64,
+    /// The terms of the difference equation that can be non-zero: one past the last
+    /// non-zero coefficient, at least 1 ([`ArxPlant::next_output`] sums only these).
+    terms: usize,
 }
 
 impl ArxPlant {
@@ -30,10 +33,14 @@ impl ArxPlant {
             y_past: [0.0; MAX_ORDER],
             u_past: [0.0; MAX_ORDER],
             y: 0.0,
+            terms: MAX_ORDER,
         };
         let (na, nb) = (a.len().min(MAX_ORDER), b.len().min(MAX_ORDER));
         plant.a[..na].copy_from_slice(&a[..na]);
         plant.b[..nb].copy_from_slice(&b[..nb]);
+        // (`!= 0.0` holds for a NaN coefficient too: its terms are summed.)
+        let used = |i: &usize| plant.a[*i] != 0.0 || plant.b[*i] != 0.0;
+        plant.terms = (0..MAX_ORDER).rev().find(used).map_or(1, |i| i + 1);
         plant.y = plant.difference_equation();
         plant
     }
@@ -52,11 +59,41 @@ impl ArxPlant {
     /// shifted by one sample (`u(k)`, `y(k)` first), the same operations in the same order
     /// as [`ArxPlant::advance`] followed by [`ArxPlant::output`], without moving the
     /// histories.
-    #[inline]
+    ///
+    /// While the output `y(k)` is finite only the first `terms` terms are summed, which
+    /// gives the bits of the sum of all eight. The others have zero coefficients, so each
+    /// is a zero (of either sign) while its history entries are finite, and adding a zero
+    /// changes no sum that starts at +0 (in round-to-nearest such a sum is never -0).
+    /// And those entries are finite whenever `y(k)` is: a finite output has only finite
+    /// terms, and a finite term only finite entries (`0 * inf` is NaN). Outputs summed in
+    /// full (after [`ArxPlant::new`], [`ArxPlant::set_history`], [`ArxPlant::hold_at`])
+    /// thus vouch for every entry; `y(k)` itself for the entry that a shift moves past its
+    /// terms; an output with a non-finite term is not finite, and no later one is until
+    /// the histories are set anew, so the entries behind a finite `y(k)` are all finite.
+    #[inline(always)]
     fn next_output(&self, u: f64) -> f64 {
+        if !self.y.is_finite() {
+            return self.next_output_of::<MAX_ORDER>(u);
+        }
+        match self.terms {
+            1 => self.next_output_of::<1>(u),
+            2 => self.next_output_of::<2>(u),
+            3 => self.next_output_of::<3>(u),
+            4 => self.next_output_of::<4>(u),
+            5 => self.next_output_of::<5>(u),
+            6 => self.next_output_of::<6>(u),
+            7 => self.next_output_of::<7>(u),
+            _ => self.next_output_of::<MAX_ORDER>(u),
+        }
+    }
+
+    /// [`ArxPlant::next_output`] summed over the first `N` terms.
+    #[inline(always)]
+    fn next_output_of<const N: usize>(&self, u: f64) -> f64 {
+        const { assert!(N >= 1 && N <= MAX_ORDER) };
         let mut y = 0.0;
         y += self.b[0] * u - self.a[0] * self.y;
-        for i in 1..MAX_ORDER {
+        for i in 1..N {
             y += self.b[i] * self.u_past[i - 1] - self.a[i] * self.y_past[i - 1];
         }
         y
@@ -83,7 +120,21 @@ impl ArxPlant {
     /// Applies `u(k)` and moves to sample `k + 1`.
     #[inline]
     pub fn advance(&mut self, u: f64) {
+        self.advance_to(u);
+    }
+
+    /// [`ArxPlant::advance`], returning the new output `y(k+1)`.
+    #[inline(always)]
+    pub(crate) fn advance_to(&mut self, u: f64) -> f64 {
         let next = self.next_output(u);
+        self.shift_in(u, next);
+        next
+    }
+
+    /// Moves to sample `k + 1` with `u(k)` applied and `next`, its [`ArxPlant::peek`],
+    /// as the output `y(k+1)`.
+    #[inline(always)]
+    pub(crate) fn shift_in(&mut self, u: f64, next: f64) {
         self.y_past.copy_within(..MAX_ORDER - 1, 1);
         self.u_past.copy_within(..MAX_ORDER - 1, 1);
         self.y_past[0] = self.y;
@@ -246,5 +297,102 @@ mod tests {
                 assert_eq!(plant.history(), (reference.y_past, reference.u_past));
             }
         }
+    }
+
+    /// Summing only the terms of the model's order gives the bits of the sum of all eight
+    /// also when the histories hold infinities and NaNs: inputs that overflow the plant,
+    /// non-finite inputs, histories set with non-finite entries past the order and
+    /// positions that are not finite, for models of every order with zeros past it.
+    #[test]
+    fn the_terms_of_the_order_give_the_full_sum_bit_for_bit_also_past_overflow() {
+        let mut seed = 0x9e37_79b9_u64;
+        let mut next = move || {
+            seed = seed
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let odd = [
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            1e308,
+            -1e308,
+            0.0,
+            -0.0,
+        ];
+        let bits = |v: [f64; MAX_ORDER]| v.map(f64::to_bits);
+        let mut non_finite = 0;
+        for order in 0..=MAX_ORDER {
+            let mut a = [0.0; MAX_ORDER];
+            let mut b = [0.0; MAX_ORDER];
+            for i in 0..order {
+                // Some coefficients inside the order zero, as real models have them.
+                if next() < 0.8 {
+                    a[i] = 1.2 * (next() - 0.5) / order as f64;
+                }
+                if next() < 0.8 {
+                    b[i] = next() - 0.3;
+                }
+            }
+            let mut plant = ArxPlant::new(&a, &b);
+            let mut reference = Reference {
+                a,
+                b,
+                y_past: [0.0; MAX_ORDER],
+                u_past: [0.0; MAX_ORDER],
+            };
+            for k in 0..20_000 {
+                let u = if next() < 0.01 {
+                    odd[(next() * odd.len() as f64) as usize]
+                } else {
+                    400.0 * (next() - 0.5)
+                };
+                assert_eq!(plant.peek(u).to_bits(), reference.peek(u).to_bits());
+                match k % 211 {
+                    100 => {
+                        let position = if next() < 0.5 {
+                            odd[(next() * odd.len() as f64) as usize]
+                        } else {
+                            100.0 * next()
+                        };
+                        plant.hold_at(position);
+                        reference.hold_at(position);
+                    }
+                    150 | 190 => {
+                        // A non-finite entry somewhere, also past the order; or at 190
+                        // finite histories again, so the runs go on after the NaNs.
+                        let (mut y, mut u) = plant.history();
+                        if k % 211 == 150 {
+                            let i = (next() * MAX_ORDER as f64) as usize;
+                            let v = odd[(next() * 3.0) as usize];
+                            if next() < 0.5 {
+                                y[i] = v;
+                            } else {
+                                u[i] = v;
+                            }
+                        } else {
+                            y = [10.0 * next(); MAX_ORDER];
+                            u = [next(); MAX_ORDER];
+                        }
+                        plant.set_history(y, u);
+                        reference.y_past = y;
+                        reference.u_past = u;
+                    }
+                    _ => {
+                        plant.advance(u);
+                        reference.advance(u);
+                    }
+                }
+                assert_eq!(plant.output().to_bits(), reference.output().to_bits());
+                let (y, u) = plant.history();
+                assert_eq!(
+                    (bits(y), bits(u)),
+                    (bits(reference.y_past), bits(reference.u_past))
+                );
+                non_finite += usize::from(!plant.output().is_finite());
+            }
+        }
+        assert!(non_finite > 10_000, "{non_finite} non-finite outputs");
     }
 }
