@@ -312,3 +312,74 @@ impl Plant for ActuatorPlant {
         self.position = next;
     }
 }
+
+#[cfg(all(test, feature = "std"))]
+mod tests {
+    use super::*;
+
+    /// The actuator without effects takes its short path, and that path gives the bits of
+    /// the long one (delay, play, dead band of width 0, no friction, no stroke), inputs
+    /// of both signs and zeros of both signs included: the dead band turns -0 into +0.
+    #[test]
+    fn the_linear_path_is_the_chain_of_effects_bit_for_bit() {
+        let (a, b) = (crate::ArxModel::PAPER_A, crate::ArxModel::PAPER_B);
+        let mut short = ActuatorPlant::new(&a, &b, ActuatorEffects::NONE);
+        assert!(short.linear);
+        let mut long = short;
+        long.linear = false;
+        for effects in [
+            ActuatorEffects {
+                delay_samples: 1,
+                ..ActuatorEffects::NONE
+            },
+            ActuatorEffects {
+                dead_band: 0.1,
+                ..ActuatorEffects::NONE
+            },
+            ActuatorEffects {
+                hysteresis: 0.1,
+                ..ActuatorEffects::NONE
+            },
+            ActuatorEffects {
+                stroke: 200.0,
+                ..ActuatorEffects::NONE
+            },
+            ActuatorEffects {
+                coulomb_friction: 1.0,
+                ..ActuatorEffects::NONE
+            },
+            ActuatorEffects::REALISTIC,
+        ] {
+            assert!(!ActuatorPlant::new(&a, &b, effects).linear, "{effects:?}");
+        }
+        let mut seed = 0x2545_f491_u64;
+        for k in 0..10_000 {
+            seed = seed
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            let u = match k % 5 {
+                0 => 0.0,
+                1 => -0.0,
+                _ => 600.0 * ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5),
+            };
+            short.advance(u);
+            long.advance(u);
+            let bits = |p: &ActuatorPlant| {
+                let s = p.state();
+                let mut v: Vec<u64> = s
+                    .y_past
+                    .iter()
+                    .chain(&s.u_past)
+                    .map(|v| v.to_bits())
+                    .collect();
+                v.extend([
+                    p.position.to_bits(),
+                    p.previous.to_bits(),
+                    p.output().to_bits(),
+                ]);
+                v
+            };
+            assert_eq!(bits(&short), bits(&long), "sample {k}");
+        }
+    }
+}
