@@ -15,14 +15,18 @@ mod kernel;
 
 /// `x.clamp(lo, hi)` without its panic for `lo > hi` (the limits are validated `lo < hi`), so
 /// the update path has no panic at all (`make embedded` checks it on the built library).
+///
+/// Written as `max(lo, min(hi, x))` with the comparisons the other way round (`hi < x`,
+/// `lo > t`), which is the same value bit for bit (a bound equal to `x` leaves `x`, also a
+/// zero of the other sign; NaN passes through both) and is one instruction for each bound
+/// on x86 (`minsd`, `maxsd` return their second operand when the comparison fails).
 #[inline]
 fn clip(x: f64, lo: f64, hi: f64) -> f64 {
-    if x < lo {
+    let below_hi = if hi < x { hi } else { x };
+    if lo > below_hi {
         lo
-    } else if x > hi {
-        hi
     } else {
-        x
+        below_hi
     }
 }
 
@@ -128,11 +132,14 @@ impl PfcController {
     /// outputs stay finite and meaningful whatever it is fed.
     #[inline]
     pub fn update(&mut self, setpoint: f64, position: f64) -> Result<f64, InputError> {
-        if !setpoint.is_finite() {
-            return Err(InputError::SetpointNotFinite);
-        }
-        if !position.is_finite() {
-            return Err(InputError::PositionNotFinite);
+        // One test for both inputs (`v - v` is 0 for a finite `v`, NaN otherwise), which
+        // says which of them it refused only when it refuses.
+        if (setpoint - setpoint + (position - position)).is_nan() {
+            return Err(if setpoint.is_finite() {
+                InputError::PositionNotFinite
+            } else {
+                InputError::SetpointNotFinite
+            });
         }
         match self.path {
             UpdatePath::Reduced3 => self.update_with::<Fixed<3, 3, 2>>(setpoint, position),
@@ -211,7 +218,7 @@ impl PfcController {
         // The estimate needs no test of its own: a non-finite entry of it makes `P x^` (a
         // non-finite product is never finite again in a sum), or the disturbance, and so the
         // unconstrained control non-finite.
-        if K::overflow(self, unconstrained, &next) != 0.0 {
+        if K::overflowed(self, unconstrained, &next) {
             return Err(InputError::StateOverflow);
         }
         let state = &mut self.state;

@@ -42,9 +42,10 @@ pub(super) trait Kernel {
     fn control(c: &PfcController, r: f64, y: f64, x: &Self::Estimate) -> f64;
     /// `z(k+1)` for the applied input `u(k)`.
     fn next_state(c: &PfcController, z: &[f64; MAX_STATES], y: f64, u: f64) -> Self::Next;
-    /// 0 when `unconstrained` and every computed entry of `next` are finite, NaN otherwise
-    /// (`v * 0` is 0 for a finite `v`; summed without an early exit, branch-free).
-    fn overflow(c: &PfcController, unconstrained: f64, next: &Self::Next) -> f64;
+    /// Whether `unconstrained` or a computed entry of `next` is not finite: whether a sum of
+    /// `v * 0` over them, 0 for finite values and NaN otherwise, is NaN (summed without an
+    /// early exit, branch-free).
+    fn overflowed(c: &PfcController, unconstrained: f64, next: &Self::Next) -> bool;
     /// Stores `z(k+1)` and the model's states of `x^(k)` (the entries past them stay zero:
     /// [`PfcController::restore`] and the updates keep them so).
     fn store(order: usize, state: &mut DynamicState, x: &Self::Estimate, next: &Self::Next);
@@ -85,12 +86,13 @@ impl Kernel for Generic {
     }
 
     #[inline(always)]
-    fn overflow(c: &PfcController, unconstrained: f64, next: &Self::Next) -> f64 {
+    fn overflowed(c: &PfcController, unconstrained: f64, next: &Self::Next) -> bool {
         // Only the entries the observer computes: the others are 0 and would add nothing.
         let (_, dim) = c.observer.used_entries();
         next.iter()
             .take(dim)
             .fold(unconstrained * 0.0, |acc, v| acc + v * 0.0)
+            .is_nan()
     }
 
     #[inline(always)]
@@ -142,13 +144,14 @@ impl<const N: usize, const O: usize, const D: usize, const HOLD: bool> Kernel
     }
 
     #[inline(always)]
-    fn overflow(_: &PfcController, unconstrained: f64, next: &Self::Next) -> f64 {
+    fn overflowed(_: &PfcController, unconstrained: f64, next: &Self::Next) -> bool {
         if cfg!(target_os = "none") {
             // On a microcontroller, where every operation on doubles is a library call, one
             // sum in order, as the generic path's.
             return next
                 .iter()
-                .fold(unconstrained * 0.0, |acc, v| acc + v * 0.0);
+                .fold(unconstrained * 0.0, |acc, v| acc + v * 0.0)
+                .is_nan();
         }
         // Two running sums, of the even and the odd entries of `next`, `unconstrained` with
         // the even ones for an even `D`, else with the odd ones: pairs of entries, as `next`
@@ -165,7 +168,7 @@ impl<const N: usize, const O: usize, const D: usize, const HOLD: bool> Kernel
         for (i, v) in next.iter().enumerate() {
             sums[i % 2] += v * 0.0;
         }
-        sums[0] + sums[1]
+        sums[0].is_nan() | sums[1].is_nan()
     }
 
     #[inline(always)]
