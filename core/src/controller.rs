@@ -132,9 +132,10 @@ impl PfcController {
     /// outputs stay finite and meaningful whatever it is fed.
     #[inline]
     pub fn update(&mut self, setpoint: f64, position: f64) -> Result<f64, InputError> {
-        // One test for both inputs (`v - v` is 0 for a finite `v`, NaN otherwise), which
-        // says which of them it refused only when it refuses.
-        if (setpoint - setpoint + (position - position)).is_nan() {
+        // One test for both inputs (`v - v` is 0 for a finite `v`, NaN otherwise: one
+        // unordered comparison of the two differences), which says which of them it refused
+        // only when it refuses.
+        if (setpoint - setpoint).is_nan() | (position - position).is_nan() {
             return Err(if setpoint.is_finite() {
                 InputError::PositionNotFinite
             } else {

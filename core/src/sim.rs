@@ -7,15 +7,83 @@ use crate::controller::PfcController;
 use crate::error::InputError;
 use crate::MAX_ORDER;
 
+/// The last eight outputs and inputs of an [`ArxPlant`], newest first. Each is kept
+/// twice, eight entries apart, so that the eight from any start are contiguous: moving on
+/// writes the newest of each (twice) where the oldest was, instead of shifting all eight.
+#[derive(Debug, Clone, Copy)]
+struct Histories {
+    /// `y(k-1-i)` at `y[head + i]` (and eight entries further, or before), `i < 8`.
+    y: [f64; 2 * MAX_ORDER],
+    /// `u(k-1-i)` at `u[head + i]`, likewise.
+    u: [f64; 2 * MAX_ORDER],
+    /// Where the newest entries are, below 8.
+    head: usize,
+}
+
+impl Histories {
+    /// The histories `y(k-1..k-8)`, `u(k-1..k-8)`.
+    fn new(y_past: &[f64; MAX_ORDER], u_past: &[f64; MAX_ORDER]) -> Self {
+        let mut h = Histories {
+            y: [0.0; 2 * MAX_ORDER],
+            u: [0.0; 2 * MAX_ORDER],
+            head: 0,
+        };
+        for (i, (y, u)) in y_past.iter().zip(u_past).enumerate() {
+            h.y[i] = *y;
+            h.y[i + MAX_ORDER] = *y;
+            h.u[i] = *u;
+            h.u[i + MAX_ORDER] = *u;
+        }
+        h
+    }
+
+    /// Where the newest entries are (the mask shows the compiler it is below 8: no bounds
+    /// checks on `start + i` for `i < 8`).
+    #[inline(always)]
+    fn start(&self) -> usize {
+        const { assert!(MAX_ORDER.is_power_of_two()) };
+        self.head & (MAX_ORDER - 1)
+    }
+
+    /// `y(k-1-i)`, `i < 8`.
+    #[inline(always)]
+    fn y(&self, i: usize) -> f64 {
+        self.y[self.start() + i]
+    }
+
+    /// `u(k-1-i)`, `i < 8`.
+    #[inline(always)]
+    fn u(&self, i: usize) -> f64 {
+        self.u[self.start() + i]
+    }
+
+    /// `(y(k-1..k-8), u(k-1..k-8))`.
+    fn get(&self) -> ([f64; MAX_ORDER], [f64; MAX_ORDER]) {
+        (
+            core::array::from_fn(|i| self.y(i)),
+            core::array::from_fn(|i| self.u(i)),
+        )
+    }
+
+    /// Moves on one sample: `y`, `u` become the newest entries, the oldest are dropped.
+    #[inline(always)]
+    fn push(&mut self, y: f64, u: f64) {
+        let at = (self.start() + MAX_ORDER - 1) & (MAX_ORDER - 1);
+        self.y[at] = y;
+        self.y[at + MAX_ORDER] = y;
+        self.u[at] = u;
+        self.u[at + MAX_ORDER] = u;
+        self.head = at;
+    }
+}
+
 /// An ARX plant started at rest.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy)]
 pub struct ArxPlant {
     a: [f64; MAX_ORDER],
     b: [f64; MAX_ORDER],
-    /// `y(k-1) .. y(k-8)`.
-    y_past: [f64; MAX_ORDER],
-    /// `u(k-1) .. u(k-8)`.
-    u_past: [f64; MAX_ORDER],
+    /// `y(k-1) .. y(k-8)` and `u(k-1) .. u(k-8)`.
+    past: Histories,
     /// The output `y(k)` of these histories, computed when they change (the sample that
     /// moves the plant on needs it, and so does whoever reads it in between).
     y: f64,
@@ -24,14 +92,25 @@ pub struct ArxPlant {
     terms: usize,
 }
 
+/// Plants are equal when their coefficients, histories and output are (wherever their
+/// histories' newest entries are kept).
+impl PartialEq for ArxPlant {
+    fn eq(&self, other: &Self) -> bool {
+        self.a == other.a
+            && self.b == other.b
+            && self.history() == other.history()
+            && self.y == other.y
+            && self.terms == other.terms
+    }
+}
+
 impl ArxPlant {
     /// A plant with coefficients `a[1..]`, `b[1..]` (extra entries past 8 are ignored).
     pub fn new(a: &[f64], b: &[f64]) -> Self {
         let mut plant = ArxPlant {
             a: [0.0; MAX_ORDER],
             b: [0.0; MAX_ORDER],
-            y_past: [0.0; MAX_ORDER],
-            u_past: [0.0; MAX_ORDER],
+            past: Histories::new(&[0.0; MAX_ORDER], &[0.0; MAX_ORDER]),
             y: 0.0,
             terms: MAX_ORDER,
         };
@@ -50,7 +129,7 @@ impl ArxPlant {
     fn difference_equation(&self) -> f64 {
         let mut y = 0.0;
         for i in 0..MAX_ORDER {
-            y += self.b[i] * self.u_past[i] - self.a[i] * self.y_past[i];
+            y += self.b[i] * self.past.u(i) - self.a[i] * self.past.y(i);
         }
         y
     }
@@ -72,7 +151,9 @@ impl ArxPlant {
     /// the histories are set anew, so the entries behind a finite `y(k)` are all finite.
     #[inline(always)]
     fn next_output(&self, u: f64) -> f64 {
-        if !self.y.is_finite() {
+        // (`y - y` is 0 for a finite `y`, NaN otherwise: one subtraction and one
+        // comparison.)
+        if (self.y - self.y).is_nan() {
             return self.next_output_of::<MAX_ORDER>(u);
         }
         match self.terms {
@@ -94,7 +175,7 @@ impl ArxPlant {
         let mut y = 0.0;
         y += self.b[0] * u - self.a[0] * self.y;
         for i in 1..N {
-            y += self.b[i] * self.u_past[i - 1] - self.a[i] * self.y_past[i - 1];
+            y += self.b[i] * self.past.u(i - 1) - self.a[i] * self.past.y(i - 1);
         }
         y
     }
@@ -107,13 +188,12 @@ impl ArxPlant {
 
     /// The output and input histories `(y(k-1..k-8), u(k-1..k-8))`: the plant's state.
     pub fn history(&self) -> ([f64; MAX_ORDER], [f64; MAX_ORDER]) {
-        (self.y_past, self.u_past)
+        self.past.get()
     }
 
     /// Restores histories taken with [`ArxPlant::history`].
     pub fn set_history(&mut self, y_past: [f64; MAX_ORDER], u_past: [f64; MAX_ORDER]) {
-        self.y_past = y_past;
-        self.u_past = u_past;
+        self.past = Histories::new(&y_past, &u_past);
         self.y = self.difference_equation();
     }
 
@@ -135,10 +215,7 @@ impl ArxPlant {
     /// as the output `y(k+1)`.
     #[inline(always)]
     pub(crate) fn shift_in(&mut self, u: f64, next: f64) {
-        self.y_past.copy_within(..MAX_ORDER - 1, 1);
-        self.u_past.copy_within(..MAX_ORDER - 1, 1);
-        self.y_past[0] = self.y;
-        self.u_past[0] = u;
+        self.past.push(self.y, u);
         self.y = next;
     }
 
@@ -148,10 +225,11 @@ impl ArxPlant {
     pub fn hold_at(&mut self, position: f64) {
         let num: f64 = self.b.iter().sum();
         let den: f64 = 1.0 + self.a.iter().sum::<f64>();
-        self.y_past = [position; MAX_ORDER];
+        let (_, mut u_past) = self.history();
         if num != 0.0 && den.is_finite() {
-            self.u_past = [position * den / num; MAX_ORDER];
+            u_past = [position * den / num; MAX_ORDER];
         }
+        self.past = Histories::new(&[position; MAX_ORDER], &u_past);
         self.y = self.difference_equation();
     }
 
@@ -300,7 +378,7 @@ mod tests {
     }
 
     /// Summing only the terms of the model's order gives the bits of the sum of all eight
-    /// also when the histories hold infinities and NaNs: inputs that overflow the plant,
+    /// (NaN for NaN) also when the histories hold infinities and NaNs: inputs that overflow the plant,
     /// non-finite inputs, histories set with non-finite entries past the order and
     /// positions that are not finite, for models of every order with zeros past it.
     #[test]
@@ -321,7 +399,17 @@ mod tests {
             0.0,
             -0.0,
         ];
-        let bits = |v: [f64; MAX_ORDER]| v.map(f64::to_bits);
+        // The bits of every value, all NaNs as one: which NaN an operation on NaNs gives
+        // (sign, payload) Rust leaves unspecified, and it changes with the compiler's choice
+        // of operand order.
+        let bit = |v: f64| {
+            if v.is_nan() {
+                f64::NAN.to_bits()
+            } else {
+                v.to_bits()
+            }
+        };
+        let bits = |v: [f64; MAX_ORDER]| v.map(bit);
         let mut non_finite = 0;
         for order in 0..=MAX_ORDER {
             let mut a = [0.0; MAX_ORDER];
@@ -348,7 +436,7 @@ mod tests {
                 } else {
                     400.0 * (next() - 0.5)
                 };
-                assert_eq!(plant.peek(u).to_bits(), reference.peek(u).to_bits());
+                assert_eq!(bit(plant.peek(u)), bit(reference.peek(u)));
                 match k % 211 {
                     100 => {
                         let position = if next() < 0.5 {
@@ -384,7 +472,7 @@ mod tests {
                         reference.advance(u);
                     }
                 }
-                assert_eq!(plant.output().to_bits(), reference.output().to_bits());
+                assert_eq!(bit(plant.output()), bit(reference.output()));
                 let (y, u) = plant.history();
                 assert_eq!(
                     (bits(y), bits(u)),
