@@ -19,7 +19,8 @@ mod kernel;
 /// Written as `max(lo, min(hi, x))` with the comparisons the other way round (`hi < x`,
 /// `lo > t`), which is the same value bit for bit (a bound equal to `x` leaves `x`, also a
 /// zero of the other sign; NaN passes through both) and is one instruction for each bound
-/// on x86 (`minsd`, `maxsd` return their second operand when the comparison fails).
+/// on x86 (`minsd`, `maxsd` return their second operand when the comparison fails). On a
+/// microcontroller, two comparisons as before.
 #[inline]
 fn clip(x: f64, lo: f64, hi: f64) -> f64 {
     let below_hi = if hi < x { hi } else { x };
@@ -132,10 +133,19 @@ impl PfcController {
     /// outputs stay finite and meaningful whatever it is fed.
     #[inline]
     pub fn update(&mut self, setpoint: f64, position: f64) -> Result<f64, InputError> {
-        // One test for both inputs (`v - v` is 0 for a finite `v`, NaN otherwise: one
-        // unordered comparison of the two differences), which says which of them it refused
-        // only when it refuses.
-        if (setpoint - setpoint).is_nan() | (position - position).is_nan() {
+        if cfg!(target_os = "none") {
+            // On a microcontroller, where an operation on doubles is a library call, the
+            // tests of the bits.
+            if !setpoint.is_finite() {
+                return Err(InputError::SetpointNotFinite);
+            }
+            if !position.is_finite() {
+                return Err(InputError::PositionNotFinite);
+            }
+        } else if (setpoint - setpoint).is_nan() | (position - position).is_nan() {
+            // One test for both inputs (`v - v` is 0 for a finite `v`, NaN otherwise: one
+            // unordered comparison of the two differences), which says which of them it
+            // refused only when it refuses.
             return Err(if setpoint.is_finite() {
                 InputError::PositionNotFinite
             } else {
