@@ -152,11 +152,12 @@ impl ActuatorPlant {
         plant.friction = plant.friction_applies();
         // Each test as the sample makes it (`h > 0.0` is false for a NaN, and so on).
         let e = &plant.effects;
-        plant.linear = e.delay_samples == 0
-            && !(e.hysteresis > 0.0)
-            && e.dead_band == 0.0
-            && !plant.friction
-            && !(e.stroke > 0.0);
+        let acts = e.delay_samples != 0
+            || e.hysteresis > 0.0
+            || e.dead_band != 0.0
+            || plant.friction
+            || e.stroke > 0.0;
+        plant.linear = !acts;
         plant
     }
 

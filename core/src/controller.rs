@@ -31,6 +31,14 @@ fn clip(x: f64, lo: f64, hi: f64) -> f64 {
     }
 }
 
+/// `v - v`: 0 for a finite `v`, NaN for an infinite or NaN one, so one unordered comparison
+/// tests two values at once.
+#[inline(always)]
+#[allow(clippy::eq_op, reason = "v - v is NaN exactly when v is not finite")]
+pub(crate) fn zero_if_finite(v: f64) -> f64 {
+    v - v
+}
+
 /// Whether the offset-free paths of controllers whose hold logic is off have its code (and
 /// test it at run time): only on a microcontroller (no operating system; firmware is built
 /// for size), where two more copies of the update would cost about 3.5 KB of flash.
@@ -142,10 +150,9 @@ impl PfcController {
             if !position.is_finite() {
                 return Err(InputError::PositionNotFinite);
             }
-        } else if (setpoint - setpoint).is_nan() | (position - position).is_nan() {
-            // One test for both inputs (`v - v` is 0 for a finite `v`, NaN otherwise: one
-            // unordered comparison of the two differences), which says which of them it
-            // refused only when it refuses.
+        } else if zero_if_finite(setpoint).is_nan() | zero_if_finite(position).is_nan() {
+            // One test for both inputs (one unordered comparison), which says which of them
+            // it refused only when it refuses.
             return Err(if setpoint.is_finite() {
                 InputError::PositionNotFinite
             } else {

@@ -3,7 +3,7 @@
 //! The plant is the difference equation `y(k) = -sum a_i y(k-i) + sum b_i u(k-i)` written
 //! directly from the coefficients, independently of the controller's state-space model.
 
-use crate::controller::PfcController;
+use crate::controller::{zero_if_finite, PfcController};
 use crate::error::InputError;
 use crate::MAX_ORDER;
 
@@ -151,9 +151,8 @@ impl ArxPlant {
     /// the histories are set anew, so the entries behind a finite `y(k)` are all finite.
     #[inline(always)]
     fn next_output(&self, u: f64) -> f64 {
-        // (`y - y` is 0 for a finite `y`, NaN otherwise: one subtraction and one
-        // comparison.)
-        if (self.y - self.y).is_nan() {
+        // (One subtraction and one comparison.)
+        if zero_if_finite(self.y).is_nan() {
             return self.next_output_of::<MAX_ORDER>(u);
         }
         match self.terms {
