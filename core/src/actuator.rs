@@ -113,6 +113,9 @@ pub struct ActuatorPlant {
     /// Whether friction acts ([`ActuatorPlant::friction_applies`], fixed by the effects and
     /// the gain, so decided once).
     friction: bool,
+    /// Whether no effect acts on the input but a dead band of width 0 (no delay, no play,
+    /// no friction, no stroke; decided once): then a sample is the ARX model's.
+    linear: bool,
     /// Commands on their way to the valve (ring buffer of `delay_samples`).
     delay_line: [f64; MAX_DELAY_SAMPLES],
     delay_index: usize,
@@ -138,6 +141,7 @@ impl ActuatorPlant {
             effects,
             gain: num / den,
             friction: false,
+            linear: false,
             delay_line: [0.0; MAX_DELAY_SAMPLES],
             delay_index: 0,
             play_output: 0.0,
@@ -146,6 +150,14 @@ impl ActuatorPlant {
             stuck: effects.static_friction > 0.0,
         };
         plant.friction = plant.friction_applies();
+        // Each test as the sample makes it (`h > 0.0` is false for a NaN, and so on).
+        let e = &plant.effects;
+        let acts = e.delay_samples != 0
+            || e.hysteresis > 0.0
+            || e.dead_band != 0.0
+            || plant.friction
+            || e.stroke > 0.0;
+        plant.linear = !acts;
         plant
     }
 
@@ -251,6 +263,14 @@ impl Plant for ActuatorPlant {
 
     #[inline]
     fn advance(&mut self, u: f64) {
+        if self.linear {
+            // The dead band of width 0 maps -0 to +0 and leaves every other input as it is,
+            // as `u + 0.0` does.
+            let next = self.arx.advance_to(u + 0.0);
+            self.previous = self.position;
+            self.position = next;
+            return;
+        }
         let u = self.delayed(u);
         let u = self.play(u);
         let u = self.dead_band(u);
@@ -269,15 +289,15 @@ impl Plant for ActuatorPlant {
                     velocity.signum()
                 };
                 self.stuck = false;
-                next = self.arx.peek(u - self.effects.coulomb_friction * direction);
+                let driving = u - self.effects.coulomb_friction * direction;
+                next = self.arx.peek(driving);
                 if (next - self.position) * direction < 0.0 {
                     // The velocity reversed: friction holds the piston where it is.
                     next = self.position;
                     self.arx.hold_at(next);
                     self.stuck = self.effects.static_friction > 0.0;
                 } else {
-                    self.arx
-                        .advance(u - self.effects.coulomb_friction * direction);
+                    self.arx.shift_in(driving, next);
                 }
             }
         } else {
@@ -291,5 +311,76 @@ impl Plant for ActuatorPlant {
         }
         self.previous = self.position;
         self.position = next;
+    }
+}
+
+#[cfg(all(test, feature = "std"))]
+mod tests {
+    use super::*;
+
+    /// The actuator without effects takes its short path, and that path gives the bits of
+    /// the long one (delay, play, dead band of width 0, no friction, no stroke), inputs
+    /// of both signs and zeros of both signs included: the dead band turns -0 into +0.
+    #[test]
+    fn the_linear_path_is_the_chain_of_effects_bit_for_bit() {
+        let (a, b) = (crate::ArxModel::PAPER_A, crate::ArxModel::PAPER_B);
+        let mut short = ActuatorPlant::new(&a, &b, ActuatorEffects::NONE);
+        assert!(short.linear);
+        let mut long = short;
+        long.linear = false;
+        for effects in [
+            ActuatorEffects {
+                delay_samples: 1,
+                ..ActuatorEffects::NONE
+            },
+            ActuatorEffects {
+                dead_band: 0.1,
+                ..ActuatorEffects::NONE
+            },
+            ActuatorEffects {
+                hysteresis: 0.1,
+                ..ActuatorEffects::NONE
+            },
+            ActuatorEffects {
+                stroke: 200.0,
+                ..ActuatorEffects::NONE
+            },
+            ActuatorEffects {
+                coulomb_friction: 1.0,
+                ..ActuatorEffects::NONE
+            },
+            ActuatorEffects::REALISTIC,
+        ] {
+            assert!(!ActuatorPlant::new(&a, &b, effects).linear, "{effects:?}");
+        }
+        let mut seed = 0x2545_f491_u64;
+        for k in 0..10_000 {
+            seed = seed
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            let u = match k % 5 {
+                0 => 0.0,
+                1 => -0.0,
+                _ => 600.0 * ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5),
+            };
+            short.advance(u);
+            long.advance(u);
+            let bits = |p: &ActuatorPlant| {
+                let s = p.state();
+                let mut v: Vec<u64> = s
+                    .y_past
+                    .iter()
+                    .chain(&s.u_past)
+                    .map(|v| v.to_bits())
+                    .collect();
+                v.extend([
+                    p.position.to_bits(),
+                    p.previous.to_bits(),
+                    p.output().to_bits(),
+                ]);
+                v
+            };
+            assert_eq!(bits(&short), bits(&long), "sample {k}");
+        }
     }
 }

@@ -15,15 +15,28 @@ mod kernel;
 
 /// `x.clamp(lo, hi)` without its panic for `lo > hi` (the limits are validated `lo < hi`), so
 /// the update path has no panic at all (`make embedded` checks it on the built library).
+///
+/// Written as `max(lo, min(hi, x))` with the comparisons the other way round (`hi < x`,
+/// `lo > t`), which is the same value bit for bit (a bound equal to `x` leaves `x`, also a
+/// zero of the other sign; NaN passes through both) and is one instruction for each bound
+/// on x86 (`minsd`, `maxsd` return their second operand when the comparison fails). On a
+/// microcontroller, two comparisons as before.
 #[inline]
 fn clip(x: f64, lo: f64, hi: f64) -> f64 {
-    if x < lo {
+    let below_hi = if hi < x { hi } else { x };
+    if lo > below_hi {
         lo
-    } else if x > hi {
-        hi
     } else {
-        x
+        below_hi
     }
+}
+
+/// `v - v`: 0 for a finite `v`, NaN for an infinite or NaN one, so one unordered comparison
+/// tests two values at once.
+#[inline(always)]
+#[allow(clippy::eq_op, reason = "v - v is NaN exactly when v is not finite")]
+pub(crate) fn zero_if_finite(v: f64) -> f64 {
+    v - v
 }
 
 /// Whether the offset-free paths of controllers whose hold logic is off have its code (and
@@ -128,11 +141,23 @@ impl PfcController {
     /// outputs stay finite and meaningful whatever it is fed.
     #[inline]
     pub fn update(&mut self, setpoint: f64, position: f64) -> Result<f64, InputError> {
-        if !setpoint.is_finite() {
-            return Err(InputError::SetpointNotFinite);
-        }
-        if !position.is_finite() {
-            return Err(InputError::PositionNotFinite);
+        if cfg!(target_os = "none") {
+            // On a microcontroller, where an operation on doubles is a library call, the
+            // tests of the bits.
+            if !setpoint.is_finite() {
+                return Err(InputError::SetpointNotFinite);
+            }
+            if !position.is_finite() {
+                return Err(InputError::PositionNotFinite);
+            }
+        } else if zero_if_finite(setpoint).is_nan() | zero_if_finite(position).is_nan() {
+            // One test for both inputs (one unordered comparison), which says which of them
+            // it refused only when it refuses.
+            return Err(if setpoint.is_finite() {
+                InputError::PositionNotFinite
+            } else {
+                InputError::SetpointNotFinite
+            });
         }
         match self.path {
             UpdatePath::Reduced3 => self.update_with::<Fixed<3, 3, 2>>(setpoint, position),
@@ -211,7 +236,7 @@ impl PfcController {
         // The estimate needs no test of its own: a non-finite entry of it makes `P x^` (a
         // non-finite product is never finite again in a sum), or the disturbance, and so the
         // unconstrained control non-finite.
-        if K::overflow(self, unconstrained, &next) != 0.0 {
+        if K::overflowed(self, unconstrained, &next) {
             return Err(InputError::StateOverflow);
         }
         let state = &mut self.state;

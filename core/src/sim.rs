@@ -3,22 +3,105 @@
 //! The plant is the difference equation `y(k) = -sum a_i y(k-i) + sum b_i u(k-i)` written
 //! directly from the coefficients, independently of the controller's state-space model.
 
-use crate::controller::PfcController;
+use crate::controller::{zero_if_finite, PfcController};
 use crate::error::InputError;
 use crate::MAX_ORDER;
 
+/// The last eight outputs and inputs of an [`ArxPlant`], newest first. Each is kept
+/// twice, eight entries apart, so that the eight from any start are contiguous: moving on
+/// writes the newest of each (twice) where the oldest was, instead of shifting all eight.
+#[derive(Debug, Clone, Copy)]
+struct Histories {
+    /// `y(k-1-i)` at `y[head + i]` (and eight entries further, or before), `i < 8`.
+    y: [f64; 2 * MAX_ORDER],
+    /// `u(k-1-i)` at `u[head + i]`, likewise.
+    u: [f64; 2 * MAX_ORDER],
+    /// Where the newest entries are, below 8.
+    head: usize,
+}
+
+impl Histories {
+    /// The histories `y(k-1..k-8)`, `u(k-1..k-8)`.
+    fn new(y_past: &[f64; MAX_ORDER], u_past: &[f64; MAX_ORDER]) -> Self {
+        let mut h = Histories {
+            y: [0.0; 2 * MAX_ORDER],
+            u: [0.0; 2 * MAX_ORDER],
+            head: 0,
+        };
+        for (i, (y, u)) in y_past.iter().zip(u_past).enumerate() {
+            h.y[i] = *y;
+            h.y[i + MAX_ORDER] = *y;
+            h.u[i] = *u;
+            h.u[i + MAX_ORDER] = *u;
+        }
+        h
+    }
+
+    /// Where the newest entries are (the mask shows the compiler it is below 8: no bounds
+    /// checks on `start + i` for `i < 8`).
+    #[inline(always)]
+    fn start(&self) -> usize {
+        const { assert!(MAX_ORDER.is_power_of_two()) };
+        self.head & (MAX_ORDER - 1)
+    }
+
+    /// `y(k-1-i)`, `i < 8`.
+    #[inline(always)]
+    fn y(&self, i: usize) -> f64 {
+        self.y[self.start() + i]
+    }
+
+    /// `u(k-1-i)`, `i < 8`.
+    #[inline(always)]
+    fn u(&self, i: usize) -> f64 {
+        self.u[self.start() + i]
+    }
+
+    /// `(y(k-1..k-8), u(k-1..k-8))`.
+    fn get(&self) -> ([f64; MAX_ORDER], [f64; MAX_ORDER]) {
+        (
+            core::array::from_fn(|i| self.y(i)),
+            core::array::from_fn(|i| self.u(i)),
+        )
+    }
+
+    /// Moves on one sample: `y`, `u` become the newest entries, the oldest are dropped.
+    #[inline(always)]
+    fn push(&mut self, y: f64, u: f64) {
+        let at = (self.start() + MAX_ORDER - 1) & (MAX_ORDER - 1);
+        self.y[at] = y;
+        self.y[at + MAX_ORDER] = y;
+        self.u[at] = u;
+        self.u[at + MAX_ORDER] = u;
+        self.head = at;
+    }
+}
+
 /// An ARX plant started at rest.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy)]
 pub struct ArxPlant {
     a: [f64; MAX_ORDER],
     b: [f64; MAX_ORDER],
-    /// `y(k-1) .. y(k-8)`.
-    y_past: [f64; MAX_ORDER],
-    /// `u(k-1) .. u(k-8)`.
-    u_past: [f64; MAX_ORDER],
+    /// `y(k-1) .. y(k-8)` and `u(k-1) .. u(k-8)`.
+    past: Histories,
     /// The output `y(k)` of these histories, computed when they change (the sample that
     /// moves the plant on needs it, and so does whoever reads it in between).
     y: f64,
+    /// The terms of the difference equation that can be non-zero: one past the last
+    /// non-zero coefficient, at least 1 ([`ArxPlant::next_output`] sums only these).
+    terms: usize,
+}
+
+/// Plants are equal when their coefficients, histories and output are (wherever their
+/// histories' newest entries are kept).
+impl PartialEq for ArxPlant {
+    fn eq(&self, other: &Self) -> bool {
+        self.a == other.a
+            && self.b == other.b
+            && self.history() == other.history()
+            && self.y == other.y
+            && self.terms == other.terms
+    }
 }
 
 impl ArxPlant {
@@ -27,13 +110,16 @@ impl ArxPlant {
         let mut plant = ArxPlant {
             a: [0.0; MAX_ORDER],
             b: [0.0; MAX_ORDER],
-            y_past: [0.0; MAX_ORDER],
-            u_past: [0.0; MAX_ORDER],
+            past: Histories::new(&[0.0; MAX_ORDER], &[0.0; MAX_ORDER]),
             y: 0.0,
+            terms: MAX_ORDER,
         };
         let (na, nb) = (a.len().min(MAX_ORDER), b.len().min(MAX_ORDER));
         plant.a[..na].copy_from_slice(&a[..na]);
         plant.b[..nb].copy_from_slice(&b[..nb]);
+        // (`!= 0.0` holds for a NaN coefficient too: its terms are summed.)
+        let used = |i: &usize| plant.a[*i] != 0.0 || plant.b[*i] != 0.0;
+        plant.terms = (0..MAX_ORDER).rev().find(used).map_or(1, |i| i + 1);
         plant.y = plant.difference_equation();
         plant
     }
@@ -43,7 +129,7 @@ impl ArxPlant {
     fn difference_equation(&self) -> f64 {
         let mut y = 0.0;
         for i in 0..MAX_ORDER {
-            y += self.b[i] * self.u_past[i] - self.a[i] * self.y_past[i];
+            y += self.b[i] * self.past.u(i) - self.a[i] * self.past.y(i);
         }
         y
     }
@@ -52,12 +138,43 @@ impl ArxPlant {
     /// shifted by one sample (`u(k)`, `y(k)` first), the same operations in the same order
     /// as [`ArxPlant::advance`] followed by [`ArxPlant::output`], without moving the
     /// histories.
-    #[inline]
+    ///
+    /// While the output `y(k)` is finite only the first `terms` terms are summed, which
+    /// gives the bits of the sum of all eight. The others have zero coefficients, so each
+    /// is a zero (of either sign) while its history entries are finite, and adding a zero
+    /// changes no sum that starts at +0 (in round-to-nearest such a sum is never -0).
+    /// And those entries are finite whenever `y(k)` is: a finite output has only finite
+    /// terms, and a finite term only finite entries (`0 * inf` is NaN). Outputs summed in
+    /// full (after [`ArxPlant::new`], [`ArxPlant::set_history`], [`ArxPlant::hold_at`])
+    /// thus vouch for every entry; `y(k)` itself for the entry that a shift moves past its
+    /// terms; an output with a non-finite term is not finite, and no later one is until
+    /// the histories are set anew, so the entries behind a finite `y(k)` are all finite.
+    #[inline(always)]
     fn next_output(&self, u: f64) -> f64 {
+        // (One subtraction and one comparison.)
+        if zero_if_finite(self.y).is_nan() {
+            return self.next_output_of::<MAX_ORDER>(u);
+        }
+        match self.terms {
+            1 => self.next_output_of::<1>(u),
+            2 => self.next_output_of::<2>(u),
+            3 => self.next_output_of::<3>(u),
+            4 => self.next_output_of::<4>(u),
+            5 => self.next_output_of::<5>(u),
+            6 => self.next_output_of::<6>(u),
+            7 => self.next_output_of::<7>(u),
+            _ => self.next_output_of::<MAX_ORDER>(u),
+        }
+    }
+
+    /// [`ArxPlant::next_output`] summed over the first `N` terms.
+    #[inline(always)]
+    fn next_output_of<const N: usize>(&self, u: f64) -> f64 {
+        const { assert!(N >= 1 && N <= MAX_ORDER) };
         let mut y = 0.0;
         y += self.b[0] * u - self.a[0] * self.y;
-        for i in 1..MAX_ORDER {
-            y += self.b[i] * self.u_past[i - 1] - self.a[i] * self.y_past[i - 1];
+        for i in 1..N {
+            y += self.b[i] * self.past.u(i - 1) - self.a[i] * self.past.y(i - 1);
         }
         y
     }
@@ -70,24 +187,34 @@ impl ArxPlant {
 
     /// The output and input histories `(y(k-1..k-8), u(k-1..k-8))`: the plant's state.
     pub fn history(&self) -> ([f64; MAX_ORDER], [f64; MAX_ORDER]) {
-        (self.y_past, self.u_past)
+        self.past.get()
     }
 
     /// Restores histories taken with [`ArxPlant::history`].
     pub fn set_history(&mut self, y_past: [f64; MAX_ORDER], u_past: [f64; MAX_ORDER]) {
-        self.y_past = y_past;
-        self.u_past = u_past;
+        self.past = Histories::new(&y_past, &u_past);
         self.y = self.difference_equation();
     }
 
     /// Applies `u(k)` and moves to sample `k + 1`.
     #[inline]
     pub fn advance(&mut self, u: f64) {
+        self.advance_to(u);
+    }
+
+    /// [`ArxPlant::advance`], returning the new output `y(k+1)`.
+    #[inline(always)]
+    pub(crate) fn advance_to(&mut self, u: f64) -> f64 {
         let next = self.next_output(u);
-        self.y_past.copy_within(..MAX_ORDER - 1, 1);
-        self.u_past.copy_within(..MAX_ORDER - 1, 1);
-        self.y_past[0] = self.y;
-        self.u_past[0] = u;
+        self.shift_in(u, next);
+        next
+    }
+
+    /// Moves to sample `k + 1` with `u(k)` applied and `next`, its [`ArxPlant::peek`],
+    /// as the output `y(k+1)`.
+    #[inline(always)]
+    pub(crate) fn shift_in(&mut self, u: f64, next: f64) {
+        self.past.push(self.y, u);
         self.y = next;
     }
 
@@ -97,10 +224,11 @@ impl ArxPlant {
     pub fn hold_at(&mut self, position: f64) {
         let num: f64 = self.b.iter().sum();
         let den: f64 = 1.0 + self.a.iter().sum::<f64>();
-        self.y_past = [position; MAX_ORDER];
+        let (_, mut u_past) = self.history();
         if num != 0.0 && den.is_finite() {
-            self.u_past = [position * den / num; MAX_ORDER];
+            u_past = [position * den / num; MAX_ORDER];
         }
+        self.past = Histories::new(&[position; MAX_ORDER], &u_past);
         self.y = self.difference_equation();
     }
 
@@ -246,5 +374,112 @@ mod tests {
                 assert_eq!(plant.history(), (reference.y_past, reference.u_past));
             }
         }
+    }
+
+    /// Summing only the terms of the model's order gives the bits of the sum of all eight
+    /// (NaN for NaN) also when the histories hold infinities and NaNs: inputs that overflow the plant,
+    /// non-finite inputs, histories set with non-finite entries past the order and
+    /// positions that are not finite, for models of every order with zeros past it.
+    #[test]
+    fn the_terms_of_the_order_give_the_full_sum_bit_for_bit_also_past_overflow() {
+        let mut seed = 0x9e37_79b9_u64;
+        let mut next = move || {
+            seed = seed
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let odd = [
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            1e308,
+            -1e308,
+            0.0,
+            -0.0,
+        ];
+        // The bits of every value, all NaNs as one: which NaN an operation on NaNs gives
+        // (sign, payload) Rust leaves unspecified, and it changes with the compiler's choice
+        // of operand order.
+        let bit = |v: f64| {
+            if v.is_nan() {
+                f64::NAN.to_bits()
+            } else {
+                v.to_bits()
+            }
+        };
+        let bits = |v: [f64; MAX_ORDER]| v.map(bit);
+        let mut non_finite = 0;
+        for order in 0..=MAX_ORDER {
+            let mut a = [0.0; MAX_ORDER];
+            let mut b = [0.0; MAX_ORDER];
+            for i in 0..order {
+                // Some coefficients inside the order zero, as real models have them.
+                if next() < 0.8 {
+                    a[i] = 1.2 * (next() - 0.5) / order as f64;
+                }
+                if next() < 0.8 {
+                    b[i] = next() - 0.3;
+                }
+            }
+            let mut plant = ArxPlant::new(&a, &b);
+            let mut reference = Reference {
+                a,
+                b,
+                y_past: [0.0; MAX_ORDER],
+                u_past: [0.0; MAX_ORDER],
+            };
+            for k in 0..20_000 {
+                let u = if next() < 0.01 {
+                    odd[(next() * odd.len() as f64) as usize]
+                } else {
+                    400.0 * (next() - 0.5)
+                };
+                assert_eq!(bit(plant.peek(u)), bit(reference.peek(u)));
+                match k % 211 {
+                    100 => {
+                        let position = if next() < 0.5 {
+                            odd[(next() * odd.len() as f64) as usize]
+                        } else {
+                            100.0 * next()
+                        };
+                        plant.hold_at(position);
+                        reference.hold_at(position);
+                    }
+                    150 | 190 => {
+                        // A non-finite entry somewhere, also past the order; or at 190
+                        // finite histories again, so the runs go on after the NaNs.
+                        let (mut y, mut u) = plant.history();
+                        if k % 211 == 150 {
+                            let i = (next() * MAX_ORDER as f64) as usize;
+                            let v = odd[(next() * 3.0) as usize];
+                            if next() < 0.5 {
+                                y[i] = v;
+                            } else {
+                                u[i] = v;
+                            }
+                        } else {
+                            y = [10.0 * next(); MAX_ORDER];
+                            u = [next(); MAX_ORDER];
+                        }
+                        plant.set_history(y, u);
+                        reference.y_past = y;
+                        reference.u_past = u;
+                    }
+                    _ => {
+                        plant.advance(u);
+                        reference.advance(u);
+                    }
+                }
+                assert_eq!(bit(plant.output()), bit(reference.output()));
+                let (y, u) = plant.history();
+                assert_eq!(
+                    (bits(y), bits(u)),
+                    (bits(reference.y_past), bits(reference.u_past))
+                );
+                non_finite += usize::from(!plant.output().is_finite());
+            }
+        }
+        assert!(non_finite > 10_000, "{non_finite} non-finite outputs");
     }
 }
