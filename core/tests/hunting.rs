@@ -233,6 +233,11 @@ const CLASSES: [&str; 5] = [
     "stick-slip and play",
 ];
 
+/// The fewest runs per class of [`CLASSES`] that must meet all three bounds with the hold
+/// logic (of 384, 384, 48, 384 and 384 runs): what the logic achieves now. A change may
+/// raise these, never lower them.
+const MINIMUM_MET: [usize; 5] = [283, 366, 44, 33, 225];
+
 /// The index in [`CLASSES`] of a plant's class.
 fn class_of(plant: &FamilyPlant) -> usize {
     if plant.name == "realistic preset" {
@@ -261,6 +266,8 @@ fn class_of(plant: &FamilyPlant) -> usize {
 ///
 /// - on every plant with static friction and play in the valve, more runs meet the bounds
 ///   than before (the pulses' play inverse, `pfc_core::hold`, "Play").
+///
+/// - in each class, at least [`MINIMUM_MET`] runs meet all three bounds.
 ///
 /// The plants with play but no friction are printed; the logic does not improve them
 /// reliably. A breakdown per class, step and direction prints which bounds the runs miss.
@@ -366,8 +373,13 @@ fn the_hold_logic_on_the_hunting_family() {
     println!(
         "runs meeting the bounds: before {met_before} of {total}, after {met_after} of {total}"
     );
-    for (name, [before, after, n]) in CLASSES.iter().zip(classes) {
+    for ((name, [before, after, n]), minimum) in CLASSES.iter().zip(classes).zip(MINIMUM_MET) {
         println!("{name:<32} before {before:>3} of {n}, after {after:>3} of {n}");
+        if after < minimum {
+            failures.push(format!(
+                "{name}: {after} of {n} runs within all three bounds, at least {minimum} required"
+            ));
+        }
     }
     println!(
         "after, per class, step and direction: runs meeting all three bounds of the runs, \
