@@ -123,7 +123,15 @@
 //! the law's own limit cycle through the play goes on, and the logic, which acts on a
 //! piston at rest, changes little (33 of 384 runs, 18 without it); the observer runs on
 //! the applied input, so a play inverse inside the law's loop would be undone by the
-//! disturbance estimate.
+//! disturbance estimate (an argument, not a measurement: with the inverse the valve follows
+//! the law's input, the input the observer sees differs from it by the play's half-width on
+//! the side of the last motion, and at each reversal the estimate has to swing by the whole
+//! width of the play, which the law's input, and now the valve, follows; without the
+//! inverse the valve stands still through the same swing). Freezing u instead leaves the
+//! valve wherever the last push put it: placing it at the setpoint's equilibrium to within
+//! one count's worth of input (a small fraction of the play's half-width of 10 units on
+//! this family) needs the play's width to that precision whenever the correction reverses
+//! the last push, which nothing measured here gives yet.
 
 /// Distance from the setpoint, in bands, within which the approach governor acts.
 pub const GOVERNOR_RANGE: f64 = 50.0;
