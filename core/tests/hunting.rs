@@ -103,7 +103,15 @@ struct HoldFigures {
     true_overshoot: f64,
     /// Peak-to-peak of u over the last 2 s.
     u_peak_to_peak: f64,
+    /// Whether u had stayed unchanged for [`FROZEN_SAMPLES`] samples after the step (frozen
+    /// by the hold logic, or at its limit on a large step) when the measured position first
+    /// passed the setpoint by more than the overshoot bound (false when it never did).
+    passed_after_freeze: bool,
 }
+
+/// Samples of an unchanged u after which u counts as held (the law's own u, off its limits,
+/// does not stay bit for bit the same).
+const FROZEN_SAMPLES: usize = 5;
 
 impl HoldFigures {
     fn meets_the_bounds(&self) -> bool {
@@ -143,11 +151,23 @@ fn run(config: &PfcConfig, plant: &FamilyPlant, from: f64, to: f64, noise: f64) 
     let (mut y, mut u) = (Vec::new(), Vec::new());
     let (mut beyond, mut true_beyond) = (0.0f64, 0.0f64);
     let direction = (to - from).signum();
+    let (mut unchanged, mut frozen, mut passed_after_freeze) = (0, false, false);
     for k in 0..BEFORE_STEP + AFTER_STEP {
         let setpoint = if k < BEFORE_STEP { from } else { to };
         let measured = actuator.output() + noise * rng.next();
         let uk = pfc.update(setpoint, measured).expect("finite");
         if k >= BEFORE_STEP {
+            unchanged = if u.last() == Some(&uk) {
+                unchanged + 1
+            } else {
+                0
+            };
+            frozen |= unchanged >= FROZEN_SAMPLES;
+            if 100.0 * beyond / (to - from).abs() <= 0.3
+                && 100.0 * (actuator.output() - to) * direction / (to - from).abs() > 0.3
+            {
+                passed_after_freeze = frozen;
+            }
             y.push(measured);
             u.push(uk);
             beyond = beyond.max((actuator.output() - to) * direction);
@@ -162,6 +182,7 @@ fn run(config: &PfcConfig, plant: &FamilyPlant, from: f64, to: f64, noise: f64) 
         overshoot: 100.0 * beyond / (to - from).abs(),
         true_overshoot: 100.0 * true_beyond / (to - from).abs(),
         u_peak_to_peak: peak_to_peak(&u[u.len() - TAIL..]),
+        passed_after_freeze,
     }
 }
 
@@ -289,8 +310,8 @@ fn the_hold_logic_on_the_hunting_family() {
     // Runs meeting the bounds per class of plant: [before, after, runs].
     let mut classes = [[0usize; 3]; 5];
     // After, per class, step and direction (up, down): [runs, all three met, Sse missed,
-    // p-p missed, overshoot missed].
-    let mut breakdown = [[[[0usize; 5]; 2]; STEPS.len()]; 5];
+    // p-p missed, overshoot missed, overshoot missed first after u was frozen].
+    let mut breakdown = [[[[0usize; 6]; 2]; STEPS.len()]; 5];
     for plant in family() {
         let before_runs = runs(&plant, 0.0);
         let after_runs = runs(&plant, BAND);
@@ -305,6 +326,7 @@ fn the_hold_logic_on_the_hunting_family() {
             cell[2] += usize::from(f.sse.abs() > 0.01 + 1e-9);
             cell[3] += usize::from(f.limit_cycle > 0.02 + 1e-9);
             cell[4] += usize::from(f.overshoot > 0.3);
+            cell[5] += usize::from(f.overshoot > 0.3 && f.passed_after_freeze);
         }
         if plant.sticks() && plant.has_play() && a.met <= b.met {
             failures.push(format!(
@@ -383,14 +405,15 @@ fn the_hold_logic_on_the_hunting_family() {
     }
     println!(
         "after, per class, step and direction: runs meeting all three bounds of the runs, \
-         and runs missing Sse / p-p / %OS"
+         and runs missing Sse / p-p / %OS (of those, how many first passed the bound after u \
+         had stayed unchanged {FROZEN_SAMPLES} samples: frozen, or at its limit)"
     );
     for (name, steps) in CLASSES.iter().zip(&breakdown) {
         for (step, directions) in STEPS.iter().zip(steps) {
             for (direction, c) in ["up", "down"].iter().zip(directions) {
                 println!(
-                    "{name:<32} {step:>5} mm {direction:<4} met {:>3} of {:>3} | Sse {:>3} p-p {:>3} %OS {:>3}",
-                    c[1], c[0], c[2], c[3], c[4]
+                    "{name:<32} {step:>5} mm {direction:<4} met {:>3} of {:>3} | Sse {:>3} p-p {:>3} %OS {:>3} (after u held {:>3})",
+                    c[1], c[0], c[2], c[3], c[4], c[5]
                 );
             }
         }
