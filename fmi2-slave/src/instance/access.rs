@@ -126,6 +126,18 @@ impl<M: Model> Instance<M> {
         self.try_get_reals(call, vrs, out)
     }
 
+    /// [`Instance::fast_get_reals`] of one value reference, `vr`, into `out`: the same
+    /// decisions and value without a loop (for a master's usual read of one output).
+    ///
+    /// With the test-only feature `fault-injection`, this is the trip point
+    /// `"Instance::get_reals"`, as `get_reals` is.
+    #[inline(always)]
+    pub fn fast_get_real(&self, call: Call, vr: u32, out: &mut f64) -> Option<Status> {
+        #[cfg(feature = "fault-injection")]
+        crate::fault::trip("Instance::get_reals");
+        self.try_get_real(call, vr, out)
+    }
+
     /// The full path of [`Instance::get_reals`], out of line so that its caller's fast path
     /// carries none of it.
     #[inline(never)]

@@ -163,6 +163,9 @@ pub unsafe fn fmi3GetFloat64<M: Fmi3Model>(
     n_values: usize,
 ) -> fmi3Status {
     let fast = handle::try_with_handle::<M>(instance, GET_FLOAT64, Call::GetValues, |h| {
+        if nvr == 1 && n_values == 1 {
+            return get_one_float64(h, vr, values);
+        }
         direct_access::<M, _>(
             Type::Float64,
             nvr,
@@ -179,6 +182,26 @@ pub unsafe fn fmi3GetFloat64<M: Fmi3Model>(
         // SAFETY: the caller's contract is this function's.
         None => unsafe { get_float64_full::<M>(instance, vr, nvr, values, n_values) },
     }
+}
+
+/// The fast path of fmi3GetFloat64 of one value (`nvr == nValues == 1`, a master's usual
+/// read of one output): the decisions of [`direct_access`] for that one value reference,
+/// without the loop (whose setup a call that reads one value would pay for), and the FMI 2
+/// instance's own fast path of one value ([`fast_get_real`](Instance::fast_get_real)).
+/// `None`, with nothing done, where `direct_access` gives `None`.
+#[inline(always)]
+fn get_one_float64<M: Fmi3Model>(
+    h: &mut Handle<M>,
+    vr: *const fmi3ValueReference,
+    values: *mut fmi3Float64,
+) -> Option<Status> {
+    let (vrs, out) = boundary::slices_mut(vr, values, 1)?;
+    let (&vr, slot) = (vrs.first()?, out.first_mut()?);
+    if !<M::Fmi3Table as Fmi3Table>::is_direct(vr, Type::Float64) {
+        return None;
+    }
+    h.instance_for(GET)
+        .fast_get_real(Fmi2Call::GetReal, vr, slot)
 }
 
 /// The full path of fmi3GetFloat64: every check, translation and refusal.
