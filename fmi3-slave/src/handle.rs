@@ -13,7 +13,7 @@
 #![allow(unsafe_code)]
 
 use crate::state::{allowed, allowed_outside_configuration, Call, Fmi3State};
-use crate::Fmi3Model;
+use crate::{Fmi3Model, Fmi3Table, Type};
 use fmi2_slave::binding::fmi2Component;
 use fmi2_slave::{ffi, Instance, Status, VariableTable};
 use std::ffi::c_void;
@@ -34,6 +34,13 @@ pub struct Handle<M: Fmi3Model> {
     /// made and again after every use of `inner`, so that a call on the instance does not
     /// look for it again: the component is on the heap and lives as long as the handle.
     instance: NonNull<Instance<M>>,
+    /// Whether every value reference that the FMI 2 instance's fast path of fmi2SetReal may
+    /// store ([`Instance::fast_real_input_vrs`]) is [`Fmi3Table::is_direct`] for Float64:
+    /// then an FMI 3 value reference that is not (an array, `time`) is declined by that fast
+    /// path itself, with nothing changed, and fmi3SetFloat64's fast path need not test
+    /// [`Fmi3Table::is_direct`] first. Found once, when the handle is made (the table and
+    /// the instance's access table never change).
+    pub inputs_direct: bool,
     /// Scratch space for the FMI 2 value references of an array access.
     pub vrs: Vec<u32>,
     /// Scratch space for converted values (booleans, enumerations).
@@ -97,6 +104,9 @@ impl<M: Fmi3Model> Handle<M> {
 
 /// Moves a new handle around `instance` to the heap and returns it as an `fmi3Instance`.
 pub fn into_instance<M: Fmi3Model>(instance: Instance<M>, event_mode_used: bool) -> *mut c_void {
+    let inputs_direct = instance
+        .fast_real_input_vrs()
+        .all(|vr| <M::Fmi3Table as Fmi3Table>::is_direct(vr, Type::Float64));
     let inner = NonNull::new(ffi::into_component(instance)).expect("a box is never NULL");
     Box::into_raw(Box::new(Handle::<M> {
         magic: Handle::<M>::MAGIC,
@@ -104,6 +114,7 @@ pub fn into_instance<M: Fmi3Model>(instance: Instance<M>, event_mode_used: bool)
         event_mode_used,
         inner,
         instance: find_instance(inner),
+        inputs_direct,
         vrs: Vec::new(),
         ints: Vec::new(),
         _model: std::marker::PhantomData,

@@ -342,6 +342,13 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// Every value reference that the fast path of [`Instance::set_reals`] (and so
+    /// [`Instance::fast_set_reals`]) may store: that path declines, with nothing changed,
+    /// every call with any other value reference.
+    pub fn fast_real_input_vrs(&self) -> impl Iterator<Item = u32> + '_ {
+        self.access.real_input_vrs()
+    }
+
     /// The fast path of [`Instance::set_reals`] alone, for the glue of another FMI version
     /// that has a full path of its own: `None`, with nothing changed, where `set_reals`
     /// would take its full path (which the caller then takes through its own). Nothing here

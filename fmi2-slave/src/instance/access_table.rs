@@ -170,6 +170,16 @@ impl<V: Copy> AccessTable<V> {
         self.direct.get(vr as usize)
     }
 
+    /// The value references in the direct table whose [`Access::real_input`] is an element
+    /// (not [`Access::NO_REAL_INPUT`]): every value reference a fast path may store as a
+    /// Real input as it is.
+    pub fn real_input_vrs(&self) -> impl Iterator<Item = u32> + '_ {
+        (0u32..)
+            .zip(self.direct.iter())
+            .filter(|(_, a)| a.real_input != Access::<V>::NO_REAL_INPUT)
+            .map(|(vr, _)| vr)
+    }
+
     /// [`AccessTable::get`] past the direct table.
     #[cold]
     #[inline(never)]

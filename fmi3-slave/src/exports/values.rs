@@ -282,6 +282,18 @@ pub unsafe fn fmi3SetFloat64<M: Fmi3Model>(
     n_values: usize,
 ) -> fmi3Status {
     let fast = handle::try_with_handle::<M>(instance, SET_FLOAT64, Call::SetValues, |h| {
+        if h.inputs_direct {
+            // Every value reference the FMI 2 fast path stores is direct (see
+            // `Handle::inputs_direct`): that path declines any other, with nothing changed,
+            // so only the count of a scalar access is tested here.
+            if n_values != nvr {
+                return None;
+            }
+            let (vrs, input) = boundary::slices(vr, values, nvr)?;
+            return h
+                .instance_for(SET)
+                .fast_set_reals(Fmi2Call::SetReal, vrs, input);
+        }
         direct_access::<M, _>(
             Type::Float64,
             nvr,
