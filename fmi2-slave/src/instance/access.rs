@@ -224,6 +224,30 @@ impl<M: Model> Instance<M> {
             return None;
         }
         let inputs = self.sim.model.real_inputs().len();
+        // `real_input` is NO_REAL_INPUT (255, past every array of inputs) for anything but
+        // an input stored as it is, so this one test also refuses every other variable.
+        let element = |vr: u32, v: f64| {
+            let i = usize::from(self.access.direct(vr)?.real_input);
+            (i < inputs && finite_real(v)).then_some(i)
+        };
+        // One and two values (a master's usual inputs) without the loops' counting: the
+        // same checks, then the same stores in the same order.
+        match (vrs, values) {
+            (&[a], &[x]) => {
+                let i = element(a, x)?;
+                let inputs = self.sim.model.real_inputs();
+                inputs[i] = x;
+                return Some(Status::Ok);
+            }
+            (&[a, b], &[x, y]) => {
+                let (i, j) = (element(a, x)?, element(b, y)?);
+                let inputs = self.sim.model.real_inputs();
+                inputs[i] = x;
+                inputs[j] = y;
+                return Some(Status::Ok);
+            }
+            _ => {}
+        }
         let mut elements = [0usize; FAST_SET_MAX];
         for ((&vr, &v), element) in vrs.iter().zip(values).zip(&mut elements) {
             // `real_input` is NO_REAL_INPUT (255, past every array of inputs) for anything
