@@ -615,3 +615,37 @@ fn do_step_refusals_and_out_arguments() {
     assert_eq!(last, 0.02);
     assert!(errors().is_empty());
 }
+
+/// fmi3SetFloat64's fast path leaves the test of [`Fmi3Table::is_direct`] to the FMI 2
+/// instance's own fast path when every value reference that path stores is a direct
+/// Float64 (`Handle::inputs_direct`): so it is for this model (its inputs setpoint and
+/// position), and a value reference that is not direct (`time`, an array, a parameter) is
+/// one that path declines.
+#[test]
+fn the_fmi2_fast_path_stores_direct_inputs_only() {
+    use fmi3_slave::{Fmi3Table, Type};
+    type Table = <PfcModel as fmi3_slave::Fmi3Model>::Fmi3Table;
+    let f = Fmu::stepping(false);
+    let handle = fmi3_slave::handle::handle_mut::<PfcModel>(f.i).expect("a live instance");
+    let stored: Vec<u32> = handle.instance().fast_real_input_vrs().collect();
+    assert_eq!(stored, [SETPOINT, POSITION]);
+    assert!(stored.iter().all(|&vr| Table::is_direct(vr, Type::Float64)));
+    assert!(handle.inputs_direct);
+    for vr in [TIME, X_HAT, ALPHA, SAMPLE_PERIOD] {
+        assert!(!stored.contains(&vr), "{vr}");
+    }
+    // Those value references, set alone, still take the full path and are refused or set
+    // by it as before.
+    let before = f.inputs();
+    assert_eq!(f.set(&[X_HAT], &[1.0]), ERROR);
+    assert_eq!(
+        errors(),
+        ["fmi3SetFloat64: nValues = 1, but the 1 value references have 8 values"]
+    );
+    assert_eq!(f.set(&[TIME], &[1.0]), ERROR);
+    assert_eq!(
+        errors(),
+        ["fmi3SetFloat64: time (independent) cannot be set"]
+    );
+    assert_eq!(f.inputs(), before);
+}
