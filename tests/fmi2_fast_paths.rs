@@ -125,6 +125,34 @@ fn a_refused_value_after_accepted_ones_changes_nothing() {
         );
         assert_eq!(f.inputs(), before);
     }
+    // One and two values (the fast path's own cases): a non-finite value or an output in
+    // each place is refused by the full path, with nothing stored.
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        let message = |name: &str| {
+            [format!(
+                "fmi2SetReal: {name} = {bad} refused: the value must be finite"
+            )]
+        };
+        assert_eq!(f.set(&["position"], &[bad]), ERROR);
+        assert_eq!(errors(), message("position"));
+        assert_eq!(f.set(&["setpoint", "position"], &[bad, 2.0]), ERROR);
+        assert_eq!(errors(), message("setpoint"));
+        assert_eq!(f.set(&["setpoint", "position"], &[1.0, bad]), ERROR);
+        assert_eq!(errors(), message("position"));
+        assert_eq!(f.inputs(), before);
+    }
+    assert_eq!(f.set(&["u"], &[1.0]), ERROR);
+    assert_eq!(errors(), ["fmi2SetReal: u (output) cannot be set"]);
+    assert_eq!(f.set(&["u", "position"], &[1.0, 2.0]), ERROR);
+    assert_eq!(errors(), ["fmi2SetReal: u (output) cannot be set"]);
+    assert_eq!(f.set(&["setpoint", "u"], &[1.0, 2.0]), ERROR);
+    assert_eq!(errors(), ["fmi2SetReal: u (output) cannot be set"]);
+    assert_eq!(f.inputs(), before);
+    // A value reference given twice in two values: the last value stays.
+    assert_eq!(f.set(&["position", "position"], &[7.0, 8.0]), OK);
+    assert_eq!(f.get(&["setpoint", "position"]), [10.0, 8.0]);
+    assert_eq!(f.set(&["position"], &[20.0]), OK);
+    assert_eq!(f.inputs(), before);
     // An unknown value reference after a valid input.
     let vrs = [vr("setpoint"), 1_000_000];
     let values = [5.0, 6.0];
