@@ -162,10 +162,31 @@ pub unsafe fn fmi3GetFloat64<M: Fmi3Model>(
     values: *mut fmi3Float64,
     n_values: usize,
 ) -> fmi3Status {
+    if nvr != 1 || n_values != 1 {
+        // SAFETY: the caller's contract is this function's.
+        return unsafe { get_many_float64::<M>(instance, vr, nvr, values, n_values) };
+    }
     let fast = handle::try_with_handle::<M>(instance, GET_FLOAT64, Call::GetValues, |h| {
-        if nvr == 1 && n_values == 1 {
-            return get_one_float64(h, vr, values);
-        }
+        get_one_float64(h, vr, values)
+    });
+    match fast {
+        Some(status) => status,
+        // SAFETY: the caller's contract is this function's.
+        None => unsafe { get_float64_full::<M>(instance, vr, nvr, values, n_values) },
+    }
+}
+
+/// fmi3GetFloat64 of any `nvr` and `nValues` but one and one: the fast path's loop, else the
+/// full path. Out of line, so that a call that reads one value keeps none of its registers.
+#[inline(never)]
+unsafe fn get_many_float64<M: Fmi3Model>(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3Float64,
+    n_values: usize,
+) -> fmi3Status {
+    let fast = handle::try_with_handle::<M>(instance, GET_FLOAT64, Call::GetValues, |h| {
         direct_access::<M, _>(
             Type::Float64,
             nvr,
@@ -275,6 +296,52 @@ fn get_float64_translated<M: Fmi3Model>(h: &mut Handle<M>, vrs: &[u32], out: &mu
 /// full path (the instance's [`set_reals`](Instance::set_reals) for such an access).
 #[inline(always)]
 pub unsafe fn fmi3SetFloat64<M: Fmi3Model>(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Float64,
+    n_values: usize,
+) -> fmi3Status {
+    if nvr.wrapping_sub(1) >= 2 {
+        // SAFETY: the caller's contract is this function's.
+        return unsafe { set_many_float64::<M>(instance, vr, nvr, values, n_values) };
+    }
+    // SAFETY: the caller's contract is this function's.
+    unsafe { set_few_float64::<M>(instance, vr, nvr, values, n_values) }
+}
+
+/// fmi3SetFloat64 of one or two value references (a master's usual inputs): the fast path,
+/// else the full path; [`set_many_float64`] for any other number, out of line, so that the
+/// usual call keeps none of its registers. Both are the same code, but for the number.
+#[inline(always)]
+unsafe fn set_few_float64<M: Fmi3Model>(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Float64,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's contract is this function's.
+    unsafe { set_float64::<M>(instance, vr, nvr, values, n_values) }
+}
+
+/// fmi3SetFloat64 of no value reference or more than two (see [`set_few_float64`]).
+#[inline(never)]
+unsafe fn set_many_float64<M: Fmi3Model>(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Float64,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's contract is this function's.
+    unsafe { set_float64::<M>(instance, vr, nvr, values, n_values) }
+}
+
+/// The body of fmi3SetFloat64 (inlined into [`set_few_float64`] and [`set_many_float64`]):
+/// the fast path, else the full path.
+#[inline(always)]
+unsafe fn set_float64<M: Fmi3Model>(
     instance: fmi3Instance,
     vr: *const fmi3ValueReference,
     nvr: usize,
