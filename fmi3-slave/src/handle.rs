@@ -235,6 +235,49 @@ pub fn try_with_handle<M: Fmi3Model>(
         return None;
     }
     let handle = handle_mut::<M>(instance)?;
+    try_on_handle(handle, instance, function, call, f)
+}
+
+/// [`try_with_handle`] of a call with two arrays of `n` elements, `a` and `b` (writable; a
+/// setter's values are only read): the pointers of the instance and of both arrays are
+/// tested together ([`fmi2_slave::boundary::slices_mut_with`]), then the handle's marker;
+/// `f` gets the arrays as slices. `None` also when any pointer is NULL or misaligned, for
+/// the full path to decide.
+#[inline(always)]
+pub fn try_with_handle_and_slices<M: Fmi3Model, A, B>(
+    instance: *mut c_void,
+    a: *const A,
+    b: *mut B,
+    n: usize,
+    function: &str,
+    call: Call,
+    f: impl FnOnce(&mut Handle<M>, &[A], &mut [B]) -> Option<Status>,
+) -> Option<fmi::fmi3::binding::fmi3Status> {
+    if !reaches_the_fmi2_instance(Some(call)) {
+        // As in `try_with_handle`.
+        return None;
+    }
+    let ptr = instance.cast::<Handle<M>>();
+    let (a, b) = fmi2_slave::boundary::slices_mut_with(ptr, a, b, n)?;
+    // SAFETY: `ptr` is non-NULL and aligned (tested with the arrays); a non-NULL instance
+    // pointer is one we handed out (FMI forbids anything else), and the magic guards against
+    // most stale or foreign pointers, as in `handle_mut`.
+    let handle = unsafe { &mut *ptr };
+    if handle.magic != Handle::<M>::MAGIC {
+        return None;
+    }
+    try_on_handle(handle, instance, function, call, |h| f(h, a, b))
+}
+
+/// The body of [`try_with_handle`] once the handle behind `instance` is found.
+#[inline(always)]
+fn try_on_handle<M: Fmi3Model>(
+    handle: &mut Handle<M>,
+    instance: *mut c_void,
+    function: &str,
+    call: Call,
+    f: impl FnOnce(&mut Handle<M>) -> Option<Status>,
+) -> Option<fmi::fmi3::binding::fmi3Status> {
     if !allowed_outside_configuration(call, handle.state) {
         return None;
     }

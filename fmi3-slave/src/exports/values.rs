@@ -166,9 +166,15 @@ pub unsafe fn fmi3GetFloat64<M: Fmi3Model>(
         // SAFETY: the caller's contract is this function's.
         return unsafe { get_many_float64::<M>(instance, vr, nvr, values, n_values) };
     }
-    let fast = handle::try_with_handle::<M>(instance, GET_FLOAT64, Call::GetValues, |h| {
-        get_one_float64(h, vr, values)
-    });
+    let fast = handle::try_with_handle_and_slices::<M, _, _>(
+        instance,
+        vr,
+        values,
+        1,
+        GET_FLOAT64,
+        Call::GetValues,
+        get_one_float64,
+    );
     match fast {
         Some(status) => status,
         // SAFETY: the caller's contract is this function's.
@@ -213,10 +219,9 @@ unsafe fn get_many_float64<M: Fmi3Model>(
 #[inline(always)]
 fn get_one_float64<M: Fmi3Model>(
     h: &mut Handle<M>,
-    vr: *const fmi3ValueReference,
-    values: *mut fmi3Float64,
+    vrs: &[u32],
+    out: &mut [f64],
 ) -> Option<Status> {
-    let (vrs, out) = boundary::slices_mut(vr, values, 1)?;
     let (&vr, slot) = (vrs.first()?, out.first_mut()?);
     if !<M::Fmi3Table as Fmi3Table>::is_direct(vr, Type::Float64) {
         return None;
@@ -348,30 +353,28 @@ unsafe fn set_float64<M: Fmi3Model>(
     values: *const fmi3Float64,
     n_values: usize,
 ) -> fmi3Status {
-    let fast = handle::try_with_handle::<M>(instance, SET_FLOAT64, Call::SetValues, |h| {
-        if h.inputs_direct {
-            // Every value reference the FMI 2 fast path stores is direct (see
-            // `Handle::inputs_direct`): that path declines any other, with nothing changed,
-            // so only the count of a scalar access is tested here.
+    // The value array as writable for the shared pointer test: only read.
+    let fast = handle::try_with_handle_and_slices::<M, _, _>(
+        instance,
+        vr,
+        values.cast_mut(),
+        nvr,
+        SET_FLOAT64,
+        Call::SetValues,
+        |h, vrs, input| {
+            // The one test of the lengths: the count of a scalar access.
             if n_values != nvr {
                 return None;
             }
-            let (vrs, input) = boundary::slices(vr, values, nvr)?;
-            return h
-                .instance_for(SET)
-                .fast_set_reals(Fmi2Call::SetReal, vrs, input);
-        }
-        direct_access::<M, _>(
-            Type::Float64,
-            nvr,
-            n_values,
-            || boundary::slices(vr, values, nvr),
-            |vrs, input| {
-                h.instance_for(SET)
-                    .fast_set_reals(Fmi2Call::SetReal, vrs, input)
-            },
-        )
-    });
+            // Where every value reference the FMI 2 fast path stores is direct (see
+            // `Handle::inputs_direct`), that path declines any other, with nothing changed.
+            if !h.inputs_direct && !all_direct::<M>(vrs, Type::Float64) {
+                return None;
+            }
+            h.instance_for(SET)
+                .fast_set_reals(Fmi2Call::SetReal, vrs, input)
+        },
+    );
     match fast {
         Some(status) => status,
         // SAFETY: the caller's contract is this function's.
