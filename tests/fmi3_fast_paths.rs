@@ -170,7 +170,7 @@ impl Fmu {
     fn force_state(&self, state: Fmi3State) {
         fmi3_slave::handle::handle_mut::<PfcModel>(self.i)
             .expect("a live instance")
-            .state = state;
+            .set_state(state);
     }
 }
 
@@ -648,4 +648,64 @@ fn the_fmi2_fast_path_stores_direct_inputs_only() {
         ["fmi3SetFloat64: time (independent) cannot be set"]
     );
     assert_eq!(f.inputs(), before);
+}
+
+/// The FMI 3 fast paths test only the FMI 2 instance's bit of their call, which
+/// `Handle::set_state` makes cover the FMI 3 state: in every FMI 3 state, with `logCalls`
+/// off and on, each bit is open exactly when the FMI 3 call is legal there outside the
+/// configuration modes, the FMI 2 call is legal in the FMI 2 instance's state, and
+/// `logCalls` is off. (The FMI 2 instance stays in stepComplete here: the FMI 3 state is
+/// forced.)
+#[test]
+fn the_fmi2_bits_cover_the_fmi3_state() {
+    use fmi2_slave::state::{allowed as fmi2_allowed, Call as Fmi2Call};
+    use fmi3_slave::state::{allowed_outside_configuration, Call};
+    const STATES: [Fmi3State; 9] = [
+        Fmi3State::Instantiated,
+        Fmi3State::ConfigurationMode,
+        Fmi3State::InitializationMode,
+        Fmi3State::EventMode,
+        Fmi3State::StepMode,
+        Fmi3State::ReconfigurationMode,
+        Fmi3State::Terminated,
+        Fmi3State::Fatal,
+        Fmi3State::StepMode,
+    ];
+    let calls = [
+        (Call::GetValues, Fmi2Call::GetReal),
+        (Call::SetValues, Fmi2Call::SetReal),
+        (Call::DoStep, Fmi2Call::DoStep),
+    ];
+    for logging_on in [false, true] {
+        let f = Fmu::stepping(logging_on);
+        if logging_on {
+            let category = CString::new("logCalls").unwrap();
+            let categories = [category.as_ptr()];
+            // SAFETY: a live instance, one category.
+            assert_eq!(
+                unsafe { fmi3SetDebugLogging(f.i, true, 1, categories.as_ptr()) },
+                OK
+            );
+        }
+        let mut open_somewhere = [false; 3];
+        for state in STATES {
+            f.force_state(state);
+            let handle = fmi3_slave::handle::handle_mut::<PfcModel>(f.i).expect("live");
+            let phase = handle.instance().fmu_state().phase;
+            for (k, &(call3, call2)) in calls.iter().enumerate() {
+                let open = handle.instance().fast_path_open_for(call2);
+                let expected = allowed_outside_configuration(call3, state)
+                    && fmi2_allowed(call2, phase)
+                    && !logging_on;
+                assert_eq!(
+                    open, expected,
+                    "{call3:?} in {state:?}, logging {logging_on}"
+                );
+                open_somewhere[k] |= open;
+            }
+        }
+        // Not a test of nothing: without logCalls each fast path is open in some state.
+        assert_eq!(open_somewhere, [!logging_on; 3]);
+        take_log();
+    }
 }

@@ -15,6 +15,7 @@
 use crate::state::{allowed, allowed_outside_configuration, Call, Fmi3State};
 use crate::{Fmi3Model, Fmi3Table, Type};
 use fmi2_slave::binding::fmi2Component;
+use fmi2_slave::state::Call as Fmi2Call;
 use fmi2_slave::{ffi, Instance, Status, VariableTable};
 use std::ffi::c_void;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -23,8 +24,8 @@ use std::ptr::NonNull;
 /// What an `fmi3Instance` points to.
 pub struct Handle<M: Fmi3Model> {
     magic: u64,
-    /// The FMI 3 state.
-    pub state: Fmi3State,
+    /// The FMI 3 state, changed only by [`Handle::set_state`].
+    state: Fmi3State,
     /// `eventModeUsed` of fmi3InstantiateCoSimulation.
     pub event_mode_used: bool,
     /// The FMI 2 component of the model's instance (owned: freed with the handle), used
@@ -61,6 +62,27 @@ impl<M: Fmi3Model> Handle<M> {
         }
         h
     };
+
+    /// The FMI 3 state.
+    #[inline(always)]
+    pub fn state(&self) -> Fmi3State {
+        self.state
+    }
+
+    /// Changes the FMI 3 state to `state`, and with it which calls the FMI 2 instance's fast
+    /// paths may take ([`Instance::limit_fast_paths`]): those whose FMI 3 call is legal in
+    /// `state` outside the configuration modes ([`allowed_outside_configuration`]). So the
+    /// bit of the FMI 2 instance that its fast path tests (legal in the FMI 2 state,
+    /// `logCalls` off) also covers the FMI 3 state, and the FMI 3 fast paths
+    /// ([`try_with_handle`]) test that bit alone.
+    pub fn set_state(&mut self, state: Fmi3State) {
+        self.state = state;
+        self.instance()
+            .limit_fast_paths(|call| match fast_call_of_fmi2(call) {
+                Some(call) => allowed_outside_configuration(call, state),
+                None => false,
+            });
+    }
 
     /// Runs `f`, an fmi2* export body, on the FMI 2 component that holds the instance.
     pub fn fmi2<R>(&mut self, f: impl FnOnce(fmi2Component) -> R) -> R {
@@ -108,7 +130,7 @@ pub fn into_instance<M: Fmi3Model>(instance: Instance<M>, event_mode_used: bool)
         .fast_real_input_vrs()
         .all(|vr| <M::Fmi3Table as Fmi3Table>::is_direct(vr, Type::Float64));
     let inner = NonNull::new(ffi::into_component(instance)).expect("a box is never NULL");
-    Box::into_raw(Box::new(Handle::<M> {
+    let mut handle = Box::new(Handle::<M> {
         magic: Handle::<M>::MAGIC,
         state: Fmi3State::Instantiated,
         event_mode_used,
@@ -118,8 +140,33 @@ pub fn into_instance<M: Fmi3Model>(instance: Instance<M>, event_mode_used: bool)
         vrs: Vec::new(),
         ints: Vec::new(),
         _model: std::marker::PhantomData,
-    }))
-    .cast()
+    });
+    handle.set_state(Fmi3State::Instantiated);
+    Box::into_raw(handle).cast()
+}
+
+/// The FMI 3 call with a fast path ([`try_with_handle`]) that reaches the FMI 2 instance's
+/// fast path of `call` (fmi2GetReal, fmi2SetReal, fmi2DoStep); `None` for any other.
+#[inline(always)]
+const fn fast_call_of_fmi2(call: Fmi2Call) -> Option<Call> {
+    match call {
+        Fmi2Call::GetReal => Some(Call::GetValues),
+        Fmi2Call::SetReal => Some(Call::SetValues),
+        Fmi2Call::DoStep => Some(Call::DoStep),
+        _ => None,
+    }
+}
+
+/// The FMI 2 call whose fast path the fast path of `call` reaches (the inverse of
+/// [`fast_call_of_fmi2`]); `None` for a call without a fast path.
+#[inline(always)]
+const fn fmi2_fast_call(call: Call) -> Option<Fmi2Call> {
+    match call {
+        Call::GetValues => Some(Fmi2Call::GetReal),
+        Call::SetValues => Some(Fmi2Call::SetReal),
+        Call::DoStep => Some(Fmi2Call::DoStep),
+        _ => None,
+    }
 }
 
 /// The instance in the component `inner`, checked as an fmi2* export checks it.
@@ -204,7 +251,7 @@ pub fn with_handle<M: Fmi3Model>(
     };
     if status == Status::Fatal {
         if let Some(handle) = handle_mut::<M>(instance) {
-            handle.state = Fmi3State::Fatal;
+            handle.set_state(Fmi3State::Fatal);
         }
     }
     status.to_fmi3()
@@ -219,6 +266,12 @@ pub fn with_handle<M: Fmi3Model>(
 /// illegal call or a configuration mode, for the full path to refuse. A panic gives
 /// fmi3Fatal and the fatal state, as in `with_handle`, and so does a fatal status of the
 /// FMI 2 instance.
+///
+/// The one state test is the FMI 2 instance's bit of the call's FMI 2 fast path
+/// ([`Instance::fast_path_open_for`]), which [`Handle::set_state`] makes cover the FMI 3
+/// state: open only where the FMI 3 call is legal outside the configuration modes, the FMI 2
+/// call legal in the FMI 2 state and `logCalls` off (a test,
+/// `the_fmi2_bits_cover_the_fmi3_state`, checks this in every state).
 ///
 /// Such a call is logged in `logCalls` by the FMI 2 instance, so nothing is logged here.
 /// With `f` inlined, the boundary costs nothing on the way through; the full path is called
@@ -278,9 +331,14 @@ fn try_on_handle<M: Fmi3Model>(
     call: Call,
     f: impl FnOnce(&mut Handle<M>) -> Option<Status>,
 ) -> Option<fmi::fmi3::binding::fmi3Status> {
-    if !allowed_outside_configuration(call, handle.state) {
+    // The FMI 2 instance's bit of the call covers the FMI 3 state too (see
+    // `Handle::set_state`): legal there outside the configuration modes. The FMI 2 fast path
+    // that `f` reaches tests the same bit, a load the compiler merges with this one.
+    let fmi2_call = fmi2_fast_call(call)?;
+    if !handle.instance().fast_path_open_for(fmi2_call) {
         return None;
     }
+    debug_assert!(allowed_outside_configuration(call, handle.state));
     let result = catch_unwind(AssertUnwindSafe(|| {
         #[cfg(feature = "fault-injection")]
         fmi2_slave::fault::trip(function);
@@ -288,7 +346,7 @@ fn try_on_handle<M: Fmi3Model>(
     }));
     match result {
         Ok(Some(Status::Fatal)) => {
-            handle.state = Fmi3State::Fatal;
+            handle.set_state(Fmi3State::Fatal);
             Some(Status::Fatal.to_fmi3())
         }
         Ok(Some(status)) => Some(status.to_fmi3()),
@@ -306,7 +364,7 @@ fn panicked<M: Fmi3Model>(instance: *mut c_void, function: &str) -> fmi::fmi3::b
         // The panic may have left the body inside `Handle::fmi2`.
         handle.instance = find_instance(handle.inner);
         handle.instance().set_fatal(function);
-        handle.state = Fmi3State::Fatal;
+        handle.set_state(Fmi3State::Fatal);
     }
     Status::Fatal.to_fmi3()
 }

@@ -44,10 +44,15 @@ pub struct Instance<M: Model> {
     /// What the fast path of fmi2DoStep needs, from the last step of the full path.
     step_cache: StepCache,
     /// Bit `i` for call `FAST_CALLS[i]` if a fast path may take it now:
-    /// legal in the current state, with `logCalls` off ([`Instance::fast_path_open`]).
+    /// legal in the current state, with `logCalls` off, allowed by
+    /// [`Instance::limit_fast_paths`] ([`Instance::fast_path_open`]).
     /// Recomputed by [`Instance::refresh_fast_calls`] wherever the state or the log
     /// categories change.
     fast_calls: u8,
+    /// The bits of [`FAST_CALLS`] that the glue of another FMI version lets the fast paths
+    /// take in its own state ([`Instance::limit_fast_paths`]); all of them otherwise.
+    /// [`Instance::fast_calls`] holds none outside it.
+    fast_allowed: u8,
 }
 
 /// The calls with a fast path: fmi2GetReal, fmi2SetReal and fmi2DoStep.
@@ -130,6 +135,7 @@ impl<M: Model> Instance<M> {
             call_name: Call::name,
             step_cache: StepCache::EMPTY,
             fast_calls: 0,
+            fast_allowed: u8::MAX,
         }
         .with_fast_calls()
     }
@@ -147,7 +153,30 @@ impl<M: Model> Instance<M> {
         self.fast_calls = FAST_CALLS
             .into_iter()
             .filter(|&call| allowed(call, self.sim.phase) && !calls_logged)
+            .fold(0, |bits, call| bits | call_bit(call))
+            & self.fast_allowed;
+    }
+
+    /// Lets the fast paths take only the calls (of fmi2GetReal, fmi2SetReal, fmi2DoStep)
+    /// that `allows` accepts, until the next call of this: for the glue of another FMI
+    /// version, whose fast path then needs no test of its own state, the bit
+    /// [`Instance::fast_path_open_for`] gives covering it (it calls this with every change of
+    /// its state). The full paths are not affected.
+    pub fn limit_fast_paths(&mut self, allows: impl Fn(Call) -> bool) {
+        self.fast_allowed = FAST_CALLS
+            .into_iter()
+            .filter(|&call| allows(call))
             .fold(0, |bits, call| bits | call_bit(call));
+        self.refresh_fast_calls();
+    }
+
+    /// Whether a fast path may take `call` (fmi2GetReal, fmi2SetReal or fmi2DoStep) now: it
+    /// is legal in the current state, `logCalls` is off and [`Instance::limit_fast_paths`]
+    /// allows it; the one bit test of the fast paths, for the glue of another FMI version
+    /// that leaves its own state test to that bit.
+    #[inline(always)]
+    pub fn fast_path_open_for(&self, call: Call) -> bool {
+        self.fast_path_open(call)
     }
 
     /// This instance with `names` naming its calls in messages (the FMI 3 glue gives the
@@ -219,7 +248,8 @@ impl<M: Model> Instance<M> {
             open,
             FAST_CALLS.contains(&call)
                 && allowed(call, self.sim.phase)
-                && !self.logger.is_enabled(Category::Calls),
+                && !self.logger.is_enabled(Category::Calls)
+                && self.fast_allowed & call_bit(call) != 0,
             "fast_calls out of date for {call:?}"
         );
         open
@@ -394,6 +424,23 @@ impl<M: Model> Instance<M> {
             if let Some(status) = self.fast_step(t, h) {
                 return status;
             }
+        }
+        self.do_step_full(t, h)
+    }
+
+    /// [`Instance::do_step`] for the glue of another FMI version whose fast path has found
+    /// [`Instance::fast_path_open_for`] `Call::DoStep` true, with nothing done to this
+    /// instance since: the same step without testing that bit again (which the compiler
+    /// cannot merge with the caller's test when the caller stores through a master's
+    /// pointers in between). Where the bit is not open, call [`Instance::do_step`].
+    #[inline(always)]
+    pub fn do_step_fast_path_open(&mut self, t: f64, h: f64) -> Status {
+        debug_assert!(
+            self.fast_path_open(Call::DoStep),
+            "the caller tests the bit"
+        );
+        if let Some(status) = self.fast_step(t, h) {
+            return status;
         }
         self.do_step_full(t, h)
     }

@@ -23,7 +23,8 @@ pub unsafe fn fmi3SetFMUState<M: Fmi3Model>(
         // SAFETY: as fmi2SetFMUstate.
         let status = st(unsafe { h.fmi2(|c| e2::fmi2SetFMUstate::<M>(c, state)) });
         if status == Status::Ok {
-            h.state = Fmi3State::of_fmi2(h.instance().fmu_state().phase);
+            let state = Fmi3State::of_fmi2(h.instance().fmu_state().phase);
+            h.set_state(state);
         }
         status
     })

@@ -189,7 +189,7 @@ pub unsafe fn fmi3EnterInitializationMode<M: Fmi3Model>(
         // SAFETY: a live inner instance.
         let status = st(unsafe { h.fmi2(|c| e2::fmi2EnterInitializationMode::<M>(c)) });
         if status == Status::Ok {
-            h.state = Fmi3State::InitializationMode;
+            h.set_state(Fmi3State::InitializationMode);
         }
         status
     })
@@ -206,11 +206,11 @@ pub unsafe fn fmi3ExitInitializationMode<M: Fmi3Model>(instance: fmi3Instance) -
             // SAFETY: a live inner instance.
             let status = st(unsafe { h.fmi2(|c| e2::fmi2ExitInitializationMode::<M>(c)) });
             if matches!(status, Status::Ok | Status::Warning) {
-                h.state = if h.event_mode_used {
+                h.set_state(if h.event_mode_used {
                     Fmi3State::EventMode
                 } else {
                     Fmi3State::StepMode
-                };
+                });
             }
             status
         },
@@ -227,7 +227,7 @@ pub unsafe fn fmi3EnterEventMode<M: Fmi3Model>(instance: fmi3Instance) -> fmi3St
                 format_args!("the instance was instantiated with eventModeUsed = false"),
             );
         }
-        h.state = Fmi3State::EventMode;
+        h.set_state(Fmi3State::EventMode);
         Status::Ok
     })
 }
@@ -270,7 +270,7 @@ pub unsafe fn fmi3EnterStepMode<M: Fmi3Model>(instance: fmi3Instance) -> fmi3Sta
         "fmi3EnterStepMode",
         Some(Call::EnterStepMode),
         |h| {
-            h.state = Fmi3State::StepMode;
+            h.set_state(Fmi3State::StepMode);
             Status::Ok
         },
     )
@@ -295,11 +295,11 @@ pub unsafe fn fmi3ExitConfigurationMode<M: Fmi3Model>(instance: fmi3Instance) ->
         "fmi3ExitConfigurationMode",
         Some(Call::ExitConfigurationMode),
         |h| {
-            h.state = if h.state == Fmi3State::ConfigurationMode {
+            h.set_state(if h.state() == Fmi3State::ConfigurationMode {
                 Fmi3State::Instantiated
             } else {
                 Fmi3State::StepMode
-            };
+            });
             Status::Ok
         },
     )
@@ -311,7 +311,7 @@ pub unsafe fn fmi3Terminate<M: Fmi3Model>(instance: fmi3Instance) -> fmi3Status 
         // SAFETY: a live inner instance.
         let status = st(unsafe { h.fmi2(|c| e2::fmi2Terminate::<M>(c)) });
         if status == Status::Ok {
-            h.state = Fmi3State::Terminated;
+            h.set_state(Fmi3State::Terminated);
         }
         status
     })
@@ -323,7 +323,7 @@ pub unsafe fn fmi3Reset<M: Fmi3Model>(instance: fmi3Instance) -> fmi3Status {
         // SAFETY: a live inner instance.
         let status = st(unsafe { h.fmi2(|c| e2::fmi2Reset::<M>(c)) });
         if status == Status::Ok {
-            h.state = Fmi3State::Instantiated;
+            h.set_state(Fmi3State::Instantiated);
         }
         status
     })

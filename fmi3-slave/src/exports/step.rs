@@ -26,8 +26,9 @@ pub unsafe fn fmi3DoStep<M: Fmi3Model>(
         early_return,
         last_successful_time,
     };
-    let fast =
-        handle::try_with_handle::<M>(instance, DO_STEP, Call::DoStep, |h| step(h, t, h_step, out));
+    let fast = handle::try_with_handle::<M>(instance, DO_STEP, Call::DoStep, |h| {
+        step(h, t, h_step, out, true)
+    });
     match fast {
         Some(status) => status,
         None => step_full::<M>(instance, t, h_step, out),
@@ -46,9 +47,17 @@ struct Out {
 }
 
 /// The step of a legal call, and its out-arguments written; `None` (nothing done) when one
-/// of them is NULL.
+/// of them is NULL. `fast_path_open`: the caller (the fast path of [`handle::try_with_handle`])
+/// has found the FMI 2 instance's fast path of fmi2DoStep open
+/// ([`Instance::do_step_fast_path_open`]).
 #[inline(always)]
-fn step<M: Fmi3Model>(h: &mut Handle<M>, t: f64, h_step: f64, out: Out) -> Option<Status> {
+fn step<M: Fmi3Model>(
+    h: &mut Handle<M>,
+    t: f64,
+    h_step: f64,
+    out: Out,
+    fast_path_open: bool,
+) -> Option<Status> {
     // Whether any is NULL, as the least address (three compares, where testing each
     // pointer becomes a dozen vector instructions).
     let least = (out.event_handling_needed as usize)
@@ -68,7 +77,11 @@ fn step<M: Fmi3Model>(h: &mut Handle<M>, t: f64, h_step: f64, out: Out) -> Optio
         out.terminate_simulation.write(false);
         out.early_return.write(false);
     }
-    let status = inner.do_step(t, h_step);
+    let status = if fast_path_open {
+        inner.do_step_fast_path_open(t, h_step)
+    } else {
+        inner.do_step(t, h_step)
+    };
     // Not NULL (tested above): written if aligned, as `boundary::write` would.
     if out.last_successful_time.is_aligned() {
         // SAFETY: not NULL and aligned; the FMI contract makes it writable.
@@ -82,7 +95,7 @@ fn step<M: Fmi3Model>(h: &mut Handle<M>, t: f64, h_step: f64, out: Out) -> Optio
 #[inline(never)]
 fn step_full<M: Fmi3Model>(instance: fmi3Instance, t: f64, h_step: f64, out: Out) -> fmi3Status {
     handle::with_handle::<M>(instance, DO_STEP, Some(Call::DoStep), |h| {
-        match step(h, t, h_step, out) {
+        match step(h, t, h_step, out, false) {
             Some(status) => status,
             None => h.refuse(DO_STEP, format_args!("an output argument is NULL")),
         }

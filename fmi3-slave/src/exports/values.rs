@@ -15,12 +15,12 @@ fn expand<M: Fmi3Model>(
     ty: Type,
     n_values: usize,
 ) -> Result<bool, Status> {
-    if h.state.is_configuring() && !vrs.is_empty() {
+    if h.state().is_configuring() && !vrs.is_empty() {
         return Err(h.refuse(
             function,
             format_args!(
                 "only structural parameters are accessible in {}, and this FMU has none",
-                h.state.name()
+                h.state().name()
             ),
         ));
     }
@@ -84,7 +84,7 @@ const SET: &str = "Instance::set";
 /// refusals included, is translated by [`expand`].
 #[inline(always)]
 fn direct<M: Fmi3Model>(h: &Handle<M>, vrs: &[u32], ty: Type, n_values: usize) -> bool {
-    !h.state.is_configuring()
+    !h.state().is_configuring()
         && vrs.len() == n_values
         && vrs
             .iter()
