@@ -654,7 +654,7 @@ fn the_fmi2_fast_path_stores_direct_inputs_only() {
 /// `Handle::set_state` makes cover the FMI 3 state: in every FMI 3 state, with `logCalls`
 /// off and on, each bit is open exactly when the FMI 3 call is legal there outside the
 /// configuration modes, the FMI 2 call is legal in the FMI 2 instance's state, and
-/// `logCalls` is off. (The FMI 2 instance stays in stepComplete here: the FMI 3 state is
+/// `logCalls` is off (and, for fmi3SetFloat64, `Handle::inputs_direct` holds). (The FMI 2 instance stays in stepComplete here: the FMI 3 state is
 /// forced.)
 #[test]
 fn the_fmi2_bits_cover_the_fmi3_state() {
@@ -696,7 +696,8 @@ fn the_fmi2_bits_cover_the_fmi3_state() {
                 let open = handle.instance().fast_path_open_for(call2);
                 let expected = allowed_outside_configuration(call3, state)
                     && fmi2_allowed(call2, phase)
-                    && !logging_on;
+                    && !logging_on
+                    && (call3 != Call::SetValues || handle.inputs_direct);
                 assert_eq!(
                     open, expected,
                     "{call3:?} in {state:?}, logging {logging_on}"

@@ -39,8 +39,9 @@ pub struct Handle<M: Fmi3Model> {
     /// store ([`Instance::fast_real_input_vrs`]) is [`Fmi3Table::is_direct`] for Float64:
     /// then an FMI 3 value reference that is not (an array, `time`) is declined by that fast
     /// path itself, with nothing changed, and fmi3SetFloat64's fast path need not test
-    /// [`Fmi3Table::is_direct`] first. Found once, when the handle is made (the table and
-    /// the instance's access table never change).
+    /// [`Fmi3Table::is_direct`] at all. Where it does not hold, [`Handle::set_state`] keeps
+    /// that fast path closed: every fmi3SetFloat64 takes the full path. Found once, when
+    /// the handle is made (the table and the instance's access table never change).
     pub inputs_direct: bool,
     /// Scratch space for the FMI 2 value references of an array access.
     pub vrs: Vec<u32>,
@@ -71,14 +72,21 @@ impl<M: Fmi3Model> Handle<M> {
 
     /// Changes the FMI 3 state to `state`, and with it which calls the FMI 2 instance's fast
     /// paths may take ([`Instance::limit_fast_paths`]): those whose FMI 3 call is legal in
-    /// `state` outside the configuration modes ([`allowed_outside_configuration`]). So the
+    /// `state` outside the configuration modes ([`allowed_outside_configuration`]), and
+    /// fmi3SetFloat64's only where [`Handle::inputs_direct`] holds. So the
     /// bit of the FMI 2 instance that its fast path tests (legal in the FMI 2 state,
     /// `logCalls` off) also covers the FMI 3 state, and the FMI 3 fast paths
     /// ([`try_with_handle`]) test that bit alone.
     pub fn set_state(&mut self, state: Fmi3State) {
         self.state = state;
+        let inputs_direct = self.inputs_direct;
         self.instance()
             .limit_fast_paths(|call| match fast_call_of_fmi2(call) {
+                // fmi3SetFloat64's fast path hands any scalar access to the FMI 2 fast path,
+                // which must then decline every value reference that is not direct.
+                Some(Call::SetValues) => {
+                    inputs_direct && allowed_outside_configuration(Call::SetValues, state)
+                }
                 Some(call) => allowed_outside_configuration(call, state),
                 None => false,
             });

@@ -366,11 +366,9 @@ unsafe fn set_float64<M: Fmi3Model>(
             if n_values != nvr {
                 return None;
             }
-            // Where every value reference the FMI 2 fast path stores is direct (see
-            // `Handle::inputs_direct`), that path declines any other, with nothing changed.
-            if !h.inputs_direct && !all_direct::<M>(vrs, Type::Float64) {
-                return None;
-            }
+            // The FMI 2 fast path is open only where every value reference it stores is
+            // direct (`Handle::inputs_direct`, see `Handle::set_state`): it declines any
+            // other, with nothing changed.
             h.instance_for(SET)
                 .fast_set_reals(Fmi2Call::SetReal, vrs, input)
         },
