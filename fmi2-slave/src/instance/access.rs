@@ -126,6 +126,18 @@ impl<M: Model> Instance<M> {
         self.try_get_reals(call, vrs, out)
     }
 
+    /// [`Instance::fast_get_reals`] of one value reference, `vr`, into `out`: the same
+    /// decisions and value without a loop (for a master's usual read of one output).
+    ///
+    /// With the test-only feature `fault-injection`, this is the trip point
+    /// `"Instance::get_reals"`, as `get_reals` is.
+    #[inline(always)]
+    pub fn fast_get_real(&self, call: Call, vr: u32, out: &mut f64) -> Option<Status> {
+        #[cfg(feature = "fault-injection")]
+        crate::fault::trip("Instance::get_reals");
+        self.try_get_real(call, vr, out)
+    }
+
     /// The full path of [`Instance::get_reals`], out of line so that its caller's fast path
     /// carries none of it.
     #[inline(never)]
@@ -212,6 +224,30 @@ impl<M: Model> Instance<M> {
             return None;
         }
         let inputs = self.sim.model.real_inputs().len();
+        // `real_input` is NO_REAL_INPUT (255, past every array of inputs) for anything but
+        // an input stored as it is, so this one test also refuses every other variable.
+        let element = |vr: u32, v: f64| {
+            let i = usize::from(self.access.direct(vr)?.real_input);
+            (i < inputs && finite_real(v)).then_some(i)
+        };
+        // One and two values (a master's usual inputs) without the loops' counting: the
+        // same checks, then the same stores in the same order.
+        match (vrs, values) {
+            (&[a], &[x]) => {
+                let i = element(a, x)?;
+                let inputs = self.sim.model.real_inputs();
+                inputs[i] = x;
+                return Some(Status::Ok);
+            }
+            (&[a, b], &[x, y]) => {
+                let (i, j) = (element(a, x)?, element(b, y)?);
+                let inputs = self.sim.model.real_inputs();
+                inputs[i] = x;
+                inputs[j] = y;
+                return Some(Status::Ok);
+            }
+            _ => {}
+        }
         let mut elements = [0usize; FAST_SET_MAX];
         for ((&vr, &v), element) in vrs.iter().zip(values).zip(&mut elements) {
             // `real_input` is NO_REAL_INPUT (255, past every array of inputs) for anything
@@ -328,6 +364,13 @@ impl<M: Model> Instance<M> {
             Some(status) => status,
             None => self.set_reals_full(call, vrs, values),
         }
+    }
+
+    /// Every value reference that the fast path of [`Instance::set_reals`] (and so
+    /// [`Instance::fast_set_reals`]) may store: that path declines, with nothing changed,
+    /// every call with any other value reference.
+    pub fn fast_real_input_vrs(&self) -> impl Iterator<Item = u32> + '_ {
+        self.access.real_input_vrs()
     }
 
     /// The fast path of [`Instance::set_reals`] alone, for the glue of another FMI version

@@ -15,12 +15,12 @@ fn expand<M: Fmi3Model>(
     ty: Type,
     n_values: usize,
 ) -> Result<bool, Status> {
-    if h.state.is_configuring() && !vrs.is_empty() {
+    if h.state().is_configuring() && !vrs.is_empty() {
         return Err(h.refuse(
             function,
             format_args!(
                 "only structural parameters are accessible in {}, and this FMU has none",
-                h.state.name()
+                h.state().name()
             ),
         ));
     }
@@ -84,7 +84,7 @@ const SET: &str = "Instance::set";
 /// refusals included, is translated by [`expand`].
 #[inline(always)]
 fn direct<M: Fmi3Model>(h: &Handle<M>, vrs: &[u32], ty: Type, n_values: usize) -> bool {
-    !h.state.is_configuring()
+    !h.state().is_configuring()
         && vrs.len() == n_values
         && vrs
             .iter()
@@ -162,6 +162,36 @@ pub unsafe fn fmi3GetFloat64<M: Fmi3Model>(
     values: *mut fmi3Float64,
     n_values: usize,
 ) -> fmi3Status {
+    if nvr != 1 || n_values != 1 {
+        // SAFETY: the caller's contract is this function's.
+        return unsafe { get_many_float64::<M>(instance, vr, nvr, values, n_values) };
+    }
+    let fast = handle::try_with_handle_and_slices::<M, _, _>(
+        instance,
+        vr,
+        values,
+        1,
+        GET_FLOAT64,
+        Call::GetValues,
+        get_one_float64,
+    );
+    match fast {
+        Some(status) => status,
+        // SAFETY: the caller's contract is this function's.
+        None => unsafe { get_float64_full::<M>(instance, vr, nvr, values, n_values) },
+    }
+}
+
+/// fmi3GetFloat64 of any `nvr` and `nValues` but one and one: the fast path's loop, else the
+/// full path. Out of line, so that a call that reads one value keeps none of its registers.
+#[inline(never)]
+unsafe fn get_many_float64<M: Fmi3Model>(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3Float64,
+    n_values: usize,
+) -> fmi3Status {
     let fast = handle::try_with_handle::<M>(instance, GET_FLOAT64, Call::GetValues, |h| {
         direct_access::<M, _>(
             Type::Float64,
@@ -179,6 +209,25 @@ pub unsafe fn fmi3GetFloat64<M: Fmi3Model>(
         // SAFETY: the caller's contract is this function's.
         None => unsafe { get_float64_full::<M>(instance, vr, nvr, values, n_values) },
     }
+}
+
+/// The fast path of fmi3GetFloat64 of one value (`nvr == nValues == 1`, a master's usual
+/// read of one output): the decisions of [`direct_access`] for that one value reference,
+/// without the loop (whose setup a call that reads one value would pay for), and the FMI 2
+/// instance's own fast path of one value ([`fast_get_real`](Instance::fast_get_real)).
+/// `None`, with nothing done, where `direct_access` gives `None`.
+#[inline(always)]
+fn get_one_float64<M: Fmi3Model>(
+    h: &mut Handle<M>,
+    vrs: &[u32],
+    out: &mut [f64],
+) -> Option<Status> {
+    let (&vr, slot) = (vrs.first()?, out.first_mut()?);
+    if !<M::Fmi3Table as Fmi3Table>::is_direct(vr, Type::Float64) {
+        return None;
+    }
+    h.instance_for(GET)
+        .fast_get_real(Fmi2Call::GetReal, vr, slot)
 }
 
 /// The full path of fmi3GetFloat64: every check, translation and refusal.
@@ -258,18 +307,72 @@ pub unsafe fn fmi3SetFloat64<M: Fmi3Model>(
     values: *const fmi3Float64,
     n_values: usize,
 ) -> fmi3Status {
-    let fast = handle::try_with_handle::<M>(instance, SET_FLOAT64, Call::SetValues, |h| {
-        direct_access::<M, _>(
-            Type::Float64,
-            nvr,
-            n_values,
-            || boundary::slices(vr, values, nvr),
-            |vrs, input| {
-                h.instance_for(SET)
-                    .fast_set_reals(Fmi2Call::SetReal, vrs, input)
-            },
-        )
-    });
+    if nvr.wrapping_sub(1) >= 2 {
+        // SAFETY: the caller's contract is this function's.
+        return unsafe { set_many_float64::<M>(instance, vr, nvr, values, n_values) };
+    }
+    // SAFETY: the caller's contract is this function's.
+    unsafe { set_few_float64::<M>(instance, vr, nvr, values, n_values) }
+}
+
+/// fmi3SetFloat64 of one or two value references (a master's usual inputs): the fast path,
+/// else the full path; [`set_many_float64`] for any other number, out of line, so that the
+/// usual call keeps none of its registers. Both are the same code, but for the number.
+#[inline(always)]
+unsafe fn set_few_float64<M: Fmi3Model>(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Float64,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's contract is this function's.
+    unsafe { set_float64::<M>(instance, vr, nvr, values, n_values) }
+}
+
+/// fmi3SetFloat64 of no value reference or more than two (see [`set_few_float64`]).
+#[inline(never)]
+unsafe fn set_many_float64<M: Fmi3Model>(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Float64,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: the caller's contract is this function's.
+    unsafe { set_float64::<M>(instance, vr, nvr, values, n_values) }
+}
+
+/// The body of fmi3SetFloat64 (inlined into [`set_few_float64`] and [`set_many_float64`]):
+/// the fast path, else the full path.
+#[inline(always)]
+unsafe fn set_float64<M: Fmi3Model>(
+    instance: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Float64,
+    n_values: usize,
+) -> fmi3Status {
+    // The value array as writable for the shared pointer test: only read.
+    let fast = handle::try_with_handle_and_slices::<M, _, _>(
+        instance,
+        vr,
+        values.cast_mut(),
+        nvr,
+        SET_FLOAT64,
+        Call::SetValues,
+        |h, vrs, input| {
+            // The one test of the lengths: the count of a scalar access.
+            if n_values != nvr {
+                return None;
+            }
+            // The FMI 2 fast path is open only where every value reference it stores is
+            // direct (`Handle::inputs_direct`, see `Handle::set_state`): it declines any
+            // other, with nothing changed.
+            h.instance_for(SET)
+                .fast_set_reals(Fmi2Call::SetReal, vrs, input)
+        },
+    );
     match fast {
         Some(status) => status,
         // SAFETY: the caller's contract is this function's.
