@@ -616,6 +616,66 @@ fn do_step_refusals_and_out_arguments() {
     assert!(errors().is_empty());
 }
 
+/// A step that fmi3DoStep's fast path hands to the full path because the FMI 2 instance's
+/// fast step declines it (another step size, a step from another time, a step of no
+/// sample, a NaN size) gives the same status, the same error, the same out-arguments and
+/// the same outputs as on an instance whose calls all take the full path (logCalls on).
+#[test]
+fn steps_the_fmi2_fast_step_declines_take_the_full_path() {
+    let fast = Fmu::stepping(false);
+    let full = Fmu::stepping(true);
+    // (t, h) of each step: the first of a size fills the FMI 2 instance's step cache, the
+    // ones after it take the fast path.
+    let steps = [
+        (0.0, 0.01),
+        (0.01, 0.01),
+        (0.02, 0.01),
+        (0.5, 0.01),
+        (0.03, 0.005),
+        (0.035, 0.005),
+        (0.04, 0.002),
+        (0.042, 0.002),
+        (0.044, f64::NAN),
+        (0.044, 0.01),
+        (0.054, 0.01),
+        (0.063, 0.01),
+        (0.064, 0.01),
+    ];
+    let mut statuses = Vec::new();
+    for (k, &(t, h)) in steps.iter().enumerate() {
+        let setpoint = 10.0 + k as f64;
+        let mut run = |f: &Fmu| {
+            assert_eq!(
+                f.set(&[SETPOINT, POSITION], &[setpoint, 0.1 * k as f64]),
+                OK
+            );
+            take_log();
+            let (mut event, mut stop, mut early, mut last) = (true, true, true, f64::NAN);
+            // SAFETY: a live instance, pointers to locals.
+            let s = unsafe {
+                fmi3DoStep(
+                    f.i, t, h, true, &mut event, &mut stop, &mut early, &mut last,
+                )
+            };
+            let e = errors();
+            let outputs: Vec<u64> = f.get(&[TIME, U]).iter().map(|v| v.to_bits()).collect();
+            take_log();
+            (s, e, [event, stop, early], last.to_bits(), outputs)
+        };
+        let on_fast = run(&fast);
+        let on_full = run(&full);
+        assert_eq!(on_fast, on_full, "step {k} from {t} by {h}");
+        assert_eq!(on_fast.2, [false; 3], "step {k}: flags written");
+        statuses.push(on_fast.0);
+    }
+    // Refused steps (from 0.5, of NaN, from 0.063) and taken ones, the last at 0.074 s.
+    assert_eq!(
+        statuses,
+        [OK, OK, OK, ERROR, OK, OK, OK, OK, ERROR, OK, OK, ERROR, OK]
+    );
+    assert_eq!(fast.get(&[TIME]), [0.074]);
+}
+
 /// fmi3SetFloat64's fast path leaves the test of [`Fmi3Table::is_direct`] to the FMI 2
 /// instance's own fast path when every value reference that path stores is a direct
 /// Float64 (`Handle::inputs_direct`): so it is for this model (its inputs setpoint and

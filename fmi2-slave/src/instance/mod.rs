@@ -428,21 +428,19 @@ impl<M: Model> Instance<M> {
         self.do_step_full(t, h)
     }
 
-    /// [`Instance::do_step`] for the glue of another FMI version whose fast path has found
-    /// [`Instance::fast_path_open_for`] `Call::DoStep` true, with nothing done to this
-    /// instance since: the same step without testing that bit again (which the compiler
-    /// cannot merge with the caller's test when the caller stores through a master's
-    /// pointers in between). Where the bit is not open, call [`Instance::do_step`].
+    /// The fast path of [`Instance::do_step`] for the glue of another FMI version whose fast
+    /// path has found [`Instance::fast_path_open_for`] `Call::DoStep` true, with nothing done
+    /// to this instance since: the same step without testing that bit again. `None` when the
+    /// fast path declines the step, with nothing changed: the glue then takes its full path,
+    /// which calls [`Instance::do_step`] (so the steps the fast path declines cost the glue
+    /// nothing on its own fast path). Where the bit is not open, call [`Instance::do_step`].
     #[inline(always)]
-    pub fn do_step_fast_path_open(&mut self, t: f64, h: f64) -> Status {
+    pub fn fast_step_open(&mut self, t: f64, h: f64) -> Option<Status> {
         debug_assert!(
             self.fast_path_open(Call::DoStep),
             "the caller tests the bit"
         );
-        if let Some(status) = self.fast_step(t, h) {
-            return status;
-        }
-        self.do_step_full(t, h)
+        self.fast_step(t, h)
     }
 
     /// The full path of [`Instance::do_step`]: the state-machine check and the call's log,
@@ -546,7 +544,11 @@ impl<M: Model> Instance<M> {
             cache.t_k
         } else if cache.t_k1 >= end {
             if let Err(e) = self.sim.model.sample() {
-                return Some(self.refuse_sample(t, cache.t_k, &e));
+                // `refuse_sample`'s status, fmi2Error, stated here (it is out of line): so a
+                // caller sees that this path never gives fmi2Fatal.
+                let refused = self.refuse_sample(t, cache.t_k, &e);
+                debug_assert_eq!(refused, Status::Error);
+                return Some(Status::Error);
             }
             // Below 2^53 - 1: `t_k < end <= end_bound`, 2^52 sample periods from the start.
             let k = self.sim.next_sample + 1;

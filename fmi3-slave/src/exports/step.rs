@@ -7,8 +7,9 @@ use super::*;
 /// needed, the FMU never asks to terminate and never returns early; `lastSuccessfulTime`
 /// is the communication point after the call (unchanged by a refused step).
 ///
-/// A legal call with its out-arguments is the whole step on the fast path of
-/// [`handle::try_with_handle`]; the full path refuses the others.
+/// A legal call with its out-arguments, of a step the FMI 2 instance's fast step takes, is
+/// the whole step on the fast path of [`handle::try_with_handle`]; the full path does the
+/// other steps and refuses the other calls.
 #[inline(always)]
 pub unsafe fn fmi3DoStep<M: Fmi3Model>(
     instance: fmi3Instance,
@@ -27,7 +28,7 @@ pub unsafe fn fmi3DoStep<M: Fmi3Model>(
         last_successful_time,
     };
     let fast = handle::try_with_handle::<M>(instance, DO_STEP, Call::DoStep, |h| {
-        step(h, t, h_step, out, true)
+        step_fast(h, t, h_step, out)
     });
     match fast {
         Some(status) => status,
@@ -46,47 +47,66 @@ struct Out {
     last_successful_time: *mut fmi3Float64,
 }
 
-/// The step of a legal call, and its out-arguments written; `None` (nothing done) when one
-/// of them is NULL. `fast_path_open`: the caller (the fast path of [`handle::try_with_handle`])
-/// has found the FMI 2 instance's fast path of fmi2DoStep open
-/// ([`Instance::do_step_fast_path_open`]).
+/// Whether one of the out-arguments is NULL, as the least address (three compares, where
+/// testing each pointer becomes a dozen vector instructions).
 #[inline(always)]
-fn step<M: Fmi3Model>(
-    h: &mut Handle<M>,
-    t: f64,
-    h_step: f64,
-    out: Out,
-    fast_path_open: bool,
-) -> Option<Status> {
-    // Whether any is NULL, as the least address (three compares, where testing each
-    // pointer becomes a dozen vector instructions).
+fn any_null(out: Out) -> bool {
     let least = (out.event_handling_needed as usize)
         .min(out.terminate_simulation as usize)
         .min(out.early_return as usize)
         .min(out.last_successful_time as usize);
-    if least == 0 {
-        return None;
-    }
-    let inner = h.instance_for("Instance::do_step");
-    // The flags are false whatever the step does, so they are written before it: their
-    // pointers need not outlive the step.
-    // SAFETY: the flags are not NULL (tested above), and a boolean needs no alignment;
-    // the FMI contract makes them writable.
+    least == 0
+}
+
+/// Writes the out-arguments of a step that has ended (refused or not): the flags false,
+/// `lastSuccessfulTime` the communication point after the step if it is aligned (as
+/// `boundary::write` would).
+///
+/// # Safety
+///
+/// No out-argument is NULL ([`any_null`] false), and each is writable (the FMI contract).
+#[inline(always)]
+unsafe fn write_out(out: Out, time: f64) {
+    // SAFETY: not NULL (the caller's contract), and a boolean needs no alignment.
     unsafe {
         out.event_handling_needed.write(false);
         out.terminate_simulation.write(false);
         out.early_return.write(false);
     }
-    let status = if fast_path_open {
-        inner.do_step_fast_path_open(t, h_step)
-    } else {
-        inner.do_step(t, h_step)
-    };
-    // Not NULL (tested above): written if aligned, as `boundary::write` would.
     if out.last_successful_time.is_aligned() {
-        // SAFETY: not NULL and aligned; the FMI contract makes it writable.
-        unsafe { out.last_successful_time.write(inner.fmu_state().time) };
+        // SAFETY: not NULL (the caller's contract) and aligned.
+        unsafe { out.last_successful_time.write(time) };
     }
+}
+
+/// The fast path's step, once the caller (the fast path of [`handle::try_with_handle`]) has
+/// found the FMI 2 instance's fast path of fmi2DoStep open: the FMI 2 instance's fast step
+/// ([`Instance::fast_step_open`]) and the out-arguments written. `None`, with nothing done,
+/// when an out-argument is NULL or the FMI 2 fast step declines the step: the full path
+/// ([`step_full`]) then decides everything.
+#[inline(always)]
+fn step_fast<M: Fmi3Model>(h: &mut Handle<M>, t: f64, h_step: f64, out: Out) -> Option<Status> {
+    if any_null(out) {
+        return None;
+    }
+    let inner = h.instance_for("Instance::do_step");
+    let status = inner.fast_step_open(t, h_step)?;
+    // SAFETY: not NULL (tested above); the FMI contract makes them writable.
+    unsafe { write_out(out, inner.fmu_state().time) };
+    Some(status)
+}
+
+/// The step of a legal call on the full path, and its out-arguments written; `None`
+/// (nothing done) when one of them is NULL.
+#[inline(always)]
+fn step<M: Fmi3Model>(h: &mut Handle<M>, t: f64, h_step: f64, out: Out) -> Option<Status> {
+    if any_null(out) {
+        return None;
+    }
+    let inner = h.instance_for("Instance::do_step");
+    let status = inner.do_step(t, h_step);
+    // SAFETY: not NULL (tested above); the FMI contract makes them writable.
+    unsafe { write_out(out, inner.fmu_state().time) };
     Some(status)
 }
 
@@ -95,7 +115,7 @@ fn step<M: Fmi3Model>(
 #[inline(never)]
 fn step_full<M: Fmi3Model>(instance: fmi3Instance, t: f64, h_step: f64, out: Out) -> fmi3Status {
     handle::with_handle::<M>(instance, DO_STEP, Some(Call::DoStep), |h| {
-        match step(h, t, h_step, out, false) {
+        match step(h, t, h_step, out) {
             Some(status) => status,
             None => h.refuse(DO_STEP, format_args!("an output argument is NULL")),
         }
