@@ -644,7 +644,7 @@ fn steps_the_fmi2_fast_step_declines_take_the_full_path() {
     let mut statuses = Vec::new();
     for (k, &(t, h)) in steps.iter().enumerate() {
         let setpoint = 10.0 + k as f64;
-        let mut run = |f: &Fmu| {
+        let run = |f: &Fmu| {
             assert_eq!(
                 f.set(&[SETPOINT, POSITION], &[setpoint, 0.1 * k as f64]),
                 OK
