@@ -187,7 +187,8 @@ fn find_instance<M: Fmi3Model>(inner: NonNull<c_void>) -> NonNull<Instance<M>> {
 /// instance of this model.
 pub fn handle_mut<'a, M: Fmi3Model>(instance: *mut c_void) -> Option<&'a mut Handle<M>> {
     let ptr = instance.cast::<Handle<M>>();
-    if ptr.is_null() || !ptr.is_aligned() {
+    // Not NULL and aligned, in one test.
+    if !fmi2_slave::boundary::usable(ptr) {
         return None;
     }
     // SAFETY: a non-NULL instance pointer is one we handed out (FMI forbids anything else);

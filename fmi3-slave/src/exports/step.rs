@@ -58,21 +58,29 @@ fn any_null(out: Out) -> bool {
     least == 0
 }
 
-/// Writes the out-arguments of a step that has ended (refused or not): the flags false,
-/// `lastSuccessfulTime` the communication point after the step if it is aligned (as
-/// `boundary::write` would).
+/// Writes the flags of a step: false, whatever the step does.
 ///
 /// # Safety
 ///
 /// No out-argument is NULL ([`any_null`] false), and each is writable (the FMI contract).
 #[inline(always)]
-unsafe fn write_out(out: Out, time: f64) {
+unsafe fn write_flags(out: Out) {
     // SAFETY: not NULL (the caller's contract), and a boolean needs no alignment.
     unsafe {
         out.event_handling_needed.write(false);
         out.terminate_simulation.write(false);
         out.early_return.write(false);
     }
+}
+
+/// Writes `lastSuccessfulTime` of a step that has ended (refused or not), the
+/// communication point after it, if it is aligned (as `boundary::write` would).
+///
+/// # Safety
+///
+/// As for [`write_flags`].
+#[inline(always)]
+unsafe fn write_time(out: Out, time: f64) {
     if out.last_successful_time.is_aligned() {
         // SAFETY: not NULL (the caller's contract) and aligned.
         unsafe { out.last_successful_time.write(time) };
@@ -90,9 +98,13 @@ fn step_fast<M: Fmi3Model>(h: &mut Handle<M>, t: f64, h_step: f64, out: Out) -> 
         return None;
     }
     let inner = h.instance_for("Instance::do_step");
-    let status = inner.fast_step_open(t, h_step)?;
+    // Before the step, so that only one pointer lives through it; should the FMI 2 fast
+    // step decline, the full path writes the same flags again.
     // SAFETY: not NULL (tested above); the FMI contract makes them writable.
-    unsafe { write_out(out, inner.fmu_state().time) };
+    unsafe { write_flags(out) };
+    let status = inner.fast_step_open(t, h_step)?;
+    // SAFETY: as above.
+    unsafe { write_time(out, inner.fmu_state().time) };
     Some(status)
 }
 
@@ -104,9 +116,11 @@ fn step<M: Fmi3Model>(h: &mut Handle<M>, t: f64, h_step: f64, out: Out) -> Optio
         return None;
     }
     let inner = h.instance_for("Instance::do_step");
-    let status = inner.do_step(t, h_step);
     // SAFETY: not NULL (tested above); the FMI contract makes them writable.
-    unsafe { write_out(out, inner.fmu_state().time) };
+    unsafe { write_flags(out) };
+    let status = inner.do_step(t, h_step);
+    // SAFETY: as above.
+    unsafe { write_time(out, inner.fmu_state().time) };
     Some(status)
 }
 
