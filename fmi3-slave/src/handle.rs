@@ -133,7 +133,13 @@ impl<M: Fmi3Model> Handle<M> {
 }
 
 /// Moves a new handle around `instance` to the heap and returns it as an `fmi3Instance`.
-pub fn into_instance<M: Fmi3Model>(instance: Instance<M>, event_mode_used: bool) -> *mut c_void {
+pub fn into_instance<M: Fmi3Model>(
+    mut instance: Instance<M>,
+    event_mode_used: bool,
+) -> *mut c_void {
+    // The FMI 2 fast path of a Real read declines every value reference that is not a
+    // direct Float64 here (an array's, `time`): fmi3GetFloat64's fast path need not test it.
+    instance.keep_fast_real_reads(|vr| <M::Fmi3Table as Fmi3Table>::is_direct(vr, Type::Float64));
     let inputs_direct = instance
         .fast_real_input_vrs()
         .all(|vr| <M::Fmi3Table as Fmi3Table>::is_direct(vr, Type::Float64));

@@ -193,12 +193,13 @@ impl<M: Model> Instance<M> {
         Some(Status::Ok)
     }
 
-    /// The value of `vr` for [`Instance::try_get_reals`]: a Real in the direct table that
-    /// [`Model::get_real`] gives; `None` otherwise.
+    /// The value of `vr` for [`Instance::try_get_reals`]: a Real in the direct table
+    /// ([`Access::FAST_REAL_READ`], which only a Real has) that [`Model::get_real`] gives;
+    /// `None` otherwise.
     #[inline(always)]
     fn fast_real(&self, vr: u32) -> Option<f64> {
         let a = self.access.direct(vr)?;
-        if a.flags & Access::<Var<M>>::REAL == 0 {
+        if a.flags & Access::<Var<M>>::FAST_REAL_READ == 0 {
             return None;
         }
         self.sim.model.get_real(a.variable)
@@ -371,6 +372,15 @@ impl<M: Model> Instance<M> {
     /// every call with any other value reference.
     pub fn fast_real_input_vrs(&self) -> impl Iterator<Item = u32> + '_ {
         self.access.real_input_vrs()
+    }
+
+    /// Lets the fast path of fmi2GetReal (and [`Instance::fast_get_real`]) read only the
+    /// value references `keep` accepts, declining the others for the full path: for the
+    /// glue of another FMI version whose value references name other variables for some
+    /// of them, so that its own fast path need not test each value reference. Called once,
+    /// when the instance is made; the full paths are not affected.
+    pub fn keep_fast_real_reads(&mut self, keep: impl Fn(u32) -> bool) {
+        self.access.keep_fast_real_reads(keep);
     }
 
     /// The fast path of [`Instance::set_reals`] alone, for the glue of another FMI version

@@ -16,7 +16,7 @@ const MAX_DIRECT: u32 = 4096;
 pub struct Access<V> {
     /// The variable.
     pub variable: V,
-    /// [`Access::REAL`] ... [`Access::PARAMETER`].
+    /// [`Access::REAL`] ... [`Access::FAST_REAL_READ`].
     pub flags: u8,
     /// For a Real input the model stores as it is: its element of
     /// [`crate::Model::real_inputs`]; [`Access::NO_REAL_INPUT`] for every other variable.
@@ -38,6 +38,10 @@ impl<V: Copy> Access<V> {
     pub const SETTABLE_BEFORE_STEPPING: u8 = 1 << 5;
     /// A parameter: setting it while stepping retunes the model.
     pub const PARAMETER: u8 = 1 << 6;
+    /// A Real that the fast path of fmi2GetReal may read: set with [`Access::REAL`] by
+    /// [`Access::of`], cleared only by [`AccessTable::keep_fast_real_reads`] (for the glue
+    /// of another FMI version whose value references differ for some variables).
+    pub const FAST_REAL_READ: u8 = 1 << 7;
     /// [`Access::real_input`] of a variable that is not a Real input stored as it is (past
     /// every array of inputs, whose indices the table holds below 255).
     pub const NO_REAL_INPUT: u8 = u8::MAX;
@@ -74,9 +78,14 @@ impl<V: Copy> Access<V> {
         } else {
             0
         };
+        let fast_read = if info.kind == Kind::Real {
+            Self::FAST_REAL_READ
+        } else {
+            0
+        };
         Access {
             variable: info.variable,
-            flags: Self::kind_flag(info.kind) | setting | parameter,
+            flags: Self::kind_flag(info.kind) | setting | parameter | fast_read,
             real_input: Self::NO_REAL_INPUT,
         }
     }
@@ -86,7 +95,7 @@ impl<V: Copy> Access<V> {
     /// is below 255, else [`Access::NO_REAL_INPUT`], as for every other variable.
     pub fn with_real_input(info: &VariableInfo<V>, index: impl Fn(V) -> Option<usize>) -> Self {
         let mut access = Self::of(info);
-        if access.flags == Self::REAL | Self::SETTABLE {
+        if access.flags == Self::REAL | Self::SETTABLE | Self::FAST_REAL_READ {
             access.real_input = index(info.variable)
                 .and_then(|i| u8::try_from(i).ok())
                 .unwrap_or(Self::NO_REAL_INPUT);
@@ -180,6 +189,16 @@ impl<V: Copy> AccessTable<V> {
             .map(|(vr, _)| vr)
     }
 
+    /// Clears [`Access::FAST_REAL_READ`] of every value reference of the direct table that
+    /// `keep` refuses: the fast path of fmi2GetReal then declines it, for the full path.
+    pub fn keep_fast_real_reads(&mut self, keep: impl Fn(u32) -> bool) {
+        for (vr, access) in (0u32..).zip(self.direct.iter_mut()) {
+            if !keep(vr) {
+                access.flags &= !Access::<V>::FAST_REAL_READ;
+            }
+        }
+    }
+
     /// [`AccessTable::get`] past the direct table.
     #[cold]
     #[inline(never)]
@@ -263,7 +282,7 @@ mod tests {
         let flags = |info| Access::of(&info).flags;
         assert_eq!(
             flags(row(Kind::Real, Causality::Input, Variability::Continuous)),
-            A::REAL | A::SETTABLE
+            A::REAL | A::SETTABLE | A::FAST_REAL_READ
         );
         assert_eq!(
             flags(row(
@@ -283,7 +302,7 @@ mod tests {
         );
         assert_eq!(
             flags(row(Kind::Real, Causality::Parameter, Variability::Constant)),
-            A::REAL | A::PARAMETER
+            A::REAL | A::PARAMETER | A::FAST_REAL_READ
         );
         for causality in [
             Causality::CalculatedParameter,

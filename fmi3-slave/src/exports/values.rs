@@ -223,9 +223,8 @@ fn get_one_float64<M: Fmi3Model>(
     out: &mut [f64],
 ) -> Option<Status> {
     let (&vr, slot) = (vrs.first()?, out.first_mut()?);
-    if !<M::Fmi3Table as Fmi3Table>::is_direct(vr, Type::Float64) {
-        return None;
-    }
+    // No test of `Fmi3Table::is_direct`: the FMI 2 fast path declines every value reference
+    // that is not a direct Float64 (`into_instance` keeps its reads to those).
     h.instance_for(GET)
         .fast_get_real(Fmi2Call::GetReal, vr, slot)
 }
