@@ -97,8 +97,10 @@ pub unsafe fn fmi2GetReal<M: Model>(
 
 /// fmi2GetReal of any number of values but one: the fast path's loop, else the full path.
 /// Out of line, so that a call that reads one value keeps none of its registers.
+/// `extern "C"`, so that the call of it cannot unwind (a panic inside is caught by the
+/// panic boundary within): the export's call of it is then a jump, without a stack frame.
 #[inline(never)]
-fn get_many_reals<M: Model>(
+extern "C" fn get_many_reals<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -115,8 +117,10 @@ fn get_many_reals<M: Model>(
 }
 
 /// The full path of fmi2GetReal: every check, log and refusal.
+/// `extern "C"`, so that the call of it cannot unwind (a panic inside is caught by the
+/// panic boundary within): the export's call of it is then a jump, without a stack frame.
 #[inline(never)]
-fn get_reals<M: Model>(
+extern "C" fn get_reals<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -198,8 +202,10 @@ pub unsafe fn fmi2SetReal<M: Model>(
 }
 
 /// The full path of fmi2SetReal: every check, log and refusal.
+/// `extern "C"`, so that the call of it cannot unwind (a panic inside is caught by the
+/// panic boundary within): the export's call of it is then a jump, without a stack frame.
 #[inline(never)]
-fn set_reals<M: Model>(
+extern "C" fn set_reals<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,

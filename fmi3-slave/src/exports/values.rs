@@ -184,8 +184,10 @@ pub unsafe fn fmi3GetFloat64<M: Fmi3Model>(
 
 /// fmi3GetFloat64 of any `nvr` and `nValues` but one and one: the fast path's loop, else the
 /// full path. Out of line, so that a call that reads one value keeps none of its registers.
+/// `extern "C"`, so that the call of it cannot unwind (a panic inside is caught by the
+/// panic boundary within): the export's call of it is then a jump, without a stack frame.
 #[inline(never)]
-unsafe fn get_many_float64<M: Fmi3Model>(
+unsafe extern "C" fn get_many_float64<M: Fmi3Model>(
     instance: fmi3Instance,
     vr: *const fmi3ValueReference,
     nvr: usize,
@@ -230,8 +232,10 @@ fn get_one_float64<M: Fmi3Model>(
 }
 
 /// The full path of fmi3GetFloat64: every check, translation and refusal.
+/// `extern "C"`, so that the call of it cannot unwind (a panic inside is caught by the
+/// panic boundary within): the export's call of it is then a jump, without a stack frame.
 #[inline(never)]
-unsafe fn get_float64_full<M: Fmi3Model>(
+unsafe extern "C" fn get_float64_full<M: Fmi3Model>(
     instance: fmi3Instance,
     vr: *const fmi3ValueReference,
     nvr: usize,
@@ -330,8 +334,10 @@ unsafe fn set_few_float64<M: Fmi3Model>(
 }
 
 /// fmi3SetFloat64 of no value reference or more than two (see [`set_few_float64`]).
+/// `extern "C"`, so that the call of it cannot unwind (a panic inside is caught by the
+/// panic boundary within): the export's call of it is then a jump, without a stack frame.
 #[inline(never)]
-unsafe fn set_many_float64<M: Fmi3Model>(
+unsafe extern "C" fn set_many_float64<M: Fmi3Model>(
     instance: fmi3Instance,
     vr: *const fmi3ValueReference,
     nvr: usize,
@@ -380,8 +386,10 @@ unsafe fn set_float64<M: Fmi3Model>(
 }
 
 /// The full path of fmi3SetFloat64: every check, translation and refusal.
+/// `extern "C"`, so that the call of it cannot unwind (a panic inside is caught by the
+/// panic boundary within): the export's call of it is then a jump, without a stack frame.
 #[inline(never)]
-unsafe fn set_float64_full<M: Fmi3Model>(
+unsafe extern "C" fn set_float64_full<M: Fmi3Model>(
     instance: fmi3Instance,
     vr: *const fmi3ValueReference,
     nvr: usize,
