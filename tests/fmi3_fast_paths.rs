@@ -720,17 +720,6 @@ fn the_fmi2_fast_path_stores_direct_inputs_only() {
 fn the_fmi2_bits_cover_the_fmi3_state() {
     use fmi2_slave::state::{allowed as fmi2_allowed, Call as Fmi2Call};
     use fmi3_slave::state::{allowed_outside_configuration, Call};
-    const STATES: [Fmi3State; 9] = [
-        Fmi3State::Instantiated,
-        Fmi3State::ConfigurationMode,
-        Fmi3State::InitializationMode,
-        Fmi3State::EventMode,
-        Fmi3State::StepMode,
-        Fmi3State::ReconfigurationMode,
-        Fmi3State::Terminated,
-        Fmi3State::Fatal,
-        Fmi3State::StepMode,
-    ];
     let calls = [
         (Call::GetValues, Fmi2Call::GetReal),
         (Call::SetValues, Fmi2Call::SetReal),
@@ -748,7 +737,8 @@ fn the_fmi2_bits_cover_the_fmi3_state() {
             );
         }
         let mut open_somewhere = [false; 3];
-        for state in STATES {
+        // Every state, then step mode again: the bits open once more after Fatal.
+        for state in Fmi3State::ALL.into_iter().chain([Fmi3State::StepMode]) {
             f.force_state(state);
             let handle = fmi3_slave::handle::handle_mut::<PfcModel>(f.i).expect("live");
             let phase = handle.instance().fmu_state().phase;

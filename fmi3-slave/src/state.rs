@@ -34,6 +34,18 @@ pub enum Fmi3State {
 }
 
 impl Fmi3State {
+    /// Every state, in the order of the standard's state machine.
+    pub const ALL: [Fmi3State; 8] = [
+        Fmi3State::Instantiated,
+        Fmi3State::ConfigurationMode,
+        Fmi3State::InitializationMode,
+        Fmi3State::EventMode,
+        Fmi3State::StepMode,
+        Fmi3State::ReconfigurationMode,
+        Fmi3State::Terminated,
+        Fmi3State::Fatal,
+    ];
+
     /// The state's name in the FMI 3.0 standard, for messages.
     pub fn name(self) -> &'static str {
         match self {
@@ -271,16 +283,7 @@ pub fn fmi3_name_int64(call: Fmi2Call) -> &'static str {
 mod tests {
     use super::*;
 
-    const STATES: [Fmi3State; 8] = [
-        Fmi3State::Instantiated,
-        Fmi3State::ConfigurationMode,
-        Fmi3State::InitializationMode,
-        Fmi3State::EventMode,
-        Fmi3State::StepMode,
-        Fmi3State::ReconfigurationMode,
-        Fmi3State::Terminated,
-        Fmi3State::Fatal,
-    ];
+    const STATES: [Fmi3State; 8] = Fmi3State::ALL;
 
     /// Every call with the states the standard allows it in, written as lists: the
     /// specification the bit masks of [`allowed`] must equal.
