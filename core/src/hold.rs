@@ -133,8 +133,10 @@
 //! this family) needs the play's width to that precision whenever the correction reverses
 //! the last push, which nothing measured here gives yet.
 
-/// Distance from the setpoint, in bands, within which the approach governor acts.
-pub const GOVERNOR_RANGE: f64 = 50.0;
+/// Distance from the setpoint, in bands, within which the approach governor acts: a little
+/// beyond [`PULSE_RANGE`], so that a piston the governor stops at the edge of its range (an
+/// estimate far off) rests out of the pulses' reach and is left to the law.
+pub const GOVERNOR_RANGE: f64 = 55.0;
 /// The largest step, in bands, the approach governor acts on.
 pub const GOVERNOR_STEP: f64 = 1500.0;
 /// The approach governor's allowance, as a multiple of the input of the error left.
@@ -662,7 +664,9 @@ impl HoldState {
         if self.direction == 0 {
             return u;
         }
-        if self.still >= QUIET_SAMPLES || self.last_motion == -self.direction {
+        // Moved back: judged only on a sample of motion, as the last motion before the
+        // piston first moves may be that of the approach before the step.
+        if self.still >= QUIET_SAMPLES || (self.still == 0 && self.last_motion == -self.direction) {
             self.direction = 0;
             return u;
         }
