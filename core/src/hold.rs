@@ -139,6 +139,12 @@
 pub const GOVERNOR_RANGE: f64 = 55.0;
 /// The largest step, in bands, the approach governor acts on.
 pub const GOVERNOR_STEP: f64 = 1500.0;
+/// The smallest step, in bands, the approach governor acts on for a piston not known to stick
+/// (one frozen at rest on the setpoint's count before the step: its input held it). On
+/// smaller steps the law's own approach ends within a count or two; there the governor's
+/// creep gains some runs and loses others that met the bounds (measured by
+/// `core/tests/hunting.rs`), as it ends in a rest whose frozen input may drift a count on.
+pub const FREE_GOVERNOR_STEP: f64 = 150.0;
 /// The approach governor's allowance, as a multiple of the input of the error left.
 pub const GOVERNOR_GAIN: f64 = 4.0;
 
@@ -640,12 +646,21 @@ impl HoldState {
     }
 
     /// Arms the approach governor for a step to `setpoint` from a piston at rest at
-    /// `position` with the input `base`.
-    fn arm(&mut self, config: &HoldConfig, setpoint: f64, position: f64, base: f64, noisy: bool) {
+    /// `position` with the input `base` (`held`: the input it was frozen at).
+    fn arm(
+        &mut self,
+        config: &HoldConfig,
+        setpoint: f64,
+        position: f64,
+        base: f64,
+        noisy: bool,
+        held: bool,
+    ) {
         let step = setpoint - position;
         if step.abs() > config.band
             && step.abs() <= GOVERNOR_STEP * config.band
-            && self.amplitude > 0.0
+            && (self.amplitude > 0.0
+                || (held && self.amplitude == 0.0 && step.abs() > FREE_GOVERNOR_STEP * config.band))
             && !noisy
         {
             self.direction = if step > 0.0 { 1 } else { -1 };
@@ -747,7 +762,7 @@ impl HoldState {
                     self.phase = 0;
                     self.anchor = position;
                     self.still = 0;
-                    self.arm(config, setpoint, position, held, noisy);
+                    self.arm(config, setpoint, position, held, noisy, true);
                     return u;
                 }
                 // A piston not known to stick may drift off with u frozen: it is released
@@ -778,7 +793,7 @@ impl HoldState {
                     self.anchor = position;
                     self.still = 0;
                     self.rest_setpoint = setpoint;
-                    self.arm(config, setpoint, position, last_u, noisy);
+                    self.arm(config, setpoint, position, last_u, noisy, false);
                     return u;
                 }
                 self.phase = self.phase.saturating_add(1);
