@@ -85,16 +85,22 @@
 //! enough through the noise).
 //!
 //! **Approach.** Positioning practice slows the last part of an approach (a creep zone
-//! before the target) so that a piston that sticks does not land past it. After a step of
-//! at most [`GOVERNOR_STEP`] bands on a piston known to stick (pulses have been used on
-//! it), from a rest with input `u0` at `y0`, the logic estimates the setpoint's
-//! equilibrium input `u0 + (r - y0) / G`. Within [`GOVERNOR_RANGE`] bands of the setpoint,
-//! u may lie beyond that estimate (towards the setpoint) only by the input of
+//! before the target) so that a piston does not land past it. After a step of at most
+//! [`GOVERNOR_STEP`] bands on a piston known to stick (pulses have been used on it), or of
+//! more than [`FREE_GOVERNOR_STEP`] bands on one not known to stick that was frozen at rest
+//! before the step, from a rest with input `u0` at `y0`, the logic estimates the
+//! setpoint's equilibrium input `u0 + (r - y0) / G`. Within [`GOVERNOR_RANGE`] bands of the
+//! setpoint, u may lie beyond that estimate (towards the setpoint) only by the input of
 //! [`GOVERNOR_GAIN`] times the error left, at the model's gain. The estimate is off by the
 //! gain error times the step, so the governor may stop the piston short: it lets go for the
-//! rest of the approach as soon as the piston rests [`QUIET_SAMPLES`], moves back or passes
-//! the setpoint, and the pulses finish the positioning. Larger steps (an estimate further
-//! off than the pulses reach) and noisy measurements are not governed.
+//! rest of the approach as soon as the piston rests [`QUIET_SAMPLES`], moves back (judged
+//! on a sample of motion: until the piston first moves after the step, the last motion is
+//! the one that ended the rest before it) or passes the setpoint. The pulses then finish
+//! the positioning; a piston the governor stops at the edge of its range, an estimate far
+//! off, rests beyond the pulses' [`PULSE_RANGE`] and is left to the law. Larger steps (an
+//! estimate further off than the pulses reach) and noisy measurements are not governed.
+//! A piston that never came to rest before the step (the law's limit cycle through play)
+//! gives no input that held it, and is not governed unless known to stick.
 //!
 //! The observer runs on the applied input throughout, so the law resumes from a consistent
 //! estimate.
@@ -105,15 +111,16 @@
 //!
 //! **Limits** (measured by `core/tests/hunting.rs`, which prints a breakdown per class of
 //! plant, step and direction). On the stick-slip plants without play and the realistic
-//! preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs, and 410 of them
+//! preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs, and 417 of them
 //! meet the overshoot bound too (0.3 % of the step, under one count on steps of 1 mm and
 //! less). It is still missed on part of the 10 and 100 mm steps down and of the small
 //! steps: the law's own approach carries the piston past before it first sticks, or before
 //! it comes within the governor's range. On the plants without friction or play no run that
-//! met the bounds loses them; the governor does not act there (a piston that does not
-//! stick is not known to need it, and on these plants it gains some runs and loses others
-//! that met the bounds), and with a 30 % gain excess and two samples of delay the law
-//! itself limit-cycles with a peak-to-peak of four counts and overshoots by a count. On the
+//! met the bounds loses them (289 of 384 runs within all three bounds, 263 without the
+//! logic); the governor acts there only on steps of more than [`FREE_GOVERNOR_STEP`] bands
+//! (on the 1 and 0.1 mm steps it gains some runs and loses others that met the bounds),
+//! and with a 30 % gain excess and two samples of delay the law itself limit-cycles with a
+//! peak-to-peak of four counts and overshoots by a count. On the
 //! plants with friction and play the play inverse makes the pulses work once the play is
 //! learned (225 of 384 runs within all three bounds, 35 without the logic), but the first
 //! series of pulses after a step does not know the play yet and ratchets the valve until
