@@ -140,6 +140,16 @@ pub const GOVERNOR_STEP: f64 = 1500.0;
 /// The approach governor's allowance, as a multiple of the input of the error left.
 pub const GOVERNOR_GAIN: f64 = 4.0;
 
+// Approach after a reversal of the setpoint's direction.
+
+/// The largest step, in bands, on which the approach governor ignores the motion before
+/// the step: a step back towards where the piston came from (the old approach's last
+/// motion was towards the old setpoint) is not the new approach moving back. On larger
+/// steps that motion disarms the governor, as before: there the equilibrium estimate is
+/// off by the gain error times the step (0.6 mm at 30 % on 2 mm), more than the governor's
+/// range, and a governor kept armed stops the piston where pulses do not reliably finish.
+pub const GOVERNOR_REVERSED_STEP: f64 = 200.0;
+
 /// Samples the position must stay still before the piston counts as at rest (0.2 s at the
 /// paper's sample period).
 pub const SETTLE_SAMPLES: u32 = 20;
@@ -648,6 +658,13 @@ impl HoldState {
         {
             self.direction = if step > 0.0 { 1 } else { -1 };
             self.held_u = base + step * config.inv_gain;
+            // The motion before the step (towards the old setpoint) is not the approach
+            // moving back: only a motion after the step may disarm the governor.
+            if self.last_motion == -self.direction
+                && step.abs() <= GOVERNOR_REVERSED_STEP * config.band
+            {
+                self.last_motion = 0;
+            }
         } else {
             self.direction = 0;
         }
