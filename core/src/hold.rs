@@ -658,6 +658,12 @@ impl HoldState {
         {
             self.direction = if step > 0.0 { 1 } else { -1 };
             self.held_u = base + step * config.inv_gain;
+            // Where the step began (unused by the pulses until they start).
+            self.pulse_start = position;
+            if self.play > 0.0 && step.abs() <= GOVERNOR_REVERSED_STEP * config.band {
+                // With play, the estimate is the valve's (see [`Self::govern_valve`]).
+                self.held_u = self.valve + step * config.inv_gain;
+            }
             // The motion before the step (towards the old setpoint) is not the approach
             // moving back: only a motion after the step may disarm the governor.
             if self.last_motion == -self.direction
@@ -683,6 +689,11 @@ impl HoldState {
             self.direction = 0;
             return u;
         }
+        if self.play > 0.0
+            && (setpoint - self.pulse_start).abs() <= GOVERNOR_REVERSED_STEP * config.band
+        {
+            return self.govern_valve(config, setpoint, position, u);
+        }
         let s = f64::from(self.direction);
         let left = (setpoint - position) * s;
         if left <= 0.0 {
@@ -697,6 +708,34 @@ impl HoldState {
         let allowed = GOVERNOR_GAIN * left;
         if (u - self.held_u) * config.gain * s > allowed {
             self.held_u + s * allowed * config.inv_gain
+        } else {
+            u
+        }
+    }
+
+    /// The approach governor on a plant with play: the cap of [`Self::govern`] on the
+    /// valve behind the play (estimate `valve`, half-width `play`), `held_u` the valve's
+    /// estimated equilibrium. The law's input moves the valve only once it has crossed the
+    /// play, so a cap on the input would leave the valve wherever the law's first push put
+    /// it: the input is kept where the valve stays within the cap, and brought across the
+    /// play to put the valve back on the cap when the cap has moved past it.
+    #[cold]
+    fn govern_valve(&mut self, config: &HoldConfig, setpoint: f64, position: f64, u: f64) -> f64 {
+        let s = f64::from(self.direction);
+        let left = (setpoint - position) * s;
+        if left <= 0.0 {
+            self.direction = 0;
+            return u;
+        }
+        if left > GOVERNOR_RANGE * config.band {
+            return u;
+        }
+        let play = f64::from(self.play);
+        let cap = self.held_u + s * GOVERNOR_GAIN * left * config.inv_gain;
+        if (self.valve - cap) * s > 0.0 {
+            cap - s * play
+        } else if (u - cap) * s > play {
+            cap + s * play
         } else {
             u
         }
