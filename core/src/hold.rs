@@ -94,7 +94,22 @@
 //! gain error times the step, so the governor may stop the piston short: it lets go for the
 //! rest of the approach as soon as the piston rests [`QUIET_SAMPLES`], moves back or passes
 //! the setpoint, and the pulses finish the positioning. Larger steps (an estimate further
-//! off than the pulses reach) and noisy measurements are not governed.
+//! off than the pulses reach) and noisy measurements are not governed. "Moves back" means
+//! after the step: on a step of at most [`GOVERNOR_REVERSED_STEP`] bands, the motion that
+//! brought the piston to its rest (towards the old setpoint, the other way when the step
+//! reverses the direction) does not count, so that a step back, down after an approach
+//! from below, is governed as a step on (before, every such step went ungoverned).
+//!
+//! With play learned (`w` > 0), on those steps, the governor caps the valve, not the input:
+//! the law's input moves the valve only once it has crossed the play, so a cap on the input
+//! would leave the valve wherever the law's first push put it, and the valve would keep
+//! pushing the piston on while the law's input comes back through the play. This is the
+//! creep zone through the backlash inverse of the pulses: the equilibrium estimate is the
+//! valve's (`V0 + (r - y0) / G`, `V0` the valve estimate at the rest), the input is left as
+//! the law has it while it keeps the valve within the cap (a reversal inside the play moves
+//! nothing), is held on the play's edge where it would carry the valve past the cap, and is
+//! brought across the play to put the valve back on the cap when the shrinking cap has
+//! passed it.
 //!
 //! The observer runs on the applied input throughout, so the law resumes from a consistent
 //! estimate.
@@ -115,10 +130,13 @@
 //! that met the bounds), and with a 30 % gain excess and two samples of delay the law
 //! itself limit-cycles with a peak-to-peak of four counts and overshoots by a count. On the
 //! plants with friction and play the play inverse makes the pulses work once the play is
-//! learned (225 of 384 runs within all three bounds, 35 without the logic), but the first
+//! learned (233 of 384 runs within all three bounds, 35 without the logic), but the first
 //! series of pulses after a step does not know the play yet and ratchets the valve until
-//! the piston breaks loose (in the runs traced): most of the runs left there overshoot,
-//! mostly on steps of 1 and 0.1 mm down. On play without friction the piston never comes
+//! the piston breaks loose (in the runs traced, 0.1 mm down: the valve steps down by each
+//! pulse's growth, and the piston, once loose, slides on with the valve left there): most
+//! of the runs left there overshoot, mostly on steps of 1 and 0.1 mm down. Capping the
+//! valve over the whole approach, not only its last 0.5 mm, or on the 10 mm steps too,
+//! loses runs there. On play without friction the piston never comes
 //! to rest after the step:
 //! the law's own limit cycle through the play goes on, and the logic, which acts on a
 //! piston at rest, changes little (33 of 384 runs, 18 without it); the observer runs on
@@ -140,14 +158,15 @@ pub const GOVERNOR_STEP: f64 = 1500.0;
 /// The approach governor's allowance, as a multiple of the input of the error left.
 pub const GOVERNOR_GAIN: f64 = 4.0;
 
-// Approach after a reversal of the setpoint's direction.
+// The approach governor after a reversal of the setpoint's direction, and through play.
 
 /// The largest step, in bands, on which the approach governor ignores the motion before
-/// the step: a step back towards where the piston came from (the old approach's last
-/// motion was towards the old setpoint) is not the new approach moving back. On larger
-/// steps that motion disarms the governor, as before: there the equilibrium estimate is
-/// off by the gain error times the step (0.6 mm at 30 % on 2 mm), more than the governor's
-/// range, and a governor kept armed stops the piston where pulses do not reliably finish.
+/// the step (a step back towards where the piston came from, whose last motion was towards
+/// the old setpoint, is not the new approach moving back) and, with play learned, caps the
+/// valve behind the play rather than the input. On larger steps the governor works as
+/// before: there the equilibrium estimate is off by the gain error times the step (0.6 mm
+/// at 30 % on 2 mm), more than the governor's range, and in the runs traced a governor kept
+/// armed there stopped the piston where the pulses did not finish.
 pub const GOVERNOR_REVERSED_STEP: f64 = 200.0;
 
 /// Samples the position must stay still before the piston counts as at rest (0.2 s at the
@@ -345,7 +364,8 @@ pub struct HoldState {
     pub mode: HoldMode,
     /// Samples since the last pulse (pulsing) or since the setpoint last moved (tracking).
     pub phase: u32,
-    /// The measured position where the last pulse began, mm.
+    /// The measured position where the last pulse began, mm; while tracking with the
+    /// approach governor armed, where the step began.
     pub pulse_start: f64,
     /// The amplitude of the next pulse (units of u; 0 before the first, [`NO_PULSES`] once
     /// pulses have failed).
