@@ -102,6 +102,18 @@
 //! A piston that never came to rest before the step (the law's limit cycle through play)
 //! gives no input that held it, and is not governed unless known to stick.
 //!
+//! With play learned (`w` > 0), on a step of at most [`GOVERNOR_VALVE_STEP`] bands, the
+//! governor caps the valve, not the input:
+//! the law's input moves the valve only once it has crossed the play, so a cap on the input
+//! would leave the valve wherever the law's first push put it, and the valve would keep
+//! pushing the piston on while the law's input comes back through the play. This is the
+//! creep zone through the backlash inverse of the pulses: the equilibrium estimate is the
+//! valve's (`V0 + (r - y0) / G`, `V0` the valve estimate at the rest), the input is left as
+//! the law has it while it keeps the valve within the cap (a reversal inside the play moves
+//! nothing), is held on the play's edge where it would carry the valve past the cap, and is
+//! brought across the play to put the valve back on the cap when the shrinking cap has
+//! passed it.
+//!
 //! The observer runs on the applied input throughout, so the law resumes from a consistent
 //! estimate.
 //!
@@ -122,10 +134,13 @@
 //! and with a 30 % gain excess and two samples of delay the law itself limit-cycles with a
 //! peak-to-peak of four counts and overshoots by a count. On the
 //! plants with friction and play the play inverse makes the pulses work once the play is
-//! learned (225 of 384 runs within all three bounds, 35 without the logic), but the first
+//! learned (230 of 384 runs within all three bounds, 35 without the logic), but the first
 //! series of pulses after a step does not know the play yet and ratchets the valve until
-//! the piston breaks loose (in the runs traced): most of the runs left there overshoot,
-//! mostly on steps of 1 and 0.1 mm down. On play without friction the piston never comes
+//! the piston breaks loose (in the runs traced, 0.1 mm down: the valve steps down by each
+//! pulse's growth, and the piston, once loose, slides on with the valve left there): most
+//! of the runs left there overshoot, mostly on steps of 1 and 0.1 mm down. Capping the
+//! valve over the whole approach, not only its last 0.5 mm, or on the 10 mm steps too,
+//! loses runs there. On play without friction the piston never comes
 //! to rest after the step:
 //! the law's own limit cycle through the play goes on, and the logic, which acts on a
 //! piston at rest, changes little (33 of 384 runs, 18 without it); the observer runs on
@@ -154,6 +169,15 @@ pub const GOVERNOR_STEP: f64 = 1500.0;
 pub const FREE_GOVERNOR_STEP: f64 = 150.0;
 /// The approach governor's allowance, as a multiple of the input of the error left.
 pub const GOVERNOR_GAIN: f64 = 4.0;
+
+// The approach governor through play.
+
+/// The largest step, in bands, on which the approach governor, with play learned, caps the
+/// valve behind the play rather than the input. On larger steps the cap is on the input:
+/// there the valve's equilibrium estimate is off by the gain error times the step (0.6 mm
+/// at 30 % on 2 mm), more than the governor's range, and in the runs traced a cap on the
+/// valve there lost runs (the pulses did not finish where it stopped the piston).
+pub const GOVERNOR_VALVE_STEP: f64 = 200.0;
 
 /// Samples the position must stay still before the piston counts as at rest (0.2 s at the
 /// paper's sample period).
@@ -350,7 +374,8 @@ pub struct HoldState {
     pub mode: HoldMode,
     /// Samples since the last pulse (pulsing) or since the setpoint last moved (tracking).
     pub phase: u32,
-    /// The measured position where the last pulse began, mm.
+    /// The measured position where the last pulse began, mm; while tracking with the
+    /// approach governor armed, where the step began.
     pub pulse_start: f64,
     /// The amplitude of the next pulse (units of u; 0 before the first, [`NO_PULSES`] once
     /// pulses have failed).
@@ -672,6 +697,12 @@ impl HoldState {
         {
             self.direction = if step > 0.0 { 1 } else { -1 };
             self.held_u = base + step * config.inv_gain;
+            // Where the step began (unused by the pulses until they start).
+            self.pulse_start = position;
+            if self.play > 0.0 && step.abs() <= GOVERNOR_VALVE_STEP * config.band {
+                // With play, the estimate is the valve's (see [`Self::govern_valve`]).
+                self.held_u = self.valve + step * config.inv_gain;
+            }
         } else {
             self.direction = 0;
         }
@@ -692,6 +723,11 @@ impl HoldState {
             self.direction = 0;
             return u;
         }
+        if self.play > 0.0
+            && (setpoint - self.pulse_start).abs() <= GOVERNOR_VALVE_STEP * config.band
+        {
+            return self.govern_valve(config, setpoint, position, u);
+        }
         let s = f64::from(self.direction);
         let left = (setpoint - position) * s;
         if left <= 0.0 {
@@ -706,6 +742,34 @@ impl HoldState {
         let allowed = GOVERNOR_GAIN * left;
         if (u - self.held_u) * config.gain * s > allowed {
             self.held_u + s * allowed * config.inv_gain
+        } else {
+            u
+        }
+    }
+
+    /// The approach governor on a plant with play: the cap of [`Self::govern`] on the
+    /// valve behind the play (estimate `valve`, half-width `play`), `held_u` the valve's
+    /// estimated equilibrium. The law's input moves the valve only once it has crossed the
+    /// play, so a cap on the input would leave the valve wherever the law's first push put
+    /// it: the input is kept where the valve stays within the cap, and brought across the
+    /// play to put the valve back on the cap when the cap has moved past it.
+    #[cold]
+    fn govern_valve(&mut self, config: &HoldConfig, setpoint: f64, position: f64, u: f64) -> f64 {
+        let s = f64::from(self.direction);
+        let left = (setpoint - position) * s;
+        if left <= 0.0 {
+            self.direction = 0;
+            return u;
+        }
+        if left > GOVERNOR_RANGE * config.band {
+            return u;
+        }
+        let play = f64::from(self.play);
+        let cap = self.held_u + s * GOVERNOR_GAIN * left * config.inv_gain;
+        if (self.valve - cap) * s > 0.0 {
+            cap - s * play
+        } else if (u - cap) * s > play {
+            cap + s * play
         } else {
             u
         }
