@@ -227,21 +227,27 @@ impl<M: Model> Instance<M> {
         let inputs = self.sim.model.real_inputs().len();
         // `real_input` is NO_REAL_INPUT (255, past every array of inputs) for anything but
         // an input stored as it is, so this one test also refuses every other variable.
-        let element = |vr: u32, v: f64| {
+        let input = |vr: u32| {
             let i = usize::from(self.access.direct(vr)?.real_input);
-            (i < inputs && finite_real(v)).then_some(i)
+            (i < inputs).then_some(i)
         };
         // One and two values (a master's usual inputs) without the loops' counting: the
         // same checks, then the same stores in the same order.
         match (vrs, values) {
             (&[a], &[x]) => {
-                let i = element(a, x)?;
+                if !finite_real(x) {
+                    return None;
+                }
+                let i = input(a)?;
                 let inputs = self.sim.model.real_inputs();
                 inputs[i] = x;
                 return Some(Status::Ok);
             }
             (&[a, b], &[x, y]) => {
-                let (i, j) = (element(a, x)?, element(b, y)?);
+                if !finite_reals(x, y) {
+                    return None;
+                }
+                let (i, j) = (input(a)?, input(b)?);
                 let inputs = self.sim.model.real_inputs();
                 inputs[i] = x;
                 inputs[j] = y;
@@ -557,6 +563,13 @@ fn finite_real(v: f64) -> bool {
     v.abs() <= f64::MAX
 }
 
+/// Whether `x` and `y` are both finite, in one test: `v - v` is 0 for a finite `v` and NaN
+/// for an infinite one or a NaN, and a NaN stays NaN through the sum (no constant needed).
+#[inline(always)]
+fn finite_reals(x: f64, y: f64) -> bool {
+    !((x - x) + (y - y)).is_nan()
+}
+
 /// The kinds fmi2GetReal and fmi2SetReal accept (for their refusals' messages).
 fn is_real(kind: Kind) -> bool {
     kind == Kind::Real
@@ -583,4 +596,41 @@ fn wrong_type<V>(info: &VariableInfo<V>) -> String {
         info.name,
         info.kind.name()
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{finite_real, finite_reals};
+
+    /// Both tests decide as [`f64::is_finite`] on every special value and pair of them.
+    #[test]
+    fn finiteness_tests_are_is_finite() {
+        let specials = [
+            0.0,
+            -0.0,
+            f64::from_bits(1),
+            -f64::from_bits(1),
+            f64::MIN_POSITIVE,
+            1.0,
+            -1e308,
+            f64::MAX,
+            -f64::MAX,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+            f64::from_bits(0x7ff0_0000_0000_0001),
+            f64::from_bits(u64::MAX),
+        ];
+        for x in specials {
+            assert_eq!(finite_real(x), x.is_finite(), "{x:e}");
+            for y in specials {
+                assert_eq!(
+                    finite_reals(x, y),
+                    x.is_finite() && y.is_finite(),
+                    "{x:e}, {y:e}"
+                );
+            }
+        }
+    }
 }
