@@ -566,6 +566,7 @@ fn finite_real(v: f64) -> bool {
 /// Whether `x` and `y` are both finite, in one test: `v - v` is 0 for a finite `v` and NaN
 /// for an infinite one or a NaN, and a NaN stays NaN through the sum (no constant needed).
 #[inline(always)]
+#[allow(clippy::eq_op, reason = "v - v is NaN exactly when v is not finite")]
 fn finite_reals(x: f64, y: f64) -> bool {
     !((x - x) + (y - y)).is_nan()
 }
