@@ -304,28 +304,35 @@ fn a_wrong_n_values_is_refused_and_changes_nothing() {
     let f = Fmu::stepping(false);
     assert_eq!(f.set(&[SETPOINT, POSITION], &[10.0, 20.0]), OK);
     let before = f.inputs();
-    let vrs = [SETPOINT, POSITION];
     let values = [1.0, 2.0, 3.0];
-    for n in [0, 1, 3] {
-        // SAFETY: a live instance; `values` has 3 elements, at least `n`.
-        let s = unsafe { fmi3SetFloat64(f.i, vrs.as_ptr(), 2, values.as_ptr(), n) };
-        assert_eq!(s, ERROR, "nValues = {n}");
-        assert_eq!(
-            errors(),
-            [format!(
-                "fmi3SetFloat64: nValues = {n}, but the 2 value references have 2 values"
-            )]
-        );
-        assert_eq!(f.inputs(), before);
-        let (s, out) = f.get_n(&vrs, n);
-        assert_eq!(s, ERROR, "nValues = {n}");
-        assert!(out.iter().all(|v| v.is_nan()), "nothing written");
-        assert_eq!(
-            errors(),
-            [format!(
-                "fmi3GetFloat64: nValues = {n}, but the 2 value references have 2 values"
-            )]
-        );
+    // Two value references (the fast path's test of the count), and one (tested apart
+    // from the number of value references, before the fast path, in both functions).
+    for (vrs, counts) in [
+        (&[SETPOINT, POSITION][..], [0, 1, 3]),
+        (&[SETPOINT], [0, 2, 3]),
+    ] {
+        let nvr = vrs.len();
+        for n in counts {
+            // SAFETY: a live instance; `values` has 3 elements, at least `n`.
+            let s = unsafe { fmi3SetFloat64(f.i, vrs.as_ptr(), nvr, values.as_ptr(), n) };
+            assert_eq!(s, ERROR, "nvr = {nvr}, nValues = {n}");
+            assert_eq!(
+                errors(),
+                [format!(
+                    "fmi3SetFloat64: nValues = {n}, but the {nvr} value references have {nvr} values"
+                )]
+            );
+            assert_eq!(f.inputs(), before);
+            let (s, out) = f.get_n(vrs, n);
+            assert_eq!(s, ERROR, "nvr = {nvr}, nValues = {n}");
+            assert!(out.iter().all(|v| v.is_nan()), "nothing written");
+            assert_eq!(
+                errors(),
+                [format!(
+                    "fmi3GetFloat64: nValues = {n}, but the {nvr} value references have {nvr} values"
+                )]
+            );
+        }
     }
 }
 
@@ -674,6 +681,70 @@ fn steps_the_fmi2_fast_step_declines_take_the_full_path() {
         [OK, OK, OK, ERROR, OK, OK, OK, OK, ERROR, OK, OK, ERROR, OK]
     );
     assert_eq!(fast.get(&[TIME]), [0.074]);
+}
+
+/// fmi3DoStep's fast path takes a step only with every pointer argument non-NULL and
+/// `lastSuccessfulTime` aligned; a misaligned `lastSuccessfulTime` (a step that leaves it
+/// unwritten) and a NULL or misaligned instance go to the full path, with the same status,
+/// errors, out-arguments and outputs as on an instance whose calls all take the full path.
+#[test]
+fn misaligned_and_null_pointers_of_do_step_take_the_full_path() {
+    let fast = Fmu::stepping(false);
+    let full = Fmu::stepping(true);
+    // Room for an f64 at a misaligned address (one past an aligned one).
+    let mut room = [0u64; 2];
+    for (k, &t) in [0.0, 0.01, 0.02, 0.03].iter().enumerate() {
+        let run = |f: &Fmu, room: &mut [u64; 2]| {
+            assert_eq!(f.set(&[SETPOINT, POSITION], &[10.0 + k as f64, 0.0]), OK);
+            take_log();
+            *room = [u64::MAX; 2];
+            let misaligned = room.as_mut_ptr().cast::<u8>().wrapping_add(1).cast::<f64>();
+            assert!(!misaligned.is_aligned());
+            let (mut event, mut stop, mut early) = (true, true, true);
+            // SAFETY: a live instance, pointers to locals; the misaligned one is never
+            // written.
+            let s = unsafe {
+                fmi3DoStep(
+                    f.i, t, 0.01, true, &mut event, &mut stop, &mut early, misaligned,
+                )
+            };
+            let e = errors();
+            let outputs: Vec<u64> = f.get(&[TIME, U]).iter().map(|v| v.to_bits()).collect();
+            take_log();
+            (s, e, [event, stop, early], *room, outputs)
+        };
+        let on_fast = run(&fast, &mut room);
+        let on_full = run(&full, &mut room);
+        assert_eq!(on_fast, on_full, "step {k} from {t}");
+        assert_eq!(on_fast.0, OK, "step {k}: taken");
+        assert_eq!(on_fast.2, [false; 3], "step {k}: flags written");
+        assert_eq!(
+            on_fast.3,
+            [u64::MAX; 2],
+            "step {k}: lastSuccessfulTime not written"
+        );
+        assert!(on_fast.1.is_empty(), "{:?}", on_fast.1);
+    }
+    assert_eq!(fast.get(&[TIME]), [0.04]);
+    // A NULL and a misaligned instance: refused (no instance to log to), nothing written.
+    let handle = fast
+        .i
+        .cast::<u8>()
+        .wrapping_add(1)
+        .cast::<std::ffi::c_void>();
+    for instance in [std::ptr::null_mut(), handle] {
+        let (mut event, mut stop, mut early, mut last) = (true, true, true, f64::NAN);
+        // SAFETY: NULL and a misaligned pointer are refused before anything is read.
+        let s = unsafe {
+            fmi3DoStep(
+                instance, 0.04, 0.01, true, &mut event, &mut stop, &mut early, &mut last,
+            )
+        };
+        assert_eq!(s, ERROR);
+        assert!(event && stop && early && last.is_nan(), "nothing written");
+    }
+    assert_eq!(fast.get(&[TIME]), [0.04]);
+    assert!(errors().is_empty());
 }
 
 /// fmi3SetFloat64's fast path leaves the test of [`Fmi3Table::is_direct`] to the FMI 2

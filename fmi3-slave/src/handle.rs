@@ -306,6 +306,36 @@ pub fn try_with_handle<M: Fmi3Model>(
     try_on_handle(handle, instance, function, call, f)
 }
 
+/// [`try_with_handle`] of an `instance` that the caller has found non-NULL and aligned for a
+/// handle, in one test with its own pointer arguments (fmi3DoStep's out-arguments): the
+/// handle's marker, then as `try_with_handle`.
+///
+/// # Safety
+///
+/// `instance` is non-NULL and aligned for a `Handle<M>`.
+#[inline(always)]
+pub unsafe fn try_with_usable_handle<M: Fmi3Model>(
+    instance: *mut c_void,
+    function: &str,
+    call: Call,
+    f: impl FnOnce(&mut Handle<M>) -> Option<Status>,
+) -> Option<fmi::fmi3::binding::fmi3Status> {
+    if !reaches_the_fmi2_instance(Some(call)) {
+        // As in `try_with_handle`.
+        return None;
+    }
+    let ptr = instance.cast::<Handle<M>>();
+    debug_assert!(fmi2_slave::boundary::usable(ptr));
+    // SAFETY: non-NULL and aligned (the caller's contract); a non-NULL instance pointer is
+    // one we handed out (FMI forbids anything else), and the magic guards against most
+    // stale or foreign pointers, as in `handle_mut`.
+    let handle = unsafe { &mut *ptr };
+    if handle.magic != Handle::<M>::MAGIC {
+        return None;
+    }
+    try_on_handle(handle, instance, function, call, f)
+}
+
 /// [`try_with_handle`] of a call with two arrays of `n` elements, `a` and `b` (writable; a
 /// setter's values are only read): the pointers of the instance and of both arrays are
 /// tested together ([`fmi2_slave::boundary::slices_mut_with`]), then the handle's marker;
@@ -366,7 +396,13 @@ fn try_on_handle<M: Fmi3Model>(
         }
         Ok(Some(status)) => Some(status.to_fmi3()),
         Ok(None) => None,
-        Err(_) => Some(panicked::<M>(instance, function)),
+        Err(payload) => {
+            // The payload freed first: then nothing of the call lives through `panicked`
+            // but `instance`, and the fast path keeps no more registers for this landing
+            // pad than for the call itself.
+            drop(payload);
+            Some(panicked::<M>(instance, function))
+        }
     }
 }
 

@@ -8,7 +8,7 @@ use super::*;
 /// is the communication point after the call (unchanged by a refused step).
 ///
 /// A legal call with its out-arguments, of a step the FMI 2 instance's fast step takes, is
-/// the whole step on the fast path of [`handle::try_with_handle`]; the full path does the
+/// the whole step on the fast path of [`handle::try_with_usable_handle`]; the full path does the
 /// other steps and refuses the other calls.
 #[inline(always)]
 pub unsafe fn fmi3DoStep<M: Fmi3Model>(
@@ -27,9 +27,16 @@ pub unsafe fn fmi3DoStep<M: Fmi3Model>(
         early_return,
         last_successful_time,
     };
-    let fast = handle::try_with_handle::<M>(instance, DO_STEP, Call::DoStep, |h| {
-        step_fast(h, t, h_step, out)
-    });
+    let fast = if fast_arguments::<M>(instance, out) {
+        // SAFETY: `instance` is non-NULL and aligned for a handle (tested just now).
+        unsafe {
+            handle::try_with_usable_handle::<M>(instance, DO_STEP, Call::DoStep, |h| {
+                step_fast(h, t, h_step, out)
+            })
+        }
+    } else {
+        None
+    };
     match fast {
         Some(status) => status,
         None => step_full::<M>(instance, t, h_step, out),
@@ -51,11 +58,29 @@ struct Out {
 /// testing each pointer becomes a dozen vector instructions).
 #[inline(always)]
 fn any_null(out: Out) -> bool {
-    let least = (out.event_handling_needed as usize)
+    least(out) == 0
+}
+
+/// The least address of the out-arguments.
+#[inline(always)]
+fn least(out: Out) -> usize {
+    (out.event_handling_needed as usize)
         .min(out.terminate_simulation as usize)
         .min(out.early_return as usize)
-        .min(out.last_successful_time as usize);
-    least == 0
+        .min(out.last_successful_time as usize)
+}
+
+/// The fast path's test of the pointer arguments, all in one: `instance` non-NULL and
+/// aligned for a handle (as [`handle::handle_mut`] tests it), every out-argument non-NULL,
+/// and `lastSuccessfulTime` aligned, so that the step's end writes it without a test. One
+/// test of the low bits of both aligned pointers, one of the least address. Any other
+/// case (a misaligned `lastSuccessfulTime` too, which a step leaves unwritten) is the full
+/// path's.
+#[inline(always)]
+fn fast_arguments<M: Fmi3Model>(instance: fmi3Instance, out: Out) -> bool {
+    let misaligned = (instance as usize & (align_of::<Handle<M>>() - 1))
+        | (out.last_successful_time as usize & (align_of::<fmi3Float64>() - 1));
+    misaligned == 0 && least(out).min(instance as usize) != 0
 }
 
 /// Writes the flags of a step: false, whatever the step does.
@@ -87,24 +112,21 @@ unsafe fn write_time(out: Out, time: f64) {
     }
 }
 
-/// The fast path's step, once the caller (the fast path of [`handle::try_with_handle`]) has
-/// found the FMI 2 instance's fast path of fmi2DoStep open: the FMI 2 instance's fast step
-/// ([`Instance::fast_step_open`]) and the out-arguments written. `None`, with nothing done,
-/// when an out-argument is NULL or the FMI 2 fast step declines the step: the full path
+/// The fast path's step, once the caller (the fast path of [`handle::try_with_usable_handle`], after
+/// [`fast_arguments`]) has found the FMI 2 instance's fast path of fmi2DoStep open: the FMI 2
+/// instance's fast step ([`Instance::fast_step_open`]) and the out-arguments written. `None`,
+/// with nothing done, when the FMI 2 fast step declines the step: the full path
 /// ([`step_full`]) then decides everything.
 #[inline(always)]
 fn step_fast<M: Fmi3Model>(h: &mut Handle<M>, t: f64, h_step: f64, out: Out) -> Option<Status> {
-    if any_null(out) {
-        return None;
-    }
     let inner = h.instance_for("Instance::do_step");
     // Before the step, so that only one pointer lives through it; should the FMI 2 fast
     // step decline, the full path writes the same flags again.
-    // SAFETY: not NULL (tested above); the FMI contract makes them writable.
+    // SAFETY: not NULL (`fast_arguments`); the FMI contract makes them writable.
     unsafe { write_flags(out) };
     let status = inner.fast_step_open(t, h_step)?;
-    // SAFETY: as above.
-    unsafe { write_time(out, inner.fmu_state().time) };
+    // SAFETY: not NULL and aligned (`fast_arguments`); the FMI contract makes it writable.
+    unsafe { out.last_successful_time.write(inner.fmu_state().time) };
     Some(status)
 }
 

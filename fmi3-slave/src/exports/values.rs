@@ -162,7 +162,7 @@ pub unsafe fn fmi3GetFloat64<M: Fmi3Model>(
     values: *mut fmi3Float64,
     n_values: usize,
 ) -> fmi3Status {
-    if nvr != 1 || n_values != 1 {
+    if nvr != 1 {
         // SAFETY: the caller's contract is this function's.
         return unsafe { get_many_float64::<M>(instance, vr, nvr, values, n_values) };
     }
@@ -173,7 +173,15 @@ pub unsafe fn fmi3GetFloat64<M: Fmi3Model>(
         1,
         GET_FLOAT64,
         Call::GetValues,
-        get_one_float64,
+        |h, vrs, out| {
+            // Tested apart from `nvr` (one compare each, where both together take five
+            // instructions); one value reference with another count takes the full path,
+            // as it would from `get_many_float64`'s fast path.
+            if n_values != 1 {
+                return None;
+            }
+            get_one_float64(h, vrs, out)
+        },
     );
     match fast {
         Some(status) => status,
@@ -314,8 +322,15 @@ pub unsafe fn fmi3SetFloat64<M: Fmi3Model>(
         // SAFETY: the caller's contract is this function's.
         return unsafe { set_many_float64::<M>(instance, vr, nvr, values, n_values) };
     }
+    if n_values != nvr {
+        // Not a scalar access: the full path decides (the fast path would decline it).
+        // SAFETY: the caller's contract is this function's.
+        return unsafe { set_float64_full::<M>(instance, vr, nvr, values, n_values) };
+    }
+    // `nvr` for `nValues` (the same number here): so the fast path need not keep `nValues`
+    // for its full path, and has a register more for the two-value access.
     // SAFETY: the caller's contract is this function's.
-    unsafe { set_few_float64::<M>(instance, vr, nvr, values, n_values) }
+    unsafe { set_few_float64::<M>(instance, vr, nvr, values, nvr) }
 }
 
 /// fmi3SetFloat64 of one or two value references (a master's usual inputs): the fast path,
