@@ -58,29 +58,32 @@ struct Out {
 /// testing each pointer becomes a dozen vector instructions).
 #[inline(always)]
 fn any_null(out: Out) -> bool {
-    least(out) == 0
-}
-
-/// The least address of the out-arguments.
-#[inline(always)]
-fn least(out: Out) -> usize {
-    (out.event_handling_needed as usize)
+    let least = (out.event_handling_needed as usize)
         .min(out.terminate_simulation as usize)
         .min(out.early_return as usize)
-        .min(out.last_successful_time as usize)
+        .min(out.last_successful_time as usize);
+    least == 0
 }
 
 /// The fast path's test of the pointer arguments, all in one: `instance` non-NULL and
 /// aligned for a handle (as [`handle::handle_mut`] tests it), every out-argument non-NULL,
-/// and `lastSuccessfulTime` aligned, so that the step's end writes it without a test. One
-/// test of the low bits of both aligned pointers, one of the least address. Any other
-/// case (a misaligned `lastSuccessfulTime` too, which a step leaves unwritten) is the full
-/// path's.
+/// and `lastSuccessfulTime` aligned, so that the step's end writes it without a test.
+/// One test of the low bits of both aligned pointers; one of the top bit of the addresses
+/// less one, or-ed: NULL less one has every bit set, an address at most `isize::MAX` (on
+/// 64-bit Linux, macOS and Windows every address a process can write) less one has not
+/// the top bit. Any other case (a misaligned `lastSuccessfulTime` too, which a step leaves
+/// unwritten, and an address above `isize::MAX`) is the full path's, which tests them one
+/// by one: the same step, only slower.
 #[inline(always)]
 fn fast_arguments<M: Fmi3Model>(instance: fmi3Instance, out: Out) -> bool {
     let misaligned = (instance as usize & (align_of::<Handle<M>>() - 1))
         | (out.last_successful_time as usize & (align_of::<fmi3Float64>() - 1));
-    misaligned == 0 && least(out).min(instance as usize) != 0
+    let less_one = (instance as usize).wrapping_sub(1)
+        | (out.event_handling_needed as usize).wrapping_sub(1)
+        | (out.terminate_simulation as usize).wrapping_sub(1)
+        | (out.early_return as usize).wrapping_sub(1)
+        | (out.last_successful_time as usize).wrapping_sub(1);
+    misaligned == 0 && less_one <= isize::MAX as usize
 }
 
 /// Writes the flags of a step: false, whatever the step does.
