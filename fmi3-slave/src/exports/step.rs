@@ -115,11 +115,12 @@ unsafe fn write_time(out: Out, time: f64) {
     }
 }
 
-/// The fast path's step, once the caller (the fast path of [`handle::try_with_usable_handle`], after
-/// [`fast_arguments`]) has found the FMI 2 instance's fast path of fmi2DoStep open: the FMI 2
-/// instance's fast step ([`Instance::fast_step_open`]) and the out-arguments written. `None`,
-/// with nothing done, when the FMI 2 fast step declines the step: the full path
-/// ([`step_full`]) then decides everything.
+/// The fast path's step, once the caller (the fast path of
+/// [`handle::try_with_usable_handle`], after [`fast_arguments`]) has found the FMI 2
+/// instance's fast path of fmi2DoStep open: the FMI 2 instance's fast step
+/// ([`Instance::fast_step_open`]) and the out-arguments written. `None`, with nothing done,
+/// when the FMI 2 fast step declines the step: the full path ([`step_full`]) then decides
+/// everything.
 #[inline(always)]
 fn step_fast<M: Fmi3Model>(h: &mut Handle<M>, t: f64, h_step: f64, out: Out) -> Option<Status> {
     let inner = h.instance_for("Instance::do_step");
