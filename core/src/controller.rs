@@ -125,7 +125,13 @@ impl PfcController {
             law,
             observer,
             hold,
-            path: UpdatePath::select(ss.order, config.observer, config.offset_free, hold.is_on()),
+            path: UpdatePath::select(
+                ss.order,
+                config.observer,
+                config.offset_free,
+                hold.is_on(),
+                observer.has_canonical_shape(config.offset_free),
+            ),
             state: DynamicState::AT_REST,
         })
     }

@@ -140,7 +140,9 @@ impl<const N: usize, const O: usize, const D: usize, const HOLD: bool> Kernel
 
     #[inline(always)]
     fn next_state(c: &PfcController, z: &[f64; MAX_STATES], y: f64, u: f64) -> Self::Next {
-        c.observer.next_state_fixed::<D>(z, y, u)
+        // The sum over the non-zero terms of M for the full-order observer without
+        // offset-free control (`D = O = N`; see `Observer::next_state_fixed`).
+        c.observer.next_state_fixed::<D>(z, y, u, D == N && O == N)
     }
 
     #[inline(always)]
@@ -206,7 +208,20 @@ pub(super) enum UpdatePath {
 impl UpdatePath {
     /// The path for a model of `order` with observer `kind`, offset-free or not, the hold
     /// logic on (`hold`) or off.
-    pub(super) fn select(order: usize, kind: ObserverKind, offset_free: bool, hold: bool) -> Self {
+    ///
+    /// `canonical` says whether the observer's recursion has the canonical shape the
+    /// [`Fixed`] paths sum only the non-zero terms of
+    /// ([`crate::observer::Observer::has_canonical_shape`]); without it, the generic path.
+    pub(super) fn select(
+        order: usize,
+        kind: ObserverKind,
+        offset_free: bool,
+        hold: bool,
+        canonical: bool,
+    ) -> Self {
+        if !canonical {
+            return UpdatePath::Generic;
+        }
         match (order, kind, offset_free, hold) {
             (3, ObserverKind::ReducedOrder, false, _) => UpdatePath::Reduced3,
             (3, ObserverKind::FullOrder, false, _) => UpdatePath::Full3,
@@ -233,6 +248,8 @@ mod tests {
     use crate::actuator::{ActuatorEffects, ActuatorPlant};
     use crate::error::InputError;
     use crate::hold::HoldMode;
+    use crate::model::ArxModel;
+    use crate::observer::Observer;
     use crate::sim::Plant;
     use crate::PfcConfig;
 
@@ -396,6 +413,85 @@ mod tests {
                 assert_eq!(c.hold.is_on(), hold_band > 0.0, "{config:?}");
             }
         }
+    }
+
+    #[test]
+    fn every_observer_of_the_canonical_realisation_has_the_canonical_shape() {
+        for config in configs() {
+            let c = PfcController::new(&config).expect("a valid configuration");
+            assert!(
+                c.observer.has_canonical_shape(config.offset_free),
+                "{config:?}"
+            );
+        }
+        // A recursion with an entry where the shape has a structural zero or one has not.
+        let config = PfcConfig::paper();
+        let ss = ArxModel::paper().state_space();
+        let mut perturbed = ss;
+        perturbed.a[(2, 2)] = 1e-3;
+        let observer = Observer::design(&perturbed, config.observer, config.observer_pole)
+            .expect("a valid design");
+        assert!(!observer.has_canonical_shape(false));
+        let mut perturbed = ss;
+        perturbed.a[(1, 2)] = 0.5;
+        let observer =
+            Observer::design(&perturbed, ObserverKind::FullOrder, 0.5).expect("a valid design");
+        assert!(!observer.has_canonical_shape(false));
+        assert_eq!(
+            UpdatePath::select(3, ObserverKind::FullOrder, false, false, false),
+            UpdatePath::Generic
+        );
+    }
+
+    /// The sparse recursion of the fixed paths leaves out terms `0 * z_j`, which matter only
+    /// for the sign of a zero: running states and inputs made of zeros of both signs, tiny
+    /// values whose products underflow, and values that overflow, every combination, for
+    /// every configuration, against the general path bit for bit.
+    #[test]
+    fn the_fixed_paths_keep_the_signs_of_zeros() {
+        const VALUES: [f64; 6] = [0.0, -0.0, 5e-324, -5e-324, 1.0, -1e308];
+        let mut zero_results = 0;
+        for (case, config) in configs().iter().enumerate() {
+            let mut generic = PfcController::new(config).expect("a valid configuration");
+            generic.path = UpdatePath::Generic;
+            let mut fixed = generic.clone();
+            let (_, dim) = generic.observer.used_entries();
+            let mut state = DynamicState::AT_REST;
+            // Every combination of VALUES over the first min(dim, 3) entries, the others
+            // cycling through them, and y and r from them.
+            let combinations = VALUES.len().pow(dim.min(3) as u32 + 2);
+            for code in 0..combinations {
+                let mut rest = code;
+                let mut pick = || {
+                    let v = VALUES[rest % VALUES.len()];
+                    rest /= VALUES.len();
+                    v
+                };
+                let (r, y) = (pick(), pick());
+                for (i, z) in state.observer.iter_mut().take(dim).enumerate() {
+                    *z = if i < 3 {
+                        pick()
+                    } else {
+                        VALUES[(code + i) % VALUES.len()]
+                    };
+                }
+                generic.restore(&state);
+                fixed.restore(&state);
+                let want = result_bits(generic.update_with::<Generic>(r, y));
+                let context = || format!("case {case} ({config:?}), state {code}");
+                assert_eq!(
+                    result_bits(fixed_update(&mut fixed, r, y)),
+                    want,
+                    "{}",
+                    context()
+                );
+                assert_eq!(bits(&fixed.state), bits(&generic.state), "{}", context());
+                let stored = &generic.state.observer[..dim];
+                zero_results += stored.iter().filter(|v| **v == 0.0).count();
+            }
+        }
+        // Zeros of the recursion were produced, so the signs were compared.
+        assert!(zero_results > 0);
     }
 
     #[test]
