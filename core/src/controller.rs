@@ -238,13 +238,12 @@ impl PfcController {
         u: f64,
         hold: Option<HoldState>,
     ) -> Result<f64, InputError> {
-        let next = K::next_state(self, &self.state.observer, position, u);
         // The estimate needs no test of its own: a non-finite entry of it makes `P x^` (a
         // non-finite product is never finite again in a sum), or the disturbance, and so the
         // unconstrained control non-finite.
-        if K::overflowed(self, unconstrained, &next) {
+        let Some(next) = K::advance(self, &self.state.observer, position, u, unconstrained) else {
             return Err(InputError::StateOverflow);
-        }
+        };
         let state = &mut self.state;
         K::store(self.ss.order, state, estimate, &next);
         state.disturbance = disturbance;

@@ -181,73 +181,15 @@ impl Observer {
 
     /// [`Observer::next_state`] for an observer of dimension `D` fixed at compile time:
     /// `z(k+1) = M z(k) + g_y y(k) + g_u u(k)`, its `D` entries only, each summed in the
-    /// general function's order, with the same bits. `sparse` (a constant of the caller's
-    /// path) chooses the sum over the non-zero terms of `M` below, for an observer of the
-    /// canonical shape without a disturbance column ([`Observer::has_canonical_shape`],
-    /// checked at design time); else every term is summed.
-    ///
-    /// The sparse sum: only the terms of `M z` that are not structurally zero, column 0
-    /// (the gain on `y`) and the ones above the diagonal, where `1 * z_j` is `z_j` itself.
-    /// Leaving out a term `0 * z_j` (a zero of the sign of `z_j` while `z_j` is finite)
-    /// changes no sum but one that is a zero: adding a zero to a non-zero sum leaves it, to
-    /// `+0` leaves `+0`, and only `-0 + +0` differs (`+0`) from `-0`. Followed through the
-    /// sum, the two results differ only when the one without the zero terms is `-0`. So
-    /// when an entry of the sparse sum is a zero (or the product of the entries, the test
-    /// of all of them at once, underflows or is NaN), the recursion is summed again in
-    /// full. And a non-finite `z_j` still makes the result non-finite, as in the full sum
-    /// (the update's overflow verdict): `z_0` is multiplied in every row, and every other
-    /// `z_j` is added in row `j - 1`.
-    ///
-    /// (The controller's paths take the sparse sum for the full-order observer without
-    /// offset-free control: there it saves the most terms, `d^2 - 2d + 1`. For the
-    /// reduced-order observer of the paper's model it would save one term against a test of
-    /// the result, and offset-free the disturbance's column is full: there the full sum gave
-    /// fewer instructions per FMI cycle, `tests/c/instructions.sh`.)
+    /// general function's order.
     #[inline(always)]
     pub(crate) fn next_state_fixed<const D: usize>(
         &self,
         z: &[f64; MAX_STATES],
         y: f64,
         u: f64,
-        sparse: bool,
     ) -> [f64; D] {
         const { assert!(D <= MAX_STATES) };
-        if !sparse {
-            return self.next_state_dense::<D>(z, y, u);
-        }
-        let mut next = [0.0; D];
-        let gains = self.g_y.iter().zip(&self.g_u);
-        for (i, ((out, row), (g_y, g_u))) in next.iter_mut().zip(&self.m).zip(gains).enumerate() {
-            let mut acc = g_y * y + g_u * u;
-            // The column of `y` (the full observer's gain `L`, the reduced one's `K`).
-            acc += row[0] * z[0];
-            // The shift of the canonical form, `M[i][i+1] = 1`, in every row but the last.
-            let shift = i + 1;
-            if shift < D {
-                if let Some(z) = z.get(shift) {
-                    acc += *z;
-                }
-            }
-            // Every other entry of M is a structural zero.
-            *out = acc;
-        }
-        let product = next.iter().fold(1.0, |p, v| p * v);
-        // (`!(p < 0 || p > 0)`: zero or NaN, one comparison. A NaN product, which the
-        // update refuses anyway, need not be summed again; `p == 0` would be two branches.)
-        #[allow(
-            clippy::double_comparisons,
-            reason = "`p != 0` would be true for a NaN product: here NaN is with zero"
-        )]
-        if !(product < 0.0 || product > 0.0) {
-            return self.next_state_dense::<D>(z, y, u);
-        }
-        next
-    }
-
-    /// `z(k+1) = M z(k) + g_y y(k) + g_u u(k)` summed over every entry of the `D x D` block,
-    /// the operations of [`Observer::next_state`].
-    #[inline(always)]
-    fn next_state_dense<const D: usize>(&self, z: &[f64; MAX_STATES], y: f64, u: f64) -> [f64; D] {
         let mut next = [0.0; D];
         let gains = self.g_y.iter().zip(&self.g_u);
         for ((out, row), (g_y, g_u)) in next.iter_mut().zip(&self.m).zip(gains) {
@@ -260,8 +202,63 @@ impl Observer {
         next
     }
 
-    /// Whether `M` has the shape of the canonical realisation, which the sparse sum of
-    /// [`Observer::next_state_fixed`] relies on: entries in column 0 and, when
+    /// [`Observer::next_state_fixed`] summed over the non-zero terms of `M` only, for an
+    /// observer of the canonical shape without a disturbance column
+    /// ([`Observer::has_canonical_shape`], checked at design time), when that gives the
+    /// full sum's bits and the update has not overflowed: `Some(z(k+1))` when every entry
+    /// of it and `unconstrained` (the law's control) are finite and non-zero, else `None`,
+    /// and the caller sums in full and tests the overflow itself.
+    ///
+    /// The terms summed are column 0 (the gain on `y`) and the ones above the diagonal,
+    /// where `1 * z_j` is `z_j` itself. Leaving out a term `0 * z_j` (a zero of the sign of
+    /// `z_j` while `z_j` is finite) changes no sum but one that is a zero: adding a zero to
+    /// a non-zero sum leaves it, to `+0` leaves `+0`, and only `-0 + +0` differs (`+0`)
+    /// from `-0`. Followed through the sum, the two results differ only when the one without
+    /// the zero terms is `-0`; a non-zero result is the full sum's. And a non-finite `z_j`
+    /// makes a result non-finite here too (`z_0` is multiplied in every row, every other
+    /// `z_j` added in row `j - 1`), so finite results vouch for `z`. One test covers all
+    /// of it: the product of the entries and `unconstrained` is finite and non-zero only if
+    /// each of them is (a product that overflows or underflows takes the full sum, which
+    /// is then merely not needed).
+    #[inline(always)]
+    pub(crate) fn next_state_sparse<const D: usize>(
+        &self,
+        z: &[f64; MAX_STATES],
+        y: f64,
+        u: f64,
+        unconstrained: f64,
+    ) -> Option<[f64; D]> {
+        const { assert!(D <= MAX_STATES) };
+        let mut next = [0.0; D];
+        let gains = self.g_y.iter().zip(&self.g_u);
+        for (i, ((out, row), (g_y, g_u))) in next.iter_mut().zip(&self.m).zip(gains).enumerate() {
+            let mut acc = g_y * y + g_u * u;
+            // The column of `y` (the full observer's gain `L`).
+            acc += row[0] * z[0];
+            // The shift of the canonical form, `M[i][i+1] = 1`, in every row but the last.
+            let shift = i + 1;
+            if shift < D {
+                if let Some(z) = z.get(shift) {
+                    acc += *z;
+                }
+            }
+            // Every other entry of M is a structural zero.
+            *out = acc;
+        }
+        let product = next.iter().fold(unconstrained, |p, v| p * v);
+        // Finite and non-zero: the magnitude's bits, less one, below those of infinity,
+        // less one (0 wraps to the top; infinity and NaN are at or above it).
+        let magnitude = product.to_bits() << 1;
+        let infinity = f64::INFINITY.to_bits() << 1;
+        if magnitude.wrapping_sub(1) < infinity - 1 {
+            Some(next)
+        } else {
+            None
+        }
+    }
+
+    /// Whether `M` has the shape of the canonical realisation, which
+    /// [`Observer::next_state_sparse`] relies on: entries in column 0 and, when
     /// `disturbance` (the observer estimates an input disturbance, its last entry), in the
     /// last column; exactly 1 above the diagonal elsewhere; `+0` everywhere else. Both
     /// observers of [`crate::model::ArxModel::state_space`] have it (the gains change only

@@ -46,6 +46,23 @@ pub(super) trait Kernel {
     /// `v * 0` over them, 0 for finite values and NaN otherwise, is NaN (summed without an
     /// early exit, branch-free).
     fn overflowed(c: &PfcController, unconstrained: f64, next: &Self::Next) -> bool;
+    /// `z(k+1)` for the applied input `u(k)`, or `None` when the update overflowed
+    /// ([`Kernel::overflowed`]).
+    #[inline(always)]
+    fn advance(
+        c: &PfcController,
+        z: &[f64; MAX_STATES],
+        y: f64,
+        u: f64,
+        unconstrained: f64,
+    ) -> Option<Self::Next> {
+        let next = Self::next_state(c, z, y, u);
+        if Self::overflowed(c, unconstrained, &next) {
+            None
+        } else {
+            Some(next)
+        }
+    }
     /// Stores `z(k+1)` and the model's states of `x^(k)` (the entries past them stay zero:
     /// [`PfcController::restore`] and the updates keep them so).
     fn store(order: usize, state: &mut DynamicState, x: &Self::Estimate, next: &Self::Next);
@@ -140,9 +157,7 @@ impl<const N: usize, const O: usize, const D: usize, const HOLD: bool> Kernel
 
     #[inline(always)]
     fn next_state(c: &PfcController, z: &[f64; MAX_STATES], y: f64, u: f64) -> Self::Next {
-        // The sum over the non-zero terms of M for the full-order observer without
-        // offset-free control (`D = O = N`; see `Observer::next_state_fixed`).
-        c.observer.next_state_fixed::<D>(z, y, u, D == N && O == N)
+        c.observer.next_state_fixed::<D>(z, y, u)
     }
 
     #[inline(always)]
@@ -171,6 +186,35 @@ impl<const N: usize, const O: usize, const D: usize, const HOLD: bool> Kernel
             sums[i % 2] += v * 0.0;
         }
         sums[0].is_nan() | sums[1].is_nan()
+    }
+
+    #[inline(always)]
+    fn advance(
+        c: &PfcController,
+        z: &[f64; MAX_STATES],
+        y: f64,
+        u: f64,
+        unconstrained: f64,
+    ) -> Option<Self::Next> {
+        // The full-order observer without offset-free control (`D = O = N`): first the sum
+        // over the non-zero terms of M, which is the full sum's and passes the overflow
+        // test when its entries and the control are finite and non-zero (see
+        // `Observer::next_state_sparse`; the controller takes this path only for an
+        // observer of the canonical shape). For the reduced-order observer of the paper's
+        // model it would leave out one term against the test, and offset-free the
+        // disturbance's column is full: there the full sum gave fewer instructions per FMI
+        // cycle (`tests/c/instructions.sh`).
+        if D == N && O == N {
+            if let Some(next) = c.observer.next_state_sparse::<D>(z, y, u, unconstrained) {
+                return Some(next);
+            }
+        }
+        let next = Self::next_state(c, z, y, u);
+        if Self::overflowed(c, unconstrained, &next) {
+            None
+        } else {
+            Some(next)
+        }
     }
 
     #[inline(always)]
