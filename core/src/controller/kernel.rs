@@ -16,7 +16,10 @@
 //! only the used entries computed and stored, no branch on the observer kind or on
 //! offset-free control. Both execute the same floating-point operations in the same order
 //! (no fused multiply-add, no reassociation), so they agree bit for bit; the unit tests of
-//! this module compare them over long runs for every order, observer and option.
+//! this module compare them over long runs for every order, observer and option. (One
+//! exception, with the same bits: for the full-order observer without offset-free control
+//! the fixed path leaves out the structural zeros and ones of `M`, and sums in full when
+//! that could change a bit, `Observer::next_state_sparse`.)
 //!
 //! The controller chooses its path once, at design time ([`UpdatePath`]).
 
