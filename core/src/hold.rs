@@ -421,6 +421,159 @@ pub struct HoldState {
     pub play: f32,
 }
 
+/// A [`HoldState`] as plain words, in the order of a saved state (the FMU state's bytes):
+/// the one list of its fields, from [`HoldState::fields`] and back by
+/// [`HoldState::from_fields`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HoldFields {
+    /// [`HoldState::mode`] as its [`HoldMode::code`].
+    pub mode: u32,
+    /// [`HoldState::phase`].
+    pub phase: u32,
+    /// [`HoldState::still`].
+    pub still: u32,
+    /// [`HoldState::started`].
+    pub started: bool,
+    /// The real fields, in the order of [`HoldFields::REAL_NAMES`]: the directions as -1,
+    /// 0 or 1, the play widened to `f64`.
+    pub reals: [f64; HoldFields::REALS],
+}
+
+impl HoldFields {
+    /// How many real fields a [`HoldState`] has.
+    pub const REALS: usize = 17;
+
+    /// What each of [`HoldFields::reals`] is, for messages: [`HoldState::pulse_start`],
+    /// `amplitude`, `direction`, `last_motion`, `rest_setpoint`, `position`,
+    /// `last_position[0]`, `last_position[1]`, `noise`, `slow_noise`, `anchor`, `rest_u`,
+    /// `u_filtered`, `held_u`, `setpoint`, `valve`, `play`.
+    pub const REAL_NAMES: [&'static str; HoldFields::REALS] = [
+        "hold pulse start",
+        "hold pulse amplitude",
+        "hold pulse direction",
+        "hold last motion",
+        "hold rest setpoint",
+        "hold position",
+        "hold last position",
+        "hold position before last",
+        "hold noise level",
+        "hold slow noise level",
+        "hold anchor",
+        "hold rest input",
+        "hold filtered input",
+        "hold input",
+        "hold setpoint",
+        "hold valve estimate",
+        "hold play estimate",
+    ];
+}
+
+/// Why [`HoldState::from_fields`] refused its fields: none of these is a state the hold
+/// logic can leave.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HoldStateError {
+    /// A mode code that [`HoldMode::from_code`] does not know.
+    UnknownMode(u32),
+    /// A real field that is not finite (named from [`HoldFields::REAL_NAMES`]).
+    NotFinite(&'static str),
+    /// A direction or last motion other than -1, 0 or 1.
+    InvalidDirection,
+    /// A pulse amplitude below 0 other than [`NO_PULSES`].
+    InvalidPulse,
+    /// A play estimate below 0 or beyond the range of `f32`.
+    InvalidPlay,
+}
+
+impl core::fmt::Display for HoldStateError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match *self {
+            HoldStateError::UnknownMode(code) => write!(f, "an unknown hold mode {code}"),
+            HoldStateError::NotFinite(what) => write!(f, "a non-finite {what}"),
+            HoldStateError::InvalidDirection => write!(f, "an invalid hold direction"),
+            HoldStateError::InvalidPulse => write!(f, "an invalid hold pulse"),
+            HoldStateError::InvalidPlay => write!(f, "an invalid hold play estimate"),
+        }
+    }
+}
+
+impl HoldState {
+    /// The fields as plain words, in the order of [`HoldFields`].
+    pub fn fields(&self) -> HoldFields {
+        HoldFields {
+            mode: self.mode.code(),
+            phase: self.phase,
+            still: self.still,
+            started: self.started,
+            reals: [
+                self.pulse_start,
+                self.amplitude,
+                f64::from(self.direction),
+                f64::from(self.last_motion),
+                self.rest_setpoint,
+                self.position,
+                self.last_position[0],
+                self.last_position[1],
+                self.noise,
+                self.slow_noise,
+                self.anchor,
+                self.rest_u,
+                self.u_filtered,
+                self.held_u,
+                self.setpoint,
+                self.valve,
+                f64::from(self.play),
+            ],
+        }
+    }
+
+    /// The state of `fields` from [`HoldState::fields`], refused unless the mode is known,
+    /// every real finite, the directions -1, 0 or 1, the pulse amplitude at least 0 or
+    /// [`NO_PULSES`], and the play at least 0 and within `f32`.
+    pub fn from_fields(fields: &HoldFields) -> Result<Self, HoldStateError> {
+        let mode =
+            HoldMode::from_code(fields.mode).ok_or(HoldStateError::UnknownMode(fields.mode))?;
+        if let Some(i) = fields.reals.iter().position(|v| !v.is_finite()) {
+            return Err(HoldStateError::NotFinite(HoldFields::REAL_NAMES[i]));
+        }
+        let [pulse_start, amplitude, direction, last_motion, rest_setpoint, position, last_position, before_last, noise, slow_noise, anchor, rest_u, u_filtered, held_u, setpoint, valve, play] =
+            fields.reals;
+        let sign = |v: f64| match v {
+            -1.0 => Ok(-1),
+            0.0 => Ok(0),
+            1.0 => Ok(1),
+            _ => Err(HoldStateError::InvalidDirection),
+        };
+        if amplitude < 0.0 && amplitude != NO_PULSES {
+            return Err(HoldStateError::InvalidPulse);
+        }
+        if !(0.0..=f64::from(f32::MAX)).contains(&play) {
+            return Err(HoldStateError::InvalidPlay);
+        }
+        Ok(HoldState {
+            mode,
+            phase: fields.phase,
+            pulse_start,
+            amplitude,
+            direction: sign(direction)?,
+            last_motion: sign(last_motion)?,
+            rest_setpoint,
+            started: fields.started,
+            position,
+            last_position: [last_position, before_last],
+            noise,
+            slow_noise,
+            anchor,
+            still: fields.still,
+            rest_u,
+            u_filtered,
+            held_u,
+            setpoint,
+            valve,
+            play: play as f32,
+        })
+    }
+}
+
 impl HoldState {
     /// Before the first update: not holding, nothing measured.
     pub const AT_REST: HoldState = HoldState {
@@ -925,5 +1078,94 @@ impl HoldState {
                 self.start_pulses(config, setpoint, position, stuck_u, !moved)
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A state with every field set apart from the others.
+    fn sample_state() -> HoldState {
+        HoldState {
+            mode: HoldMode::Pulse,
+            phase: 7,
+            pulse_start: 1.25,
+            amplitude: 0.375,
+            direction: -1,
+            last_motion: 1,
+            rest_setpoint: 2.5,
+            started: true,
+            position: 3.125,
+            last_position: [3.1, 3.2],
+            noise: 0.001,
+            slow_noise: 0.002,
+            anchor: 3.0,
+            still: 11,
+            rest_u: 0.3,
+            u_filtered: 0.31,
+            held_u: -0.0,
+            setpoint: 2.75,
+            valve: 0.33,
+            play: 0.1,
+        }
+    }
+
+    #[test]
+    fn fields_round_trip() {
+        for mode in [HoldMode::Track, HoldMode::Pulse, HoldMode::Hold] {
+            for amplitude in [0.0, 0.375, NO_PULSES] {
+                let state = HoldState {
+                    mode,
+                    amplitude,
+                    ..sample_state()
+                };
+                let fields = state.fields();
+                let back = HoldState::from_fields(&fields).unwrap();
+                assert_eq!(back, state);
+                // Bit for bit, -0.0 included.
+                let bits = |f: &HoldFields| f.reals.map(f64::to_bits);
+                assert_eq!(bits(&back.fields()), bits(&fields));
+            }
+        }
+        let fields = HoldState::AT_REST.fields();
+        assert_eq!(HoldState::from_fields(&fields), Ok(HoldState::AT_REST));
+    }
+
+    #[test]
+    fn from_fields_refuses_invalid_states() {
+        let good = sample_state().fields();
+        let with = |i: usize, v: f64| {
+            let mut f = good;
+            f.reals[i] = v;
+            HoldState::from_fields(&f)
+        };
+        let mut f = good;
+        f.mode = 3;
+        assert_eq!(
+            HoldState::from_fields(&f),
+            Err(HoldStateError::UnknownMode(3))
+        );
+        for i in 0..HoldFields::REALS {
+            for v in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                assert_eq!(
+                    with(i, v),
+                    Err(HoldStateError::NotFinite(HoldFields::REAL_NAMES[i]))
+                );
+            }
+        }
+        for i in [2, 3] {
+            for v in [0.5, 2.0, -2.0, -0.5] {
+                assert_eq!(with(i, v), Err(HoldStateError::InvalidDirection));
+            }
+            assert!(with(i, 0.0).is_ok() && with(i, -1.0).is_ok() && with(i, 1.0).is_ok());
+        }
+        for v in [-0.5, -2.0, -1e-300] {
+            assert_eq!(with(1, v), Err(HoldStateError::InvalidPulse));
+        }
+        for v in [-0.1, 1e39] {
+            assert_eq!(with(16, v), Err(HoldStateError::InvalidPlay));
+        }
+        assert_eq!(with(16, f64::from(f32::MAX)).map(|s| s.play), Ok(f32::MAX));
     }
 }

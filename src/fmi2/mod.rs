@@ -4,7 +4,7 @@
 //! exports) is the shared `fmi2_slave` glue.
 
 use fmi2_slave::{Model, Reader, Value, Writer};
-use pfc_core::hold::{HoldMode, HoldState};
+use pfc_core::hold::{HoldFields, HoldState};
 use pfc_core::params::{self, ParamType, ParamValue, Parameter, PARAMETERS};
 use pfc_core::{DynamicState, InputError, PfcConfig, PfcController};
 
@@ -321,30 +321,12 @@ impl Model for PfcModel {
                 w.f64s(&d.observer);
                 w.f64s(&d.x_hat);
                 w.f64s(&[d.disturbance, d.u]);
-                let h = &d.hold;
-                w.u32(h.mode.code());
+                let h = d.hold.fields();
+                w.u32(h.mode);
                 w.u32(h.phase);
                 w.u32(h.still);
                 w.bool(h.started);
-                w.f64s(&[
-                    h.pulse_start,
-                    h.amplitude,
-                    f64::from(h.direction),
-                    f64::from(h.last_motion),
-                    h.rest_setpoint,
-                    h.position,
-                    h.last_position[0],
-                    h.last_position[1],
-                    h.noise,
-                    h.slow_noise,
-                    h.anchor,
-                    h.rest_u,
-                    h.u_filtered,
-                    h.held_u,
-                    h.setpoint,
-                    h.valve,
-                    f64::from(h.play),
-                ]);
+                w.f64s(&h.reals);
             }
         }
     }
@@ -374,53 +356,25 @@ impl Model for PfcModel {
                 .ok_or(
                     "FMU state holds a coincidence horizon in force that is not the configured one",
                 )?;
-            // A direction: -1, 0 or 1, saved as a real.
-            let sign = |v: f64| -> Result<i8, String> {
-                match v {
-                    -1.0 => Ok(-1),
-                    0.0 => Ok(0),
-                    1.0 => Ok(1),
-                    _ => Err("FMU state holds an invalid hold direction".into()),
-                }
-            };
             let state = DynamicState {
                 observer: r.f64s("observer state")?,
                 x_hat: r.f64s("state estimate")?,
                 disturbance: r.f64("disturbance estimate")?,
                 u: r.f64("u")?,
-                hold: HoldState {
-                    mode: HoldMode::from_code(r.u32()?)
-                        .ok_or("FMU state holds an unknown hold mode")?,
-                    phase: r.u32()?,
-                    still: r.u32()?,
-                    started: r.bool("hold started")?,
-                    pulse_start: r.f64("hold pulse start")?,
-                    amplitude: r.f64("hold pulse amplitude")?,
-                    direction: sign(r.f64("hold pulse direction")?)?,
-                    last_motion: sign(r.f64("hold last motion")?)?,
-                    rest_setpoint: r.f64("hold rest setpoint")?,
-                    position: r.f64("hold position")?,
-                    last_position: r.f64s("hold last positions")?,
-                    noise: r.f64("hold noise level")?,
-                    slow_noise: r.f64("hold slow noise level")?,
-                    anchor: r.f64("hold anchor")?,
-                    rest_u: r.f64("hold rest input")?,
-                    u_filtered: r.f64("hold filtered input")?,
-                    held_u: r.f64("hold input")?,
-                    setpoint: r.f64("hold setpoint")?,
-                    valve: r.f64("hold valve estimate")?,
-                    play: {
-                        let play = r.f64("hold play estimate")?;
-                        if !(0.0..=f64::from(f32::MAX)).contains(&play) {
-                            return Err("FMU state holds an invalid hold play estimate".into());
-                        }
-                        play as f32
-                    },
+                hold: {
+                    let mut fields = HoldFields {
+                        mode: r.u32()?,
+                        phase: r.u32()?,
+                        still: r.u32()?,
+                        started: r.bool("hold started")?,
+                        reals: [0.0; HoldFields::REALS],
+                    };
+                    for (v, name) in fields.reals.iter_mut().zip(HoldFields::REAL_NAMES) {
+                        *v = r.f64(name)?;
+                    }
+                    HoldState::from_fields(&fields).map_err(|e| format!("FMU state holds {e}"))?
                 },
             };
-            if state.hold.amplitude < 0.0 && state.hold.amplitude != pfc_core::hold::NO_PULSES {
-                return Err("FMU state holds an invalid hold pulse".into());
-            }
             // Designed with the horizon in force: for an automatic horizon (0) a new search
             // with a retuned alpha could choose another one than initialization did.
             let in_force = PfcConfig {

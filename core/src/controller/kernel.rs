@@ -288,33 +288,17 @@ mod tests {
         (a, b)
     }
 
-    /// Bit patterns of the f64 fields of a running state, for exact comparison (`==` would
-    /// call 0.0 and -0.0 equal).
+    /// Bit patterns of the fields of a running state (the reals, then the hold state's
+    /// counters and flag), for exact comparison (`==` would call 0.0 and -0.0 equal).
     fn bits(s: &DynamicState) -> Vec<u64> {
-        let h = &s.hold;
+        let h = s.hold.fields();
         s.observer
             .iter()
             .chain(&s.x_hat)
             .chain(&[s.disturbance, s.u])
-            .chain(&[
-                h.pulse_start,
-                h.amplitude,
-                h.rest_setpoint,
-                h.position,
-                h.noise,
-                h.slow_noise,
-                h.anchor,
-            ])
-            .chain(&h.last_position)
-            .chain(&[
-                h.rest_u,
-                h.u_filtered,
-                h.held_u,
-                h.setpoint,
-                h.valve,
-                f64::from(h.play),
-            ])
+            .chain(&h.reals)
             .map(|v| v.to_bits())
+            .chain([h.mode, h.phase, h.still, u32::from(h.started)].map(u64::from))
             .collect()
     }
 
