@@ -421,6 +421,18 @@ pub struct HoldState {
     pub play: f32,
 }
 
+/// How [`HoldState::apply`] judged this sample's measurement against the current rest, for
+/// the decisions after the filters. Small enough (16 bytes) to be passed in registers.
+#[derive(Debug, Clone, Copy)]
+struct Rest {
+    /// The position the rest is judged on (the filtered one when `noisy`), mm.
+    here: f64,
+    /// Whether the measurement counts as noisy (see [`NOISY_LEVEL`]).
+    noisy: bool,
+    /// Whether `here` left the rest this sample.
+    moved: bool,
+}
+
 /// A [`HoldState`] as plain words, in the order of a saved state (the FMU state's bytes):
 /// the one list of its fields, from [`HoldState::fields`] and back by
 /// [`HoldState::from_fields`].
@@ -827,7 +839,8 @@ impl HoldState {
             self.phase = self.phase.saturating_add(1);
             return self.govern(config, setpoint, position, u);
         }
-        self.decide(config, setpoint, position, u, last_u, noisy, here, moved)
+        let rest = Rest { here, noisy, moved };
+        self.decide(config, setpoint, position, u, last_u, rest)
     }
 
     /// Arms the approach governor for a step to `setpoint` from a piston at rest at
@@ -929,9 +942,8 @@ impl HoldState {
     }
 
     /// The decisions of [`Self::apply`] after the filters: `last_u` is the input the rests
-    /// are judged with (filtered when `noisy`), `here` the position they are judged on and
-    /// `moved` whether it left the rest this sample.
-    #[allow(clippy::too_many_arguments)]
+    /// are judged with (filtered when the measurement is noisy), `rest` how the measurement
+    /// was judged.
     #[inline(never)]
     fn decide(
         &mut self,
@@ -940,10 +952,9 @@ impl HoldState {
         position: f64,
         u: f64,
         last_u: f64,
-        noisy: bool,
-        here: f64,
-        moved: bool,
+        rest: Rest,
     ) -> f64 {
+        let Rest { here, noisy, moved } = rest;
         let band = config.band;
         // Before this sample: was the piston stuck (at rest while u moved), and where.
         // Once the piston has shown that it sticks (pulses have begun: a pulse amplitude),
