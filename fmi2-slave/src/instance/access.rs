@@ -601,28 +601,13 @@ fn wrong_type<V>(info: &VariableInfo<V>) -> String {
 
 #[cfg(test)]
 mod tests {
+    use super::super::SPECIAL_F64S;
     use super::{finite_real, finite_reals};
 
     /// Both tests decide as [`f64::is_finite`] on every special value and pair of them.
     #[test]
     fn finiteness_tests_are_is_finite() {
-        let specials = [
-            0.0,
-            -0.0,
-            f64::from_bits(1),
-            -f64::from_bits(1),
-            f64::MIN_POSITIVE,
-            1.0,
-            -1e308,
-            f64::MAX,
-            -f64::MAX,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::NAN,
-            -f64::NAN,
-            f64::from_bits(0x7ff0_0000_0000_0001),
-            f64::from_bits(u64::MAX),
-        ];
+        let specials = SPECIAL_F64S;
         for x in specials {
             assert_eq!(finite_real(x), x.is_finite(), "{x:e}");
             for y in specials {

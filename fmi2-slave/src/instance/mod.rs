@@ -731,34 +731,41 @@ impl<M: Model> Instance<M> {
     }
 }
 
+/// Boundary and special `f64` values for the tests of the bit-level checks of this module
+/// and of `access`: signed zeros, subnormals, the normal range's ends, infinities and NaNs
+/// (quiet, signalling, negative, all bits set).
+#[cfg(test)]
+pub(crate) const SPECIAL_F64S: [f64; 20] = [
+    0.0,
+    -0.0,
+    f64::from_bits(1),
+    -f64::from_bits(1),
+    f64::MIN_POSITIVE,
+    1e-300,
+    0.01,
+    1.0,
+    -1.0,
+    -1e308,
+    1e300,
+    f64::MAX,
+    -f64::MAX,
+    f64::from_bits(0x7fef_ffff_ffff_fffe),
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    f64::NAN,
+    -f64::NAN,
+    f64::from_bits(0x7ff0_0000_0000_0001),
+    f64::from_bits(u64::MAX),
+];
+
 #[cfg(test)]
 mod tests {
-    use super::positive_finite;
+    use super::{positive_finite, SPECIAL_F64S};
 
     /// The bit test decides as `0 < x <= f64::MAX` at every boundary and special value.
     #[test]
     fn positive_finite_is_the_float_comparison() {
-        let specials = [
-            0.0,
-            -0.0,
-            f64::from_bits(1),
-            -f64::from_bits(1),
-            f64::MIN_POSITIVE,
-            1e-300,
-            0.01,
-            1.0,
-            -1.0,
-            1e300,
-            f64::MAX,
-            -f64::MAX,
-            f64::from_bits(f64::MAX.to_bits() - 1),
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::NAN,
-            -f64::NAN,
-            f64::from_bits(0x7ff0_0000_0000_0001),
-            f64::from_bits(u64::MAX),
-        ];
+        let specials = SPECIAL_F64S;
         for x in specials {
             assert_eq!(
                 positive_finite(x),
