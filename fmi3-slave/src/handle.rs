@@ -197,8 +197,21 @@ pub fn handle_mut<'a, M: Fmi3Model>(instance: *mut c_void) -> Option<&'a mut Han
     if !fmi2_slave::boundary::usable(ptr) {
         return None;
     }
-    // SAFETY: a non-NULL instance pointer is one we handed out (FMI forbids anything else);
-    // the magic guards against most stale or foreign pointers.
+    // SAFETY: just tested.
+    unsafe { usable_handle_mut(ptr) }
+}
+
+/// [`handle_mut`] of a pointer known non-NULL and aligned: the handle if its marker is ours.
+///
+/// # Safety
+///
+/// `ptr` is non-NULL and aligned.
+#[inline(always)]
+unsafe fn usable_handle_mut<'a, M: Fmi3Model>(ptr: *mut Handle<M>) -> Option<&'a mut Handle<M>> {
+    debug_assert!(fmi2_slave::boundary::usable(ptr));
+    // SAFETY: non-NULL and aligned (the caller's contract); a non-NULL instance pointer is
+    // one we handed out (FMI forbids anything else), and the magic guards against most
+    // stale or foreign pointers.
     let handle = unsafe { &mut *ptr };
     (handle.magic == Handle::<M>::MAGIC).then_some(handle)
 }
@@ -298,12 +311,12 @@ pub fn try_with_handle<M: Fmi3Model>(
     call: Call,
     f: impl FnOnce(&mut Handle<M>) -> Option<Status>,
 ) -> Option<fmi::fmi3::binding::fmi3Status> {
-    if !reaches_the_fmi2_instance(Some(call)) {
-        // A call logged by `with_handle` itself: no fast path (decided at compile time).
+    let ptr = instance.cast::<Handle<M>>();
+    if !fmi2_slave::boundary::usable(ptr) {
         return None;
     }
-    let handle = handle_mut::<M>(instance)?;
-    try_on_handle(handle, instance, function, call, f)
+    // SAFETY: non-NULL and aligned, just tested.
+    unsafe { try_with_usable_handle(ptr.cast(), function, call, f) }
 }
 
 /// [`try_with_handle`] of an `instance` that the caller has found non-NULL and aligned for a
@@ -321,18 +334,11 @@ pub unsafe fn try_with_usable_handle<M: Fmi3Model>(
     f: impl FnOnce(&mut Handle<M>) -> Option<Status>,
 ) -> Option<fmi::fmi3::binding::fmi3Status> {
     if !reaches_the_fmi2_instance(Some(call)) {
-        // As in `try_with_handle`.
+        // A call logged by `with_handle` itself: no fast path (decided at compile time).
         return None;
     }
-    let ptr = instance.cast::<Handle<M>>();
-    debug_assert!(fmi2_slave::boundary::usable(ptr));
-    // SAFETY: non-NULL and aligned (the caller's contract); a non-NULL instance pointer is
-    // one we handed out (FMI forbids anything else), and the magic guards against most
-    // stale or foreign pointers, as in `handle_mut`.
-    let handle = unsafe { &mut *ptr };
-    if handle.magic != Handle::<M>::MAGIC {
-        return None;
-    }
+    // SAFETY: non-NULL and aligned, the caller's contract.
+    let handle = unsafe { usable_handle_mut::<M>(instance.cast()) }?;
     try_on_handle(handle, instance, function, call, f)
 }
 
