@@ -165,6 +165,29 @@ impl PfcController {
                 InputError::SetpointNotFinite
             });
         }
+        self.run_path(setpoint, position)
+    }
+
+    /// [`PfcController::update`] without its tests of the inputs, for a caller that has
+    /// already refused non-finite ones (as the FMUs do when an input is set): the same
+    /// applied input, bit for bit, and the same state for finite inputs.
+    ///
+    /// A non-finite input is nevertheless safe here: it makes the unconstrained control
+    /// non-finite (`r` and `y` both enter it through `r - (r - y) alpha^n1`, and no
+    /// operation on the way turns a non-finite value finite), so the update's overflow
+    /// verdict refuses it with [`InputError::StateOverflow`] and the controller is left
+    /// unchanged, as for any overflowing update. Only the error differs from
+    /// [`PfcController::update`]'s, which names the input
+    /// ([`InputError::SetpointNotFinite`], [`InputError::PositionNotFinite`]); a caller that
+    /// needs that distinction calls [`PfcController::update`].
+    #[inline]
+    pub fn update_validated(&mut self, setpoint: f64, position: f64) -> Result<f64, InputError> {
+        self.run_path(setpoint, position)
+    }
+
+    /// The update on the path chosen at design time, after (or without) the input checks.
+    #[inline(always)]
+    fn run_path(&mut self, setpoint: f64, position: f64) -> Result<f64, InputError> {
         match self.path {
             UpdatePath::Reduced3 => self.update_with::<Fixed<3, 3, 2>>(setpoint, position),
             UpdatePath::Full3 => self.update_with::<Fixed<3, 3, 3>>(setpoint, position),

@@ -280,14 +280,16 @@ impl Model for PfcModel {
 
     type SampleError = RefusedUpdate;
 
-    /// One controller update. The glue refuses non-finite inputs when they are set; an
-    /// update that would overflow the state estimate (inputs near 1e308) is refused by the
-    /// core, which then changes nothing, and the glue refuses the step.
+    /// One controller update. The glue refuses non-finite inputs when they are set (and a
+    /// saved state holding one when it is restored), so the inputs are finite here and the
+    /// core's update for validated inputs is used; an update that would overflow the state
+    /// estimate (inputs near 1e308) is refused by the core, which then changes nothing, and
+    /// the glue refuses the step.
     #[inline]
     fn sample(&mut self) -> Result<(), RefusedUpdate> {
         let [setpoint, position] = self.inputs;
         match self.controller.as_mut() {
-            Some(c) => match c.update(setpoint, position) {
+            Some(c) => match c.update_validated(setpoint, position) {
                 Ok(_) => Ok(()),
                 Err(error) => Err(RefusedUpdate {
                     error,
