@@ -23,11 +23,11 @@ fn configs() -> Vec<PfcConfig> {
                 hold_band,
                 ..PfcConfig::paper()
             };
-            out.push(paper.clone());
+            out.push(paper);
             out.push(PfcConfig {
                 a: second_order_a,
                 b: second_order_b,
-                ..paper.clone()
+                ..paper
             });
             out.push(PfcConfig {
                 alpha: 1e-3,
@@ -67,6 +67,8 @@ fn validated_update_matches_update_and_refuses_non_finite_inputs_unchanged() {
     for (i, config) in configs.iter().enumerate() {
         let mut checked = PfcController::new(config).expect("valid configuration");
         let mut validated = checked.clone();
+        let idle_hold = checked.dynamic_state().hold;
+        let mut hold_ran = false;
         let mut rng = Lcg(0x5eed + i as u64);
         // A first-order plant with a quantized encoder (the hold logic's use), setpoint
         // steps, and now and then inputs near the limits of f64 that overflow the update.
@@ -102,6 +104,7 @@ fn validated_update_matches_update_and_refuses_non_finite_inputs_unchanged() {
                 "config {i}, sample {k}"
             );
             assert_eq!(exact(&checked), exact(&validated), "config {i}, sample {k}");
+            hold_ran |= checked.dynamic_state().hold != idle_hold;
             match a {
                 Ok(u) => y += 0.2 * (0.6 * u - y) + 0.01 * (rng.next() - 0.5),
                 Err(e) => {
@@ -110,6 +113,12 @@ fn validated_update_matches_update_and_refuses_non_finite_inputs_unchanged() {
                 }
             }
         }
+        // The runs with a hold band exercise the hold logic's state too.
+        assert_eq!(
+            hold_ran,
+            config.offset_free && config.hold_band > 0.0,
+            "config {i}"
+        );
     }
     // The overflowing inputs were refused on every configuration (samples 50, 147, .., 535).
     assert_eq!(refused_overflow, 6 * configs.len());
