@@ -74,7 +74,19 @@
 //! the samples after the pulse in which that could add up to [`PLAY_LEARN_WINDOW`]
 //! amplitudes: a piston without friction drifts on for seconds after the valve moved), and a
 //! piston that moves back after a pulse (the resting input pushed it) narrows it by
-//! [`PLAY_SHRINK`]. Until then (`w` = 0) the pulses are the plain ones.
+//! [`PLAY_SHRINK`]. Until then (`w` = 0) the pulses are the plain ones, each followed the
+//! next sample by a counter-pulse of [`COUNTER_PULSE`] times its amplitude the other way
+//! (a two-sided knocker), on a clean measurement. Without it the first series after a step,
+//! which does not know the play, ratchets: in a traced run (0.1 mm down, the valve left 8
+//! units above the input by the hold before the step) each growing pulse carried the valve
+//! down by its growth and left it there, until the valve had moved 11 units, the piston
+//! broke loose and the held input, inside the play, could not stop it. With the
+//! counter-pulse, a pulse of amplitude `A` that carried the valve out through a play of
+//! half-width `W` pulls it back once `A (1 + COUNTER_PULSE) > 2 W`, and leaves it at most
+//! `2 W - COUNTER_PULSE A` beyond where it rested, whatever `W`: the series no longer
+//! ramps the valve up with the pulses' envelope. On a plant without play the counter-pulse
+//! brakes the piston a pulse set moving, so it is kept below the pulse (a full one loses
+//! runs on the plants with play and no friction, and on a dead band).
 //!
 //! **Noise.** A measurement whose slow noise level ([`SLOW_NOISE_FILTER`], which a
 //! transient raises little) exceeds [`NOISY_LEVEL`] bands passes its noise to u through the
@@ -279,6 +291,13 @@ pub const PLAY_LEARN: f64 = 0.5;
 pub const PLAY_LEARN_WINDOW: f64 = 2.0;
 /// A piston moved back after a pulse narrows the estimated play by this factor.
 pub const PLAY_SHRINK: f64 = 0.5;
+/// Until play has been learned, each pulse is followed, the next sample, by a
+/// counter-pulse of this fraction of its amplitude the other way (see the module doc,
+/// "Play"). Measured by `core/tests/hunting.rs` on the stick-slip plants with play: 238,
+/// 243, 248, 247 and 234 of 384 runs within the bounds at 0.4, 0.5, 0.55, 0.6 and 1 (230
+/// without); above 0.55 the plants with play and no friction lose runs (27 at 0.6, from
+/// 33), at 0.5 one.
+pub const COUNTER_PULSE: f64 = 0.55;
 
 /// The error, in bands, within which a stuck piston is held: a little over one band (the
 /// rounding of quantized positions), or half a band with a noisy measurement, whose mean
@@ -757,6 +776,15 @@ impl HoldState {
             }
             if self.phase > PULSE_TIMEOUT {
                 return self.give_up(u);
+            }
+            if self.phase == 1
+                && self.play == 0.0
+                && self.direction != 0
+                && self.noise <= NOISE_FLOOR * band
+            {
+                // Play not learned yet: the counter-pulse pulls back a valve the pulse
+                // carried out through a play of unknown width (see "Play").
+                return self.held_u - f64::from(self.direction) * COUNTER_PULSE * self.amplitude;
             }
             return self.held_u;
         }
