@@ -146,11 +146,13 @@
 //! and with a 30 % gain excess and two samples of delay the law itself limit-cycles with a
 //! peak-to-peak of four counts and overshoots by a count. On the
 //! plants with friction and play the play inverse makes the pulses work once the play is
-//! learned (230 of 384 runs within all three bounds, 35 without the logic), but the first
-//! series of pulses after a step does not know the play yet and ratchets the valve until
-//! the piston breaks loose (in the runs traced, 0.1 mm down: the valve steps down by each
-//! pulse's growth, and the piston, once loose, slides on with the valve left there): most
-//! of the runs left there overshoot, mostly on steps of 1 and 0.1 mm down. Capping the
+//! learned, and the counter-pulses keep the first series after a step, which does not know
+//! the play yet, from ratcheting the valve (248 of 384 runs within all three bounds, 35
+//! without the logic, 230 with plain pulses in that first series; 0.1 mm down 25 of 48,
+//! from 14): most of the runs left there overshoot, mostly on the 1 mm steps and the 0.1 mm
+//! steps down. On the plants without play the counter-pulses leave as many runs within the
+//! bounds, with a slightly larger mean error (a pulse that set the piston moving is braked
+//! by its counter-pulse, so the amplitudes end a little larger). Capping the
 //! valve over the whole approach, not only its last 0.5 mm, or on the 10 mm steps too,
 //! loses runs there. On play without friction the piston never comes
 //! to rest after the step:
