@@ -81,10 +81,14 @@
 //! units above the input by the hold before the step) each growing pulse carried the valve
 //! down by its growth and left it there, until the valve had moved 11 units, the piston
 //! broke loose and the held input, inside the play, could not stop it. With the
-//! counter-pulse, a pulse of amplitude `A` that carried the valve out through a play of
-//! half-width `W` pulls it back once `A (1 + COUNTER_PULSE) > 2 W`, and leaves it at most
-//! `2 W - COUNTER_PULSE A` beyond where it rested, whatever `W`: the series no longer
-//! ramps the valve up with the pulses' envelope. On a plant without play the counter-pulse
+//! counter-pulse, a pulse of amplitude `A` from the held input `h` in direction `s`, which
+//! carries a valve resting behind `h + s (A - W)` (a play of half-width `W`) out to there,
+//! pulls it back to `h - s (COUNTER_PULSE A - W)` once `A (1 + COUNTER_PULSE) > 2 W`,
+//! whatever edge the valve rested on and whatever `W`; from then on the valve's rest moves
+//! back as the pulses grow, instead of on with their envelope. Below that the growing pulses
+//! still carry a valve resting on their near edge on, as plain pulses do (the traced run is
+//! unchanged: its piston broke loose at `A` = 12.5 units, below `2 W / 1.55` = 12.9). On a
+//! plant without play the counter-pulse
 //! brakes the piston a pulse set moving, so it is kept below the pulse (a full one loses
 //! runs on the plants with play and no friction, and on a dead band).
 //!
