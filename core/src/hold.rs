@@ -74,7 +74,23 @@
 //! the samples after the pulse in which that could add up to [`PLAY_LEARN_WINDOW`]
 //! amplitudes: a piston without friction drifts on for seconds after the valve moved), and a
 //! piston that moves back after a pulse (the resting input pushed it) narrows it by
-//! [`PLAY_SHRINK`]. Until then (`w` = 0) the pulses are the plain ones.
+//! [`PLAY_SHRINK`]. Until then (`w` = 0) the pulses are the plain ones, each followed the
+//! next sample by a counter-pulse of [`COUNTER_PULSE`] times its amplitude the other way
+//! (a two-sided knocker), on a clean measurement. Without it the first series after a step,
+//! which does not know the play, ratchets: in a traced run (0.1 mm down, the valve left 8
+//! units above the input by the hold before the step) each growing pulse carried the valve
+//! down by its growth and left it there, until the valve had moved 11 units, the piston
+//! broke loose and the held input, inside the play, could not stop it. With the
+//! counter-pulse, a pulse of amplitude `A` from the held input `h` in direction `s`, which
+//! carries a valve resting behind `h + s (A - W)` (a play of half-width `W`) out to there,
+//! pulls it back to `h - s (COUNTER_PULSE A - W)` once `A (1 + COUNTER_PULSE) > 2 W`,
+//! whatever edge the valve rested on and whatever `W`; from then on the valve's rest moves
+//! back as the pulses grow, instead of on with their envelope. Below that the growing pulses
+//! still carry a valve resting on their near edge on, as plain pulses do (the traced run is
+//! unchanged: its piston broke loose at `A` = 12.5 units, below `2 W / 1.55` = 12.9). On a
+//! plant without play the counter-pulse
+//! brakes the piston a pulse set moving, so it is kept below the pulse (a full one loses
+//! runs on the plants with play and no friction, and on a dead band).
 //!
 //! **Noise.** A measurement whose slow noise level ([`SLOW_NOISE_FILTER`], which a
 //! transient raises little) exceeds [`NOISY_LEVEL`] bands passes its noise to u through the
@@ -134,11 +150,13 @@
 //! and with a 30 % gain excess and two samples of delay the law itself limit-cycles with a
 //! peak-to-peak of four counts and overshoots by a count. On the
 //! plants with friction and play the play inverse makes the pulses work once the play is
-//! learned (230 of 384 runs within all three bounds, 35 without the logic), but the first
-//! series of pulses after a step does not know the play yet and ratchets the valve until
-//! the piston breaks loose (in the runs traced, 0.1 mm down: the valve steps down by each
-//! pulse's growth, and the piston, once loose, slides on with the valve left there): most
-//! of the runs left there overshoot, mostly on steps of 1 and 0.1 mm down. Capping the
+//! learned, and the counter-pulses keep the first series after a step, which does not know
+//! the play yet, from ratcheting the valve (248 of 384 runs within all three bounds, 35
+//! without the logic, 230 with plain pulses in that first series; 0.1 mm down 25 of 48,
+//! from 14): most of the runs left there overshoot, mostly on the 1 mm steps and the 0.1 mm
+//! steps down. On the plants without play the counter-pulses leave as many runs within the
+//! bounds, with a slightly larger mean error (a pulse that set the piston moving is braked
+//! by its counter-pulse, so the amplitudes end a little larger). Capping the
 //! valve over the whole approach, not only its last 0.5 mm, or on the 10 mm steps too,
 //! loses runs there. On play without friction the piston never comes
 //! to rest after the step:
@@ -279,6 +297,13 @@ pub const PLAY_LEARN: f64 = 0.5;
 pub const PLAY_LEARN_WINDOW: f64 = 2.0;
 /// A piston moved back after a pulse narrows the estimated play by this factor.
 pub const PLAY_SHRINK: f64 = 0.5;
+/// Until play has been learned, each pulse is followed, the next sample, by a
+/// counter-pulse of this fraction of its amplitude the other way (see the module doc,
+/// "Play"). Measured by `core/tests/hunting.rs` on the stick-slip plants with play: 238,
+/// 243, 248, 247 and 234 of 384 runs within the bounds at 0.4, 0.5, 0.55, 0.6 and 1 (230
+/// without); above 0.55 the plants with play and no friction lose runs (27 at 0.6, from
+/// 33), at 0.5 one.
+pub const COUNTER_PULSE: f64 = 0.55;
 
 /// The error, in bands, within which a stuck piston is held: a little over one band (the
 /// rounding of quantized positions), or half a band with a noisy measurement, whose mean
@@ -757,6 +782,15 @@ impl HoldState {
             }
             if self.phase > PULSE_TIMEOUT {
                 return self.give_up(u);
+            }
+            if self.phase == 1
+                && self.play == 0.0
+                && self.direction != 0
+                && self.noise <= NOISE_FLOOR * band
+            {
+                // Play not learned yet: the counter-pulse pulls back a valve the pulse
+                // carried out through a play of unknown width (see "Play").
+                return self.held_u - f64::from(self.direction) * COUNTER_PULSE * self.amplitude;
             }
             return self.held_u;
         }
