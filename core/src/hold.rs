@@ -923,11 +923,8 @@ impl HoldState {
             self.direction = 0;
             return u;
         }
-        if self.play > 0.0
-            && (setpoint - self.pulse_start).abs() <= GOVERNOR_VALVE_STEP * config.band
-        {
-            return self.govern_valve(config, setpoint, position, u);
-        }
+        // The error left towards the setpoint: passed, the governor lets go; outside its
+        // range, it waits.
         let s = f64::from(self.direction);
         let left = (setpoint - position) * s;
         if left <= 0.0 {
@@ -936,6 +933,11 @@ impl HoldState {
         }
         if left > GOVERNOR_RANGE * config.band {
             return u;
+        }
+        if self.play > 0.0
+            && (setpoint - self.pulse_start).abs() <= GOVERNOR_VALVE_STEP * config.band
+        {
+            return self.govern_valve(config, s, left, u);
         }
         // Where u would hold the piston, at the model's gain, beyond the estimate's
         // setpoint (mm): at most GOVERNOR_GAIN times the error left.
@@ -949,21 +951,14 @@ impl HoldState {
 
     /// The approach governor on a plant with play: the cap of [`Self::govern`] on the
     /// valve behind the play (estimate `valve`, half-width `play`), `held_u` the valve's
-    /// estimated equilibrium. The law's input moves the valve only once it has crossed the
-    /// play, so a cap on the input would leave the valve wherever the law's first push put
-    /// it: the input is kept where the valve stays within the cap, and brought across the
-    /// play to put the valve back on the cap when the cap has moved past it.
+    /// estimated equilibrium, `s` the side of the setpoint and `left` the error left
+    /// (within the governor's range). The law's input moves the valve only once it has
+    /// crossed the play, so a cap on the input would leave the valve wherever the law's
+    /// first push put it: the input is kept where the valve stays within the cap, and
+    /// brought across the play to put the valve back on the cap when the cap has moved
+    /// past it.
     #[cold]
-    fn govern_valve(&mut self, config: &HoldConfig, setpoint: f64, position: f64, u: f64) -> f64 {
-        let s = f64::from(self.direction);
-        let left = (setpoint - position) * s;
-        if left <= 0.0 {
-            self.direction = 0;
-            return u;
-        }
-        if left > GOVERNOR_RANGE * config.band {
-            return u;
-        }
+    fn govern_valve(&self, config: &HoldConfig, s: f64, left: f64, u: f64) -> f64 {
         let play = f64::from(self.play);
         let cap = self.held_u + s * GOVERNOR_GAIN * left * config.inv_gain;
         if (self.valve - cap) * s > 0.0 {
