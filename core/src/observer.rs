@@ -50,6 +50,9 @@ pub struct Observer {
     g_u: [f64; MAX_STATES],
     /// Reduced order only: `K`, so that `xb^ = eta + K y`.
     k: [f64; MAX_STATES],
+    /// [`Observer::has_canonical_shape`] without and with a disturbance column, found at
+    /// design time (where `M` is built, so no caller keeps a copy of the observer to read it).
+    canonical: [bool; 2],
 }
 
 impl Observer {
@@ -65,6 +68,7 @@ impl Observer {
             g_y: [0.0; MAX_STATES],
             g_u: [0.0; MAX_STATES],
             k: [0.0; MAX_STATES],
+            canonical: [false; 2],
         };
         match kind {
             ObserverKind::FullOrder => {
@@ -98,6 +102,10 @@ impl Observer {
                 obs.k = to_array(&k);
             }
         }
+        obs.canonical = [
+            obs.find_canonical_shape(false),
+            obs.find_canonical_shape(true),
+        ];
         Ok(obs)
     }
 
@@ -264,7 +272,16 @@ impl Observer {
     /// observers of [`crate::model::ArxModel::state_space`] have it (the gains change only
     /// the column of `y` and the disturbance's column); a controller whose observer had not
     /// would take the general update.
+    ///
+    /// Read from the design (where it is found once): checked on the observer held in
+    /// [`crate::PfcController::new`], it cost that function a third copy of the observer
+    /// on the stack, on the deepest path of the controller's initialisation.
     pub(crate) fn has_canonical_shape(&self, disturbance: bool) -> bool {
+        self.canonical[usize::from(disturbance)]
+    }
+
+    /// [`Observer::has_canonical_shape`] found from `M`, at design time.
+    fn find_canonical_shape(&self, disturbance: bool) -> bool {
         let d = self.dim;
         self.m.iter().take(d).enumerate().all(|(i, row)| {
             row.iter().take(d).enumerate().all(|(j, m)| {
