@@ -58,13 +58,11 @@ pub(super) trait Kernel {
         y: f64,
         u: f64,
         unconstrained: f64,
-    ) -> Option<Self::Next> {
-        let next = Self::next_state(c, z, y, u);
-        if Self::overflowed(c, unconstrained, &next) {
-            None
-        } else {
-            Some(next)
-        }
+    ) -> Option<Self::Next>
+    where
+        Self: Sized,
+    {
+        full_sum_advance::<Self>(c, z, y, u, unconstrained)
     }
     /// Stores `z(k+1)` and the model's states of `x^(k)` (the entries past them stay zero:
     /// [`PfcController::restore`] and the updates keep them so).
@@ -133,6 +131,24 @@ impl Kernel for Generic {
 /// all known at compile time. Offset-free, the hold logic runs when it is on, unless `HOLD`
 /// is false: then the path is for a controller whose logic is off, and has no code of it.
 pub(super) struct Fixed<const N: usize, const O: usize, const D: usize, const HOLD: bool = true>;
+
+/// [`Kernel::advance`] by the full sum: `z(k+1)` ([`Kernel::next_state`]), or `None` when
+/// the update overflowed ([`Kernel::overflowed`]).
+#[inline(always)]
+fn full_sum_advance<K: Kernel>(
+    c: &PfcController,
+    z: &[f64; MAX_STATES],
+    y: f64,
+    u: f64,
+    unconstrained: f64,
+) -> Option<K::Next> {
+    let next = K::next_state(c, z, y, u);
+    if K::overflowed(c, unconstrained, &next) {
+        None
+    } else {
+        Some(next)
+    }
+}
 
 impl<const N: usize, const O: usize, const D: usize, const HOLD: bool> Kernel
     for Fixed<N, O, D, HOLD>
@@ -212,12 +228,7 @@ impl<const N: usize, const O: usize, const D: usize, const HOLD: bool> Kernel
                 return Some(next);
             }
         }
-        let next = Self::next_state(c, z, y, u);
-        if Self::overflowed(c, unconstrained, &next) {
-            None
-        } else {
-            Some(next)
-        }
+        full_sum_advance::<Self>(c, z, y, u, unconstrained)
     }
 
     #[inline(always)]
