@@ -130,7 +130,7 @@ impl PfcController {
                 config.observer,
                 config.offset_free,
                 hold.is_on(),
-                observer.has_canonical_shape(config.offset_free),
+                observer.has_canonical_shape(),
             ),
             state: DynamicState::AT_REST,
         })

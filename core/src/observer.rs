@@ -50,9 +50,9 @@ pub struct Observer {
     g_u: [f64; MAX_STATES],
     /// Reduced order only: `K`, so that `xb^ = eta + K y`.
     k: [f64; MAX_STATES],
-    /// [`Observer::has_canonical_shape`] without and with a disturbance column, found at
-    /// design time (where `M` is built, so no caller keeps a copy of the observer to read it).
-    canonical: [bool; 2],
+    /// [`Observer::has_canonical_shape`], found at design time (where `M` is built, so no
+    /// caller keeps a copy of the observer to read it).
+    canonical: bool,
 }
 
 impl Observer {
@@ -68,7 +68,7 @@ impl Observer {
             g_y: [0.0; MAX_STATES],
             g_u: [0.0; MAX_STATES],
             k: [0.0; MAX_STATES],
-            canonical: [false; 2],
+            canonical: false,
         };
         match kind {
             ObserverKind::FullOrder => {
@@ -102,10 +102,7 @@ impl Observer {
                 obs.k = to_array(&k);
             }
         }
-        obs.canonical = [
-            obs.find_canonical_shape(false),
-            obs.find_canonical_shape(true),
-        ];
+        obs.canonical = obs.find_canonical_shape();
         Ok(obs)
     }
 
@@ -265,27 +262,26 @@ impl Observer {
         }
     }
 
-    /// Whether `M` has the shape of the canonical realisation, which
-    /// [`Observer::next_state_sparse`] relies on: entries in column 0 and, when
-    /// `disturbance` (the observer estimates an input disturbance, its last entry), in the
-    /// last column; exactly 1 above the diagonal elsewhere; `+0` everywhere else. Both
-    /// observers of [`crate::model::ArxModel::state_space`] have it (the gains change only
-    /// the column of `y` and the disturbance's column); a controller whose observer had not
-    /// would take the general update.
+    /// Whether `M` has the shape of the canonical realisation without a disturbance column,
+    /// which [`Observer::next_state_sparse`] relies on: entries in column 0, exactly 1 above
+    /// the diagonal, `+0` everywhere else. Both observers of
+    /// [`crate::model::ArxModel::state_space`] have it (the gains change only the column of
+    /// `y`); a controller whose observer had not would take the general update where the
+    /// sparse sum would be used.
     ///
     /// Read from the design (where it is found once): checked on the observer held in
     /// [`crate::PfcController::new`], it cost that function a third copy of the observer
     /// on the stack, on the deepest path of the controller's initialisation.
-    pub(crate) fn has_canonical_shape(&self, disturbance: bool) -> bool {
-        self.canonical[usize::from(disturbance)]
+    pub(crate) fn has_canonical_shape(&self) -> bool {
+        self.canonical
     }
 
     /// [`Observer::has_canonical_shape`] found from `M`, at design time.
-    fn find_canonical_shape(&self, disturbance: bool) -> bool {
+    fn find_canonical_shape(&self) -> bool {
         let d = self.dim;
         self.m.iter().take(d).enumerate().all(|(i, row)| {
             row.iter().take(d).enumerate().all(|(j, m)| {
-                if j == 0 || (disturbance && j + 1 == d) {
+                if j == 0 {
                     true
                 } else if j == i + 1 {
                     m.to_bits() == 1.0f64.to_bits()

@@ -267,9 +267,10 @@ impl UpdatePath {
     /// The path for a model of `order` with observer `kind`, offset-free or not, the hold
     /// logic on (`hold`) or off.
     ///
-    /// `canonical` says whether the observer's recursion has the canonical shape the
-    /// [`Fixed`] paths sum only the non-zero terms of
-    /// ([`crate::observer::Observer::has_canonical_shape`]); without it, the generic path.
+    /// `canonical` says whether the observer's recursion has the canonical shape
+    /// ([`crate::observer::Observer::has_canonical_shape`]), which only the sum over the
+    /// non-zero terms of [`UpdatePath::Full3`] relies on: without it, that configuration
+    /// takes the generic path. The other fixed paths sum in full and do not depend on it.
     pub(super) fn select(
         order: usize,
         kind: ObserverKind,
@@ -277,12 +278,9 @@ impl UpdatePath {
         hold: bool,
         canonical: bool,
     ) -> Self {
-        if !canonical {
-            return UpdatePath::Generic;
-        }
         match (order, kind, offset_free, hold) {
             (3, ObserverKind::ReducedOrder, false, _) => UpdatePath::Reduced3,
-            (3, ObserverKind::FullOrder, false, _) => UpdatePath::Full3,
+            (3, ObserverKind::FullOrder, false, _) if canonical => UpdatePath::Full3,
             (3, ObserverKind::ReducedOrder, true, false) => UpdatePath::Reduced3OffsetFree,
             (3, ObserverKind::FullOrder, true, false) => UpdatePath::Full3OffsetFree,
             (3, ObserverKind::ReducedOrder, true, true) => UpdatePath::Reduced3Hold,
@@ -459,13 +457,17 @@ mod tests {
 
     #[test]
     fn every_observer_of_the_canonical_realisation_has_the_canonical_shape() {
+        let mut plain = 0;
         for config in configs() {
             let c = PfcController::new(&config).expect("a valid configuration");
-            assert!(
-                c.observer.has_canonical_shape(config.offset_free),
-                "{config:?}"
-            );
+            // Without a disturbance column: the observers of the plain law, the only ones
+            // whose shape a path (the sparse sum of `Full3`) relies on.
+            if !config.offset_free {
+                assert!(c.observer.has_canonical_shape(), "{config:?}");
+                plain += 1;
+            }
         }
+        assert_eq!(plain, 2 * (MAX_ORDER + 1));
         // A recursion with an entry where the shape has a structural zero or one has not.
         let config = PfcConfig::paper();
         let ss = ArxModel::paper().state_space();
@@ -473,16 +475,99 @@ mod tests {
         perturbed.a[(2, 2)] = 1e-3;
         let observer = Observer::design(&perturbed, config.observer, config.observer_pole)
             .expect("a valid design");
-        assert!(!observer.has_canonical_shape(false));
+        assert!(!observer.has_canonical_shape());
         let mut perturbed = ss;
         perturbed.a[(1, 2)] = 0.5;
         let observer =
             Observer::design(&perturbed, ObserverKind::FullOrder, 0.5).expect("a valid design");
-        assert!(!observer.has_canonical_shape(false));
-        assert_eq!(
-            UpdatePath::select(3, ObserverKind::FullOrder, false, false, false),
-            UpdatePath::Generic
-        );
+        assert!(!observer.has_canonical_shape());
+    }
+
+    /// Only the path of the sparse sum (`Full3`, either hold setting, since the hold logic
+    /// is never on without offset-free control) depends on the shape: without it, that
+    /// configuration takes the generic path, every other its fixed path all the same.
+    #[test]
+    fn only_the_sparse_sum_path_depends_on_the_canonical_shape() {
+        use ObserverKind::{FullOrder, ReducedOrder};
+        for (kind, offset_free, hold, path, without) in [
+            (
+                ReducedOrder,
+                false,
+                false,
+                UpdatePath::Reduced3,
+                UpdatePath::Reduced3,
+            ),
+            (
+                ReducedOrder,
+                false,
+                true,
+                UpdatePath::Reduced3,
+                UpdatePath::Reduced3,
+            ),
+            (
+                FullOrder,
+                false,
+                false,
+                UpdatePath::Full3,
+                UpdatePath::Generic,
+            ),
+            (
+                FullOrder,
+                false,
+                true,
+                UpdatePath::Full3,
+                UpdatePath::Generic,
+            ),
+            (
+                ReducedOrder,
+                true,
+                false,
+                UpdatePath::Reduced3OffsetFree,
+                UpdatePath::Reduced3OffsetFree,
+            ),
+            (
+                FullOrder,
+                true,
+                false,
+                UpdatePath::Full3OffsetFree,
+                UpdatePath::Full3OffsetFree,
+            ),
+            (
+                ReducedOrder,
+                true,
+                true,
+                UpdatePath::Reduced3Hold,
+                UpdatePath::Reduced3Hold,
+            ),
+            (
+                FullOrder,
+                true,
+                true,
+                UpdatePath::Full3Hold,
+                UpdatePath::Full3Hold,
+            ),
+        ] {
+            let case = (kind, offset_free, hold);
+            assert_eq!(
+                UpdatePath::select(3, kind, offset_free, hold, true),
+                path,
+                "{case:?}"
+            );
+            assert_eq!(
+                UpdatePath::select(3, kind, offset_free, hold, false),
+                without,
+                "{case:?}"
+            );
+            for order in (1..=MAX_ORDER).filter(|&n| n != 3) {
+                for canonical in [false, true] {
+                    assert_eq!(
+                        UpdatePath::select(order, kind, offset_free, hold, canonical),
+                        UpdatePath::Generic,
+                        "{order} {case:?}"
+                    );
+                }
+            }
+        }
     }
 
     /// The sparse recursion of the fixed paths leaves out terms `0 * z_j`, which matter only
