@@ -353,15 +353,13 @@ mod tests {
         ] {
             assert!(!ActuatorPlant::new(&a, &b, effects).linear, "{effects:?}");
         }
-        let mut seed = 0x2545_f491_u64;
+        let mut rng = crate::lcg::Lcg(0x2545_f491);
         for k in 0..10_000 {
-            seed = seed
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
+            let draw = rng.next_uniform();
             let u = match k % 5 {
                 0 => 0.0,
                 1 => -0.0,
-                _ => 600.0 * ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5),
+                _ => 600.0 * (draw - 0.5),
             };
             short.advance(u);
             long.advance(u);

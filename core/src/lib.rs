@@ -33,6 +33,11 @@ pub mod params;
 pub mod placement;
 pub mod sim;
 
+// The tests' deterministic randomness, shared with the integration tests.
+#[cfg(test)]
+#[path = "../tests/common/lcg.rs"]
+mod lcg;
+
 /// Largest supported ARX model order.
 pub const MAX_ORDER: usize = 8;
 /// Largest state dimension the observers work with: the model's states plus the

@@ -326,13 +326,8 @@ mod tests {
     /// both signs and zeros, so signed zeros would show).
     #[test]
     fn the_kept_output_is_the_recomputed_one_bit_for_bit() {
-        let mut seed = 0x1234_5678_u64;
-        let mut next = move || {
-            seed = seed
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::lcg::Lcg(0x1234_5678);
+        let mut next = || rng.next_uniform();
         for order in 1..=MAX_ORDER {
             let mut a = [0.0; MAX_ORDER];
             let mut b = [0.0; MAX_ORDER];
@@ -382,13 +377,8 @@ mod tests {
     /// positions that are not finite, for models of every order with zeros past it.
     #[test]
     fn the_terms_of_the_order_give_the_full_sum_bit_for_bit_also_past_overflow() {
-        let mut seed = 0x9e37_79b9_u64;
-        let mut next = move || {
-            seed = seed
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::lcg::Lcg(0x9e37_79b9);
+        let mut next = || rng.next_uniform();
         let odd = [
             f64::INFINITY,
             f64::NEG_INFINITY,

@@ -15,6 +15,10 @@
 //! true position is printed beside it): for a 0.1 mm step the bound is 0.3 um, a thirtieth
 //! of a count, so it means "never one count past the setpoint".
 
+#[path = "common/lcg.rs"]
+mod lcg;
+
+use lcg::Lcg;
 use pfc_core::actuator::{ActuatorEffects, ActuatorPlant};
 use pfc_core::sim::Plant;
 use pfc_core::{ArxModel, ObserverKind, PfcConfig, PfcController};
@@ -126,17 +130,13 @@ fn peak_to_peak(v: &[f64]) -> f64 {
 }
 
 /// A deterministic approximately normal sequence (sum of 12 uniforms), standard deviation 1.
-struct Noise(u64);
+struct Noise(Lcg);
 
 impl Noise {
     fn next(&mut self) -> f64 {
         let mut sum = 0.0;
         for _ in 0..12 {
-            self.0 = self
-                .0
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            sum += (self.0 >> 11) as f64 / (1u64 << 53) as f64;
+            sum += self.0.next_uniform();
         }
         sum - 6.0
     }
@@ -147,7 +147,7 @@ impl Noise {
 fn run(config: &PfcConfig, plant: &FamilyPlant, from: f64, to: f64, noise: f64) -> HoldFigures {
     let mut actuator = plant.actuator();
     let mut pfc = PfcController::new(config).expect("valid configuration");
-    let mut rng = Noise(0x5eed);
+    let mut rng = Noise(Lcg(0x5eed));
     let (mut y, mut u) = (Vec::new(), Vec::new());
     let (mut beyond, mut true_beyond) = (0.0f64, 0.0f64);
     let direction = (to - from).signum();

@@ -5,6 +5,10 @@
 //! finite inputs, and refuses a non-finite input all the same, with
 //! `InputError::StateOverflow`, leaving the controller unchanged.
 
+#[path = "common/lcg.rs"]
+mod lcg;
+
+use lcg::Lcg;
 use pfc_core::{InputError, ObserverKind, PfcConfig, PfcController, MAX_ORDER};
 
 /// Every configuration whose update path differs, and one whose `alpha^n1` underflows to
@@ -44,20 +48,6 @@ fn exact(c: &PfcController) -> String {
     format!("{c:?}")
 }
 
-/// A small linear congruential generator: the same runs on every machine.
-struct Lcg(u64);
-
-impl Lcg {
-    /// Uniform in [0, 1).
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 #[test]
 fn validated_update_matches_update_and_refuses_non_finite_inputs_unchanged() {
     const BAD: [f64; 3] = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
@@ -76,7 +66,7 @@ fn validated_update_matches_update_and_refuses_non_finite_inputs_unchanged() {
         let mut setpoint = 40.0;
         for k in 0..600 {
             if k % 150 == 0 {
-                setpoint = 100.0 * rng.next() - 20.0;
+                setpoint = 100.0 * rng.next_uniform() - 20.0;
             }
             let (r, position) = if k % 97 == 50 {
                 (1e308, -1e308)
@@ -106,7 +96,7 @@ fn validated_update_matches_update_and_refuses_non_finite_inputs_unchanged() {
             assert_eq!(exact(&checked), exact(&validated), "config {i}, sample {k}");
             hold_ran |= checked.dynamic_state().hold != idle_hold;
             match a {
-                Ok(u) => y += 0.2 * (0.6 * u - y) + 0.01 * (rng.next() - 0.5),
+                Ok(u) => y += 0.2 * (0.6 * u - y) + 0.01 * (rng.next_uniform() - 0.5),
                 Err(e) => {
                     assert_eq!(e, InputError::StateOverflow, "config {i}, sample {k}");
                     refused_overflow += 1;

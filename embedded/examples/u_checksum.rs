@@ -6,6 +6,10 @@
 //!
 //! `cargo run --release -p pneumatic-pfc-embedded --example u_checksum`
 
+#[path = "../../core/tests/common/lcg.rs"]
+mod lcg;
+
+use lcg::Lcg;
 use pfc_core::sim::ArxPlant;
 use pfc_core::{ObserverKind, PfcConfig, PfcController};
 
@@ -18,15 +22,11 @@ fn setpoint_mm(k: u32) -> f64 {
 }
 
 /// `noise_mm` of `actuator.c`: uniform in [-0.025, 0.025) mm from a 64-bit LCG.
-struct Noise(u64);
+struct Noise(Lcg);
 
 impl Noise {
     fn next_mm(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 * f64::powi(2.0, -53) - 0.5) * 0.05
+        (self.0.next_uniform() - 0.5) * 0.05
     }
 }
 
@@ -45,7 +45,7 @@ fn run(observer: ObserverKind) -> u64 {
     };
     let mut controller = PfcController::new(&config).expect("the paper's set-up is valid");
     let mut plant = ArxPlant::new(&config.a, &config.b);
-    let mut noise = Noise(0x9e3779b97f4a7c15);
+    let mut noise = Noise(Lcg(0x9e3779b97f4a7c15));
     let mut checksum = 0xcbf29ce484222325;
     for k in 0..RUN_SAMPLES {
         let y = plant.output() + noise.next_mm();

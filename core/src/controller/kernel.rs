@@ -304,6 +304,7 @@ mod tests {
     use crate::actuator::{ActuatorEffects, ActuatorPlant};
     use crate::error::InputError;
     use crate::hold::HoldMode;
+    use crate::lcg::Lcg;
     use crate::model::ArxModel;
     use crate::observer::Observer;
     use crate::sim::Plant;
@@ -377,20 +378,6 @@ mod tests {
 
     fn result_bits(r: Result<f64, InputError>) -> Result<u64, InputError> {
         r.map(f64::to_bits)
-    }
-
-    /// A small linear congruential generator: the same runs on every machine.
-    struct Lcg(u64);
-
-    impl Lcg {
-        /// Uniform in [0, 1).
-        fn next(&mut self) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            (self.0 >> 11) as f64 / (1u64 << 53) as f64
-        }
     }
 
     fn configs() -> Vec<PfcConfig> {
@@ -642,12 +629,12 @@ mod tests {
             let mut modes = [0usize; 3];
             for k in 0..SAMPLES {
                 if k % 400 == 0 {
-                    setpoint = 150.0 * rng.next();
+                    setpoint = 150.0 * rng.next_uniform();
                 }
                 let mut y = plant.output();
                 // Measurement noise in every other setpoint segment.
-                if (k / 400) % 2 == 1 && rng.next() < 0.2 {
-                    y += 0.02 * (rng.next() - 0.5);
+                if (k / 400) % 2 == 1 && rng.next_uniform() < 0.2 {
+                    y += 0.02 * (rng.next_uniform() - 0.5);
                 }
                 let r = setpoint;
                 // Now and then inputs near the limits of f64: refused, nothing changes.

@@ -758,8 +758,14 @@ pub(crate) const SPECIAL_F64S: [f64; 20] = [
     f64::from_bits(u64::MAX),
 ];
 
+// The workspace's test randomness (the core's tests' generator).
+#[cfg(test)]
+#[path = "../../../core/tests/common/lcg.rs"]
+mod lcg;
+
 #[cfg(test)]
 mod tests {
+    use super::lcg::Lcg;
     use super::{positive_finite, SPECIAL_F64S};
 
     /// The bit test decides as `0 < x <= f64::MAX` at every boundary and special value.
@@ -775,11 +781,9 @@ mod tests {
             );
         }
         // A spread of bit patterns over the whole range (both signs, every exponent).
-        let mut bits: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut rng = Lcg(0x9e37_79b9_7f4a_7c15);
         for _ in 0..100_000 {
-            bits = bits
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
+            let bits = rng.next_bits();
             let x = f64::from_bits(bits);
             assert_eq!(positive_finite(x), x > 0.0 && x <= f64::MAX, "{:#x}", bits);
         }
