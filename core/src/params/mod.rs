@@ -125,25 +125,18 @@ impl Default for PfcConfig {
 
 /// Checks a new `alpha` on its own (online retuning).
 pub(crate) fn check_alpha(alpha: f64) -> Result<(), ConfigError> {
-    check_scalar(&PARAMETERS[ALPHA], alpha)
+    PARAMETERS[ALPHA].check(0, ParamValue::Real(alpha))
 }
 
 /// Checks new input limits: each on its own, then `u_min < u_max`.
 pub(crate) fn check_limits(u_min: f64, u_max: f64) -> Result<(), ConfigError> {
-    check_scalar(&PARAMETERS[U_MIN], u_min)?;
-    check_scalar(&PARAMETERS[U_MAX], u_max)?;
+    PARAMETERS[U_MIN].check(0, ParamValue::Real(u_min))?;
+    PARAMETERS[U_MAX].check(0, ParamValue::Real(u_max))?;
     if u_min < u_max {
         Ok(())
     } else {
         Err(ConfigError::InputLimitsEmpty { u_min, u_max })
     }
-}
-
-/// [`Parameter::check`] of the real scalar `parameter` (entry 0), its name read where the
-/// call is inlined, from the table's constants.
-#[inline(always)]
-fn check_scalar(parameter: &Parameter, value: f64) -> Result<(), ConfigError> {
-    parameter.check_named(parameter.fmu_names[0], ParamValue::Real(value))
 }
 
 impl ObserverKind {
@@ -331,13 +324,7 @@ impl Parameter {
     /// [`Parameter::range`] (an enumeration: that it is an item's code). The error names the
     /// FMU variable and the range, as [`PfcConfig::validate`] does.
     pub fn check(&self, index: usize, value: ParamValue) -> Result<(), ConfigError> {
-        self.check_named(self.fmu_names[index], value)
-    }
-
-    /// [`Parameter::check`] of the entry whose FMU variable is `parameter`: for the online
-    /// checks of scalars, whose name is a constant of [`PARAMETERS`], so that they index
-    /// nothing at run time (and cannot panic).
-    fn check_named(&self, parameter: &'static str, value: ParamValue) -> Result<(), ConfigError> {
+        let parameter = self.fmu_names[index];
         let allowed = self.range.allowed;
         let number = match (self.ty, value) {
             (ParamType::Real, ParamValue::Real(v)) => v,
