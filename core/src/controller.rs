@@ -112,6 +112,9 @@ impl PfcController {
             ss
         };
         let observer = Observer::design(&observed, config.observer, config.observer_pole)?;
+        // Read here, not where `select` takes it: there it cost this function 16 bytes more
+        // stack on the microcontroller build (the deepest path of its initialisation).
+        let canonical = observer.has_canonical_shape();
         let hold = if config.offset_free {
             let gain = config.b.iter().sum::<f64>() / (1.0 + config.a.iter().sum::<f64>());
             HoldConfig::new(config.hold_band, gain)
@@ -130,7 +133,7 @@ impl PfcController {
                 config.observer,
                 config.offset_free,
                 hold.is_on(),
-                observer.has_canonical_shape(),
+                canonical,
             ),
             state: DynamicState::AT_REST,
         })
