@@ -305,6 +305,55 @@ pub const PLAY_SHRINK: f64 = 0.5;
 /// 33), at 0.5 one.
 pub const COUNTER_PULSE: f64 = 0.55;
 
+// The one-sided creep through play (see the module doc, "Creep").
+
+/// Samples after a setpoint change before the law's motion near it counts as a limit cycle
+/// through play.
+pub const CYCLE_WAIT: u32 = 300;
+/// How far the applied input must lie from its filtered value ([`INPUT_FILTER`]), in stuck
+/// inputs, for a piston moving near the setpoint to count as in a limit cycle through play:
+/// the law swings u across the play while the valve stands still.
+pub const CYCLE_INPUT: f64 = 1.0;
+/// Distance from the setpoint, in bands, within which the limit cycle is taken over.
+pub const CREEP_RANGE: f64 = 50.0;
+/// The largest step, in bands, a piston whose play has been learned is moved by the creep.
+pub const CREEP_STEP: f64 = 150.0;
+/// Samples the measurement must stay on one count, u frozen, before the creep starts from
+/// that rest (a piston free of friction settles with the model's slow pole).
+pub const CREEP_SETTLE: u32 = 100;
+/// The least distance short of the setpoint, in bands, from which the play is crossed
+/// towards it: the valve moves a little before the piston shows it.
+pub const CREEP_DISTANCE: f64 = 50.0;
+/// The ramp of u, units per sample, while crossing the play (either way).
+pub const ENGAGE_RATE: f64 = 0.05;
+/// How far the piston must have moved back, in bands, before the backing off stops.
+pub const BACK_DISTANCE: f64 = 10.0;
+/// The margin, units of u, left short of the learned play when the input jumps across it.
+pub const PLAY_MARGIN: f64 = 1.0;
+/// Creep speed: u moves by this fraction of the predicted error left's input each sample.
+pub const CREEP_GAIN: f64 = 0.01;
+/// The fastest creep, units of u per sample.
+pub const CREEP_RATE: f64 = 0.05;
+/// The creep aims this many bands short of the setpoint (the measurement's rounding).
+pub const CREEP_MARGIN: f64 = 0.3;
+/// The gain the creep's prediction assumes, as a multiple of the model's: the largest of the
+/// family, so that the motion still to come is never underestimated.
+pub const GAIN_HIGH: f64 = 1.4;
+/// The smallest gain, as a multiple of the model's, for the valve's travel before the
+/// piston shows it.
+pub const GAIN_LOW: f64 = 0.6;
+/// The pole the creep's prediction lets its motion still to come decay with (a little
+/// slower than the model's slow pole, 0.989).
+pub const LAG_POLE: f64 = 0.99;
+/// Samples of lag beyond the slow pole (the fast pole and the transport delay) in the
+/// valve's travel before the piston shows it.
+pub const LAG_SAMPLES: f64 = 6.0;
+/// A move of more than this many bands in one sample while u ramps across the play is a
+/// breakaway: the piston sticks, and the creep gives way.
+pub const JUMP_BANDS: f64 = 3.0;
+/// A creep that has not finished after this many samples gives way to the law.
+pub const CREEP_TIMEOUT: u32 = 3000;
+
 /// The error, in bands, within which a stuck piston is held: a little over one band (the
 /// rounding of quantized positions), or half a band with a noisy measurement, whose mean
 /// error is not that of the quantized count.
@@ -325,15 +374,19 @@ pub enum HoldMode {
     Pulse,
     /// Stuck at the setpoint: u is frozen.
     Hold,
+    /// A piston free of friction behind play: positioned by a one-sided creep of u (see
+    /// the module doc, "Creep").
+    Creep,
 }
 
 impl HoldMode {
-    /// The mode's code in a saved state: 0 track, 1 pulse, 2 hold.
+    /// The mode's code in a saved state: 0 track, 1 pulse, 2 hold, 3 creep.
     pub const fn code(self) -> u32 {
         match self {
             HoldMode::Track => 0,
             HoldMode::Pulse => 1,
             HoldMode::Hold => 2,
+            HoldMode::Creep => 3,
         }
     }
 
@@ -343,6 +396,7 @@ impl HoldMode {
             0 => Some(HoldMode::Track),
             1 => Some(HoldMode::Pulse),
             2 => Some(HoldMode::Hold),
+            3 => Some(HoldMode::Creep),
             _ => None,
         }
     }
@@ -1020,6 +1074,11 @@ impl HoldState {
                         let held = self.held_u;
                         return self.start_pulses(config, setpoint, position, held, true);
                     }
+                    // A piston free of friction whose play has been learned: on by the creep.
+                    if self.creeps_to(config, setpoint, position, noisy) {
+                        let held = self.held_u;
+                        return self.start_creep(setpoint, held, CREEP_SETTLE);
+                    }
                     let held = self.held_u;
                     self.mode = HoldMode::Track;
                     self.rest_setpoint = setpoint;
@@ -1050,6 +1109,7 @@ impl HoldState {
                 self.held_u
             }
             HoldMode::Pulse => self.pulsing(config, setpoint, position, u, moved, noisy),
+            HoldMode::Creep => self.creeping(config, setpoint, position, u, moved),
             HoldMode::Track => {
                 // A new setpoint: the rest starts again, with the input that held the piston.
                 if (setpoint - self.rest_setpoint).abs() > band {
@@ -1089,6 +1149,9 @@ impl HoldState {
                     self.setpoint = setpoint;
                     return self.held_u;
                 }
+                if !was_stuck && self.in_play_cycle(config, setpoint, position, last_u, noisy) {
+                    return self.start_creep(setpoint, last_u, 0);
+                }
                 if !was_stuck || (setpoint - position).abs() > PULSE_RANGE * band {
                     return self.govern(config, setpoint, position, u);
                 }
@@ -1118,6 +1181,224 @@ impl HoldState {
                 self.start_pulses(config, setpoint, position, stuck_u, !moved)
             }
         }
+    }
+}
+
+/// Sub-phases of [`HoldMode::Creep`], the magnitude of [`HoldState::direction`] (its sign the
+/// side the setpoint is approached from... towards).
+const CREEPING: i8 = 1;
+const ENGAGING: i8 = 2;
+const SETTLING: i8 = 3;
+const BACKING: i8 = 4;
+const ENGAGING_LEARN: i8 = 5;
+
+impl HoldState {
+    /// Whether a piston at rest, held, is moved to `setpoint` by the creep: free of friction
+    /// (never seen stuck), its play learned, a clean measurement, a step of at most
+    /// [`CREEP_STEP`] bands.
+    fn creeps_to(&self, config: &HoldConfig, setpoint: f64, position: f64, noisy: bool) -> bool {
+        self.amplitude == 0.0
+            && self.play > 0.0
+            && !noisy
+            && (setpoint - position).abs() <= CREEP_STEP * config.band
+    }
+
+    /// Whether the law's motion near the setpoint is its limit cycle through play: long
+    /// after the setpoint moved, a piston never seen stuck and not at rest, near the
+    /// setpoint, while u swings far from its filtered value.
+    fn in_play_cycle(
+        &self,
+        config: &HoldConfig,
+        setpoint: f64,
+        position: f64,
+        last_u: f64,
+        noisy: bool,
+    ) -> bool {
+        self.amplitude == 0.0
+            && !noisy
+            && self.phase >= CYCLE_WAIT
+            && self.still < SETTLE_SAMPLES
+            && (setpoint - position).abs() <= CREEP_RANGE * config.band
+            && (self.u_filtered - last_u) * f64::from(self.last_motion)
+                > CYCLE_INPUT * config.stuck_input
+    }
+
+    /// Starts the creep to `setpoint`: u frozen at `held` until the piston rests (`phase`
+    /// samples counted already).
+    #[cold]
+    fn start_creep(&mut self, setpoint: f64, held: f64, phase: u32) -> f64 {
+        self.mode = HoldMode::Creep;
+        self.setpoint = setpoint;
+        self.held_u = held;
+        self.direction = SETTLING;
+        self.phase = phase;
+        self.pulse_start = 0.0;
+        self.held_u
+    }
+
+    /// Leaves the creep to the law.
+    #[cold]
+    fn end_creep(&mut self, u: f64) -> f64 {
+        self.mode = HoldMode::Track;
+        self.direction = 0;
+        self.phase = 0;
+        u
+    }
+
+    /// Whether the piston moved by more than [`JUMP_BANDS`] over the last sample
+    /// while u ramps across the play: a breakaway, not the slow start of a piston free of
+    /// friction.
+    fn jumped(&self, config: &HoldConfig, position: f64) -> bool {
+        (position - self.last_position[1]).abs() > JUMP_BANDS * config.band
+    }
+
+    /// The piston broke away: it sticks, and is left to the law and the pulses.
+    #[cold]
+    fn sticks(&mut self, config: &HoldConfig, u: f64) -> f64 {
+        self.amplitude = FIRST_PULSE * config.stuck_input;
+        self.end_creep(u)
+    }
+
+    /// The valve's travel, units of u, before a piston at rest shows it by a count, when u
+    /// ramps at `rate`: at most (the smallest gain) the travel of the slow pole's parabola
+    /// to one count, plus the lag beyond it.
+    fn shown_travel(config: &HoldConfig, rate: f64) -> f64 {
+        let tau = 1.0 / (1.0 - LAG_POLE);
+        (2.0 * tau * config.band * rate * config.inv_gain.abs() / GAIN_LOW).sqrt()
+            + LAG_SAMPLES * rate
+    }
+
+    /// One sample of the creep.
+    #[cold]
+    fn creeping(
+        &mut self,
+        config: &HoldConfig,
+        setpoint: f64,
+        position: f64,
+        u: f64,
+        moved: bool,
+    ) -> f64 {
+        let band = config.band;
+        self.phase = self.phase.saturating_add(1);
+        if (setpoint - self.setpoint).abs() > band || self.phase > CREEP_TIMEOUT {
+            return self.end_creep(u);
+        }
+        let sub = self.direction.abs();
+        let s = if self.direction < 0 { -1.0 } else { 1.0 };
+        let high = GAIN_HIGH * config.gain.abs();
+        match sub {
+            SETTLING => {
+                if self.still >= CREEP_SETTLE && self.phase >= CREEP_SETTLE {
+                    let error = setpoint - position;
+                    if error.abs() <= HOLD_FACTOR * band {
+                        self.mode = HoldMode::Hold;
+                        self.direction = 0;
+                        return self.held_u;
+                    }
+                    let side = if error > 0.0 { 1.0 } else { -1.0 };
+                    self.phase = 0;
+                    if error.abs() >= CREEP_DISTANCE * band {
+                        // Across the play towards the setpoint: after backing off, the
+                        // valve rests on the far edge, and the crossing measures the play.
+                        let learn = sub == SETTLING && self.pulse_start != 0.0;
+                        let from = self.held_u;
+                        self.direction = (if learn { ENGAGING_LEARN } else { ENGAGING }) * side as i8;
+                        let play = f64::from(self.play);
+                        if play > PLAY_MARGIN {
+                            let edge = self.valve + side * (play - PLAY_MARGIN);
+                            if (edge - self.held_u) * side > 0.0 {
+                                self.held_u = edge;
+                            }
+                        }
+                        self.pulse_start = from;
+                        if !learn {
+                            self.pulse_start = 0.0;
+                        }
+                    } else {
+                        self.direction = BACKING * side as i8;
+                        self.pulse_start = position;
+                    }
+                }
+                self.held_u
+            }
+            BACKING => {
+                if self.jumped(config, position) {
+                    return self.sticks(config, u);
+                }
+                // Away from the setpoint until the piston has moved back clearly.
+                if (position - self.pulse_start) * s <= -BACK_DISTANCE * band {
+                    self.direction = SETTLING * s as i8;
+                    self.phase = 0;
+                    // Marks the rest as one after backing off (the valve on the far edge).
+                    self.pulse_start = self.held_u;
+                    if self.pulse_start == 0.0 {
+                        self.pulse_start = f64::MIN_POSITIVE;
+                    }
+                    return self.held_u;
+                }
+                self.held_u -= s * ENGAGE_RATE;
+                self.held_u
+            }
+            ENGAGING | ENGAGING_LEARN => {
+                if self.jumped(config, position) {
+                    return self.sticks(config, u);
+                }
+                if moved && f64::from(self.last_motion) == s {
+                    // The valve moves: learn the play from the crossing, creep on.
+                    let shown = Self::shown_travel(config, ENGAGE_RATE);
+                    if sub == ENGAGING_LEARN {
+                        let travel = (self.held_u - self.pulse_start) * s;
+                        let play = 0.5 * (travel - shown);
+                        if play > 0.0 {
+                            self.play = play as f32;
+                            // The valve estimate from here: on the edge, moved by the travel.
+                            self.valve = self.held_u - s * play;
+                        }
+                    }
+                    self.direction = CREEPING * s as i8;
+                    self.phase = 0;
+                    self.pulse_start = high * shown;
+                    return self.creep_step(config, setpoint, position, s);
+                }
+                if moved {
+                    // Moved the wrong way: not at rest after all; start again.
+                    return self.start_creep(setpoint, self.held_u, 0);
+                }
+                self.held_u += s * ENGAGE_RATE;
+                self.held_u
+            }
+            _ => {
+                if (position - setpoint) * s >= band {
+                    // Passed: back off beyond the play and come in again.
+                    self.direction = BACKING * s as i8;
+                    self.phase = 0;
+                    self.pulse_start = position;
+                    return self.held_u;
+                }
+                if (setpoint - position) * s <= 0.5 * band {
+                    self.mode = HoldMode::Hold;
+                    self.direction = 0;
+                    return self.held_u;
+                }
+                self.creep_step(config, setpoint, position, s)
+            }
+        }
+    }
+
+    /// One step of the creep in direction `s`, the valve engaged: u moves towards the
+    /// setpoint while the position predicted with the motion still to come (`pulse_start`,
+    /// at the largest gain) is short of it.
+    fn creep_step(&mut self, config: &HoldConfig, setpoint: f64, position: f64, s: f64) -> f64 {
+        let high = GAIN_HIGH * config.gain.abs();
+        self.pulse_start *= LAG_POLE;
+        let predicted = position + s * self.pulse_start;
+        let left = (setpoint - predicted) * s - CREEP_MARGIN * config.band;
+        if left > 0.0 {
+            let du = (CREEP_GAIN * left * config.inv_gain.abs()).min(CREEP_RATE);
+            self.held_u += s * du;
+            self.pulse_start += high * du;
+        }
+        self.held_u
     }
 }
 
