@@ -461,7 +461,9 @@ pub struct HoldState {
     pub amplitude: f64,
     /// The direction of the last pulse: 1 up, -1 down (0 before the first of a series).
     /// While tracking: the side of the setpoint the approach governor acts towards (0: not
-    /// armed).
+    /// armed). While creeping: the side the setpoint is approached towards (its sign) and
+    /// the creep's sub-phase (its magnitude, 1 to 5: creeping, crossing the play, settling,
+    /// backing off, crossing the play after backing off).
     pub direction: i8,
     /// The direction of the last measured motion: 1 up, -1 down, 0 none yet.
     pub last_motion: i8,
@@ -526,7 +528,7 @@ pub struct HoldFields {
     /// [`HoldState::started`].
     pub started: bool,
     /// The real fields, in the order of [`HoldFields::REAL_NAMES`]: the directions as -1,
-    /// 0 or 1, the play widened to `f64`.
+    /// 0 or 1 (the pulse direction -5 to 5 while creeping), the play widened to `f64`.
     pub reals: [f64; HoldFields::REALS],
 }
 
@@ -567,7 +569,8 @@ pub enum HoldStateError {
     UnknownMode(u32),
     /// A real field that is not finite (named from [`HoldFields::REAL_NAMES`]).
     NotFinite(&'static str),
-    /// A direction or last motion other than -1, 0 or 1.
+    /// A direction or last motion other than -1, 0 or 1 (a direction other than a whole
+    /// number from -5 to 5 while creeping).
     InvalidDirection,
     /// A pulse amplitude below 0 other than [`NO_PULSES`].
     InvalidPulse,
@@ -618,7 +621,8 @@ impl HoldState {
     }
 
     /// The state of `fields` from [`HoldState::fields`], refused unless the mode is known,
-    /// every real finite, the directions -1, 0 or 1, the pulse amplitude at least 0 or
+    /// every real finite, the directions -1, 0 or 1 (while creeping, the direction a whole
+    /// number from -5 to 5), the pulse amplitude at least 0 or
     /// [`NO_PULSES`], and the play at least 0 and within `f32`.
     pub fn from_fields(fields: &HoldFields) -> Result<Self, HoldStateError> {
         let mode =
@@ -634,6 +638,20 @@ impl HoldState {
             1.0 => Ok(1),
             _ => Err(HoldStateError::InvalidDirection),
         };
+        // Creeping, the direction also carries the creep's sub-phase (its magnitude).
+        let creep_direction = |v: f64| {
+            let limit = f64::from(CREEP_PHASES);
+            if v == v.trunc() && (-limit..=limit).contains(&v) {
+                Ok(v as i8)
+            } else {
+                Err(HoldStateError::InvalidDirection)
+            }
+        };
+        let direction = if mode == HoldMode::Creep {
+            creep_direction(direction)?
+        } else {
+            sign(direction)?
+        };
         if amplitude < 0.0 && amplitude != NO_PULSES {
             return Err(HoldStateError::InvalidPulse);
         }
@@ -645,7 +663,7 @@ impl HoldState {
             phase: fields.phase,
             pulse_start,
             amplitude,
-            direction: sign(direction)?,
+            direction,
             last_motion: sign(last_motion)?,
             rest_setpoint,
             started: fields.started,
@@ -1185,12 +1203,15 @@ impl HoldState {
 }
 
 /// Sub-phases of [`HoldMode::Creep`], the magnitude of [`HoldState::direction`] (its sign the
-/// side the setpoint is approached from... towards).
+/// side the setpoint is approached towards): creeping with the valve engaged, crossing the
+/// play, settling with u frozen, backing off, crossing the play after backing off.
 const CREEPING: i8 = 1;
 const ENGAGING: i8 = 2;
 const SETTLING: i8 = 3;
 const BACKING: i8 = 4;
 const ENGAGING_LEARN: i8 = 5;
+/// The largest sub-phase of [`HoldMode::Creep`].
+const CREEP_PHASES: i8 = ENGAGING_LEARN;
 
 impl HoldState {
     /// Whether a piston at rest, held, is moved to `setpoint` by the creep: free of friction
@@ -1437,7 +1458,12 @@ mod tests {
 
     #[test]
     fn fields_round_trip() {
-        for mode in [HoldMode::Track, HoldMode::Pulse, HoldMode::Hold] {
+        for mode in [
+            HoldMode::Track,
+            HoldMode::Pulse,
+            HoldMode::Hold,
+            HoldMode::Creep,
+        ] {
             for amplitude in [0.0, 0.375, NO_PULSES] {
                 let state = HoldState {
                     mode,
@@ -1465,11 +1491,25 @@ mod tests {
             HoldState::from_fields(&f)
         };
         let mut f = good;
-        f.mode = 3;
+        f.mode = 4;
         assert_eq!(
             HoldState::from_fields(&f),
-            Err(HoldStateError::UnknownMode(3))
+            Err(HoldStateError::UnknownMode(4))
         );
+        // Creeping, the direction carries the sub-phase: whole numbers up to 5 either way.
+        let mut f = good;
+        f.mode = HoldMode::Creep.code();
+        for v in [-5.0, -2.0, 0.0, 3.0, 5.0] {
+            f.reals[2] = v;
+            assert_eq!(HoldState::from_fields(&f).map(|s| s.direction), Ok(v as i8));
+        }
+        for v in [6.0, -6.0, 2.5, 1e9] {
+            f.reals[2] = v;
+            assert_eq!(
+                HoldState::from_fields(&f),
+                Err(HoldStateError::InvalidDirection)
+            );
+        }
         for i in 0..HoldFields::REALS {
             for v in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
                 assert_eq!(

@@ -554,7 +554,7 @@ mod tests {
             let mut plant = ActuatorPlant::new(&config.a, &config.b, ActuatorEffects::REALISTIC);
             let mut rng = Lcg(0x5eed ^ case as u64);
             let (mut setpoint, mut refused) = (50.0, 0);
-            let mut modes = [0usize; 3];
+            let mut modes = [0usize; 4];
             for k in 0..SAMPLES {
                 if k % 400 == 0 {
                     setpoint = 150.0 * rng.next();
