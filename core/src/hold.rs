@@ -318,18 +318,20 @@ pub const CYCLE_INPUT: f64 = 2.0;
 pub const CREEP_RANGE: f64 = 50.0;
 /// The largest step, in bands, a piston whose play has been learned is moved by the creep.
 pub const CREEP_STEP: f64 = 150.0;
-/// Samples the measurement must stay on one count, u frozen, before the creep starts from
-/// that rest (a piston free of friction settles with the model's slow pole).
-pub const CREEP_SETTLE: u32 = 100;
-/// The least distance short of the setpoint, in bands, from which the play is crossed
-/// towards it: the valve moves a little before the piston shows it.
-pub const CREEP_DISTANCE: f64 = 50.0;
-/// The ramp of u, units per sample, while crossing the play (either way).
+/// The fastest ramp of u, units per sample, while crossing the play.
 pub const ENGAGE_RATE: f64 = 0.05;
-/// How far the piston must have moved back, in bands, before the backing off stops.
-pub const BACK_DISTANCE: f64 = 10.0;
+/// The valve's travel before a piston at rest shows it by a count grows as the root of this
+/// factor times the band, the ramp and the model's inverse gain: twice the slow time
+/// constant (100 samples) over the smallest gain of the family ([`GAIN_LOW`]).
+pub const SHOWN_FACTOR: f64 = 2.0 * 100.0 / GAIN_LOW;
+/// The share of the distance to the setpoint the valve's travel before the piston shows it
+/// may move the piston by, at the largest gain, when the play is crossed from rest.
+pub const SHOWN_SHARE: f64 = 0.5;
+/// How close, units of u, the input must lie to the estimated edge of the play for the valve
+/// to count as engaged.
+pub const ENGAGED_GAP: f64 = 0.05;
 /// The margin, units of u, left short of the learned play when the input jumps across it.
-pub const PLAY_MARGIN: f64 = 1.0;
+pub const PLAY_MARGIN: f64 = 0.2;
 /// Creep speed: u moves by this fraction of the predicted error left's input each sample.
 pub const CREEP_GAIN: f64 = 0.01;
 /// The fastest creep, units of u per sample.
@@ -351,6 +353,11 @@ pub const LAG_SAMPLES: f64 = 6.0;
 /// A move of more than this many bands in one sample while u ramps across the play is a
 /// breakaway: the piston sticks, and the creep gives way.
 pub const JUMP_BANDS: f64 = 3.0;
+/// The least play, units of u, the creep counts as play: below it, steps are left to the law.
+pub const PLAY_MIN: f64 = 2.0;
+/// The play estimate that marks the play as measured and found below [`PLAY_MIN`] (or not
+/// yet found: the probe is under way).
+pub const PLAY_NONE: f32 = f32::MIN_POSITIVE;
 /// A creep that has not finished after this many samples gives way to the law.
 pub const CREEP_TIMEOUT: u32 = 3000;
 
@@ -500,6 +507,10 @@ pub struct HoldState {
     /// until a pulse has shown play). Single precision, ample for it, keeps the state
     /// within 128 bytes, which the update copies in registers rather than by a call.
     pub play: f32,
+    /// While creeping with the valve engaged: the measured position where it engaged, mm.
+    pub creep_start: f64,
+    /// While creeping with the valve engaged: the input applied when it engaged.
+    pub creep_input: f64,
 }
 
 /// How [`HoldState::apply`] judged this sample's measurement against the current rest, for
@@ -534,12 +545,12 @@ pub struct HoldFields {
 
 impl HoldFields {
     /// How many real fields a [`HoldState`] has.
-    pub const REALS: usize = 17;
+    pub const REALS: usize = 19;
 
     /// What each of [`HoldFields::reals`] is, for messages: [`HoldState::pulse_start`],
     /// `amplitude`, `direction`, `last_motion`, `rest_setpoint`, `position`,
     /// `last_position[0]`, `last_position[1]`, `noise`, `slow_noise`, `anchor`, `rest_u`,
-    /// `u_filtered`, `held_u`, `setpoint`, `valve`, `play`.
+    /// `u_filtered`, `held_u`, `setpoint`, `valve`, `play`, `creep_start`, `creep_input`.
     pub const REAL_NAMES: [&'static str; HoldFields::REALS] = [
         "hold pulse start",
         "hold pulse amplitude",
@@ -558,6 +569,8 @@ impl HoldFields {
         "hold setpoint",
         "hold valve estimate",
         "hold play estimate",
+        "hold creep start",
+        "hold creep input",
     ];
 }
 
@@ -616,6 +629,8 @@ impl HoldState {
                 self.setpoint,
                 self.valve,
                 f64::from(self.play),
+                self.creep_start,
+                self.creep_input,
             ],
         }
     }
@@ -630,7 +645,7 @@ impl HoldState {
         if let Some(i) = fields.reals.iter().position(|v| !v.is_finite()) {
             return Err(HoldStateError::NotFinite(HoldFields::REAL_NAMES[i]));
         }
-        let [pulse_start, amplitude, direction, last_motion, rest_setpoint, position, last_position, before_last, noise, slow_noise, anchor, rest_u, u_filtered, held_u, setpoint, valve, play] =
+        let [pulse_start, amplitude, direction, last_motion, rest_setpoint, position, last_position, before_last, noise, slow_noise, anchor, rest_u, u_filtered, held_u, setpoint, valve, play, creep_start, creep_input] =
             fields.reals;
         let sign = |v: f64| match v {
             -1.0 => Ok(-1),
@@ -679,6 +694,8 @@ impl HoldState {
             setpoint,
             valve,
             play: play as f32,
+            creep_start,
+            creep_input,
         })
     }
 }
@@ -706,6 +723,8 @@ impl HoldState {
         setpoint: 0.0,
         valve: 0.0,
         play: 0.0,
+        creep_start: 0.0,
+        creep_input: 0.0,
     };
 
     /// The first measurement: the filters and the rest start there.
@@ -1094,8 +1113,9 @@ impl HoldState {
                     }
                     // A piston free of friction whose play has been learned: on by the creep.
                     if self.creeps_to(config, setpoint, position, noisy) {
-                        let held = self.held_u;
-                        return self.start_creep(setpoint, held, CREEP_SETTLE);
+                        self.still = 0;
+                        self.anchor = position;
+                        return self.start_creep(setpoint, position);
                     }
                     let held = self.held_u;
                     self.mode = HoldMode::Track;
@@ -1168,7 +1188,7 @@ impl HoldState {
                     return self.held_u;
                 }
                 if !was_stuck && self.in_play_cycle(config, setpoint, position, last_u, noisy) {
-                    return self.start_creep(setpoint, last_u, 0);
+                    return self.take_cycle(setpoint, last_u);
                 }
                 if !was_stuck || (setpoint - position).abs() > PULSE_RANGE * band {
                     return self.govern(config, setpoint, position, u);
@@ -1203,30 +1223,31 @@ impl HoldState {
 }
 
 /// Sub-phases of [`HoldMode::Creep`], the magnitude of [`HoldState::direction`] (its sign the
-/// side the setpoint is approached towards): creeping with the valve engaged, crossing the
-/// play, settling with u frozen, backing off, crossing the play after backing off.
+/// side the setpoint is approached towards): creeping with the valve engaged; crossing the
+/// play from rest; crossing it while the piston still moves the other way; crossing it the
+/// other way from a piston brought in by the creep, which measures the play.
 const CREEPING: i8 = 1;
 const ENGAGING: i8 = 2;
-const SETTLING: i8 = 3;
-const BACKING: i8 = 4;
-const ENGAGING_LEARN: i8 = 5;
+const TURNING: i8 = 3;
+const LEARNING: i8 = 4;
 /// The largest sub-phase of [`HoldMode::Creep`].
-const CREEP_PHASES: i8 = ENGAGING_LEARN;
+const CREEP_PHASES: i8 = LEARNING;
 
 impl HoldState {
     /// Whether a piston at rest, held, is moved to `setpoint` by the creep: free of friction
-    /// (never seen stuck), its play learned, a clean measurement, a step of at most
+    /// (never seen stuck), its play measured, a clean measurement, a step of at most
     /// [`CREEP_STEP`] bands.
     fn creeps_to(&self, config: &HoldConfig, setpoint: f64, position: f64, noisy: bool) -> bool {
         self.amplitude == 0.0
-            && self.play > 0.0
+            && f64::from(self.play) >= PLAY_MIN
             && !noisy
             && (setpoint - position).abs() <= CREEP_STEP * config.band
     }
 
     /// Whether the law's motion near the setpoint is its limit cycle through play: long
-    /// after the setpoint moved, a piston never seen stuck and not at rest, near the
-    /// setpoint, while u swings far from its filtered value.
+    /// after the setpoint moved, a piston never seen stuck, moving slowly away past the
+    /// setpoint, near it, while u swings back against the motion far from its filtered
+    /// value (the valve, behind the play, has not followed it yet).
     fn in_play_cycle(
         &self,
         config: &HoldConfig,
@@ -1247,16 +1268,41 @@ impl HoldState {
                 > CYCLE_INPUT * config.stuck_input
     }
 
-    /// Starts the creep to `setpoint`: u frozen at `held` until the piston rests (`phase`
-    /// samples counted already).
+    /// Takes the law's limit cycle over: u goes on the way the law has turned it, across
+    /// the play, until the piston turns back towards the setpoint.
     #[cold]
-    fn start_creep(&mut self, setpoint: f64, held: f64, phase: u32) -> f64 {
+    fn take_cycle(&mut self, setpoint: f64, last_u: f64) -> f64 {
         self.mode = HoldMode::Creep;
         self.setpoint = setpoint;
-        self.held_u = held;
-        self.direction = SETTLING;
-        self.phase = phase;
-        self.pulse_start = 0.0;
+        self.held_u = last_u;
+        self.direction = -TURNING * self.last_motion;
+        self.phase = 0;
+        self.held_u
+    }
+
+    /// Starts the creep from a piston held at `position` to the new `setpoint`, the play
+    /// measured: at once if the valve rests on the edge of the play towards it, else across
+    /// the play (a jump to [`PLAY_MARGIN`] short of its estimated edge, then the ramp).
+    #[cold]
+    fn start_creep(&mut self, setpoint: f64, position: f64) -> f64 {
+        self.mode = HoldMode::Creep;
+        self.setpoint = setpoint;
+        self.phase = 0;
+        let s = if setpoint > position { 1.0 } else { -1.0 };
+        let play = f64::from(self.play);
+        let edge = self.valve + s * play;
+        if (edge - self.held_u) * s <= ENGAGED_GAP {
+            self.direction = (CREEPING as f64 * s) as i8;
+            self.creep_start = position;
+            self.creep_input = self.held_u;
+            self.pulse_start = 0.0;
+        } else {
+            self.direction = (ENGAGING as f64 * s) as i8;
+            let near = edge - s * PLAY_MARGIN;
+            if (near - self.held_u) * s > 0.0 {
+                self.held_u = near;
+            }
+        }
         self.held_u
     }
 
@@ -1269,9 +1315,27 @@ impl HoldState {
         u
     }
 
-    /// Whether the piston moved by more than [`JUMP_BANDS`] over the last sample
-    /// while u ramps across the play: a breakaway, not the slow start of a piston free of
-    /// friction.
+    /// The end of a creep at the setpoint, approached towards `s`: held there, or, the
+    /// first time, before the play is measured, u is brought back across the play, which
+    /// measures it, and the piston in again the same way (see "Creep").
+    #[cold]
+    fn arrive(&mut self, s: f64) -> f64 {
+        if self.play != 0.0 {
+            self.mode = HoldMode::Hold;
+            self.direction = 0;
+            return self.held_u;
+        }
+        self.direction = (-f64::from(LEARNING) * s) as i8;
+        self.phase = 0;
+        // Where the crossing starts, the valve on the edge towards `s`.
+        self.creep_input = self.held_u;
+        // Marks the play as measured (none so far): the measurement is made once.
+        self.play = PLAY_NONE;
+        self.held_u
+    }
+
+    /// Whether the piston moved by more than [`JUMP_BANDS`] over the last sample while u
+    /// ramps across the play: a breakaway, not the slow start of a piston free of friction.
     fn jumped(&self, config: &HoldConfig, position: f64) -> bool {
         (position - self.last_position[1]).abs() > JUMP_BANDS * config.band
     }
@@ -1287,9 +1351,18 @@ impl HoldState {
     /// ramps at `rate`: at most (the smallest gain) the travel of the slow pole's parabola
     /// to one count, plus the lag beyond it.
     fn shown_travel(config: &HoldConfig, rate: f64) -> f64 {
-        let tau = 1.0 / (1.0 - LAG_POLE);
-        (2.0 * tau * config.band * rate * config.inv_gain.abs() / GAIN_LOW).sqrt()
-            + LAG_SAMPLES * rate
+        (SHOWN_FACTOR * config.band * rate * config.inv_gain.abs()).sqrt() + LAG_SAMPLES * rate
+    }
+
+    /// The ramp across the play from rest at `distance` (mm) from the setpoint: at most
+    /// [`ENGAGE_RATE`], and slow enough that the valve's travel before the piston shows it
+    /// moves the piston, at the largest gain, by at most [`SHOWN_SHARE`] of the distance.
+    fn engage_rate(config: &HoldConfig, distance: f64) -> f64 {
+        // shown_travel(rate) = a x + LAG_SAMPLES x^2 with x = sqrt(rate).
+        let a = (SHOWN_FACTOR * config.band * config.inv_gain.abs()).sqrt();
+        let most = SHOWN_SHARE * distance * config.inv_gain.abs() / GAIN_HIGH;
+        let x = (-a + (a * a + 4.0 * LAG_SAMPLES * most).sqrt()) / (2.0 * LAG_SAMPLES);
+        (x * x).min(ENGAGE_RATE)
     }
 
     /// One sample of the creep.
@@ -1309,118 +1382,90 @@ impl HoldState {
         }
         let sub = self.direction.abs();
         let s = if self.direction < 0 { -1.0 } else { 1.0 };
-        let high = GAIN_HIGH * config.gain.abs();
-        match sub {
-            SETTLING => {
-                if self.still >= CREEP_SETTLE && self.phase >= CREEP_SETTLE {
-                    let error = setpoint - position;
-                    if error.abs() <= HOLD_FACTOR * band {
-                        self.mode = HoldMode::Hold;
-                        self.direction = 0;
-                        return self.held_u;
-                    }
-                    let side = if error > 0.0 { 1.0 } else { -1.0 };
-                    self.phase = 0;
-                    if error.abs() >= CREEP_DISTANCE * band {
-                        // Across the play towards the setpoint: after backing off, the
-                        // valve rests on the far edge, and the crossing measures the play.
-                        let learn = sub == SETTLING && self.pulse_start != 0.0;
-                        let from = self.held_u;
-                        self.direction = (if learn { ENGAGING_LEARN } else { ENGAGING }) * side as i8;
-                        let play = f64::from(self.play);
-                        if play > PLAY_MARGIN {
-                            let edge = self.valve + side * (play - PLAY_MARGIN);
-                            if (edge - self.held_u) * side > 0.0 {
-                                self.held_u = edge;
-                            }
-                        }
-                        self.pulse_start = from;
-                        if !learn {
-                            self.pulse_start = 0.0;
-                        }
-                    } else {
-                        self.direction = BACKING * side as i8;
-                        self.pulse_start = position;
-                    }
-                }
-                self.held_u
+        let gain = config.gain.abs();
+        if sub == CREEPING {
+            if (position - setpoint) * s >= band {
+                // Passed: u turns back across the play, and the piston comes in again from
+                // this side.
+                self.direction = (-f64::from(TURNING) * s) as i8;
+                self.phase = 0;
+                return self.held_u;
             }
-            BACKING => {
-                if self.jumped(config, position) {
-                    return self.sticks(config, u);
-                }
-                // Away from the setpoint until the piston has moved back clearly.
-                if (position - self.pulse_start) * s <= -BACK_DISTANCE * band {
-                    self.direction = SETTLING * s as i8;
-                    self.phase = 0;
-                    // Marks the rest as one after backing off (the valve on the far edge).
-                    self.pulse_start = self.held_u;
-                    if self.pulse_start == 0.0 {
-                        self.pulse_start = f64::MIN_POSITIVE;
-                    }
-                    return self.held_u;
-                }
-                self.held_u -= s * ENGAGE_RATE;
-                self.held_u
+            if (setpoint - position) * s <= 0.5 * band {
+                return self.arrive(s);
             }
-            ENGAGING | ENGAGING_LEARN => {
-                if self.jumped(config, position) {
-                    return self.sticks(config, u);
-                }
-                if moved && f64::from(self.last_motion) == s {
-                    // The valve moves: learn the play from the crossing, creep on.
-                    let shown = Self::shown_travel(config, ENGAGE_RATE);
-                    if sub == ENGAGING_LEARN {
-                        let travel = (self.held_u - self.pulse_start) * s;
-                        let play = 0.5 * (travel - shown);
-                        if play > 0.0 {
-                            self.play = play as f32;
-                            // The valve estimate from here: on the edge, moved by the travel.
-                            self.valve = self.held_u - s * play;
-                        }
-                    }
-                    self.direction = CREEPING * s as i8;
-                    self.phase = 0;
-                    self.pulse_start = high * shown;
-                    return self.creep_step(config, setpoint, position, s);
-                }
-                if moved {
-                    // Moved the wrong way: not at rest after all; start again.
-                    return self.start_creep(setpoint, self.held_u, 0);
-                }
-                self.held_u += s * ENGAGE_RATE;
-                self.held_u
-            }
-            _ => {
-                if (position - setpoint) * s >= band {
-                    // Passed: back off beyond the play and come in again.
-                    self.direction = BACKING * s as i8;
-                    self.phase = 0;
-                    self.pulse_start = position;
-                    return self.held_u;
-                }
-                if (setpoint - position) * s <= 0.5 * band {
-                    self.mode = HoldMode::Hold;
-                    self.direction = 0;
-                    return self.held_u;
-                }
-                self.creep_step(config, setpoint, position, s)
-            }
+            return self.creep_step(config, setpoint, position, s);
         }
+        if self.jumped(config, position) {
+            return self.sticks(config, u);
+        }
+        let rate = if sub == ENGAGING {
+            Self::engage_rate(config, (setpoint - position).abs())
+        } else {
+            ENGAGE_RATE
+        };
+        if moved && f64::from(self.last_motion) == s {
+            // The valve moves the piston towards `s`: from rest, it has travelled a little
+            // before the piston showed it; turning a moving piston, the piston turns where
+            // it stands at the valve's equilibrium (nothing left to come).
+            let shown = if sub == TURNING {
+                0.0
+            } else {
+                Self::shown_travel(config, rate)
+            };
+            if sub == LEARNING {
+                let travel = (self.held_u - self.creep_input) * s;
+                let play = 0.5 * (travel - shown);
+                if play >= PLAY_MIN {
+                    self.play = play as f32;
+                    // The valve on the edge towards `s`: back across the play, short of
+                    // its far edge by the margin, and the piston in again the other way.
+                    self.valve = self.held_u - s * play;
+                    self.held_u += -s * (2.0 * play - PLAY_MARGIN);
+                    self.direction = (-f64::from(TURNING) * s) as i8;
+                    self.phase = 0;
+                    return self.held_u;
+                }
+                // No play to speak of: the piston comes in again the other way.
+                self.direction = (-f64::from(TURNING) * s) as i8;
+                self.phase = 0;
+                return self.held_u;
+            }
+            self.direction = (f64::from(CREEPING) * s) as i8;
+            self.phase = 0;
+            self.creep_start = position - s * band;
+            self.creep_input = self.held_u - s * shown;
+            self.pulse_start = gain * shown;
+            return self.creep_step(config, setpoint, position, s);
+        }
+        // (A move the other way is the piston still settling, or moving on: the valve,
+        // inside the play, has not turned it yet.)
+        self.held_u += s * rate;
+        self.held_u
     }
 
     /// One step of the creep in direction `s`, the valve engaged: u moves towards the
-    /// setpoint while the position predicted with the motion still to come (`pulse_start`,
-    /// at the largest gain) is short of it.
+    /// setpoint while the position predicted with the motion still to come is short of it.
+    /// The motion still to come (`pulse_start`) is the model's, at its gain, for the valve's
+    /// travel; the plant's gain is judged from the motion seen since the valve engaged
+    /// against the model's (with a count's allowance for the quantization, at most
+    /// [`GAIN_HIGH`] times the model's), so that the motion to come is not underestimated.
     fn creep_step(&mut self, config: &HoldConfig, setpoint: f64, position: f64, s: f64) -> f64 {
-        let high = GAIN_HIGH * config.gain.abs();
+        let gain = config.gain.abs();
         self.pulse_start *= LAG_POLE;
-        let predicted = position + s * self.pulse_start;
+        let expected = gain * (self.held_u - self.creep_input) * s - self.pulse_start;
+        let seen = (position - self.creep_start) * s + config.band;
+        let ratio = if seen < GAIN_HIGH * expected {
+            seen / expected
+        } else {
+            GAIN_HIGH
+        };
+        let predicted = position + s * ratio * self.pulse_start;
         let left = (setpoint - predicted) * s - CREEP_MARGIN * config.band;
         if left > 0.0 {
             let du = (CREEP_GAIN * left * config.inv_gain.abs()).min(CREEP_RATE);
             self.held_u += s * du;
-            self.pulse_start += high * du;
+            self.pulse_start += gain * du;
         }
         self.held_u
     }
@@ -1453,6 +1498,8 @@ mod tests {
             setpoint: 2.75,
             valve: 0.33,
             play: 0.1,
+            creep_start: 3.05,
+            creep_input: 0.29,
         }
     }
 
@@ -1496,14 +1543,14 @@ mod tests {
             HoldState::from_fields(&f),
             Err(HoldStateError::UnknownMode(4))
         );
-        // Creeping, the direction carries the sub-phase: whole numbers up to 5 either way.
+        // Creeping, the direction carries the sub-phase: whole numbers up to 4 either way.
         let mut f = good;
         f.mode = HoldMode::Creep.code();
-        for v in [-5.0, -2.0, 0.0, 3.0, 5.0] {
+        for v in [-4.0, -2.0, 0.0, 3.0, 4.0] {
             f.reals[2] = v;
             assert_eq!(HoldState::from_fields(&f).map(|s| s.direction), Ok(v as i8));
         }
-        for v in [6.0, -6.0, 2.5, 1e9] {
+        for v in [5.0, -5.0, 2.5, 1e9] {
             f.reals[2] = v;
             assert_eq!(
                 HoldState::from_fields(&f),
