@@ -358,6 +358,9 @@ pub const PLAY_MIN: f64 = 2.0;
 /// The play estimate that marks the play as measured and found below [`PLAY_MIN`] (or not
 /// yet found: the probe is under way).
 pub const PLAY_NONE: f32 = f32::MIN_POSITIVE;
+/// Samples a piston the creep brought onto the setpoint's count must rest there before it is
+/// held.
+pub const ARRIVE_SAMPLES: u32 = 30;
 /// A creep that has not finished after this many samples gives way to the law.
 pub const CREEP_TIMEOUT: u32 = 3000;
 
@@ -1256,13 +1259,11 @@ impl HoldState {
         last_u: f64,
         noisy: bool,
     ) -> bool {
-        self.amplitude == 0.0
-            && !noisy
+        !noisy
             && self.phase >= CYCLE_WAIT
             && self.still < SETTLE_SAMPLES
             && (setpoint - position).abs() <= CREEP_RANGE * config.band
             && (setpoint - self.position).abs() <= CREEP_RANGE * config.band
-            && (position - self.last_position[1]).abs() <= config.band
             && (position - setpoint) * f64::from(self.last_motion) > 0.0
             && (self.u_filtered - last_u) * f64::from(self.last_motion)
                 > CYCLE_INPUT * config.stuck_input
@@ -1299,6 +1300,28 @@ impl HoldState {
         } else {
             self.direction = (ENGAGING as f64 * s) as i8;
             let near = edge - s * PLAY_MARGIN;
+            if (near - self.held_u) * s > 0.0 {
+                self.held_u = near;
+            }
+        }
+        self.held_u
+    }
+
+    /// A new setpoint during the creep: on towards it if the valve is engaged its way, else
+    /// across the play (from [`PLAY_MARGIN`] short of its estimated edge, once the play is
+    /// measured) until the piston turns towards it.
+    #[cold]
+    fn retarget(&mut self, setpoint: f64, position: f64) -> f64 {
+        let s = if setpoint > position { 1.0 } else { -1.0 };
+        self.setpoint = setpoint;
+        self.phase = 0;
+        if self.direction == (f64::from(CREEPING) * s) as i8 {
+            return self.held_u;
+        }
+        self.direction = (f64::from(TURNING) * s) as i8;
+        let play = f64::from(self.play);
+        if play >= PLAY_MIN {
+            let near = self.valve + s * (play - PLAY_MARGIN);
             if (near - self.held_u) * s > 0.0 {
                 self.held_u = near;
             }
@@ -1377,7 +1400,13 @@ impl HoldState {
     ) -> f64 {
         let band = config.band;
         self.phase = self.phase.saturating_add(1);
-        if (setpoint - self.setpoint).abs() > band || self.phase > CREEP_TIMEOUT {
+        if (setpoint - self.setpoint).abs() > band {
+            if (setpoint - position).abs() > CREEP_STEP * band {
+                return self.end_creep(u);
+            }
+            return self.retarget(setpoint, position);
+        }
+        if self.phase > CREEP_TIMEOUT {
             return self.end_creep(u);
         }
         let sub = self.direction.abs();
@@ -1392,7 +1421,11 @@ impl HoldState {
                 return self.held_u;
             }
             if (setpoint - position) * s <= 0.5 * band {
-                return self.arrive(s);
+                // On the setpoint's count: u stays, and the piston is held once it rests.
+                if self.still >= ARRIVE_SAMPLES {
+                    return self.arrive(s);
+                }
+                return self.held_u;
             }
             return self.creep_step(config, setpoint, position, s);
         }
@@ -1460,7 +1493,12 @@ impl HoldState {
         } else {
             GAIN_HIGH
         };
-        let predicted = position + s * ratio * self.pulse_start;
+        // The motion still to come, also as the measured speed shows it (a free piston
+        // covers its speed times the slow time constant; the filtered position lags the
+        // measurement by its speed times `1 / POSITION_FILTER - 1` samples).
+        let speed = (position - self.position) * s * POSITION_FILTER / (1.0 - POSITION_FILTER);
+        let to_come = (ratio * self.pulse_start).max(speed / (1.0 - LAG_POLE));
+        let predicted = position + s * to_come;
         let left = (setpoint - predicted) * s - CREEP_MARGIN * config.band;
         if left > 0.0 {
             let du = (CREEP_GAIN * left * config.inv_gain.abs()).min(CREEP_RATE);
