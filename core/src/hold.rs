@@ -317,7 +317,7 @@ pub const CYCLE_INPUT: f64 = 2.0;
 /// Distance from the setpoint, in bands, within which the limit cycle is taken over.
 pub const CREEP_RANGE: f64 = 50.0;
 /// The largest step, in bands, a piston whose play has been learned is moved by the creep.
-pub const CREEP_STEP: f64 = 150.0;
+pub const CREEP_STEP: f64 = 1500.0;
 /// The fastest ramp of u, units per sample, while crossing the play.
 pub const ENGAGE_RATE: f64 = 0.05;
 /// The valve's travel before a piston at rest shows it by a count grows as the root of this
