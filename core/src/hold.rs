@@ -317,7 +317,7 @@ pub const CYCLE_INPUT: f64 = 2.0;
 /// Distance from the setpoint, in bands, within which the limit cycle is taken over.
 pub const CREEP_RANGE: f64 = 50.0;
 /// The largest step, in bands, a piston whose play has been learned is moved by the creep.
-pub const CREEP_STEP: f64 = 1500.0;
+pub const CREEP_STEP: f64 = 15000.0;
 /// The fastest ramp of u, units per sample, while crossing the play.
 pub const ENGAGE_RATE: f64 = 0.05;
 /// The valve's travel before a piston at rest shows it by a count grows as the root of this
@@ -335,7 +335,7 @@ pub const PLAY_MARGIN: f64 = 0.2;
 /// Creep speed: u moves by this fraction of the predicted error left's input each sample.
 pub const CREEP_GAIN: f64 = 0.01;
 /// The fastest creep, units of u per sample.
-pub const CREEP_RATE: f64 = 0.05;
+pub const CREEP_RATE: f64 = 0.2;
 /// The creep aims this many bands short of the setpoint (the measurement's rounding).
 pub const CREEP_MARGIN: f64 = 0.3;
 /// The gain the creep's prediction assumes, as a multiple of the model's: the largest of the
