@@ -361,6 +361,11 @@ pub const PLAY_NONE: f32 = f32::MIN_POSITIVE;
 /// Samples a piston the creep brought onto the setpoint's count must rest there before it is
 /// held.
 pub const ARRIVE_SAMPLES: u32 = 30;
+/// Samples a piston returning after the play's measurement may rest off the setpoint's count
+/// before it is crept on from there.
+pub const RETURN_SAMPLES: u32 = 100;
+/// A breakaway moves the piston by more than this multiple of its recent speed in a sample.
+pub const JUMP_FACTOR: f64 = 2.0;
 /// A creep that has not finished after this many samples gives way to the law.
 pub const CREEP_TIMEOUT: u32 = 3000;
 
@@ -1228,13 +1233,15 @@ impl HoldState {
 /// Sub-phases of [`HoldMode::Creep`], the magnitude of [`HoldState::direction`] (its sign the
 /// side the setpoint is approached towards): creeping with the valve engaged; crossing the
 /// play from rest; crossing it while the piston still moves the other way; crossing it the
-/// other way from a piston brought in by the creep, which measures the play.
+/// other way from a piston brought in by the creep, which measures the play; u back where
+/// the creep left it, the piston returning to where it rested.
 const CREEPING: i8 = 1;
 const ENGAGING: i8 = 2;
 const TURNING: i8 = 3;
 const LEARNING: i8 = 4;
+const RETURNING: i8 = 5;
 /// The largest sub-phase of [`HoldMode::Creep`].
-const CREEP_PHASES: i8 = LEARNING;
+const CREEP_PHASES: i8 = RETURNING;
 
 impl HoldState {
     /// Whether a piston at rest, held, is moved to `setpoint` by the creep: free of friction
@@ -1357,10 +1364,14 @@ impl HoldState {
         self.held_u
     }
 
-    /// Whether the piston moved by more than [`JUMP_BANDS`] over the last sample while u
-    /// ramps across the play: a breakaway, not the slow start of a piston free of friction.
+    /// Whether the piston moved by more than [`JUMP_BANDS`] over the last sample, and by
+    /// more than [`JUMP_FACTOR`] times its recent speed (from the lag of the filtered
+    /// position), while u ramps across the play: a breakaway, not the smooth motion of a
+    /// piston free of friction.
     fn jumped(&self, config: &HoldConfig, position: f64) -> bool {
-        (position - self.last_position[1]).abs() > JUMP_BANDS * config.band
+        let step = (position - self.last_position[1]).abs();
+        let speed = (position - self.position).abs() * POSITION_FILTER / (1.0 - POSITION_FILTER);
+        step > JUMP_BANDS * config.band && step > JUMP_FACTOR * speed
     }
 
     /// The piston broke away: it sticks, and is left to the law and the pulses.
@@ -1429,6 +1440,18 @@ impl HoldState {
             }
             return self.creep_step(config, setpoint, position, s);
         }
+        if sub == RETURNING {
+            if (setpoint - position).abs() <= 0.5 * band && self.still >= ARRIVE_SAMPLES {
+                self.mode = HoldMode::Hold;
+                self.direction = 0;
+                return self.held_u;
+            }
+            if self.still >= RETURN_SAMPLES {
+                // At rest off the setpoint's count: crept on from here.
+                return self.start_creep(setpoint, position);
+            }
+            return self.held_u;
+        }
         if self.jumped(config, position) {
             return self.sticks(config, u);
         }
@@ -1451,11 +1474,12 @@ impl HoldState {
                 let play = 0.5 * (travel - shown);
                 if play >= PLAY_MIN {
                     self.play = play as f32;
-                    // The valve on the edge towards `s`: back across the play, short of
-                    // its far edge by the margin, and the piston in again the other way.
-                    self.valve = self.held_u - s * play;
-                    self.held_u += -s * (2.0 * play - PLAY_MARGIN);
-                    self.direction = (-f64::from(TURNING) * s) as i8;
+                    // Back to the input the creep left: the valve, pushed from the other
+                    // side now, returns exactly where the piston rested, whatever it
+                    // travelled beyond, and the piston returns there.
+                    self.held_u = self.creep_input;
+                    self.valve = self.held_u + s * play;
+                    self.direction = (-f64::from(RETURNING) * s) as i8;
                     self.phase = 0;
                     return self.held_u;
                 }
@@ -1581,14 +1605,14 @@ mod tests {
             HoldState::from_fields(&f),
             Err(HoldStateError::UnknownMode(4))
         );
-        // Creeping, the direction carries the sub-phase: whole numbers up to 4 either way.
+        // Creeping, the direction carries the sub-phase: whole numbers up to 5 either way.
         let mut f = good;
         f.mode = HoldMode::Creep.code();
-        for v in [-4.0, -2.0, 0.0, 3.0, 4.0] {
+        for v in [-5.0, -2.0, 0.0, 3.0, 5.0] {
             f.reals[2] = v;
             assert_eq!(HoldState::from_fields(&f).map(|s| s.direction), Ok(v as i8));
         }
-        for v in [5.0, -5.0, 2.5, 1e9] {
+        for v in [6.0, -6.0, 2.5, 1e9] {
             f.reals[2] = v;
             assert_eq!(
                 HoldState::from_fields(&f),
