@@ -366,6 +366,9 @@ pub const ARRIVE_SAMPLES: u32 = 30;
 pub const RETURN_SAMPLES: u32 = 100;
 /// A breakaway moves the piston by more than this multiple of its recent speed in a sample.
 pub const JUMP_FACTOR: f64 = 2.0;
+/// Samples a piston may rest while u ramps to turn it before it counts as stuck (a piston
+/// free of friction turning under the ramp stays within a count for about 20).
+pub const TURN_REST: u32 = 40;
 /// A creep that has not finished after this many samples gives way to the law.
 pub const CREEP_TIMEOUT: u32 = 3000;
 
@@ -1325,7 +1328,13 @@ impl HoldState {
         if self.direction == (f64::from(CREEPING) * s) as i8 {
             return self.held_u;
         }
-        self.direction = (f64::from(TURNING) * s) as i8;
+        // From rest across the play as from a hold; a piston still moving is turned.
+        let sub = if self.still >= ARRIVE_SAMPLES {
+            ENGAGING
+        } else {
+            TURNING
+        };
+        self.direction = (f64::from(sub) * s) as i8;
         let play = f64::from(self.play);
         if play >= PLAY_MIN {
             let near = self.valve + s * (play - PLAY_MARGIN);
@@ -1452,7 +1461,9 @@ impl HoldState {
             }
             return self.held_u;
         }
-        if self.jumped(config, position) {
+        // A piston turned across the play comes to rest only where it turns, briefly; one
+        // that rests longer while u ramps sticks. From rest, one that jumps broke away.
+        if self.jumped(config, position) || (sub == TURNING && self.still >= TURN_REST) {
             return self.sticks(config, u);
         }
         let rate = if sub == ENGAGING {
