@@ -368,7 +368,7 @@ pub const RETURN_SAMPLES: u32 = 100;
 pub const JUMP_FACTOR: f64 = 2.0;
 /// Samples a piston may rest while u ramps to turn it before it counts as stuck (a piston
 /// free of friction turning under the ramp stays within a count for about 20).
-pub const TURN_REST: u32 = 40;
+pub const TURN_REST: u32 = 120;
 /// A creep that has not finished after this many samples gives way to the law.
 pub const CREEP_TIMEOUT: u32 = 3000;
 
