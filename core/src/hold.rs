@@ -485,7 +485,8 @@ pub struct HoldState {
     pub direction: i8,
     /// The direction of the last measured motion: 1 up, -1 down, 0 none yet.
     pub last_motion: i8,
-    /// The setpoint in force when the current rest began, mm.
+    /// The setpoint in force when the current rest began, mm. While creeping: the measured
+    /// position where the valve engaged.
     pub rest_setpoint: f64,
     /// Whether `position` and `anchor` have been set by a first measurement.
     pub started: bool,
@@ -502,7 +503,8 @@ pub struct HoldState {
     /// Samples the measurement has stayed within half a band of `anchor`.
     pub still: u32,
     /// The input applied when the current rest began (its filtered value when the
-    /// measurement is noisy).
+    /// measurement is noisy). While creeping: the input when the valve engaged (when the play
+    /// is crossed back to measure it, the input the creep left).
     pub rest_u: f64,
     /// The applied input, low-pass filtered ([`INPUT_FILTER`]).
     pub u_filtered: f64,
@@ -518,10 +520,6 @@ pub struct HoldState {
     /// until a pulse has shown play). Single precision, ample for it, keeps the state
     /// within 128 bytes, which the update copies in registers rather than by a call.
     pub play: f32,
-    /// While creeping with the valve engaged: the measured position where it engaged, mm.
-    pub creep_start: f64,
-    /// While creeping with the valve engaged: the input applied when it engaged.
-    pub creep_input: f64,
 }
 
 /// How [`HoldState::apply`] judged this sample's measurement against the current rest, for
@@ -556,12 +554,12 @@ pub struct HoldFields {
 
 impl HoldFields {
     /// How many real fields a [`HoldState`] has.
-    pub const REALS: usize = 19;
+    pub const REALS: usize = 17;
 
     /// What each of [`HoldFields::reals`] is, for messages: [`HoldState::pulse_start`],
     /// `amplitude`, `direction`, `last_motion`, `rest_setpoint`, `position`,
     /// `last_position[0]`, `last_position[1]`, `noise`, `slow_noise`, `anchor`, `rest_u`,
-    /// `u_filtered`, `held_u`, `setpoint`, `valve`, `play`, `creep_start`, `creep_input`.
+    /// `u_filtered`, `held_u`, `setpoint`, `valve`, `play`.
     pub const REAL_NAMES: [&'static str; HoldFields::REALS] = [
         "hold pulse start",
         "hold pulse amplitude",
@@ -580,8 +578,6 @@ impl HoldFields {
         "hold setpoint",
         "hold valve estimate",
         "hold play estimate",
-        "hold creep start",
-        "hold creep input",
     ];
 }
 
@@ -640,8 +636,6 @@ impl HoldState {
                 self.setpoint,
                 self.valve,
                 f64::from(self.play),
-                self.creep_start,
-                self.creep_input,
             ],
         }
     }
@@ -656,7 +650,7 @@ impl HoldState {
         if let Some(i) = fields.reals.iter().position(|v| !v.is_finite()) {
             return Err(HoldStateError::NotFinite(HoldFields::REAL_NAMES[i]));
         }
-        let [pulse_start, amplitude, direction, last_motion, rest_setpoint, position, last_position, before_last, noise, slow_noise, anchor, rest_u, u_filtered, held_u, setpoint, valve, play, creep_start, creep_input] =
+        let [pulse_start, amplitude, direction, last_motion, rest_setpoint, position, last_position, before_last, noise, slow_noise, anchor, rest_u, u_filtered, held_u, setpoint, valve, play] =
             fields.reals;
         let sign = |v: f64| match v {
             -1.0 => Ok(-1),
@@ -705,8 +699,6 @@ impl HoldState {
             setpoint,
             valve,
             play: play as f32,
-            creep_start,
-            creep_input,
         })
     }
 }
@@ -734,8 +726,6 @@ impl HoldState {
         setpoint: 0.0,
         valve: 0.0,
         play: 0.0,
-        creep_start: 0.0,
-        creep_input: 0.0,
     };
 
     /// The first measurement: the filters and the rest start there.
@@ -1103,8 +1093,11 @@ impl HoldState {
             self.last_motion = if here > self.anchor { 1 } else { -1 };
             self.anchor = here;
             self.still = 0;
-            self.rest_u = last_u;
-            self.rest_setpoint = setpoint;
+            // (The creep keeps its own references in these.)
+            if self.mode != HoldMode::Creep {
+                self.rest_u = last_u;
+                self.rest_setpoint = setpoint;
+            }
             if self.mode == HoldMode::Track && !was_stuck {
                 self.phase = self.phase.saturating_add(1);
                 return self.govern(config, setpoint, position, u);
@@ -1304,8 +1297,8 @@ impl HoldState {
         let edge = self.valve + s * play;
         if (edge - self.held_u) * s <= ENGAGED_GAP {
             self.direction = (CREEPING as f64 * s) as i8;
-            self.creep_start = position;
-            self.creep_input = self.held_u;
+            self.rest_setpoint = position;
+            self.rest_u = self.held_u;
             self.pulse_start = 0.0;
         } else {
             self.direction = (ENGAGING as f64 * s) as i8;
@@ -1345,13 +1338,26 @@ impl HoldState {
         self.held_u
     }
 
-    /// Leaves the creep to the law.
+    /// Leaves the creep to the law: the rest references are those of the creep's setpoint
+    /// and input, so that a new setpoint counts as one.
     #[cold]
     fn end_creep(&mut self, u: f64) -> f64 {
         self.mode = HoldMode::Track;
         self.direction = 0;
         self.phase = 0;
+        self.rest_setpoint = self.setpoint;
+        self.rest_u = self.held_u;
         u
+    }
+
+    /// The creep holds the piston at the setpoint: u frozen, the rest references its own.
+    #[cold]
+    fn hold_here(&mut self) -> f64 {
+        self.mode = HoldMode::Hold;
+        self.direction = 0;
+        self.rest_setpoint = self.setpoint;
+        self.rest_u = self.held_u;
+        self.held_u
     }
 
     /// The end of a creep at the setpoint, approached towards `s`: held there, or, the
@@ -1360,14 +1366,12 @@ impl HoldState {
     #[cold]
     fn arrive(&mut self, s: f64) -> f64 {
         if self.play != 0.0 {
-            self.mode = HoldMode::Hold;
-            self.direction = 0;
-            return self.held_u;
+            return self.hold_here();
         }
         self.direction = (-f64::from(LEARNING) * s) as i8;
         self.phase = 0;
         // Where the crossing starts, the valve on the edge towards `s`.
-        self.creep_input = self.held_u;
+        self.rest_u = self.held_u;
         // Marks the play as measured (none so far): the measurement is made once.
         self.play = PLAY_NONE;
         self.held_u
@@ -1451,9 +1455,7 @@ impl HoldState {
         }
         if sub == RETURNING {
             if (setpoint - position).abs() <= 0.5 * band && self.still >= ARRIVE_SAMPLES {
-                self.mode = HoldMode::Hold;
-                self.direction = 0;
-                return self.held_u;
+                return self.hold_here();
             }
             if self.still >= RETURN_SAMPLES {
                 // At rest off the setpoint's count: crept on from here.
@@ -1481,14 +1483,14 @@ impl HoldState {
                 Self::shown_travel(config, rate)
             };
             if sub == LEARNING {
-                let travel = (self.held_u - self.creep_input) * s;
+                let travel = (self.held_u - self.rest_u) * s;
                 let play = 0.5 * (travel - shown);
                 if play >= PLAY_MIN {
                     self.play = play as f32;
                     // Back to the input the creep left: the valve, pushed from the other
                     // side now, returns exactly where the piston rested, whatever it
                     // travelled beyond, and the piston returns there.
-                    self.held_u = self.creep_input;
+                    self.held_u = self.rest_u;
                     self.valve = self.held_u + s * play;
                     self.direction = (-f64::from(RETURNING) * s) as i8;
                     self.phase = 0;
@@ -1501,8 +1503,8 @@ impl HoldState {
             }
             self.direction = (f64::from(CREEPING) * s) as i8;
             self.phase = 0;
-            self.creep_start = position - s * band;
-            self.creep_input = self.held_u - s * shown;
+            self.rest_setpoint = position - s * band;
+            self.rest_u = self.held_u - s * shown;
             self.pulse_start = gain * shown;
             return self.creep_step(config, setpoint, position, s);
         }
@@ -1521,8 +1523,8 @@ impl HoldState {
     fn creep_step(&mut self, config: &HoldConfig, setpoint: f64, position: f64, s: f64) -> f64 {
         let gain = config.gain.abs();
         self.pulse_start *= LAG_POLE;
-        let expected = gain * (self.held_u - self.creep_input) * s - self.pulse_start;
-        let seen = (position - self.creep_start) * s + config.band;
+        let expected = gain * (self.held_u - self.rest_u) * s - self.pulse_start;
+        let seen = (position - self.rest_setpoint) * s + config.band;
         let ratio = if seen < GAIN_HIGH * expected {
             seen / expected
         } else {
@@ -1571,8 +1573,6 @@ mod tests {
             setpoint: 2.75,
             valve: 0.33,
             play: 0.1,
-            creep_start: 3.05,
-            creep_input: 0.29,
         }
     }
 
