@@ -1321,6 +1321,15 @@ impl HoldState {
         if self.direction == (f64::from(CREEPING) * s) as i8 {
             return self.held_u;
         }
+        if self.direction == (-f64::from(LEARNING) * s) as i8 {
+            // Crossing the play back to measure it, the valve not moved yet: back to the
+            // input the creep left, which has the valve engaged towards the new setpoint.
+            self.held_u = self.rest_u;
+            self.direction = (f64::from(CREEPING) * s) as i8;
+            self.rest_setpoint = position;
+            self.pulse_start = 0.0;
+            return self.held_u;
+        }
         // From rest across the play as from a hold; a piston still moving is turned.
         let sub = if self.still >= ARRIVE_SAMPLES {
             ENGAGING
