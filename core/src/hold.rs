@@ -130,6 +130,56 @@
 //! brought across the play to put the valve back on the cap when the shrinking cap has
 //! passed it.
 //!
+//! **Creep.** On a piston free of friction behind play the law limit-cycles: at each
+//! reversal its disturbance estimate has to swing across the whole play while the valve
+//! stands still, and the valve overshoots again. The piston never rests, so nothing above
+//! acts on it. Machine-tool practice against backlash is unidirectional positioning: the
+//! target is always approached from one side, slowly in the last part (the final creep), and
+//! a piston that passed it is backed off beyond the play and brought in again. Without
+//! friction the piston settles at the model's gain times the valve, and a valve pushed
+//! monotonically stays where the push left it once u stops, so such an approach ends at rest
+//! with no reversal and no play crossed. The logic takes the law's cycle over
+//! ([`HoldMode::Creep`]) when, at least [`CYCLE_WAIT`] samples after the setpoint moved and
+//! within [`CREEP_RANGE`] bands of it, a piston not at rest moves away past the setpoint
+//! while the law's input swings back against the motion by more than [`CYCLE_INPUT`] stuck
+//! inputs from its filtered value (the valve, behind the play, has not followed it). u then
+//! ramps on the way the law turned it ([`ENGAGE_RATE`] a sample) until the piston turns
+//! towards the setpoint: for a first-order piston the valve's equilibrium is where it turns,
+//! so nothing is left to come. From there u creeps monotonically towards the setpoint: each
+//! sample by [`CREEP_GAIN`] times the input of the error left after the motion still to come,
+//! which is the model's lag (the valve's travel at the model's gain, decaying with
+//! [`LAG_POLE`]) scaled by the plant's gain as the motion seen since the valve engaged shows
+//! it against the model's (a count's allowance for the quantization, at most [`GAIN_HIGH`]
+//! times the model's gain), and at least the measured speed times the slow time constant.
+//! The creep aims [`CREEP_MARGIN`] bands short of the setpoint, stops on its count, and
+//! holds the piston there once it has rested [`ARRIVE_SAMPLES`]. A piston carried a band past
+//! is turned back across the play and brought in from the other side.
+//!
+//! The first arrival measures the play: u ramps back from the input the creep left
+//! ([`ENGAGE_RATE`]) until the piston moves a count; the input's travel is the play's width
+//! (the valve rested on one edge, and moves once u reaches the other) plus the valve's travel
+//! before the piston shows it ([`SHOWN_FACTOR`], the parabola of the slow pole at the
+//! smallest gain, [`GAIN_LOW`], plus [`LAG_SAMPLES`] of lag: an upper bound, so the play is
+//! not overestimated). u then goes straight back to the input the creep left: pushed from the
+//! other side now, the valve returns exactly where it held the piston, whatever it
+//! travelled beyond, and the piston returns there and is held. With the play measured (at
+//! least [`PLAY_MIN`] units; [`PLAY_NONE`] marks a measurement that found less), a step from
+//! a hold (of at most [`CREEP_STEP`] bands) and a new setpoint during the creep are crept
+//! from the valve estimate: at once if u rests on the edge of the play towards the
+//! setpoint (within [`ENGAGED_GAP`]), else after a jump to [`PLAY_MARGIN`] short of the
+//! play's far edge and a ramp, from rest, slow enough that the valve's travel before the
+//! piston shows it moves the piston by at most [`SHOWN_SHARE`] of the distance at the largest
+//! gain. A new setpoint while the play is being measured goes back to the input the creep
+//! left (the valve has not moved), which creeps on towards it. The pulses and the hold above
+//! are otherwise unchanged.
+//!
+//! Friction gives itself away in the creep: a piston that moves by more than [`JUMP_BANDS`]
+//! in a sample, and by more than [`JUMP_FACTOR`] times its recent speed, broke away, and one
+//! that rests [`TURN_REST`] samples while u ramps to turn it sticks; either way the creep
+//! gives way to the law and the pulses for good (the piston is marked as sticking). A creep
+//! that has not finished after [`CREEP_TIMEOUT`] samples gives way too. The creep acts on the
+//! stick-slip plants with play as well, when the law's cycle there looks like the one above.
+//!
 //! The observer runs on the applied input throughout, so the law resumes from a consistent
 //! estimate.
 //!
@@ -151,27 +201,41 @@
 //! peak-to-peak of four counts and overshoots by a count. On the
 //! plants with friction and play the play inverse makes the pulses work once the play is
 //! learned, and the counter-pulses keep the first series after a step, which does not know
-//! the play yet, from ratcheting the valve (248 of 384 runs within all three bounds, 35
-//! without the logic, 230 with plain pulses in that first series; 0.1 mm down 25 of 48,
-//! from 14): most of the runs left there overshoot, mostly on the 1 mm steps and the 0.1 mm
-//! steps down. On the plants without play the counter-pulses leave as many runs within the
-//! bounds, with a slightly larger mean error (a pulse that set the piston moving is braked
-//! by its counter-pulse, so the amplitudes end a little larger). Capping the
-//! valve over the whole approach, not only its last 0.5 mm, or on the 10 mm steps too,
-//! loses runs there. On play without friction the piston never comes
-//! to rest after the step:
-//! the law's own limit cycle through the play goes on, and the logic, which acts on a
-//! piston at rest, changes little (33 of 384 runs, 18 without it); the observer runs on
-//! the applied input, so a play inverse inside the law's loop would be undone by the
-//! disturbance estimate (an argument, not a measurement: with the inverse the valve follows
-//! the law's input, the input the observer sees differs from it by the play's half-width on
-//! the side of the last motion, and at each reversal the estimate has to swing by the whole
-//! width of the play, which the law's input, and now the valve, follows; without the
-//! inverse the valve stands still through the same swing). Freezing u instead leaves the
-//! valve wherever the last push put it: placing it at the setpoint's equilibrium to within
-//! one count's worth of input (a small fraction of the play's half-width of 10 units on
-//! this family) needs the play's width to that precision whenever the correction reverses
-//! the last push, which nothing measured here gives yet.
+//! the play yet, from ratcheting the valve (248 of 384 runs within all three bounds without
+//! the creep, 35 without the logic, 230 with plain pulses in that first series); the creep,
+//! taking over the law's cycles there, raises that to 268 (its friction tests hand the piston
+//! back: without the test of a piston resting while u turns it, 238). Most of the runs
+//! left there overshoot, mostly on the 1 mm steps and the 0.1 mm steps down. On the plants
+//! without play the counter-pulses leave as many runs within the bounds, with a slightly
+//! larger mean error (a pulse that set the piston moving is braked by its counter-pulse, so
+//! the amplitudes end a little larger). Capping the valve over the whole approach, not only
+//! its last 0.5 mm, or on the 10 mm steps too, loses runs there.
+//!
+//! On play without friction the creep brings 184 of 384 runs within all three bounds (33
+//! with the logic before it, 18 without the logic): 35 and 27 of 48 on the 100 mm steps up
+//! and down, 26 and 23 on the 10 mm steps, 23 and 24 on the 1 mm steps, 13 and 13 on the
+//! 0.1 mm steps. What is left: with a 30 % gain excess and two samples of delay the law's
+//! own cycle is fast (a period of about 20 samples, the valve swinging across its whole
+//! range, not only the play) and counts as a noisy measurement, so it is not taken over;
+//! a run whose piston the law held at rest before the step, the play not yet measured,
+//! takes the step under the law, which overshoots through the play before the creep takes
+//! its cycle over; and on the 0.1 mm steps the creep across an unmeasured play from rest
+//! ramps slowly and does not always finish. Variants measured and rejected: freezing u when
+//! the cycle is detected and starting from the rest (the valve is left wherever the law's
+//! last push put it, up to 0.9 mm off; 53 runs); a creep whose lag assumes the largest gain
+//! throughout, without judging the plant's gain from the motion (too slow to finish: 47);
+//! measuring the play from every hold, also the law's own (206 to 216 runs on this class,
+//! but the measurement changes the state at the step on the plants without play, 2 to 5 of
+//! their runs lost, and on the stick-slip plants without play, whose first hold may come
+//! before any sticking shows, 12 to 27 lost); creep speeds of 0.005, 0.02 and 0.04 (1130,
+//! 1142 and 1142 runs of the family, against 1158 with 0.01); a turning rest of 30, 40, 60,
+//! 80 or 200 samples before a piston counts as stuck (1108, 1140, 1145, 1147 and 1149 runs,
+//! against 1150 with 120, measured before the last change, the re-aimed play measurement). A play inverse inside the law's loop would
+//! be undone by the disturbance estimate (an argument, not a measurement: with the inverse
+//! the valve follows the law's input, the input the observer sees differs from it by the
+//! play's half-width on the side of the last motion, and at each reversal the estimate has
+//! to swing by the whole width of the play, which the law's input, and now the valve,
+//! follows; without the inverse the valve stands still through the same swing).
 
 /// Distance from the setpoint, in bands, within which the approach governor acts: a little
 /// beyond [`PULSE_RANGE`], so that a piston the governor stops at the edge of its range (an

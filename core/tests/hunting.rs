@@ -257,7 +257,7 @@ const CLASSES: [&str; 5] = [
 /// The fewest runs per class of [`CLASSES`] that must meet all three bounds with the hold
 /// logic (of 384, 384, 48, 384 and 384 runs): what the logic achieves now. A change may
 /// raise these, never lower them.
-const MINIMUM_MET: [usize; 5] = [289, 371, 46, 33, 248];
+const MINIMUM_MET: [usize; 5] = [289, 371, 46, 184, 268];
 
 /// The index in [`CLASSES`] of a plant's class.
 fn class_of(plant: &FamilyPlant) -> usize {
@@ -290,8 +290,10 @@ fn class_of(plant: &FamilyPlant) -> usize {
 ///
 /// - in each class, at least [`MINIMUM_MET`] runs meet all three bounds.
 ///
-/// The plants with play but no friction are printed; the logic does not improve them
-/// reliably. A breakdown per class, step and direction prints which bounds the runs miss.
+/// On the plants with play but no friction the one-sided creep (`pfc_core::hold`, "Creep")
+/// positions the piston; their runs are held to [`MINIMUM_MET`] only, as the law's own
+/// limit cycle (30 % gain excess, two samples of delay) is not taken over. A breakdown per
+/// class, step and direction prints which bounds the runs miss.
 #[test]
 fn the_hold_logic_on_the_hunting_family() {
     let per_plant = ALPHAS.len() * OBSERVERS.len() * STEPS.len() * 2;
