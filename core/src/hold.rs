@@ -177,8 +177,13 @@
 //! in a sample, and by more than [`JUMP_FACTOR`] times its recent speed, broke away, and one
 //! that rests [`TURN_REST`] samples while u ramps to turn it sticks; either way the creep
 //! gives way to the law and the pulses for good (the piston is marked as sticking). A creep
-//! that has not finished after [`CREEP_TIMEOUT`] samples gives way too. The creep acts on the
-//! stick-slip plants with play as well, when the law's cycle there looks like the one above.
+//! that has not finished after [`CREEP_TIMEOUT`] samples gives way too, and so does one whose
+//! measurement turns noisy; the cycle is taken over only while the noise level stays within
+//! [`NOISE_FLOOR`] bands (under measurement noise of a count the creep would lose runs the
+//! law keeps: with it taken over at any noise level below [`NOISY_LEVEL`], 297 of the 396
+//! runs of the noise test on the family meet the Sse bound, against 308). The creep acts on
+//! the stick-slip plants with play as well, when the law's cycle there looks like the one
+//! above.
 //!
 //! The observer runs on the applied input throughout, so the law resumes from a consistent
 //! estimate.
@@ -1215,7 +1220,7 @@ impl HoldState {
                 self.held_u
             }
             HoldMode::Pulse => self.pulsing(config, setpoint, position, u, moved, noisy),
-            HoldMode::Creep => self.creeping(config, setpoint, position, u, moved),
+            HoldMode::Creep => self.creeping(config, setpoint, position, u, moved, noisy),
             HoldMode::Track => {
                 // A new setpoint: the rest starts again, with the input that held the piston.
                 if (setpoint - self.rest_setpoint).abs() > band {
@@ -1327,6 +1332,7 @@ impl HoldState {
         noisy: bool,
     ) -> bool {
         !noisy
+            && self.noise <= NOISE_FLOOR * config.band
             && self.phase >= CYCLE_WAIT
             && self.still < SETTLE_SAMPLES
             && (setpoint - position).abs() <= CREEP_RANGE * config.band
@@ -1494,9 +1500,14 @@ impl HoldState {
         position: f64,
         u: f64,
         moved: bool,
+        noisy: bool,
     ) -> f64 {
         let band = config.band;
         self.phase = self.phase.saturating_add(1);
+        if noisy {
+            // Its motion could not be told from the noise: left to the law.
+            return self.end_creep(u);
+        }
         if (setpoint - self.setpoint).abs() > band {
             if (setpoint - position).abs() > CREEP_STEP * band {
                 return self.end_creep(u);
