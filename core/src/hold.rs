@@ -225,7 +225,13 @@
 //! a run whose piston the law held at rest before the step, the play not yet measured,
 //! takes the step under the law, which overshoots through the play before the creep takes
 //! its cycle over; and on the 0.1 mm steps the creep across an unmeasured play from rest
-//! ramps slowly and does not always finish. Variants measured and rejected: freezing u when
+//! ramps slowly and does not always finish. The creep can also lose a run badly: on the
+//! plants with two samples of delay the mean |Sse| grows from 0.02-0.03 to 0.13-0.16 mm
+//! and the worst from 0.08-0.17 mm to up to 7 mm, in a run whose valve was too far off when
+//! the cycle was taken over for the ramp to turn the piston soon (the mean limit cycle falls
+//! on every one of the 8 plants); leaving such a piston to the law once it is carried more
+//! than 1, 2 or 4 mm away while being turned loses runs (96, 147 and 166 of 384 within all
+//! three bounds). Variants measured and rejected: freezing u when
 //! the cycle is detected and starting from the rest (the valve is left wherever the law's
 //! last push put it, up to 0.9 mm off; 53 runs); a creep whose lag assumes the largest gain
 //! throughout, without judging the plant's gain from the motion (too slow to finish: 47);
