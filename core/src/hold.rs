@@ -230,8 +230,8 @@
 //! and the worst from 0.08-0.17 mm to up to 7 mm, in a run whose valve was too far off when
 //! the cycle was taken over for the ramp to turn the piston soon (the mean limit cycle falls
 //! on every one of the 8 plants); leaving such a piston to the law once it is carried more
-//! than 1, 2 or 4 mm away while being turned loses runs (96, 147 and 166 of 384 within all
-//! three bounds). Variants measured and rejected: freezing u when
+//! than 0.5, 1, 2 or 4 mm away while being turned loses runs (96, 125, 147 and 166 of 384
+//! within all three bounds). Variants measured and rejected: freezing u when
 //! the cycle is detected and starting from the rest (the valve is left wherever the law's
 //! last push put it, up to 0.9 mm off; 53 runs); a creep whose lag assumes the largest gain
 //! throughout, without judging the plant's gain from the motion (too slow to finish: 47);
