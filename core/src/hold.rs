@@ -130,6 +130,61 @@
 //! brought across the play to put the valve back on the cap when the shrinking cap has
 //! passed it.
 //!
+//! **Creep.** On a piston free of friction behind play the law limit-cycles: at each
+//! reversal its disturbance estimate has to swing across the whole play while the valve
+//! stands still, and the valve overshoots again. The piston never rests, so nothing above
+//! acts on it. Machine-tool practice against backlash is unidirectional positioning: the
+//! target is always approached from one side, slowly in the last part (the final creep), and
+//! a piston that passed it is backed off beyond the play and brought in again. Without
+//! friction the piston settles at the model's gain times the valve, and a valve pushed
+//! monotonically stays where the push left it once u stops, so such an approach ends at rest
+//! with no reversal and no play crossed. The logic takes the law's cycle over
+//! ([`HoldMode::Creep`]) when, at least [`CYCLE_WAIT`] samples after the setpoint moved and
+//! within [`CREEP_RANGE`] bands of it, a piston not at rest moves away past the setpoint
+//! while the law's input swings back against the motion by more than [`CYCLE_INPUT`] stuck
+//! inputs from its filtered value (the valve, behind the play, has not followed it). u then
+//! ramps on the way the law turned it ([`ENGAGE_RATE`] a sample) until the piston turns
+//! towards the setpoint: for a first-order piston the valve's equilibrium is where it turns,
+//! so nothing is left to come. From there u creeps monotonically towards the setpoint: each
+//! sample by [`CREEP_GAIN`] times the input of the error left after the motion still to come,
+//! which is the model's lag (the valve's travel at the model's gain, decaying with
+//! [`LAG_POLE`]) scaled by the plant's gain as the motion seen since the valve engaged shows
+//! it against the model's (a count's allowance for the quantization, at most [`GAIN_HIGH`]
+//! times the model's gain), and at least the measured speed times the slow time constant.
+//! The creep aims [`CREEP_MARGIN`] bands short of the setpoint, stops on its count, and
+//! holds the piston there once it has rested [`ARRIVE_SAMPLES`]. A piston carried a band past
+//! is turned back across the play and brought in from the other side.
+//!
+//! The first arrival measures the play: u ramps back from the input the creep left
+//! ([`ENGAGE_RATE`]) until the piston moves a count; the input's travel is the play's width
+//! (the valve rested on one edge, and moves once u reaches the other) plus the valve's travel
+//! before the piston shows it ([`SHOWN_FACTOR`], the parabola of the slow pole at the
+//! smallest gain, [`GAIN_LOW`], plus [`LAG_SAMPLES`] of lag: an upper bound, so the play is
+//! not overestimated). u then goes straight back to the input the creep left: pushed from the
+//! other side now, the valve returns exactly where it held the piston, whatever it
+//! travelled beyond, and the piston returns there and is held. With the play measured (at
+//! least [`PLAY_MIN`] units; [`PLAY_NONE`] marks a measurement that found less), a step from
+//! a hold (of at most [`CREEP_STEP`] bands) and a new setpoint during the creep are crept
+//! from the valve estimate: at once if u rests on the edge of the play towards the
+//! setpoint (within [`ENGAGED_GAP`]), else after a jump to [`PLAY_MARGIN`] short of the
+//! play's far edge and a ramp, from rest, slow enough that the valve's travel before the
+//! piston shows it moves the piston by at most [`SHOWN_SHARE`] of the distance at the largest
+//! gain. A new setpoint while the play is being measured goes back to the input the creep
+//! left (the valve has not moved), which creeps on towards it. The pulses and the hold above
+//! are otherwise unchanged.
+//!
+//! Friction gives itself away in the creep: a piston that moves by more than [`JUMP_BANDS`]
+//! in a sample, and by more than [`JUMP_FACTOR`] times its recent speed, broke away, and one
+//! that rests [`TURN_REST`] samples while u ramps to turn it sticks; either way the creep
+//! gives way to the law and the pulses for good (the piston is marked as sticking). A creep
+//! that has not finished after [`CREEP_TIMEOUT`] samples gives way too, and so does one whose
+//! measurement turns noisy; the cycle is taken over only while the noise level stays within
+//! [`NOISE_FLOOR`] bands (under measurement noise of a count the creep would lose runs the
+//! law keeps: with it taken over at any noise level below [`NOISY_LEVEL`], 297 of the 396
+//! runs of the noise test on the family meet the Sse bound, against 308). The creep acts on
+//! the stick-slip plants with play as well, when the law's cycle there looks like the one
+//! above.
+//!
 //! The observer runs on the applied input throughout, so the law resumes from a consistent
 //! estimate.
 //!
@@ -151,27 +206,47 @@
 //! peak-to-peak of four counts and overshoots by a count. On the
 //! plants with friction and play the play inverse makes the pulses work once the play is
 //! learned, and the counter-pulses keep the first series after a step, which does not know
-//! the play yet, from ratcheting the valve (248 of 384 runs within all three bounds, 35
-//! without the logic, 230 with plain pulses in that first series; 0.1 mm down 25 of 48,
-//! from 14): most of the runs left there overshoot, mostly on the 1 mm steps and the 0.1 mm
-//! steps down. On the plants without play the counter-pulses leave as many runs within the
-//! bounds, with a slightly larger mean error (a pulse that set the piston moving is braked
-//! by its counter-pulse, so the amplitudes end a little larger). Capping the
-//! valve over the whole approach, not only its last 0.5 mm, or on the 10 mm steps too,
-//! loses runs there. On play without friction the piston never comes
-//! to rest after the step:
-//! the law's own limit cycle through the play goes on, and the logic, which acts on a
-//! piston at rest, changes little (33 of 384 runs, 18 without it); the observer runs on
-//! the applied input, so a play inverse inside the law's loop would be undone by the
-//! disturbance estimate (an argument, not a measurement: with the inverse the valve follows
-//! the law's input, the input the observer sees differs from it by the play's half-width on
-//! the side of the last motion, and at each reversal the estimate has to swing by the whole
-//! width of the play, which the law's input, and now the valve, follows; without the
-//! inverse the valve stands still through the same swing). Freezing u instead leaves the
-//! valve wherever the last push put it: placing it at the setpoint's equilibrium to within
-//! one count's worth of input (a small fraction of the play's half-width of 10 units on
-//! this family) needs the play's width to that precision whenever the correction reverses
-//! the last push, which nothing measured here gives yet.
+//! the play yet, from ratcheting the valve (248 of 384 runs within all three bounds without
+//! the creep, 35 without the logic, 230 with plain pulses in that first series); the creep,
+//! taking over the law's cycles there, raises that to 268 (its friction tests hand the piston
+//! back: without the test of a piston resting while u turns it, 238). Most of the runs
+//! left there overshoot, mostly on the 1 mm steps and the 0.1 mm steps down. On the plants
+//! without play the counter-pulses leave as many runs within the bounds, with a slightly
+//! larger mean error (a pulse that set the piston moving is braked by its counter-pulse, so
+//! the amplitudes end a little larger). Capping the valve over the whole approach, not only
+//! its last 0.5 mm, or on the 10 mm steps too, loses runs there.
+//!
+//! On play without friction the creep brings 184 of 384 runs within all three bounds (33
+//! with the logic before it, 18 without the logic): 35 and 27 of 48 on the 100 mm steps up
+//! and down, 26 and 23 on the 10 mm steps, 23 and 24 on the 1 mm steps, 13 and 13 on the
+//! 0.1 mm steps. What is left: with a 30 % gain excess and two samples of delay the law's
+//! own cycle is fast (a period of about 20 samples, the valve swinging across its whole
+//! range, not only the play) and counts as a noisy measurement, so it is not taken over;
+//! a run whose piston the law held at rest before the step, the play not yet measured,
+//! takes the step under the law, which overshoots through the play before the creep takes
+//! its cycle over; and on the 0.1 mm steps the creep across an unmeasured play from rest
+//! ramps slowly and does not always finish. The creep can also lose a run badly: on the
+//! plants with two samples of delay the mean |Sse| grows from 0.02-0.03 to 0.13-0.16 mm
+//! and the worst from 0.08-0.17 mm to up to 7 mm, in a run whose valve was too far off when
+//! the cycle was taken over for the ramp to turn the piston soon (the mean limit cycle falls
+//! on every one of the 8 plants); leaving such a piston to the law once it is carried more
+//! than 0.5, 1, 2 or 4 mm away while being turned loses runs (96, 125, 147 and 166 of 384
+//! within all three bounds). Variants measured and rejected: freezing u when
+//! the cycle is detected and starting from the rest (the valve is left wherever the law's
+//! last push put it, up to 0.9 mm off; 53 runs); a creep whose lag assumes the largest gain
+//! throughout, without judging the plant's gain from the motion (too slow to finish: 47);
+//! measuring the play from every hold, also the law's own (206 to 216 runs on this class,
+//! but the measurement changes the state at the step on the plants without play, 2 to 5 of
+//! their runs lost, and on the stick-slip plants without play, whose first hold may come
+//! before any sticking shows, 12 to 27 lost); creep speeds of 0.005, 0.02 and 0.04 (1130,
+//! 1142 and 1142 runs of the family, against 1158 with 0.01); a turning rest of 30, 40, 60,
+//! 80 or 200 samples before a piston counts as stuck (1108, 1140, 1145, 1147 and 1149 runs,
+//! against 1150 with 120, measured before the last change, the re-aimed play measurement). A play inverse inside the law's loop would
+//! be undone by the disturbance estimate (an argument, not a measurement: with the inverse
+//! the valve follows the law's input, the input the observer sees differs from it by the
+//! play's half-width on the side of the last motion, and at each reversal the estimate has
+//! to swing by the whole width of the play, which the law's input, and now the valve,
+//! follows; without the inverse the valve stands still through the same swing).
 
 /// Distance from the setpoint, in bands, within which the approach governor acts: a little
 /// beyond [`PULSE_RANGE`], so that a piston the governor stops at the edge of its range (an
@@ -305,6 +380,73 @@ pub const PLAY_SHRINK: f64 = 0.5;
 /// 33), at 0.5 one.
 pub const COUNTER_PULSE: f64 = 0.55;
 
+// The one-sided creep through play (see the module doc, "Creep").
+
+/// Samples after a setpoint change before the law's motion near it counts as a limit cycle
+/// through play.
+pub const CYCLE_WAIT: u32 = 300;
+/// How far the applied input must lie from its filtered value ([`INPUT_FILTER`]), in stuck
+/// inputs, for a piston moving near the setpoint to count as in a limit cycle through play:
+/// the law swings u across the play while the valve stands still.
+pub const CYCLE_INPUT: f64 = 2.0;
+/// Distance from the setpoint, in bands, within which the limit cycle is taken over.
+pub const CREEP_RANGE: f64 = 50.0;
+/// The largest step, in bands, a piston whose play has been learned is moved by the creep.
+pub const CREEP_STEP: f64 = 15000.0;
+/// The fastest ramp of u, units per sample, while crossing the play.
+pub const ENGAGE_RATE: f64 = 0.05;
+/// The valve's travel before a piston at rest shows it by a count grows as the root of this
+/// factor times the band, the ramp and the model's inverse gain: twice the slow time
+/// constant (100 samples) over the smallest gain of the family ([`GAIN_LOW`]).
+pub const SHOWN_FACTOR: f64 = 2.0 * 100.0 / GAIN_LOW;
+/// The share of the distance to the setpoint the valve's travel before the piston shows it
+/// may move the piston by, at the largest gain, when the play is crossed from rest.
+pub const SHOWN_SHARE: f64 = 0.5;
+/// How close, units of u, the input must lie to the estimated edge of the play for the valve
+/// to count as engaged.
+pub const ENGAGED_GAP: f64 = 0.05;
+/// The margin, units of u, left short of the learned play when the input jumps across it.
+pub const PLAY_MARGIN: f64 = 0.2;
+/// Creep speed: u moves by this fraction of the predicted error left's input each sample.
+pub const CREEP_GAIN: f64 = 0.01;
+/// The fastest creep, units of u per sample.
+pub const CREEP_RATE: f64 = 0.2;
+/// The creep aims this many bands short of the setpoint (the measurement's rounding).
+pub const CREEP_MARGIN: f64 = 0.3;
+/// The gain the creep's prediction assumes, as a multiple of the model's: the largest of the
+/// family, so that the motion still to come is never underestimated.
+pub const GAIN_HIGH: f64 = 1.4;
+/// The smallest gain, as a multiple of the model's, for the valve's travel before the
+/// piston shows it.
+pub const GAIN_LOW: f64 = 0.6;
+/// The pole the creep's prediction lets its motion still to come decay with (a little
+/// slower than the model's slow pole, 0.989).
+pub const LAG_POLE: f64 = 0.99;
+/// Samples of lag beyond the slow pole (the fast pole and the transport delay) in the
+/// valve's travel before the piston shows it.
+pub const LAG_SAMPLES: f64 = 6.0;
+/// A move of more than this many bands in one sample while u ramps across the play is a
+/// breakaway: the piston sticks, and the creep gives way.
+pub const JUMP_BANDS: f64 = 3.0;
+/// The least play, units of u, the creep counts as play: below it, steps are left to the law.
+pub const PLAY_MIN: f64 = 2.0;
+/// The play estimate that marks the play as measured and found below [`PLAY_MIN`] (or not
+/// yet found: the probe is under way).
+pub const PLAY_NONE: f32 = f32::MIN_POSITIVE;
+/// Samples a piston the creep brought onto the setpoint's count must rest there before it is
+/// held.
+pub const ARRIVE_SAMPLES: u32 = 30;
+/// Samples a piston returning after the play's measurement may rest off the setpoint's count
+/// before it is crept on from there.
+pub const RETURN_SAMPLES: u32 = 100;
+/// A breakaway moves the piston by more than this multiple of its recent speed in a sample.
+pub const JUMP_FACTOR: f64 = 2.0;
+/// Samples a piston may rest while u ramps to turn it before it counts as stuck (a piston
+/// free of friction turning under the ramp stays within a count for about 20).
+pub const TURN_REST: u32 = 120;
+/// A creep that has not finished after this many samples gives way to the law.
+pub const CREEP_TIMEOUT: u32 = 3000;
+
 /// The error, in bands, within which a stuck piston is held: a little over one band (the
 /// rounding of quantized positions), or half a band with a noisy measurement, whose mean
 /// error is not that of the quantized count.
@@ -325,15 +467,19 @@ pub enum HoldMode {
     Pulse,
     /// Stuck at the setpoint: u is frozen.
     Hold,
+    /// A piston free of friction behind play: positioned by a one-sided creep of u (see
+    /// the module doc, "Creep").
+    Creep,
 }
 
 impl HoldMode {
-    /// The mode's code in a saved state: 0 track, 1 pulse, 2 hold.
+    /// The mode's code in a saved state: 0 track, 1 pulse, 2 hold, 3 creep.
     pub const fn code(self) -> u32 {
         match self {
             HoldMode::Track => 0,
             HoldMode::Pulse => 1,
             HoldMode::Hold => 2,
+            HoldMode::Creep => 3,
         }
     }
 
@@ -343,6 +489,7 @@ impl HoldMode {
             0 => Some(HoldMode::Track),
             1 => Some(HoldMode::Pulse),
             2 => Some(HoldMode::Hold),
+            3 => Some(HoldMode::Creep),
             _ => None,
         }
     }
@@ -407,11 +554,14 @@ pub struct HoldState {
     pub amplitude: f64,
     /// The direction of the last pulse: 1 up, -1 down (0 before the first of a series).
     /// While tracking: the side of the setpoint the approach governor acts towards (0: not
-    /// armed).
+    /// armed). While creeping: the side the setpoint is approached towards (its sign) and
+    /// the creep's sub-phase (its magnitude, 1 to 5: creeping, crossing the play, settling,
+    /// backing off, crossing the play after backing off).
     pub direction: i8,
     /// The direction of the last measured motion: 1 up, -1 down, 0 none yet.
     pub last_motion: i8,
-    /// The setpoint in force when the current rest began, mm.
+    /// The setpoint in force when the current rest began, mm. While creeping: the measured
+    /// position where the valve engaged.
     pub rest_setpoint: f64,
     /// Whether `position` and `anchor` have been set by a first measurement.
     pub started: bool,
@@ -428,7 +578,8 @@ pub struct HoldState {
     /// Samples the measurement has stayed within half a band of `anchor`.
     pub still: u32,
     /// The input applied when the current rest began (its filtered value when the
-    /// measurement is noisy).
+    /// measurement is noisy). While creeping: the input when the valve engaged (when the play
+    /// is crossed back to measure it, the input the creep left).
     pub rest_u: f64,
     /// The applied input, low-pass filtered ([`INPUT_FILTER`]).
     pub u_filtered: f64,
@@ -472,7 +623,7 @@ pub struct HoldFields {
     /// [`HoldState::started`].
     pub started: bool,
     /// The real fields, in the order of [`HoldFields::REAL_NAMES`]: the directions as -1,
-    /// 0 or 1, the play widened to `f64`.
+    /// 0 or 1 (the pulse direction -5 to 5 while creeping), the play widened to `f64`.
     pub reals: [f64; HoldFields::REALS],
 }
 
@@ -513,7 +664,8 @@ pub enum HoldStateError {
     UnknownMode(u32),
     /// A real field that is not finite (named from [`HoldFields::REAL_NAMES`]).
     NotFinite(&'static str),
-    /// A direction or last motion other than -1, 0 or 1.
+    /// A direction or last motion other than -1, 0 or 1 (a direction other than a whole
+    /// number from -5 to 5 while creeping).
     InvalidDirection,
     /// A pulse amplitude below 0 other than [`NO_PULSES`].
     InvalidPulse,
@@ -564,7 +716,8 @@ impl HoldState {
     }
 
     /// The state of `fields` from [`HoldState::fields`], refused unless the mode is known,
-    /// every real finite, the directions -1, 0 or 1, the pulse amplitude at least 0 or
+    /// every real finite, the directions -1, 0 or 1 (while creeping, the direction a whole
+    /// number from -5 to 5), the pulse amplitude at least 0 or
     /// [`NO_PULSES`], and the play at least 0 and within `f32`.
     pub fn from_fields(fields: &HoldFields) -> Result<Self, HoldStateError> {
         let mode =
@@ -580,6 +733,20 @@ impl HoldState {
             1.0 => Ok(1),
             _ => Err(HoldStateError::InvalidDirection),
         };
+        // Creeping, the direction also carries the creep's sub-phase (its magnitude).
+        let creep_direction = |v: f64| {
+            let limit = f64::from(CREEP_PHASES);
+            if v == v.trunc() && (-limit..=limit).contains(&v) {
+                Ok(v as i8)
+            } else {
+                Err(HoldStateError::InvalidDirection)
+            }
+        };
+        let direction = if mode == HoldMode::Creep {
+            creep_direction(direction)?
+        } else {
+            sign(direction)?
+        };
         if amplitude < 0.0 && amplitude != NO_PULSES {
             return Err(HoldStateError::InvalidPulse);
         }
@@ -591,7 +758,7 @@ impl HoldState {
             phase: fields.phase,
             pulse_start,
             amplitude,
-            direction: sign(direction)?,
+            direction,
             last_motion: sign(last_motion)?,
             rest_setpoint,
             started: fields.started,
@@ -1001,8 +1168,11 @@ impl HoldState {
             self.last_motion = if here > self.anchor { 1 } else { -1 };
             self.anchor = here;
             self.still = 0;
-            self.rest_u = last_u;
-            self.rest_setpoint = setpoint;
+            // (The creep keeps its own references in these.)
+            if self.mode != HoldMode::Creep {
+                self.rest_u = last_u;
+                self.rest_setpoint = setpoint;
+            }
             if self.mode == HoldMode::Track && !was_stuck {
                 self.phase = self.phase.saturating_add(1);
                 return self.govern(config, setpoint, position, u);
@@ -1019,6 +1189,12 @@ impl HoldState {
                     if self.amplitude > 0.0 && (setpoint - position).abs() <= PULSE_RANGE * band {
                         let held = self.held_u;
                         return self.start_pulses(config, setpoint, position, held, true);
+                    }
+                    // A piston free of friction whose play has been learned: on by the creep.
+                    if self.creeps_to(config, setpoint, position, noisy) {
+                        self.still = 0;
+                        self.anchor = position;
+                        return self.start_creep(setpoint, position);
                     }
                     let held = self.held_u;
                     self.mode = HoldMode::Track;
@@ -1050,6 +1226,7 @@ impl HoldState {
                 self.held_u
             }
             HoldMode::Pulse => self.pulsing(config, setpoint, position, u, moved, noisy),
+            HoldMode::Creep => self.creeping(config, setpoint, position, u, moved, noisy),
             HoldMode::Track => {
                 // A new setpoint: the rest starts again, with the input that held the piston.
                 if (setpoint - self.rest_setpoint).abs() > band {
@@ -1089,6 +1266,9 @@ impl HoldState {
                     self.setpoint = setpoint;
                     return self.held_u;
                 }
+                if !was_stuck && self.in_play_cycle(config, setpoint, position, last_u, noisy) {
+                    return self.take_cycle(setpoint, last_u);
+                }
                 if !was_stuck || (setpoint - position).abs() > PULSE_RANGE * band {
                     return self.govern(config, setpoint, position, u);
                 }
@@ -1118,6 +1298,341 @@ impl HoldState {
                 self.start_pulses(config, setpoint, position, stuck_u, !moved)
             }
         }
+    }
+}
+
+/// Sub-phases of [`HoldMode::Creep`], the magnitude of [`HoldState::direction`] (its sign the
+/// side the setpoint is approached towards): creeping with the valve engaged; crossing the
+/// play from rest; crossing it while the piston still moves the other way; crossing it the
+/// other way from a piston brought in by the creep, which measures the play; u back where
+/// the creep left it, the piston returning to where it rested.
+const CREEPING: i8 = 1;
+const ENGAGING: i8 = 2;
+const TURNING: i8 = 3;
+const LEARNING: i8 = 4;
+const RETURNING: i8 = 5;
+/// The largest sub-phase of [`HoldMode::Creep`].
+const CREEP_PHASES: i8 = RETURNING;
+
+impl HoldState {
+    /// Whether a piston at rest, held, is moved to `setpoint` by the creep: free of friction
+    /// (never seen stuck), its play measured, a clean measurement, a step of at most
+    /// [`CREEP_STEP`] bands.
+    fn creeps_to(&self, config: &HoldConfig, setpoint: f64, position: f64, noisy: bool) -> bool {
+        self.amplitude == 0.0
+            && f64::from(self.play) >= PLAY_MIN
+            && !noisy
+            && (setpoint - position).abs() <= CREEP_STEP * config.band
+    }
+
+    /// Whether the law's motion near the setpoint is its limit cycle through play: long
+    /// after the setpoint moved, a piston never seen stuck, moving slowly away past the
+    /// setpoint, near it, while u swings back against the motion far from its filtered
+    /// value (the valve, behind the play, has not followed it yet).
+    fn in_play_cycle(
+        &self,
+        config: &HoldConfig,
+        setpoint: f64,
+        position: f64,
+        last_u: f64,
+        noisy: bool,
+    ) -> bool {
+        !noisy
+            && self.noise <= NOISE_FLOOR * config.band
+            && self.phase >= CYCLE_WAIT
+            && self.still < SETTLE_SAMPLES
+            && (setpoint - position).abs() <= CREEP_RANGE * config.band
+            && (setpoint - self.position).abs() <= CREEP_RANGE * config.band
+            && (position - setpoint) * f64::from(self.last_motion) > 0.0
+            && (self.u_filtered - last_u) * f64::from(self.last_motion)
+                > CYCLE_INPUT * config.stuck_input
+    }
+
+    /// Takes the law's limit cycle over: u goes on the way the law has turned it, across
+    /// the play, until the piston turns back towards the setpoint.
+    #[cold]
+    fn take_cycle(&mut self, setpoint: f64, last_u: f64) -> f64 {
+        self.mode = HoldMode::Creep;
+        self.setpoint = setpoint;
+        self.held_u = last_u;
+        self.direction = -TURNING * self.last_motion;
+        self.phase = 0;
+        self.held_u
+    }
+
+    /// Starts the creep from a piston held at `position` to the new `setpoint`, the play
+    /// measured: at once if the valve rests on the edge of the play towards it, else across
+    /// the play (a jump to [`PLAY_MARGIN`] short of its estimated edge, then the ramp).
+    #[cold]
+    fn start_creep(&mut self, setpoint: f64, position: f64) -> f64 {
+        self.mode = HoldMode::Creep;
+        self.setpoint = setpoint;
+        self.phase = 0;
+        let s = if setpoint > position { 1.0 } else { -1.0 };
+        let play = f64::from(self.play);
+        let edge = self.valve + s * play;
+        if (edge - self.held_u) * s <= ENGAGED_GAP {
+            self.direction = (CREEPING as f64 * s) as i8;
+            self.rest_setpoint = position;
+            self.rest_u = self.held_u;
+            self.pulse_start = 0.0;
+        } else {
+            self.direction = (ENGAGING as f64 * s) as i8;
+            let near = edge - s * PLAY_MARGIN;
+            if (near - self.held_u) * s > 0.0 {
+                self.held_u = near;
+            }
+        }
+        self.held_u
+    }
+
+    /// A new setpoint during the creep: on towards it if the valve is engaged its way, else
+    /// across the play (from [`PLAY_MARGIN`] short of its estimated edge, once the play is
+    /// measured) until the piston turns towards it.
+    #[cold]
+    fn retarget(&mut self, setpoint: f64, position: f64) -> f64 {
+        let s = if setpoint > position { 1.0 } else { -1.0 };
+        self.setpoint = setpoint;
+        self.phase = 0;
+        if self.direction == (f64::from(CREEPING) * s) as i8 {
+            return self.held_u;
+        }
+        if self.direction == (-f64::from(LEARNING) * s) as i8 {
+            // Crossing the play back to measure it, the valve not moved yet: back to the
+            // input the creep left, which has the valve engaged towards the new setpoint.
+            self.held_u = self.rest_u;
+            self.direction = (f64::from(CREEPING) * s) as i8;
+            self.rest_setpoint = position;
+            self.pulse_start = 0.0;
+            return self.held_u;
+        }
+        // From rest across the play as from a hold; a piston still moving is turned.
+        let sub = if self.still >= ARRIVE_SAMPLES {
+            ENGAGING
+        } else {
+            TURNING
+        };
+        self.direction = (f64::from(sub) * s) as i8;
+        let play = f64::from(self.play);
+        if play >= PLAY_MIN {
+            let near = self.valve + s * (play - PLAY_MARGIN);
+            if (near - self.held_u) * s > 0.0 {
+                self.held_u = near;
+            }
+        }
+        self.held_u
+    }
+
+    /// Leaves the creep to the law: the rest references are those of the creep's setpoint
+    /// and input, so that a new setpoint counts as one.
+    #[cold]
+    fn end_creep(&mut self, u: f64) -> f64 {
+        self.mode = HoldMode::Track;
+        self.direction = 0;
+        self.phase = 0;
+        self.rest_setpoint = self.setpoint;
+        self.rest_u = self.held_u;
+        u
+    }
+
+    /// The creep holds the piston at the setpoint: u frozen, the rest references its own.
+    #[cold]
+    fn hold_here(&mut self) -> f64 {
+        self.mode = HoldMode::Hold;
+        self.direction = 0;
+        self.rest_setpoint = self.setpoint;
+        self.rest_u = self.held_u;
+        self.held_u
+    }
+
+    /// The end of a creep at the setpoint, approached towards `s`: held there, or, the
+    /// first time, before the play is measured, u is brought back across the play, which
+    /// measures it, and the piston in again the same way (see "Creep").
+    #[cold]
+    fn arrive(&mut self, s: f64) -> f64 {
+        if self.play != 0.0 {
+            return self.hold_here();
+        }
+        self.direction = (-f64::from(LEARNING) * s) as i8;
+        self.phase = 0;
+        // Where the crossing starts, the valve on the edge towards `s`.
+        self.rest_u = self.held_u;
+        // Marks the play as measured (none so far): the measurement is made once.
+        self.play = PLAY_NONE;
+        self.held_u
+    }
+
+    /// Whether the piston moved by more than [`JUMP_BANDS`] over the last sample, and by
+    /// more than [`JUMP_FACTOR`] times its recent speed (from the lag of the filtered
+    /// position), while u ramps across the play: a breakaway, not the smooth motion of a
+    /// piston free of friction.
+    fn jumped(&self, config: &HoldConfig, position: f64) -> bool {
+        let step = (position - self.last_position[1]).abs();
+        let speed = (position - self.position).abs() * POSITION_FILTER / (1.0 - POSITION_FILTER);
+        step > JUMP_BANDS * config.band && step > JUMP_FACTOR * speed
+    }
+
+    /// The piston broke away: it sticks, and is left to the law and the pulses.
+    #[cold]
+    fn sticks(&mut self, config: &HoldConfig, u: f64) -> f64 {
+        self.amplitude = FIRST_PULSE * config.stuck_input;
+        self.end_creep(u)
+    }
+
+    /// The valve's travel, units of u, before a piston at rest shows it by a count, when u
+    /// ramps at `rate`: at most (the smallest gain) the travel of the slow pole's parabola
+    /// to one count, plus the lag beyond it.
+    fn shown_travel(config: &HoldConfig, rate: f64) -> f64 {
+        (SHOWN_FACTOR * config.band * rate * config.inv_gain.abs()).sqrt() + LAG_SAMPLES * rate
+    }
+
+    /// The ramp across the play from rest at `distance` (mm) from the setpoint: at most
+    /// [`ENGAGE_RATE`], and slow enough that the valve's travel before the piston shows it
+    /// moves the piston, at the largest gain, by at most [`SHOWN_SHARE`] of the distance.
+    fn engage_rate(config: &HoldConfig, distance: f64) -> f64 {
+        // shown_travel(rate) = a x + LAG_SAMPLES x^2 with x = sqrt(rate).
+        let a = (SHOWN_FACTOR * config.band * config.inv_gain.abs()).sqrt();
+        let most = SHOWN_SHARE * distance * config.inv_gain.abs() / GAIN_HIGH;
+        let x = (-a + (a * a + 4.0 * LAG_SAMPLES * most).sqrt()) / (2.0 * LAG_SAMPLES);
+        (x * x).min(ENGAGE_RATE)
+    }
+
+    /// One sample of the creep.
+    #[cold]
+    fn creeping(
+        &mut self,
+        config: &HoldConfig,
+        setpoint: f64,
+        position: f64,
+        u: f64,
+        moved: bool,
+        noisy: bool,
+    ) -> f64 {
+        let band = config.band;
+        self.phase = self.phase.saturating_add(1);
+        if noisy {
+            // Its motion could not be told from the noise: left to the law.
+            return self.end_creep(u);
+        }
+        if (setpoint - self.setpoint).abs() > band {
+            if (setpoint - position).abs() > CREEP_STEP * band {
+                return self.end_creep(u);
+            }
+            return self.retarget(setpoint, position);
+        }
+        if self.phase > CREEP_TIMEOUT {
+            return self.end_creep(u);
+        }
+        let sub = self.direction.abs();
+        let s = if self.direction < 0 { -1.0 } else { 1.0 };
+        let gain = config.gain.abs();
+        if sub == CREEPING {
+            if (position - setpoint) * s >= band {
+                // Passed: u turns back across the play, and the piston comes in again from
+                // this side.
+                self.direction = (-f64::from(TURNING) * s) as i8;
+                self.phase = 0;
+                return self.held_u;
+            }
+            if (setpoint - position) * s <= 0.5 * band {
+                // On the setpoint's count: u stays, and the piston is held once it rests.
+                if self.still >= ARRIVE_SAMPLES {
+                    return self.arrive(s);
+                }
+                return self.held_u;
+            }
+            return self.creep_step(config, setpoint, position, s);
+        }
+        if sub == RETURNING {
+            if (setpoint - position).abs() <= 0.5 * band && self.still >= ARRIVE_SAMPLES {
+                return self.hold_here();
+            }
+            if self.still >= RETURN_SAMPLES {
+                // At rest off the setpoint's count: crept on from here.
+                return self.start_creep(setpoint, position);
+            }
+            return self.held_u;
+        }
+        // A piston turned across the play comes to rest only where it turns, briefly; one
+        // that rests longer while u ramps sticks. From rest, one that jumps broke away.
+        if self.jumped(config, position) || (sub == TURNING && self.still >= TURN_REST) {
+            return self.sticks(config, u);
+        }
+        let rate = if sub == ENGAGING {
+            Self::engage_rate(config, (setpoint - position).abs())
+        } else {
+            ENGAGE_RATE
+        };
+        if moved && f64::from(self.last_motion) == s {
+            // The valve moves the piston towards `s`: from rest, it has travelled a little
+            // before the piston showed it; turning a moving piston, the piston turns where
+            // it stands at the valve's equilibrium (nothing left to come).
+            let shown = if sub == TURNING {
+                0.0
+            } else {
+                Self::shown_travel(config, rate)
+            };
+            if sub == LEARNING {
+                let travel = (self.held_u - self.rest_u) * s;
+                let play = 0.5 * (travel - shown);
+                if play >= PLAY_MIN {
+                    self.play = play as f32;
+                    // Back to the input the creep left: the valve, pushed from the other
+                    // side now, returns exactly where the piston rested, whatever it
+                    // travelled beyond, and the piston returns there.
+                    self.held_u = self.rest_u;
+                    self.valve = self.held_u + s * play;
+                    self.direction = (-f64::from(RETURNING) * s) as i8;
+                    self.phase = 0;
+                    return self.held_u;
+                }
+                // No play to speak of: the piston comes in again the other way.
+                self.direction = (-f64::from(TURNING) * s) as i8;
+                self.phase = 0;
+                return self.held_u;
+            }
+            self.direction = (f64::from(CREEPING) * s) as i8;
+            self.phase = 0;
+            self.rest_setpoint = position - s * band;
+            self.rest_u = self.held_u - s * shown;
+            self.pulse_start = gain * shown;
+            return self.creep_step(config, setpoint, position, s);
+        }
+        // (A move the other way is the piston still settling, or moving on: the valve,
+        // inside the play, has not turned it yet.)
+        self.held_u += s * rate;
+        self.held_u
+    }
+
+    /// One step of the creep in direction `s`, the valve engaged: u moves towards the
+    /// setpoint while the position predicted with the motion still to come is short of it.
+    /// The motion still to come (`pulse_start`) is the model's, at its gain, for the valve's
+    /// travel; the plant's gain is judged from the motion seen since the valve engaged
+    /// against the model's (with a count's allowance for the quantization, at most
+    /// [`GAIN_HIGH`] times the model's), so that the motion to come is not underestimated.
+    fn creep_step(&mut self, config: &HoldConfig, setpoint: f64, position: f64, s: f64) -> f64 {
+        let gain = config.gain.abs();
+        self.pulse_start *= LAG_POLE;
+        let expected = gain * (self.held_u - self.rest_u) * s - self.pulse_start;
+        let seen = (position - self.rest_setpoint) * s + config.band;
+        let ratio = if seen < GAIN_HIGH * expected {
+            seen / expected
+        } else {
+            GAIN_HIGH
+        };
+        // The motion still to come, also as the measured speed shows it (a free piston
+        // covers its speed times the slow time constant; the filtered position lags the
+        // measurement by its speed times `1 / POSITION_FILTER - 1` samples).
+        let speed = (position - self.position) * s * POSITION_FILTER / (1.0 - POSITION_FILTER);
+        let to_come = (ratio * self.pulse_start).max(speed / (1.0 - LAG_POLE));
+        let predicted = position + s * to_come;
+        let left = (setpoint - predicted) * s - CREEP_MARGIN * config.band;
+        if left > 0.0 {
+            let du = (CREEP_GAIN * left * config.inv_gain.abs()).min(CREEP_RATE);
+            self.held_u += s * du;
+            self.pulse_start += gain * du;
+        }
+        self.held_u
     }
 }
 
@@ -1153,7 +1668,12 @@ mod tests {
 
     #[test]
     fn fields_round_trip() {
-        for mode in [HoldMode::Track, HoldMode::Pulse, HoldMode::Hold] {
+        for mode in [
+            HoldMode::Track,
+            HoldMode::Pulse,
+            HoldMode::Hold,
+            HoldMode::Creep,
+        ] {
             for amplitude in [0.0, 0.375, NO_PULSES] {
                 let state = HoldState {
                     mode,
@@ -1181,11 +1701,25 @@ mod tests {
             HoldState::from_fields(&f)
         };
         let mut f = good;
-        f.mode = 3;
+        f.mode = 4;
         assert_eq!(
             HoldState::from_fields(&f),
-            Err(HoldStateError::UnknownMode(3))
+            Err(HoldStateError::UnknownMode(4))
         );
+        // Creeping, the direction carries the sub-phase: whole numbers up to 5 either way.
+        let mut f = good;
+        f.mode = HoldMode::Creep.code();
+        for v in [-5.0, -2.0, 0.0, 3.0, 5.0] {
+            f.reals[2] = v;
+            assert_eq!(HoldState::from_fields(&f).map(|s| s.direction), Ok(v as i8));
+        }
+        for v in [6.0, -6.0, 2.5, 1e9] {
+            f.reals[2] = v;
+            assert_eq!(
+                HoldState::from_fields(&f),
+                Err(HoldStateError::InvalidDirection)
+            );
+        }
         for i in 0..HoldFields::REALS {
             for v in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
                 assert_eq!(
