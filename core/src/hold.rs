@@ -446,6 +446,13 @@ pub const JUMP_FACTOR: f64 = 2.0;
 pub const TURN_REST: u32 = 120;
 /// A creep that has not finished after this many samples gives way to the law.
 pub const CREEP_TIMEOUT: u32 = 3000;
+/// A piston being turned by the creep that is carried further than this many bands from the
+/// setpoint (or than it was when the turn began, if further) is handed back to the law for
+/// good on this setpoint.
+pub const TURN_GUARD: f64 = 200.0;
+/// The tracking phase that marks the creep as given up on the current setpoint: the law's
+/// cycle is not taken over again until the setpoint moves.
+pub const CREEP_GIVEN_UP: u32 = u32::MAX;
 
 /// The error, in bands, within which a stuck piston is held: a little over one band (the
 /// rounding of quantized positions), or half a band with a noisy measurement, whose mean
@@ -1340,6 +1347,7 @@ impl HoldState {
         !noisy
             && self.noise <= NOISE_FLOOR * config.band
             && self.phase >= CYCLE_WAIT
+            && (self.phase != CREEP_GIVEN_UP || (setpoint - self.setpoint).abs() > config.band)
             && self.still < SETTLE_SAMPLES
             && (setpoint - position).abs() <= CREEP_RANGE * config.band
             && (setpoint - self.position).abs() <= CREEP_RANGE * config.band
@@ -1357,6 +1365,8 @@ impl HoldState {
         self.held_u = last_u;
         self.direction = -TURNING * self.last_motion;
         self.phase = 0;
+        // The distance the turn began at, for its guard.
+        self.pulse_start = (setpoint - self.last_position[0]).abs();
         self.held_u
     }
 
@@ -1413,6 +1423,7 @@ impl HoldState {
             TURNING
         };
         self.direction = (f64::from(sub) * s) as i8;
+        self.pulse_start = (setpoint - position).abs();
         let play = f64::from(self.play);
         if play >= PLAY_MIN {
             let near = self.valve + s * (play - PLAY_MARGIN);
@@ -1432,6 +1443,17 @@ impl HoldState {
         self.phase = 0;
         self.rest_setpoint = self.setpoint;
         self.rest_u = self.held_u;
+        u
+    }
+
+    /// Leaves the creep to the law for good on this setpoint ([`CREEP_GIVEN_UP`]).
+    #[cold]
+    fn give_up_creep(&mut self, u: f64) -> f64 {
+        let u = self.end_creep(u);
+        self.phase = CREEP_GIVEN_UP;
+        if self.amplitude == 0.0 {
+            self.amplitude = NO_PULSES;
+        }
         u
     }
 
@@ -1521,7 +1543,7 @@ impl HoldState {
             return self.retarget(setpoint, position);
         }
         if self.phase > CREEP_TIMEOUT {
-            return self.end_creep(u);
+            return self.give_up_creep(u);
         }
         let sub = self.direction.abs();
         let s = if self.direction < 0 { -1.0 } else { 1.0 };
@@ -1532,6 +1554,7 @@ impl HoldState {
                 // this side.
                 self.direction = (-f64::from(TURNING) * s) as i8;
                 self.phase = 0;
+                self.pulse_start = (setpoint - position).abs();
                 return self.held_u;
             }
             if (setpoint - position) * s <= 0.5 * band {
@@ -1557,6 +1580,13 @@ impl HoldState {
         // that rests longer while u ramps sticks. From rest, one that jumps broke away.
         if self.jumped(config, position) || (sub == TURNING && self.still >= TURN_REST) {
             return self.sticks(config, u);
+        }
+        if sub == TURNING
+            && self.amplitude > 0.0
+            && self.play > 0.0
+            && (setpoint - position) * s > (TURN_GUARD * band).max(self.pulse_start)
+        {
+            return self.give_up_creep(u);
         }
         let rate = if sub == ENGAGING {
             Self::engage_rate(config, (setpoint - position).abs())
@@ -1589,6 +1619,7 @@ impl HoldState {
                 // No play to speak of: the piston comes in again the other way.
                 self.direction = (-f64::from(TURNING) * s) as i8;
                 self.phase = 0;
+                self.pulse_start = (setpoint - position).abs();
                 return self.held_u;
             }
             self.direction = (f64::from(CREEPING) * s) as i8;

@@ -290,6 +290,11 @@ fn class_of(plant: &FamilyPlant) -> usize {
 ///
 /// - in each class, at least [`MINIMUM_MET`] runs meet all three bounds.
 ///
+/// - on every plant, the worst |Sse| with the logic is at most the worst without it, or two
+///   counts if that is more, and on a plant with play the worst limit cycle without it if
+///   that is more (issue 6's law never rests there): no run ends further off than issue 6's
+///   law leaves the piston.
+///
 /// On the plants with play but no friction the one-sided creep (`pfc_core::hold`, "Creep")
 /// positions the piston; their runs are held to [`MINIMUM_MET`] only, as the law's own
 /// limit cycle (30 % gain excess, two samples of delay) is not taken over. A breakdown per
@@ -356,6 +361,23 @@ fn the_hold_logic_on_the_hunting_family() {
             a.mean_limit_cycle,
             a.met,
         );
+        // No plant ends further off with the logic than issue 6's law leaves it: the worst
+        // |Sse| after is at most the worst before, or two counts (a held piston rests within
+        // a count of the setpoint, and its quantized measurement may read a count further).
+        // With play, the law never comes to rest: its limit cycle spans the worst
+        // peak-to-peak before, and a piston within that span of the setpoint is no further
+        // off than the law's own cycle takes it.
+        let cycle = if plant.has_play() {
+            b.worst_limit_cycle
+        } else {
+            0.0
+        };
+        if a.worst_sse.abs() > b.worst_sse.abs().max(cycle).max(2.0 * COUNT) + 1e-9 {
+            failures.push(format!(
+                "{}: worst Sse {:.4} mm after, {:.4} mm before",
+                plant.name, a.worst_sse, b.worst_sse
+            ));
+        }
         if !plant.sticks() && !plant.has_play() {
             let lost = before_runs
                 .iter()
