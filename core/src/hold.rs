@@ -176,9 +176,22 @@
 //! Friction gives itself away in the creep: a piston that moves by more than [`JUMP_BANDS`]
 //! in a sample, and by more than [`JUMP_FACTOR`] times its recent speed, broke away, and one
 //! that rests [`TURN_REST`] samples while u ramps to turn it sticks; either way the creep
-//! gives way to the law and the pulses for good (the piston is marked as sticking). A creep
-//! that has not finished after [`CREEP_TIMEOUT`] samples gives way too, and so does one whose
-//! measurement turns noisy; the cycle is taken over only while the noise level stays within
+//! gives way to the law and the pulses (the piston is marked as sticking). A creep whose
+//! measurement turns noisy gives way too. The creep hands the piston back to the law for
+//! good on its setpoint ([`CREEP_GIVEN_UP`]: the law's cycle is not taken over again until
+//! the setpoint moves) when it has not finished a sub-phase within [`CREEP_TIMEOUT`]
+//! samples, and when a piston known to stick, its play learned, is carried more than
+//! [`TURN_GUARD`] bands from the setpoint while being turned (or further than it was when the
+//! turn began): a positioner that cannot bring the piston in within a time, or that lets
+//! it run away, leaves it to the loop that keeps it near the setpoint rather than try again.
+//! A piston never seen stuck is then left to the law alone (no pulses: a piston free of
+//! friction inside the play only looks stuck to them). Without this, in the runs traced,
+//! the creep took the law's cycle over again and again: a creep across an unmeasured play
+//! from rest ramps so slowly that it timed out 30 s after the step, and the law's cycle
+//! taken over again a few seconds before the end of the run, its turn across the play
+//! (20 units at [`ENGAGE_RATE`]) carried the piston 7 mm away; on a stick-slip plant with
+//! play each new turn carried the piston 2.7 mm away before it stuck. The cycle is taken
+//! over only while the noise level stays within
 //! [`NOISE_FLOOR`] bands (under measurement noise of a count the creep would lose runs the
 //! law keeps: with it taken over at any noise level below [`NOISY_LEVEL`], 297 of the 396
 //! runs of the noise test on the family meet the Sse bound, against 308). The creep acts on
@@ -225,13 +238,22 @@
 //! a run whose piston the law held at rest before the step, the play not yet measured,
 //! takes the step under the law, which overshoots through the play before the creep takes
 //! its cycle over; and on the 0.1 mm steps the creep across an unmeasured play from rest
-//! ramps slowly and does not always finish. The creep can also lose a run badly: on the
-//! plants with two samples of delay the mean |Sse| grows from 0.02-0.03 to 0.13-0.16 mm
-//! and the worst from 0.08-0.17 mm to up to 7 mm, in a run whose valve was too far off when
-//! the cycle was taken over for the ramp to turn the piston soon (the mean limit cycle falls
-//! on every one of the 8 plants); leaving such a piston to the law once it is carried more
-//! than 0.5, 1, 2 or 4 mm away while being turned loses runs (96, 125, 147 and 166 of 384
-//! within all three bounds). Variants measured and rejected: freezing u when
+//! ramps slowly and does not always finish. With the hand-back for good, on the 8 plants
+//! with play and no friction no run ends further off than with the logic before the creep:
+//! the worst |Sse| is 0.09 to 0.60 mm (the pulses there act on a piston that only looks
+//! stuck; 0.08 to 0.17 mm with issue 6's law, whose cycle spans a peak-to-peak of 0.58 to
+//! 2.79 mm) and the mean 0.011 to 0.042 mm (before the hand-back, up to 7 mm and 0.16 mm,
+//! with as many runs within the bounds); on the 8 stick-slip plants with play
+//! the worst |Sse| is a count except 0.04 and 0.59 mm on two plants with +30 % gain and
+//! two samples of delay (2.09 and 2.15 mm before the hand-back, 0.05 mm with issue 6's
+//! law), for as many runs within all three bounds (1158 of 1584). Measured and rejected:
+//! the hand-back when any turned piston is carried more than 1, 2 or 4 mm away (1066, 1111
+//! and 1144 runs; it also hands back pistons free of friction that the turn would have
+//! brought in); a faster turn across the play, 0.07 to 0.2 units a sample (1114 to 1150
+//! runs, and runs still ending up to 2.7 mm off at 0.07); not taking the law's cycle over on
+//! a piston pulses were used on (1127); the hand-back for good also when a turned piston
+//! sticks, which leaves no run 0.59 mm off but loses one run with stick-slip and play (1157:
+//! 267 there). Variants measured and rejected: freezing u when
 //! the cycle is detected and starting from the rest (the valve is left wherever the law's
 //! last push put it, up to 0.9 mm off; 53 runs); a creep whose lag assumes the largest gain
 //! throughout, without judging the plant's gain from the motion (too slow to finish: 47);
