@@ -476,6 +476,11 @@ pub const TURN_GUARD: f64 = 200.0;
 /// cycle is not taken over again until the setpoint moves.
 pub const CREEP_GIVEN_UP: u32 = u32::MAX;
 
+/// The square root, correctly rounded, with or without `std` (libm's without it).
+fn sqrt(x: f64) -> f64 {
+    <f64 as nalgebra::ComplexField>::sqrt(x)
+}
+
 /// The error, in bands, within which a stuck piston is held: a little over one band (the
 /// rounding of quantized positions), or half a band with a noisy measurement, whose mean
 /// error is not that of the quantized count.
@@ -765,7 +770,7 @@ impl HoldState {
         // Creeping, the direction also carries the creep's sub-phase (its magnitude).
         let creep_direction = |v: f64| {
             let limit = f64::from(CREEP_PHASES);
-            if v == v.trunc() && (-limit..=limit).contains(&v) {
+            if v == <f64 as nalgebra::ComplexField>::trunc(v) && (-limit..=limit).contains(&v) {
                 Ok(v as i8)
             } else {
                 Err(HoldStateError::InvalidDirection)
@@ -1527,7 +1532,7 @@ impl HoldState {
     /// ramps at `rate`: at most (the smallest gain) the travel of the slow pole's parabola
     /// to one count, plus the lag beyond it.
     fn shown_travel(config: &HoldConfig, rate: f64) -> f64 {
-        (SHOWN_FACTOR * config.band * rate * config.inv_gain.abs()).sqrt() + LAG_SAMPLES * rate
+        sqrt(SHOWN_FACTOR * config.band * rate * config.inv_gain.abs()) + LAG_SAMPLES * rate
     }
 
     /// The ramp across the play from rest at `distance` (mm) from the setpoint: at most
@@ -1535,9 +1540,9 @@ impl HoldState {
     /// moves the piston, at the largest gain, by at most [`SHOWN_SHARE`] of the distance.
     fn engage_rate(config: &HoldConfig, distance: f64) -> f64 {
         // shown_travel(rate) = a x + LAG_SAMPLES x^2 with x = sqrt(rate).
-        let a = (SHOWN_FACTOR * config.band * config.inv_gain.abs()).sqrt();
+        let a = sqrt(SHOWN_FACTOR * config.band * config.inv_gain.abs());
         let most = SHOWN_SHARE * distance * config.inv_gain.abs() / GAIN_HIGH;
-        let x = (-a + (a * a + 4.0 * LAG_SAMPLES * most).sqrt()) / (2.0 * LAG_SAMPLES);
+        let x = (-a + sqrt(a * a + 4.0 * LAG_SAMPLES * most)) / (2.0 * LAG_SAMPLES);
         (x * x).min(ENGAGE_RATE)
     }
 
