@@ -32,7 +32,16 @@
 //! Any plant, stuck or not, that rests [`FREE_SETTLE_SAMPLES`] on the setpoint's count while
 //! u moves by at most [`FREE_INPUT`] stuck inputs is frozen there too, so that the encoder's
 //! quantization does not make the law's integrator hunt between counts (released as soon as
-//! the filtered error leaves [`HOLD_FACTOR`] bands, as such a piston may drift).
+//! the filtered error leaves [`HOLD_FACTOR`] bands, as such a piston may drift). Such a
+//! piston does drift: the law's input settles while the measurement stays on one count,
+//! but the actuator's slow mode may still be moving the piston inside the count (in a
+//! traced run, 1 mm up at a 30 % gain excess, the input frozen there held the piston
+//! 1.3 counts past the setpoint, and it crept over the count's edge 6 samples after the
+//! freeze). Positioning practice settles on the near side of a target rather than past it:
+//! after a small step (at most [`FREE_GOVERNOR_STEP`] bands) on a piston not known to
+//! stick, the frozen input is moved back against the side the setpoint came from by
+//! [`FREE_HOLD_BACKOFF`] bands' worth of input at the model's gain, so that a drift ends
+//! short of the setpoint (a count short is within the band) rather than a count past it.
 //!
 //! **Pulses.** Stuck off the setpoint but within [`PULSE_RANGE`] bands of it (the first
 //! time only after [`FIRST_STUCK_FACTOR`] stuck inputs of change, so a plant that merely
@@ -205,6 +214,13 @@ pub const SETTLE_SAMPLES: u32 = 20;
 pub const FREE_SETTLE_SAMPLES: u32 = 40;
 /// How little u may have moved over that rest, in stuck inputs.
 pub const FREE_INPUT: f64 = 0.5;
+/// After a small step (at most [`FREE_GOVERNOR_STEP`] bands) on a piston not known to
+/// stick, the input frozen on the setpoint's count is the law's moved back, against the
+/// side the setpoint came from, by this many bands' worth of input at the model's gain
+/// (see the module doc, "Hold"). Measured by `core/tests/hunting.rs` on the plants without
+/// friction or play: 295, 298 and 300 of 384 runs within the bounds at 0.5, 0.75 and 1
+/// (289 without), but at 0.5 and 1 a run that met the bounds without the logic loses them.
+pub const FREE_HOLD_BACKOFF: f64 = 0.75;
 /// Weight of a new measurement in the filtered position the band decisions use
 /// (`p += POSITION_FILTER (y - p)`, a time constant of 8 samples).
 pub const POSITION_FILTER: f64 = 0.125;
@@ -970,6 +986,20 @@ impl HoldState {
         }
     }
 
+    /// How far the input frozen on a free piston at rest on the setpoint's count is moved
+    /// back from the law's (units of u): [`FREE_HOLD_BACKOFF`] bands' worth of input at the
+    /// model's gain, against the side the setpoint came from, after a step of at most
+    /// [`FREE_GOVERNOR_STEP`] bands from where the piston was last held (`self.setpoint`)
+    /// on a piston not known to stick; 0 otherwise.
+    fn backoff(&self, config: &HoldConfig, setpoint: f64) -> f64 {
+        let step = setpoint - self.setpoint;
+        let band = config.band;
+        if self.amplitude != 0.0 || step.abs() <= band || step.abs() > FREE_GOVERNOR_STEP * band {
+            return 0.0;
+        }
+        FREE_HOLD_BACKOFF * band * config.inv_gain * step.signum()
+    }
+
     /// The decisions of [`Self::apply`] after the filters: `last_u` is the input the rests
     /// are judged with (filtered when the measurement is noisy), `rest` how the measurement
     /// was judged.
@@ -1085,7 +1115,7 @@ impl HoldState {
                     // At rest on the setpoint's count: frozen there, so that the
                     // quantization does not make the law hunt between counts.
                     self.mode = HoldMode::Hold;
-                    self.held_u = last_u;
+                    self.held_u = last_u - self.backoff(config, setpoint);
                     self.setpoint = setpoint;
                     return self.held_u;
                 }
