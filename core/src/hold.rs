@@ -43,6 +43,28 @@
 //! [`FREE_HOLD_BACKOFF`] bands' worth of input at the model's gain, so that a drift ends
 //! short of the setpoint (a count short is within the band) rather than a count past it.
 //!
+//! **Dither.** A free piston need not come to rest at all: with a 30 % gain excess and two
+//! samples of delay the law's response to one encoder count (in a traced run, u jumps by
+//! about 2 units of input, more than a hundred times the count's equilibrium input) carries
+//! the piston back over the count's edge, and it dithers between the setpoint's count and
+//! the one next to it, slowly creeping onto the setpoint's (gain +30 %, delay 2, 0.1 mm up,
+//! alpha 0.99, reduced-order observer: two counts of dither for 1.6 s before it passed the
+//! setpoint by one). Control-loop practice detects such an oscillation by its cycles
+//! (Hägglund's detection of oscillating loops) and stops it; on a linear actuator the mean
+//! input over one period of a periodic motion is the input that holds its mean position.
+//! So, on a piston not known to stick, without play learned and with a clean measurement,
+//! the logic times the cycles between two entries into the setpoint's count from the same
+//! neighbouring count ([`DITHER_BANDS`]), summing the inputs applied; when two successive
+//! cycles of [`DITHER_MIN`] to [`DITHER_MAX`] samples have mean inputs within
+//! [`DITHER_AGREE`] bands' worth of each other, u is frozen at their mean, moved back
+//! against the side the piston came in from by [`FREE_HOLD_BACKOFF`] bands' worth (the
+//! dither still creeps towards the setpoint, which takes more than the input holding its
+//! mean position), and held as a free piston is. In the traced run the two cycles' mean
+//! alone held the piston a count up, over the edge of the setpoint's count; moved back, it
+//! left the piston a count short, within the band. Cycles of a few samples, or mean inputs
+//! that do not agree, are a piston still on its way (a cycle of 4 samples taken alone, in
+//! another run traced, gave an input 5 counts' worth off).
+//!
 //! **Pulses.** Stuck off the setpoint but within [`PULSE_RANGE`] bands of it (the first
 //! time only after [`FIRST_STUCK_FACTOR`] stuck inputs of change, so a plant that merely
 //! rests a little longer is not pulsed), or held when the setpoint moves by less than that,
@@ -143,8 +165,8 @@
 //! estimate.
 //!
 //! **Cost.** The common case, the law tracking a piston in motion, runs the filters, the
-//! motion test and the governor's test of whether it is armed, and returns; the decisions
-//! are in a function of their own.
+//! motion test and the governor's test of whether it is armed (not armed, it adds the input
+//! to the dither cycle's sum), and returns; the decisions are in a function of their own.
 //!
 //! **Limits** (measured by `core/tests/hunting.rs`, which prints a breakdown per class of
 //! plant, step and direction). On the stick-slip plants without play and the realistic
@@ -153,11 +175,16 @@
 //! less). It is still missed on part of the 10 and 100 mm steps down and of the small
 //! steps: the law's own approach carries the piston past before it first sticks, or before
 //! it comes within the governor's range. On the plants without friction or play no run that
-//! met the bounds loses them (289 of 384 runs within all three bounds, 263 without the
-//! logic); the governor acts there only on steps of more than [`FREE_GOVERNOR_STEP`] bands
-//! (on the 1 and 0.1 mm steps it gains some runs and loses others that met the bounds),
-//! and with a 30 % gain excess and two samples of delay the law itself limit-cycles with a
-//! peak-to-peak of four counts and overshoots by a count. On the
+//! met the bounds loses them (309 of 384 runs within all three bounds, 263 without the
+//! logic, 289 without the back-off and the dither hold); the governor acts there only on
+//! steps of more than [`FREE_GOVERNOR_STEP`] bands (on the 1 and 0.1 mm steps it gains
+//! some runs and loses others that met the bounds). Most of the 75 runs left there
+//! overshoot on the 1 and 0.1 mm steps (58 of them): with a 30 % gain excess and two
+//! samples of delay at alpha 0.90 the law itself overshoots by several counts on arrival
+//! and limit-cycles with a peak-to-peak of four counts (no cycle of two counts to stop), at
+//! 0.95 the dither passes the setpoint within its first cycles; on the other plants a
+//! piston frozen at rest still drifts a count past now and then (the back-off is 0.75 bands'
+//! worth at the model's gain, half a count's worth at a 30 % gain shortfall). On the
 //! plants with friction and play the play inverse makes the pulses work once the play is
 //! learned, and the counter-pulses keep the first series after a step, which does not know
 //! the play yet, from ratcheting the valve (248 of 384 runs within all three bounds, 35
@@ -217,10 +244,30 @@ pub const FREE_INPUT: f64 = 0.5;
 /// After a small step (at most [`FREE_GOVERNOR_STEP`] bands) on a piston not known to
 /// stick, the input frozen on the setpoint's count is the law's moved back, against the
 /// side the setpoint came from, by this many bands' worth of input at the model's gain
-/// (see the module doc, "Hold"). Measured by `core/tests/hunting.rs` on the plants without
-/// friction or play: 295, 298 and 300 of 384 runs within the bounds at 0.5, 0.75 and 1
-/// (289 without), but at 0.5 and 1 a run that met the bounds without the logic loses them.
+/// (see the module doc, "Hold"; the dither hold moves its input back by as much).
+/// Measured by `core/tests/hunting.rs` on the plants without friction or play, before the
+/// dither hold: 295, 298 and 300 of 384 runs within the bounds at 0.5, 0.75 and 1 (289
+/// without); with it, 309, 309 and 310; but at 0.5 and 1 a run that met the bounds without
+/// the logic loses them. On steps of more than [`FREE_GOVERNOR_STEP`] bands (the
+/// governor's, and the 10 mm approach from rest at start-up) it lost runs on the plants
+/// with friction and play (245 of 384, from 248).
 pub const FREE_HOLD_BACKOFF: f64 = 0.75;
+/// A dither cycle ends with the measurement entering the setpoint's count (within
+/// [`ENTRY_FACTOR`] bands) from a rest within this many bands of the setpoint: the count
+/// next to it (see the module doc, "Dither").
+pub const DITHER_BANDS: f64 = 1.5;
+/// The shortest dither cycle, in samples, whose mean input is taken. Measured by
+/// `core/tests/hunting.rs` on the plants without friction or play: 309 of 384 runs within
+/// the bounds at 8 and 10, 308 at 12; taking single cycles of at least 10, 12, 15 or 20
+/// samples instead of two that agree lost runs that met the bounds without the logic (4 to
+/// 25 of them).
+pub const DITHER_MIN: u16 = 10;
+/// The longest dither cycle, in samples (a longer rest on the setpoint's count is frozen
+/// by the free hold, [`FREE_SETTLE_SAMPLES`]); 308 runs at 60.
+pub const DITHER_MAX: u16 = 40;
+/// Two successive dither cycles agree when their mean inputs differ by at most this many
+/// bands' worth of input at the model's gain; 309 runs at 0.15, 0.25 and 0.5.
+pub const DITHER_AGREE: f64 = 0.25;
 /// Weight of a new measurement in the filtered position the band decisions use
 /// (`p += POSITION_FILTER (y - p)`, a time constant of 8 samples).
 pub const POSITION_FILTER: f64 = 0.125;
@@ -416,7 +463,8 @@ pub struct HoldState {
     /// Samples since the last pulse (pulsing) or since the setpoint last moved (tracking).
     pub phase: u32,
     /// The measured position where the last pulse began, mm; while tracking with the
-    /// approach governor armed, where the step began.
+    /// approach governor armed, where the step began; while tracking with it not armed and
+    /// a dither cycle complete ([`HoldState::cycle`] 2 or -2), that cycle's mean input.
     pub pulse_start: f64,
     /// The amplitude of the next pulse (units of u; 0 before the first, [`NO_PULSES`] once
     /// pulses have failed).
@@ -437,8 +485,10 @@ pub struct HoldState {
     pub last_position: [f64; 2],
     /// Running mean of `|y(k) - 2 y(k-1) + y(k-2)|`, mm.
     pub noise: f64,
-    /// The same mean over a longer time ([`SLOW_NOISE_FILTER`]), mm.
-    pub slow_noise: f64,
+    /// The same mean over a longer time ([`SLOW_NOISE_FILTER`]), mm. Single precision, as
+    /// `play` (a level compared with a multiple of the band), which leaves room in 128
+    /// bytes for the dither cycle's fields.
+    pub slow_noise: f32,
     /// The measured position where the current rest began, mm.
     pub anchor: f64,
     /// Samples the measurement has stayed within half a band of `anchor`.
@@ -449,7 +499,8 @@ pub struct HoldState {
     /// The applied input, low-pass filtered ([`INPUT_FILTER`]).
     pub u_filtered: f64,
     /// The input held while holding or between pulses; while tracking with the approach
-    /// governor armed, the estimated equilibrium input at the setpoint.
+    /// governor armed, the estimated equilibrium input at the setpoint; while tracking with
+    /// it not armed, the sum of the inputs applied since the current dither cycle began.
     pub held_u: f64,
     /// The setpoint in force when holding or pulsing began, mm.
     pub setpoint: f64,
@@ -458,8 +509,18 @@ pub struct HoldState {
     pub valve: f64,
     /// The estimated half-width of the play between the input and the valve (units of u; 0
     /// until a pulse has shown play). Single precision, ample for it, keeps the state
-    /// within 128 bytes, which the update copies in registers rather than by a call.
+    /// within 128 bytes, which the update copies in registers rather than by a call (a
+    /// state of 136 bytes cost some 50 instructions an update, measured by
+    /// `bench/update_instructions.sh`).
     pub play: f32,
+    /// The phase at which the current dither cycle began, modulo 2^16 (see
+    /// [`HoldState::cycle`]).
+    pub cycle_start: u16,
+    /// The dither cycles of a free piston about the setpoint's count (module doc, "Hold"):
+    /// 0 none under way; 1 or -1, a cycle under way, begun when the measurement entered
+    /// the setpoint's count upwards or downwards; 2 or -2, the same, the cycle before it
+    /// (the same way) complete, its mean input in `pulse_start`.
+    pub cycle: i8,
 }
 
 /// How [`HoldState::apply`] judged this sample's measurement against the current rest, for
@@ -488,18 +549,19 @@ pub struct HoldFields {
     /// [`HoldState::started`].
     pub started: bool,
     /// The real fields, in the order of [`HoldFields::REAL_NAMES`]: the directions as -1,
-    /// 0 or 1, the play widened to `f64`.
+    /// 0 or 1, the play and the slow noise level widened to `f64`, the dither cycle's start
+    /// and state as whole numbers.
     pub reals: [f64; HoldFields::REALS],
 }
 
 impl HoldFields {
     /// How many real fields a [`HoldState`] has.
-    pub const REALS: usize = 17;
+    pub const REALS: usize = 19;
 
     /// What each of [`HoldFields::reals`] is, for messages: [`HoldState::pulse_start`],
     /// `amplitude`, `direction`, `last_motion`, `rest_setpoint`, `position`,
     /// `last_position[0]`, `last_position[1]`, `noise`, `slow_noise`, `anchor`, `rest_u`,
-    /// `u_filtered`, `held_u`, `setpoint`, `valve`, `play`.
+    /// `u_filtered`, `held_u`, `setpoint`, `valve`, `play`, `cycle_start`, `cycle`.
     pub const REAL_NAMES: [&'static str; HoldFields::REALS] = [
         "hold pulse start",
         "hold pulse amplitude",
@@ -518,6 +580,8 @@ impl HoldFields {
         "hold setpoint",
         "hold valve estimate",
         "hold play estimate",
+        "hold dither cycle start",
+        "hold dither cycle",
     ];
 }
 
@@ -535,6 +599,9 @@ pub enum HoldStateError {
     InvalidPulse,
     /// A play estimate below 0 or beyond the range of `f32`.
     InvalidPlay,
+    /// A dither cycle start that is not a whole number in `0..=65535`, or a dither cycle
+    /// state other than -2, -1, 0, 1 or 2.
+    InvalidDither,
 }
 
 impl core::fmt::Display for HoldStateError {
@@ -545,6 +612,7 @@ impl core::fmt::Display for HoldStateError {
             HoldStateError::InvalidDirection => write!(f, "an invalid hold direction"),
             HoldStateError::InvalidPulse => write!(f, "an invalid hold pulse"),
             HoldStateError::InvalidPlay => write!(f, "an invalid hold play estimate"),
+            HoldStateError::InvalidDither => write!(f, "an invalid hold dither cycle"),
         }
     }
 }
@@ -567,7 +635,7 @@ impl HoldState {
                 self.last_position[0],
                 self.last_position[1],
                 self.noise,
-                self.slow_noise,
+                f64::from(self.slow_noise),
                 self.anchor,
                 self.rest_u,
                 self.u_filtered,
@@ -575,20 +643,24 @@ impl HoldState {
                 self.setpoint,
                 self.valve,
                 f64::from(self.play),
+                f64::from(self.cycle_start),
+                f64::from(self.cycle),
             ],
         }
     }
 
     /// The state of `fields` from [`HoldState::fields`], refused unless the mode is known,
     /// every real finite, the directions -1, 0 or 1, the pulse amplitude at least 0 or
-    /// [`NO_PULSES`], and the play at least 0 and within `f32`.
+    /// [`NO_PULSES`], the play at least 0 and within `f32`, the slow noise level within
+    /// `f32`, and the dither cycle's start a whole number in `0..=65535` and its state -2,
+    /// -1, 0, 1 or 2.
     pub fn from_fields(fields: &HoldFields) -> Result<Self, HoldStateError> {
         let mode =
             HoldMode::from_code(fields.mode).ok_or(HoldStateError::UnknownMode(fields.mode))?;
         if let Some(i) = fields.reals.iter().position(|v| !v.is_finite()) {
             return Err(HoldStateError::NotFinite(HoldFields::REAL_NAMES[i]));
         }
-        let [pulse_start, amplitude, direction, last_motion, rest_setpoint, position, last_position, before_last, noise, slow_noise, anchor, rest_u, u_filtered, held_u, setpoint, valve, play] =
+        let [pulse_start, amplitude, direction, last_motion, rest_setpoint, position, last_position, before_last, noise, slow_noise, anchor, rest_u, u_filtered, held_u, setpoint, valve, play, cycle_start, cycle] =
             fields.reals;
         let sign = |v: f64| match v {
             -1.0 => Ok(-1),
@@ -602,6 +674,13 @@ impl HoldState {
         if !(0.0..=f64::from(f32::MAX)).contains(&play) {
             return Err(HoldStateError::InvalidPlay);
         }
+        if !(slow_noise as f32).is_finite() {
+            return Err(HoldStateError::NotFinite(HoldFields::REAL_NAMES[9]));
+        }
+        let whole = |v: f64, lo: f64, hi: f64| v == v.trunc() && (lo..=hi).contains(&v);
+        if !whole(cycle_start, 0.0, f64::from(u16::MAX)) || !whole(cycle, -2.0, 2.0) {
+            return Err(HoldStateError::InvalidDither);
+        }
         Ok(HoldState {
             mode,
             phase: fields.phase,
@@ -614,7 +693,7 @@ impl HoldState {
             position,
             last_position: [last_position, before_last],
             noise,
-            slow_noise,
+            slow_noise: slow_noise as f32,
             anchor,
             still: fields.still,
             rest_u,
@@ -623,6 +702,8 @@ impl HoldState {
             setpoint,
             valve,
             play: play as f32,
+            cycle_start: cycle_start as u16,
+            cycle: cycle as i8,
         })
     }
 }
@@ -650,6 +731,8 @@ impl HoldState {
         setpoint: 0.0,
         valve: 0.0,
         play: 0.0,
+        cycle_start: 0,
+        cycle: 0,
     };
 
     /// The first measurement: the filters and the rest start there.
@@ -857,7 +940,9 @@ impl HoldState {
         self.position += POSITION_FILTER * (position - self.position);
         let curvature = (position - 2.0 * self.last_position[0] + self.last_position[1]).abs();
         self.noise += NOISE_FILTER * (curvature - self.noise);
-        self.slow_noise += SLOW_NOISE_FILTER * (curvature - self.slow_noise);
+        let slow_noise = f64::from(self.slow_noise);
+        let slow_noise = slow_noise + SLOW_NOISE_FILTER * (curvature - slow_noise);
+        self.slow_noise = slow_noise as f32;
         self.last_position = [position, self.last_position[0]];
         self.u_filtered += INPUT_FILTER * (last_u - self.u_filtered);
         // The valve behind the play (not `clamp`, which panics on NaN bounds).
@@ -870,7 +955,7 @@ impl HoldState {
         // A noisy measurement passes its noise to u through the law: rests are then judged
         // and held with the filtered input, and no pulses are made (their effect could not
         // be told from the noise). Its rests are judged on the filtered position.
-        let noisy = self.slow_noise > NOISY_LEVEL * band;
+        let noisy = slow_noise > NOISY_LEVEL * band;
         let (here, threshold, last_u) = if noisy {
             (self.position, NOISY_MOVE * self.noise, self.u_filtered)
         } else if self.noise > NOISE_FLOOR * band {
@@ -931,6 +1016,8 @@ impl HoldState {
     #[inline(always)]
     fn govern(&mut self, config: &HoldConfig, setpoint: f64, position: f64, u: f64) -> f64 {
         if self.direction == 0 {
+            // Not armed: `held_u` sums the inputs of a dither cycle (see [`Self::dither`]).
+            self.held_u += u;
             return u;
         }
         // Moved back: judged only on a sample of motion, as the last motion before the
@@ -986,6 +1073,56 @@ impl HoldState {
         }
     }
 
+    /// A free piston's measurement has entered the setpoint's count at `here` from the
+    /// count next to it (tracking, the governor not armed): ends a dither cycle begun by
+    /// the last such entry the same way, and, if the cycle before it agrees, freezes u
+    /// at the mean input of the two (returned); else a new cycle begins here. While a
+    /// cycle is under way `held_u` sums the inputs applied (see [`Self::govern`]).
+    #[cold]
+    fn dither(
+        &mut self,
+        config: &HoldConfig,
+        setpoint: f64,
+        here: f64,
+        last_u: f64,
+    ) -> Option<f64> {
+        let side: i8 = if here > self.anchor { 1 } else { -1 };
+        // The phase modulo 2^16: ample for cycles of at most DITHER_MAX samples.
+        let phase = self.phase as u16;
+        let length = phase.wrapping_sub(self.cycle_start);
+        let complete = self.cycle.signum() == side && (DITHER_MIN..=DITHER_MAX).contains(&length);
+        if complete {
+            let mean = self.held_u / f64::from(length);
+            if self.cycle.abs() == 2
+                && (mean - self.pulse_start).abs()
+                    <= DITHER_AGREE * config.band * config.inv_gain.abs()
+            {
+                // The mean of the two cycles, moved back against the side the piston came
+                // in from, as a free piston's frozen input is (see [`Self::backoff`]): a
+                // dither that still creeps towards the setpoint needs more than the input
+                // that holds its mean position.
+                let back = FREE_HOLD_BACKOFF * config.band * config.inv_gain;
+                let held = 0.5 * (mean + self.pulse_start) - f64::from(side) * back;
+                self.cycle = 0;
+                self.last_motion = side;
+                self.anchor = here;
+                self.still = 0;
+                self.rest_u = last_u;
+                self.mode = HoldMode::Hold;
+                self.held_u = held;
+                self.setpoint = setpoint;
+                return Some(held);
+            }
+            self.pulse_start = mean;
+            self.cycle = 2 * side;
+        } else {
+            self.cycle = side;
+        }
+        self.cycle_start = phase;
+        self.held_u = 0.0;
+        None
+    }
+
     /// How far the input frozen on a free piston at rest on the setpoint's count is moved
     /// back from the law's (units of u): [`FREE_HOLD_BACKOFF`] bands' worth of input at the
     /// model's gain, against the side the setpoint came from, after a step of at most
@@ -1027,6 +1164,20 @@ impl HoldState {
             && (last_u - self.rest_u).abs() > stuck_input
             && (setpoint - self.rest_setpoint).abs() <= band;
         let stuck_u = self.rest_u;
+        if moved
+            && self.mode == HoldMode::Track
+            && self.direction == 0
+            && !noisy
+            && self.amplitude == 0.0
+            && self.play == 0.0
+            && (setpoint - position).abs() <= ENTRY_FACTOR * band
+            && (setpoint - self.anchor).abs() <= DITHER_BANDS * band
+            && (setpoint - self.rest_setpoint).abs() <= band
+        {
+            if let Some(mean) = self.dither(config, setpoint, here, last_u) {
+                return mean;
+            }
+        }
         if moved {
             self.last_motion = if here > self.anchor { 1 } else { -1 };
             self.anchor = here;
@@ -1054,6 +1205,7 @@ impl HoldState {
                     self.mode = HoldMode::Track;
                     self.rest_setpoint = setpoint;
                     self.phase = 0;
+                    self.cycle = 0;
                     self.anchor = position;
                     self.still = 0;
                     self.arm(config, setpoint, position, held, noisy, true);
@@ -1084,6 +1236,7 @@ impl HoldState {
                 // A new setpoint: the rest starts again, with the input that held the piston.
                 if (setpoint - self.rest_setpoint).abs() > band {
                     self.phase = 0;
+                    self.cycle = 0;
                     self.anchor = position;
                     self.still = 0;
                     self.rest_setpoint = setpoint;
@@ -1116,6 +1269,7 @@ impl HoldState {
                     // quantization does not make the law hunt between counts.
                     self.mode = HoldMode::Hold;
                     self.held_u = last_u - self.backoff(config, setpoint);
+                    self.cycle = 0;
                     self.setpoint = setpoint;
                     return self.held_u;
                 }
@@ -1169,7 +1323,7 @@ mod tests {
             position: 3.125,
             last_position: [3.1, 3.2],
             noise: 0.001,
-            slow_noise: 0.002,
+            slow_noise: 0.001953125,
             anchor: 3.0,
             still: 11,
             rest_u: 0.3,
@@ -1178,6 +1332,8 @@ mod tests {
             setpoint: 2.75,
             valve: 0.33,
             play: 0.1,
+            cycle_start: 9,
+            cycle: -2,
         }
     }
 
@@ -1237,5 +1393,17 @@ mod tests {
             assert_eq!(with(16, v), Err(HoldStateError::InvalidPlay));
         }
         assert_eq!(with(16, f64::from(f32::MAX)).map(|s| s.play), Ok(f32::MAX));
+        assert_eq!(
+            with(9, 1e39),
+            Err(HoldStateError::NotFinite(HoldFields::REAL_NAMES[9]))
+        );
+        for v in [-1.0, 0.5, 65536.0] {
+            assert_eq!(with(17, v), Err(HoldStateError::InvalidDither));
+        }
+        for v in [-3.0, 0.5, 3.0] {
+            assert_eq!(with(18, v), Err(HoldStateError::InvalidDither));
+        }
+        assert_eq!(with(17, 65535.0).map(|s| s.cycle_start), Ok(u16::MAX));
+        assert_eq!(with(18, 2.0).map(|s| s.cycle), Ok(2));
     }
 }
