@@ -516,7 +516,7 @@ pub struct HoldState {
     /// The phase at which the current dither cycle began, modulo 2^16 (see
     /// [`HoldState::cycle`]).
     pub cycle_start: u16,
-    /// The dither cycles of a free piston about the setpoint's count (module doc, "Hold"):
+    /// The dither cycles of a free piston about the setpoint's count (module doc, "Dither"):
     /// 0 none under way; 1 or -1, a cycle under way, begun when the measurement entered
     /// the setpoint's count upwards or downwards; 2 or -2, the same, the cycle before it
     /// (the same way) complete, its mean input in `pulse_start`.
@@ -1356,6 +1356,43 @@ mod tests {
         }
         let fields = HoldState::AT_REST.fields();
         assert_eq!(HoldState::from_fields(&fields), Ok(HoldState::AT_REST));
+    }
+
+    /// A measurement dithering between the setpoint's count and the one below it, 6
+    /// samples at 12.5 units on the setpoint's and 8 at 13.5 below: at the third entry
+    /// into the setpoint's count (two agreeing cycles of 14 samples) u is frozen at the
+    /// cycles' mean input, moved back by [`FREE_HOLD_BACKOFF`] bands' worth.
+    #[test]
+    fn a_dither_is_frozen_at_the_mean_input_of_two_agreeing_cycles() {
+        let config = HoldConfig::new(0.01, 0.596);
+        let setpoint = 10.1;
+        let mut state = HoldState::AT_REST;
+        let mut last_u = 13.5;
+        let mut sample = |state: &mut HoldState, position: f64, u: f64| {
+            let applied = state.apply(&config, setpoint, position, u, last_u);
+            last_u = applied;
+            applied
+        };
+        // At rest a count below the setpoint, u steady: neither stuck nor frozen.
+        for _ in 0..100 {
+            assert_eq!(sample(&mut state, 10.09, 13.5), 13.5);
+        }
+        assert_eq!(state.mode, HoldMode::Track);
+        for cycle in 0..2 {
+            for _ in 0..6 {
+                assert_eq!(sample(&mut state, 10.1, 12.5), 12.5);
+            }
+            for _ in 0..8 {
+                assert_eq!(sample(&mut state, 10.09, 13.5), 13.5);
+            }
+            assert_eq!(state.mode, HoldMode::Track, "cycle {cycle}");
+        }
+        let mean = (6.0 * 12.5 + 8.0 * 13.5) / 14.0;
+        let expected = mean - FREE_HOLD_BACKOFF * 0.01 / 0.596;
+        let held = sample(&mut state, 10.1, 12.5);
+        assert!((held - expected).abs() < 1e-9, "{held} != {expected}");
+        assert_eq!(state.mode, HoldMode::Hold);
+        assert_eq!(sample(&mut state, 10.1, 12.0), held);
     }
 
     #[test]
