@@ -1530,6 +1530,8 @@ impl HoldState {
     #[cold]
     fn take_cycle(&mut self, setpoint: f64, last_u: f64) -> f64 {
         self.mode = HoldMode::Creep;
+        // The creep uses `held_u` and `pulse_start`: no dither cycle is under way after it.
+        self.cycle = 0;
         self.setpoint = setpoint;
         self.held_u = last_u;
         self.direction = -TURNING * self.last_motion;
@@ -1543,6 +1545,7 @@ impl HoldState {
     #[cold]
     fn start_creep(&mut self, setpoint: f64, position: f64) -> f64 {
         self.mode = HoldMode::Creep;
+        self.cycle = 0;
         self.setpoint = setpoint;
         self.phase = 0;
         let s = if setpoint > position { 1.0 } else { -1.0 };
