@@ -52,8 +52,9 @@
 //! setpoint by one). Control-loop practice detects such an oscillation by its cycles
 //! (Hägglund's detection of oscillating loops) and stops it; on a linear actuator the mean
 //! input over one period of a periodic motion is the input that holds its mean position.
-//! So, on a piston not known to stick, without play learned and with a clean measurement,
-//! the logic times the cycles between two entries into the setpoint's count from the same
+//! So, on a piston not known to stick, whose play has not been measured (the creep's
+//! measurement, below, ends the dither hold for good) and with a clean measurement, the
+//! logic times the cycles between two entries into the setpoint's count from the same
 //! neighbouring count ([`DITHER_BANDS`]), summing the inputs applied; when two successive
 //! cycles of [`DITHER_MIN`] to [`DITHER_MAX`] samples have mean inputs within
 //! [`DITHER_AGREE`] bands' worth of each other, u is frozen at their mean, moved back
@@ -216,6 +217,20 @@
 //! the stick-slip plants with play as well, when the law's cycle there looks like the one
 //! above.
 //!
+//! **Shared fields.** The approach governor, the dither hold and the creep keep their
+//! references in the same fields, each only in its own mode: tracking with the governor
+//! armed (`direction` not 0), `held_u` is the estimated equilibrium and `pulse_start` where
+//! the step began; tracking with it not armed, `held_u` sums the dither cycle's inputs and
+//! `pulse_start` is the last complete cycle's mean; creeping, `direction` carries the
+//! sub-phase, `rest_setpoint` and `rest_u` where the valve engaged, `pulse_start` the
+//! motion still to come and `held_u` the creep's input. Every entry into the creep ends any
+//! dither cycle (a saved state that creeps with one under way is refused), as do a new
+//! setpoint and a freeze. Where each acts: the back-off
+//! and the dither hold on a piston never seen stuck whose play is not measured, the creep
+//! on the law's cycle near the setpoint of a piston never seen stuck, and from a hold once
+//! the play is measured; on the grid of `core/tests/hunting.rs` each class, step and
+//! direction keeps the count of the mechanism that acts there alone (below).
+//!
 //! The observer runs on the applied input throughout, so the law resumes from a consistent
 //! estimate.
 //!
@@ -224,7 +239,19 @@
 //! to the dither cycle's sum), and returns; the decisions are in a function of their own.
 //!
 //! **Limits** (measured by `core/tests/hunting.rs`, which prints a breakdown per class of
-//! plant, step and direction). On the stick-slip plants without play and the realistic
+//! plant, step and direction). Over the family 1178 of 1584 runs meet all three bounds
+//! (388 without the logic): 309, 371, 46, 184 and 268 of the runs without friction or
+//! play, stick-slip without play, the realistic preset, play without friction, and
+//! stick-slip with play; the back-off and the dither hold without the creep gave 309, 371,
+//! 46, 33 and 248, the creep without them 289, 371, 46, 184 and 268, with the same counts
+//! per step and direction as the combination. The per-plant figures of the plants with
+//! play are those of the creep alone, and those of the plants without play those of the
+//! back-off and the dither hold alone but for one run: on the plant with a 30 % gain
+//! excess, the dead band and two samples of delay (alpha 0.90, reduced-order observer,
+//! 10 mm down) the law's approach looks like a cycle through play, the creep takes it over
+//! for 4 samples and gives way, and the run, outside the limit-cycle bound either way, ends
+//! with a peak-to-peak of 0.06 mm instead of 0.04 (the plant's worst with the creep alone
+//! is 0.06 mm too). On the stick-slip plants without play and the realistic
 //! preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs, and 417 of them
 //! meet the overshoot bound too (0.3 % of the step, under one count on steps of 1 mm and
 //! less). It is still missed on part of the 10 and 100 mm steps down and of the small
@@ -752,7 +779,8 @@ pub enum HoldStateError {
     /// A play estimate below 0 or beyond the range of `f32`.
     InvalidPlay,
     /// A dither cycle start that is not a whole number in `0..=65535`, or a dither cycle
-    /// state other than -2, -1, 0, 1 or 2.
+    /// state other than -2, -1, 0, 1 or 2 (other than 0 while creeping, as the creep uses
+    /// the fields that carry a cycle's sums).
     InvalidDither,
 }
 
@@ -805,7 +833,8 @@ impl HoldState {
     /// every real finite, the directions -1, 0 or 1 (while creeping, the direction a whole
     /// number from -5 to 5), the pulse amplitude at least 0 or [`NO_PULSES`], the play at
     /// least 0 and within `f32`, the slow noise level within `f32`, and the dither cycle's
-    /// start a whole number in `0..=65535` and its state -2, -1, 0, 1 or 2.
+    /// start a whole number in `0..=65535` and its state -2, -1, 0, 1 or 2 (0 while
+    /// creeping).
     pub fn from_fields(fields: &HoldFields) -> Result<Self, HoldStateError> {
         let mode =
             HoldMode::from_code(fields.mode).ok_or(HoldStateError::UnknownMode(fields.mode))?;
@@ -844,7 +873,10 @@ impl HoldState {
             return Err(HoldStateError::NotFinite(HoldFields::REAL_NAMES[9]));
         }
         let whole = |v: f64, lo: f64, hi: f64| v == v.trunc() && (lo..=hi).contains(&v);
-        if !whole(cycle_start, 0.0, f64::from(u16::MAX)) || !whole(cycle, -2.0, 2.0) {
+        if !whole(cycle_start, 0.0, f64::from(u16::MAX))
+            || !whole(cycle, -2.0, 2.0)
+            || (mode == HoldMode::Creep && cycle != 0.0)
+        {
             return Err(HoldStateError::InvalidDither);
         }
         Ok(HoldState {
@@ -1863,9 +1895,12 @@ mod tests {
             HoldMode::Creep,
         ] {
             for amplitude in [0.0, 0.375, NO_PULSES] {
+                // No dither cycle is under way while creeping.
+                let cycle = if mode == HoldMode::Creep { 0 } else { -2 };
                 let state = HoldState {
                     mode,
                     amplitude,
+                    cycle,
                     ..sample_state()
                 };
                 let fields = state.fields();
@@ -1934,6 +1969,15 @@ mod tests {
         // Creeping, the direction carries the sub-phase: whole numbers up to 5 either way.
         let mut f = good;
         f.mode = HoldMode::Creep.code();
+        // A dither cycle under way while creeping: refused (the creep uses its fields).
+        for v in [-2.0, -1.0, 1.0, 2.0] {
+            f.reals[18] = v;
+            assert_eq!(
+                HoldState::from_fields(&f),
+                Err(HoldStateError::InvalidDither)
+            );
+        }
+        f.reals[18] = 0.0;
         for v in [-5.0, -2.0, 0.0, 3.0, 5.0] {
             f.reals[2] = v;
             assert_eq!(HoldState::from_fields(&f).map(|s| s.direction), Ok(v as i8));
