@@ -571,6 +571,11 @@ fn sqrt(x: f64) -> f64 {
     <f64 as nalgebra::ComplexField>::sqrt(x)
 }
 
+/// `x` rounded towards zero to a whole number, with or without `std`.
+fn trunc(x: f64) -> f64 {
+    <f64 as nalgebra::ComplexField>::trunc(x)
+}
+
 /// The error, in bands, within which a stuck piston is held: a little over one band (the
 /// rounding of quantized positions), or half a band with a noisy measurement, whose mean
 /// error is not that of the quantized count.
@@ -886,7 +891,7 @@ impl HoldState {
         // Creeping, the direction also carries the creep's sub-phase (its magnitude).
         let creep_direction = |v: f64| {
             let limit = f64::from(CREEP_PHASES);
-            if v == <f64 as nalgebra::ComplexField>::trunc(v) && (-limit..=limit).contains(&v) {
+            if v == trunc(v) && (-limit..=limit).contains(&v) {
                 Ok(v as i8)
             } else {
                 Err(HoldStateError::InvalidDirection)
@@ -906,7 +911,7 @@ impl HoldState {
         if !(slow_noise as f32).is_finite() {
             return Err(HoldStateError::NotFinite(HoldFields::REAL_NAMES[9]));
         }
-        let whole = |v: f64, lo: f64, hi: f64| v == v.trunc() && (lo..=hi).contains(&v);
+        let whole = |v: f64, lo: f64, hi: f64| v == trunc(v) && (lo..=hi).contains(&v);
         if !whole(cycle_start, 0.0, f64::from(u16::MAX))
             || !whole(cycle, -2.0, 2.0)
             || (mode == HoldMode::Creep && cycle != 0.0)
