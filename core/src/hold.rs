@@ -347,6 +347,28 @@ pub const GOVERNOR_STEP: f64 = 1500.0;
 pub const FREE_GOVERNOR_STEP: f64 = 150.0;
 /// The approach governor's allowance, as a multiple of the input of the error left.
 pub const GOVERNOR_GAIN: f64 = 4.0;
+/// The magnitude of [`HoldState::direction`] while tracking that marks the one-sided
+/// approach of a small step on a free piston (see [`HoldState::restage`]).
+const SIDED: i8 = 2;
+/// Samples a piston in the one-sided approach must rest before the next stage.
+pub const SIDED_REST: u32 = 20;
+/// The least share of the distance a stage of the one-sided approach aimed at that it must
+/// cover for the next stage to follow (a free piston covers at least the smallest gain's
+/// share over the largest's).
+pub const SIDED_PROGRESS: f64 = 0.25;
+/// A stage of the one-sided approach that would have moved a free piston by at least this
+/// many bands at the smallest gain ([`GAIN_LOW`]) and did not move it shows that the
+/// piston sticks: pulses take over.
+pub const SIDED_STUCK: f64 = 2.0;
+/// The one-sided approach aims this many bands short of the setpoint.
+pub const SIDED_MARGIN: f64 = 0.5;
+
+/// The input change that takes a piston by `step` (mm, towards side `s`) less
+/// [`SIDED_MARGIN`] bands at the family's largest gain ([`GAIN_HIGH`] times the model's):
+/// at any gain of the family it ends short of the setpoint.
+fn sided_input(config: &HoldConfig, step: f64, s: f64) -> f64 {
+    (step - s * SIDED_MARGIN * config.band) * config.inv_gain / GAIN_HIGH
+}
 
 // The approach governor through play.
 
@@ -899,6 +921,10 @@ impl HoldState {
         };
         let direction = if mode == HoldMode::Creep {
             creep_direction(direction)?
+        } else if matches!(mode, HoldMode::Track | HoldMode::Hold)
+            && direction.abs() == f64::from(SIDED)
+        {
+            direction as i8
         } else {
             sign(direction)?
         };
@@ -1241,8 +1267,77 @@ impl HoldState {
                 // With play, the estimate is the valve's (see [`Self::govern_valve`]).
                 self.held_u = self.valve + step * config.inv_gain;
             }
+        } else if step.abs() > config.band
+            && step.abs() <= FREE_GOVERNOR_STEP * config.band
+            && held
+            && self.amplitude == 0.0
+            && self.play == 0.0
+            && !noisy
+        {
+            // A small step on a free piston: the one-sided approach (see [`Self::restage`]).
+            let s: i8 = if step > 0.0 { 1 } else { -1 };
+            self.direction = SIDED * s;
+            self.pulse_start = position;
+            // The stages without progress (see [`Self::restage`]).
+            self.cycle_start = 0;
+            self.held_u = base + sided_input(config, step, f64::from(s));
         } else {
             self.direction = 0;
+        }
+    }
+
+    /// The one-sided approach after a small step, at a rest of the piston at `position`
+    /// (the governor armed with [`SIDED`]): on from there by the input of the error left
+    /// short of the setpoint at the family's largest gain; let go if the stage before it
+    /// made no progress (the piston does not follow: friction or play). Returns the input.
+    #[cold]
+    fn restage(&mut self, config: &HoldConfig, setpoint: f64, position: f64, u: f64) -> f64 {
+        let s = f64::from(self.direction.signum());
+        let left = (setpoint - position) * s;
+        let band = config.band;
+        let cap = self.held_u + s * GOVERNOR_GAIN * left.max(0.0) * config.inv_gain;
+        if left < ENTRY_FACTOR * band {
+            // On the setpoint's count: the free hold freezes it there.
+            return if (u - cap) * s > 0.0 { cap } else { u };
+        }
+        let start = (setpoint - self.pulse_start) * s - SIDED_MARGIN * band;
+        // The input that held the piston at this rest: the cap, or the law's below it.
+        let base = if (u - cap) * s > 0.0 { cap } else { u };
+        if (position - self.pulse_start) * s < (SIDED_PROGRESS * start).max(ENTRY_FACTOR * band) {
+            // The piston did not follow. Once the stages since it last moved would have
+            // moved a free piston by SIDED_STUCK bands at the smallest gain, it sticks: on by
+            // pulses from the input that held it. Until then, on by another stage's input.
+            self.cycle_start = self.cycle_start.saturating_add(1);
+            let aim = (left - SIDED_MARGIN * band).max(0.0) * GAIN_LOW / GAIN_HIGH;
+            if f64::from(self.cycle_start) * aim >= SIDED_STUCK * band
+                && left > HOLD_FACTOR * band
+            {
+                self.direction = 0;
+                self.cycle_start = 0;
+                // Not moved since the step (by play, or by friction the law breaks): the
+                // law's. Moved, then stuck: pulses.
+                let moved = (self.pulse_start - self.setpoint).abs() > HOLD_FACTOR * band;
+                if moved && left <= PULSE_RANGE * band {
+                    return self.start_pulses(config, setpoint, position, base, true);
+                }
+                return u;
+            }
+            self.held_u += sided_input(config, setpoint - position, s);
+            self.still = 0;
+            self.anchor = position;
+            let cap = self.held_u + s * GOVERNOR_GAIN * left * config.inv_gain;
+            return if (u - cap) * s > 0.0 { cap } else { u };
+        }
+        self.cycle_start = 0;
+        self.pulse_start = position;
+        self.held_u = base + sided_input(config, setpoint - position, s);
+        self.still = 0;
+        self.anchor = position;
+        let cap = self.held_u + s * GOVERNOR_GAIN * left * config.inv_gain;
+        if (u - cap) * s > 0.0 {
+            cap
+        } else {
+            u
         }
     }
 
@@ -1259,19 +1354,25 @@ impl HoldState {
         }
         // Moved back: judged only on a sample of motion, as the last motion before the
         // piston first moves may be that of the approach before the step.
-        if self.still >= QUIET_SAMPLES || (self.still == 0 && self.last_motion == -self.direction) {
+        let sided = self.direction.abs() == SIDED;
+        if sided && self.still >= SIDED_REST {
+            return self.restage(config, setpoint, position, u);
+        }
+        if (self.still >= QUIET_SAMPLES && !sided)
+            || (self.still == 0 && self.last_motion == -self.direction.signum())
+        {
             self.direction = 0;
             return u;
         }
         // The error left towards the setpoint: passed, the governor lets go; outside its
         // range, it waits.
-        let s = f64::from(self.direction);
+        let s = f64::from(self.direction.signum());
         let left = (setpoint - position) * s;
-        if left <= 0.0 {
+        if left < -ENTRY_FACTOR * config.band || (left <= 0.0 && !sided) {
             self.direction = 0;
             return u;
         }
-        if left > GOVERNOR_RANGE * config.band {
+        if left > GOVERNOR_RANGE * config.band && !sided {
             return u;
         }
         if self.play > 0.0
@@ -1281,7 +1382,7 @@ impl HoldState {
         }
         // Where u would hold the piston, at the model's gain, beyond the estimate's
         // setpoint (mm): at most GOVERNOR_GAIN times the error left.
-        let allowed = GOVERNOR_GAIN * left;
+        let allowed = GOVERNOR_GAIN * left.max(0.0);
         if (u - self.held_u) * config.gain * s > allowed {
             self.held_u + s * allowed * config.inv_gain
         } else {
