@@ -350,6 +350,8 @@ pub const GOVERNOR_GAIN: f64 = 4.0;
 /// The magnitude of [`HoldState::direction`] while tracking that marks the one-sided
 /// approach of a small step on a free piston (see [`HoldState::restage`]).
 const SIDED: i8 = 2;
+/// The smallest step, in bands, of the one-sided approach.
+pub const SIDED_STEP: f64 = 20.0;
 /// Samples a piston in the one-sided approach must rest before the next stage.
 pub const SIDED_REST: u32 = 20;
 /// The least share of the distance a stage of the one-sided approach aimed at that it must
@@ -1267,7 +1269,7 @@ impl HoldState {
                 // With play, the estimate is the valve's (see [`Self::govern_valve`]).
                 self.held_u = self.valve + step * config.inv_gain;
             }
-        } else if step.abs() > config.band
+        } else if step.abs() > SIDED_STEP * config.band
             && step.abs() <= FREE_GOVERNOR_STEP * config.band
             && held
             && self.amplitude == 0.0
