@@ -350,6 +350,8 @@ pub const GOVERNOR_GAIN: f64 = 4.0;
 /// The magnitude of [`HoldState::direction`] while tracking that marks the one-sided
 /// approach of a small step on a free piston (see [`HoldState::restage`]).
 const SIDED: i8 = 2;
+/// The one-sided approach's allowance, as a multiple of the input of the error left.
+pub const SIDED_GAIN: f64 = 6.0;
 /// The smallest step, in bands, of the one-sided approach.
 pub const SIDED_STEP: f64 = 20.0;
 /// Samples a piston in the one-sided approach must rest before the next stage.
@@ -1294,12 +1296,19 @@ impl HoldState {
     /// made no progress (the piston does not follow: friction or play). Returns the input.
     #[cold]
     fn restage(&mut self, config: &HoldConfig, setpoint: f64, position: f64, u: f64) -> f64 {
+        if self.phase >= CYCLE_WAIT {
+            // A slow approach is the law's own: the governor lets go.
+            self.direction = 0;
+            self.cycle_start = 0;
+            return u;
+        }
         let s = f64::from(self.direction.signum());
         let left = (setpoint - position) * s;
         let band = config.band;
-        let cap = self.held_u + s * GOVERNOR_GAIN * left.max(0.0) * config.inv_gain;
-        if left < ENTRY_FACTOR * band {
-            // On the setpoint's count: the free hold freezes it there.
+        let cap = self.held_u + s * SIDED_GAIN * left.max(0.0) * config.inv_gain;
+        if left < ENTRY_FACTOR * band || (u - cap) * s <= 0.0 {
+            // On the setpoint's count (the free hold freezes it there), or the law's input
+            // within the cap (the law's own approach: its rests are the law's).
             return if (u - cap) * s > 0.0 { cap } else { u };
         }
         let start = (setpoint - self.pulse_start) * s - SIDED_MARGIN * band;
@@ -1319,7 +1328,7 @@ impl HoldState {
                 // Not moved since the step (by play, or by friction the law breaks): the
                 // law's. Moved, then stuck: pulses.
                 let moved = (self.pulse_start - self.setpoint).abs() > HOLD_FACTOR * band;
-                if moved && left <= PULSE_RANGE * band {
+                if moved && self.phase < CYCLE_WAIT && left <= PULSE_RANGE * band {
                     return self.start_pulses(config, setpoint, position, base, true);
                 }
                 return u;
@@ -1327,7 +1336,7 @@ impl HoldState {
             self.held_u += sided_input(config, setpoint - position, s);
             self.still = 0;
             self.anchor = position;
-            let cap = self.held_u + s * GOVERNOR_GAIN * left * config.inv_gain;
+            let cap = self.held_u + s * SIDED_GAIN * left * config.inv_gain;
             return if (u - cap) * s > 0.0 { cap } else { u };
         }
         self.cycle_start = 0;
@@ -1335,7 +1344,7 @@ impl HoldState {
         self.held_u = base + sided_input(config, setpoint - position, s);
         self.still = 0;
         self.anchor = position;
-        let cap = self.held_u + s * GOVERNOR_GAIN * left * config.inv_gain;
+        let cap = self.held_u + s * SIDED_GAIN * left * config.inv_gain;
         if (u - cap) * s > 0.0 {
             cap
         } else {
@@ -1357,7 +1366,7 @@ impl HoldState {
         // Moved back: judged only on a sample of motion, as the last motion before the
         // piston first moves may be that of the approach before the step.
         let sided = self.direction.abs() == SIDED;
-        if sided && self.still >= SIDED_REST {
+        if sided && (self.still >= SIDED_REST || self.phase >= CYCLE_WAIT) {
             return self.restage(config, setpoint, position, u);
         }
         if (self.still >= QUIET_SAMPLES && !sided)
@@ -1384,7 +1393,7 @@ impl HoldState {
         }
         // Where u would hold the piston, at the model's gain, beyond the estimate's
         // setpoint (mm): at most GOVERNOR_GAIN times the error left.
-        let allowed = GOVERNOR_GAIN * left.max(0.0);
+        let allowed = if sided { SIDED_GAIN } else { GOVERNOR_GAIN } * left.max(0.0);
         if (u - self.held_u) * config.gain * s > allowed {
             self.held_u + s * allowed * config.inv_gain
         } else {
