@@ -1296,12 +1296,6 @@ impl HoldState {
     /// made no progress (the piston does not follow: friction or play). Returns the input.
     #[cold]
     fn restage(&mut self, config: &HoldConfig, setpoint: f64, position: f64, u: f64) -> f64 {
-        if self.phase >= CYCLE_WAIT {
-            // A slow approach is the law's own: the governor lets go.
-            self.direction = 0;
-            self.cycle_start = 0;
-            return u;
-        }
         let s = f64::from(self.direction.signum());
         let left = (setpoint - position) * s;
         let band = config.band;
@@ -1328,7 +1322,7 @@ impl HoldState {
                 // Not moved since the step (by play, or by friction the law breaks): the
                 // law's. Moved, then stuck: pulses.
                 let moved = (self.pulse_start - self.setpoint).abs() > HOLD_FACTOR * band;
-                if moved && self.phase < CYCLE_WAIT && left <= PULSE_RANGE * band {
+                if moved && left <= PULSE_RANGE * band {
                     return self.start_pulses(config, setpoint, position, base, true);
                 }
                 return u;
@@ -1366,7 +1360,7 @@ impl HoldState {
         // Moved back: judged only on a sample of motion, as the last motion before the
         // piston first moves may be that of the approach before the step.
         let sided = self.direction.abs() == SIDED;
-        if sided && (self.still >= SIDED_REST || self.phase >= CYCLE_WAIT) {
+        if sided && self.still >= SIDED_REST {
             return self.restage(config, setpoint, position, u);
         }
         if (self.still >= QUIET_SAMPLES && !sided)
