@@ -1257,7 +1257,18 @@ impl HoldState {
         held: bool,
     ) {
         let step = setpoint - position;
-        if step.abs() > config.band
+        if step.abs() > SIDED_STEP * config.band
+            && held
+            && self.amplitude == 0.0
+            && self.play == 0.0
+            && !noisy
+        {
+            let s: i8 = if step > 0.0 { 1 } else { -1 };
+            self.direction = SIDED * s;
+            self.pulse_start = position;
+            self.cycle_start = 0;
+            self.held_u = base + sided_input(config, step, f64::from(s));
+        } else if step.abs() > config.band
             && step.abs() <= GOVERNOR_STEP * config.band
             && (self.amplitude > 0.0
                 || (held && self.amplitude == 0.0 && step.abs() > FREE_GOVERNOR_STEP * config.band))
@@ -1271,20 +1282,6 @@ impl HoldState {
                 // With play, the estimate is the valve's (see [`Self::govern_valve`]).
                 self.held_u = self.valve + step * config.inv_gain;
             }
-        } else if step.abs() > SIDED_STEP * config.band
-            && step.abs() <= FREE_GOVERNOR_STEP * config.band
-            && held
-            && self.amplitude == 0.0
-            && self.play == 0.0
-            && !noisy
-        {
-            // A small step on a free piston: the one-sided approach (see [`Self::restage`]).
-            let s: i8 = if step > 0.0 { 1 } else { -1 };
-            self.direction = SIDED * s;
-            self.pulse_start = position;
-            // The stages without progress (see [`Self::restage`]).
-            self.cycle_start = 0;
-            self.held_u = base + sided_input(config, step, f64::from(s));
         } else {
             self.direction = 0;
         }
