@@ -1258,7 +1258,7 @@ impl HoldState {
     ) {
         let step = setpoint - position;
         if step.abs() > SIDED_STEP * config.band
-            && held
+            && (held || step.abs() <= FREE_GOVERNOR_STEP * config.band)
             && self.amplitude == 0.0
             && self.play == 0.0
             && !noisy
