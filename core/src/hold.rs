@@ -1287,37 +1287,39 @@ impl HoldState {
         }
     }
 
-    /// The one-sided approach after a small step, at a rest of the piston at `position`
-    /// (the governor armed with [`SIDED`]): on from there by the input of the error left
-    /// short of the setpoint at the family's largest gain; let go if the stage before it
-    /// made no progress (the piston does not follow: friction or play). Returns the input.
+    /// The one-sided approach at a rest of the piston at `position` (the governor armed
+    /// with [`SIDED`], `held_u` the stage's equilibrium estimate, `pulse_start` where the
+    /// piston was when the stage began, `cycle_start` the stages since it last moved),
+    /// while the law's input `u` pushes beyond the cap: the next stage starts from the
+    /// input that holds the piston here, aimed [`SIDED_MARGIN`] bands short of the setpoint
+    /// at the family's largest gain. A stage the piston does not follow adds its input to
+    /// the last one; once those would have moved a free piston by [`SIDED_STUCK`] bands at
+    /// the smallest gain, the piston sticks: pulses from the input that held it if it
+    /// moved since the step, else the law (see the module doc, "Approach"). Returns the
+    /// input.
     #[cold]
     fn restage(&mut self, config: &HoldConfig, setpoint: f64, position: f64, u: f64) -> f64 {
         let s = f64::from(self.direction.signum());
         let left = (setpoint - position) * s;
         let band = config.band;
         let cap = self.held_u + s * SIDED_GAIN * left.max(0.0) * config.inv_gain;
-        if left < ENTRY_FACTOR * band || (u - cap) * s <= 0.0 {
+        if left < ENTRY_FACTOR * band || (u - cap) * config.gain * s <= 0.0 {
             // On the setpoint's count (the free hold freezes it there), or the law's input
             // within the cap (the law's own approach: its rests are the law's).
-            return if (u - cap) * s > 0.0 { cap } else { u };
+            return self.sided_cap(config, s, left, u);
         }
-        let start = (setpoint - self.pulse_start) * s - SIDED_MARGIN * band;
-        // The input that held the piston at this rest: the cap, or the law's below it.
-        let base = if (u - cap) * s > 0.0 { cap } else { u };
-        if (position - self.pulse_start) * s < (SIDED_PROGRESS * start).max(ENTRY_FACTOR * band) {
-            // The piston did not follow. Once the stages since it last moved would have
-            // moved a free piston by SIDED_STUCK bands at the smallest gain, it sticks: on by
-            // pulses from the input that held it. Until then, on by another stage's input.
+        // The cap held the piston at this rest.
+        let base = cap;
+        let aimed = (setpoint - self.pulse_start) * s - SIDED_MARGIN * band;
+        let progress = (position - self.pulse_start) * s;
+        if progress < (SIDED_PROGRESS * aimed).max(ENTRY_FACTOR * band) {
             self.cycle_start = self.cycle_start.saturating_add(1);
             let aim = (left - SIDED_MARGIN * band).max(0.0) * GAIN_LOW / GAIN_HIGH;
-            if f64::from(self.cycle_start) * aim >= SIDED_STUCK * band
-                && left > HOLD_FACTOR * band
+            if f64::from(self.cycle_start) * aim >= SIDED_STUCK * band && left > HOLD_FACTOR * band
             {
                 self.direction = 0;
                 self.cycle_start = 0;
-                // Not moved since the step (by play, or by friction the law breaks): the
-                // law's. Moved, then stuck: pulses.
+                // Not moved since the step (play, or friction the law breaks): the law's.
                 let moved = (self.pulse_start - self.setpoint).abs() > HOLD_FACTOR * band;
                 if moved && left <= PULSE_RANGE * band {
                     return self.start_pulses(config, setpoint, position, base, true);
@@ -1325,19 +1327,23 @@ impl HoldState {
                 return u;
             }
             self.held_u += sided_input(config, setpoint - position, s);
-            self.still = 0;
-            self.anchor = position;
-            let cap = self.held_u + s * SIDED_GAIN * left * config.inv_gain;
-            return if (u - cap) * s > 0.0 { cap } else { u };
+        } else {
+            self.cycle_start = 0;
+            self.pulse_start = position;
+            self.held_u = base + sided_input(config, setpoint - position, s);
         }
-        self.cycle_start = 0;
-        self.pulse_start = position;
-        self.held_u = base + sided_input(config, setpoint - position, s);
         self.still = 0;
         self.anchor = position;
-        let cap = self.held_u + s * SIDED_GAIN * left * config.inv_gain;
-        if (u - cap) * s > 0.0 {
-            cap
+        self.sided_cap(config, s, left, u)
+    }
+
+    /// The law's input `u` within the one-sided approach's cap: the stage's equilibrium
+    /// estimate `held_u` plus [`SIDED_GAIN`] times the input of the error `left` (towards
+    /// side `s`).
+    fn sided_cap(&self, config: &HoldConfig, s: f64, left: f64, u: f64) -> f64 {
+        let allowed = SIDED_GAIN * left.max(0.0);
+        if (u - self.held_u) * config.gain * s > allowed {
+            self.held_u + s * allowed * config.inv_gain
         } else {
             u
         }
@@ -1354,27 +1360,32 @@ impl HoldState {
             self.held_u += u;
             return u;
         }
-        // Moved back: judged only on a sample of motion, as the last motion before the
-        // piston first moves may be that of the approach before the step.
+        // The one-sided approach goes on by stages from each rest (see [`Self::restage`]).
         let sided = self.direction.abs() == SIDED;
         if sided && self.still >= SIDED_REST {
             return self.restage(config, setpoint, position, u);
         }
+        // Moved back: judged only on a sample of motion, as the last motion before the
+        // piston first moves may be that of the approach before the step.
         if (self.still >= QUIET_SAMPLES && !sided)
             || (self.still == 0 && self.last_motion == -self.direction.signum())
         {
             self.direction = 0;
             return u;
         }
-        // The error left towards the setpoint: passed, the governor lets go; outside its
-        // range, it waits.
+        // The error left towards the setpoint: passed, the governor lets go (the one-sided
+        // approach once past the setpoint's count); outside its range, it waits (the
+        // one-sided approach has no range).
         let s = f64::from(self.direction.signum());
         let left = (setpoint - position) * s;
         if left < -ENTRY_FACTOR * config.band || (left <= 0.0 && !sided) {
             self.direction = 0;
             return u;
         }
-        if left > GOVERNOR_RANGE * config.band && !sided {
+        if sided {
+            return self.sided_cap(config, s, left, u);
+        }
+        if left > GOVERNOR_RANGE * config.band {
             return u;
         }
         if self.play > 0.0
@@ -1384,7 +1395,7 @@ impl HoldState {
         }
         // Where u would hold the piston, at the model's gain, beyond the estimate's
         // setpoint (mm): at most GOVERNOR_GAIN times the error left.
-        let allowed = if sided { SIDED_GAIN } else { GOVERNOR_GAIN } * left.max(0.0);
+        let allowed = GOVERNOR_GAIN * left;
         if (u - self.held_u) * config.gain * s > allowed {
             self.held_u + s * allowed * config.inv_gain
         } else {
