@@ -150,6 +150,30 @@
 //! A piston that never came to rest before the step (the law's limit cycle through play)
 //! gives no input that held it, and is not governed unless known to stick.
 //!
+//! On a piston not known to stick and whose play is not measured, the estimate at the
+//! model's gain would carry a plant of larger gain past the setpoint (the law itself, with
+//! a 30 % gain excess and two samples of delay, lands a count or several past on the small
+//! steps). Positioning practice approaches such a target from one side, in stages that each
+//! end short of it (a reference governor whose admissible set holds for every plant of the
+//! family): after a step of more than [`SIDED_STEP`] bands from a rest (frozen on the
+//! count before the step, or, on a step of at most [`FREE_GOVERNOR_STEP`] bands, the law's
+//! rest), u may lie beyond the input that moves the piston by the step less
+//! [`SIDED_MARGIN`] bands *at the family's largest gain* ([`GAIN_HIGH`] times the model's),
+//! only by [`SIDED_GAIN`] times the input of the error left, on the whole approach, not
+//! only within [`GOVERNOR_RANGE`]. At any gain of the family the equilibrium of that cap
+//! lies short of the setpoint; a slower plant stops further short. Each rest of
+//! [`SIDED_REST`] samples with u on the cap starts the next stage from there, from the
+//! input that holds the piston (the cap): the distance left shrinks geometrically (by at
+//! least the ratio of the smallest gain to the largest a stage), always from the same side.
+//! A stage the piston does not follow (less than [`SIDED_PROGRESS`] of the distance it aimed
+//! at) adds its input to the last one; once those stages would have moved a free piston by
+//! [`SIDED_STUCK`] bands at the smallest gain ([`GAIN_LOW`]), the piston sticks: pulses
+//! from the cap take over if it has moved since the step (the stage before stopped it
+//! where the breakaway left it), else the law (behind play, or friction the law's ramp
+//! breaks). A rest with the law's own input within the cap is the law's, and a piston
+//! past the setpoint's count, or moving back, is left to the law as well. On the
+//! setpoint's count the free hold freezes it (above).
+//!
 //! With play learned (`w` > 0), on a step of at most [`GOVERNOR_VALVE_STEP`] bands, the
 //! governor caps the valve, not the input:
 //! the law's input moves the valve only once it has crossed the play, so a cap on the input
@@ -252,10 +276,24 @@
 //! to the dither cycle's sum), and returns; the decisions are in a function of their own.
 //!
 //! **Limits** (measured by `core/tests/hunting.rs`, which prints a breakdown per class of
-//! plant, step and direction). Over the family 1178 of 1584 runs meet all three bounds
-//! (388 without the logic): 309, 371, 46, 184 and 268 of the runs without friction or
+//! plant, step and direction). Over the family 1197 of 1584 runs meet all three bounds
+//! (388 without the logic): 324, 373, 47, 184 and 269 of the runs without friction or
 //! play, stick-slip without play, the realistic preset, play without friction, and
-//! stick-slip with play; the back-off and the dither hold without the creep gave 309, 371,
+//! stick-slip with play. Without the one-sided approach (figures measured before it,
+//! below) 1178: 309, 371, 46, 184 and 268. The one-sided approach gains on the plants
+//! without friction or play on the 1, 10 and 100 mm steps (38 and 37 of 48 on the 1 mm
+//! steps up and down, from 30 and 34; 44 and 45 on the 10 and 100 mm steps down, from 43
+//! and 42), no run there that met the bounds without the logic losing them. Measured and
+//! rejected: an allowance of 3, 4, 5, 7 or 8 times the error left (1177, 1185, 1181, 1188
+//! and 1187 runs, each breaking a class's count: 4 loses a run with stick-slip and play,
+//! 7 as well); an aim 0.25 or 1 band short (1182, 1181); stage rests of 10 or 40 samples
+//! (1183 each); the 0.1 mm steps too (a run that met the bounds without the logic lost);
+//! from the law's rests on every step (1199, but 182 on play without friction, from 184)
+//! or only on the larger ones (1196, 182 there as well); a stage that the piston does not
+//! follow left to the law at once (stick-slip without play: 357 to 364) or always followed
+//! by another (366); a one-sided approach that does not let go when the piston moves back
+//! (197 on the plants without friction or play: the quantized measurement flickers back a
+//! count, and the stages then stall short). Before it, the back-off and the dither hold without the creep gave 309, 371,
 //! 46, 33 and 248, the creep without them 289, 371, 46, 184 and 268, with the same counts
 //! per step and direction as the combination. The per-plant figures of the plants with
 //! play are those of the creep alone, and those of the plants without play those of the
@@ -265,16 +303,16 @@
 //! for 4 samples and gives way, and the run, outside the limit-cycle bound either way, ends
 //! with a peak-to-peak of 0.06 mm instead of 0.04 (the plant's worst with the creep alone
 //! is 0.06 mm too). On the stick-slip plants without play and the realistic
-//! preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs, and 417 of them
+//! preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs, and 420 of them
 //! meet the overshoot bound too (0.3 % of the step, under one count on steps of 1 mm and
 //! less). It is still missed on part of the 10 and 100 mm steps down and of the small
 //! steps: the law's own approach carries the piston past before it first sticks, or before
 //! it comes within the governor's range. On the plants without friction or play no run that
-//! met the bounds loses them (309 of 384 runs within all three bounds, 263 without the
-//! logic, 289 without the back-off and the dither hold); the governor acts there only on
-//! steps of more than [`FREE_GOVERNOR_STEP`] bands (on the 1 and 0.1 mm steps it gains
-//! some runs and loses others that met the bounds). Most of the 75 runs left there
-//! overshoot on the 1 and 0.1 mm steps (58 of them): with a 30 % gain excess and two
+//! met the bounds loses them (324 of 384 runs within all three bounds, 263 without the
+//! logic, 289 without the back-off and the dither hold); the one-sided approach acts there
+//! on the steps of more than [`SIDED_STEP`] bands (the 0.1 mm steps are left to the law, the
+//! dither hold and the back-off). Most of the 60 runs left there overshoot on the 1 and
+//! 0.1 mm steps (47 of them): with a 30 % gain excess and two
 //! samples of delay at alpha 0.90 the law itself overshoots by several counts on arrival
 //! and limit-cycles with a peak-to-peak of four counts (no cycle of two counts to stop), at
 //! 0.95 the dither passes the setpoint within its first cycles; on the other plants a
@@ -340,21 +378,27 @@ pub const GOVERNOR_RANGE: f64 = 55.0;
 /// The largest step, in bands, the approach governor acts on.
 pub const GOVERNOR_STEP: f64 = 1500.0;
 /// The smallest step, in bands, the approach governor acts on for a piston not known to stick
-/// (one frozen at rest on the setpoint's count before the step: its input held it). On
-/// smaller steps the law's own approach ends within a count or two; there the governor's
-/// creep gains some runs and loses others that met the bounds (measured by
-/// `core/tests/hunting.rs`), as it ends in a rest whose frozen input may drift a count on.
+/// (one frozen at rest on the setpoint's count before the step: its input held it) whose
+/// play estimate is not 0 (the creep's measurement; with the estimate 0 the one-sided
+/// approach acts instead, [`SIDED_STEP`]). The largest step, too, the one-sided approach
+/// takes from a rest of the law's own, not frozen (on larger ones it lost runs on the
+/// plants with play and no friction, measured by `core/tests/hunting.rs`), and on which a
+/// free piston's frozen input is moved back ([`FREE_HOLD_BACKOFF`]).
 pub const FREE_GOVERNOR_STEP: f64 = 150.0;
 /// The approach governor's allowance, as a multiple of the input of the error left.
 pub const GOVERNOR_GAIN: f64 = 4.0;
 /// The magnitude of [`HoldState::direction`] while tracking that marks the one-sided
 /// approach of a small step on a free piston (see [`HoldState::restage`]).
 const SIDED: i8 = 2;
-/// The one-sided approach's allowance, as a multiple of the input of the error left.
+/// The one-sided approach's allowance, as a multiple of the input of the error left (see
+/// the module doc, "Approach", and "Limits" for the values measured).
 pub const SIDED_GAIN: f64 = 6.0;
-/// The smallest step, in bands, of the one-sided approach.
+/// The smallest step, in bands, of the one-sided approach: the 0.1 mm steps of the grid of
+/// `core/tests/hunting.rs` are left to the law, the dither hold and the back-off (with them,
+/// a run that met the bounds without the logic lost them).
 pub const SIDED_STEP: f64 = 20.0;
-/// Samples a piston in the one-sided approach must rest before the next stage.
+/// Samples a piston in the one-sided approach must rest, u on the cap, before the next
+/// stage.
 pub const SIDED_REST: u32 = 20;
 /// The least share of the distance a stage of the one-sided approach aimed at that it must
 /// cover for the next stage to follow (a free piston covers at least the smallest gain's
@@ -710,7 +754,8 @@ pub struct HoldState {
     pub amplitude: f64,
     /// The direction of the last pulse: 1 up, -1 down (0 before the first of a series).
     /// While tracking: the side of the setpoint the approach governor acts towards (0: not
-    /// armed). While creeping: the side the setpoint is approached towards (its sign) and
+    /// armed; 2 or -2, the one-sided approach on that side, [`SIDED`], which a freeze
+    /// leaves in place while holding). While creeping: the side the setpoint is approached towards (its sign) and
     /// the creep's sub-phase (its magnitude, 1 to 5: creeping, crossing the play, settling,
     /// backing off, crossing the play after backing off).
     pub direction: i8,
@@ -757,7 +802,8 @@ pub struct HoldState {
     /// `bench/update_instructions.sh`).
     pub play: f32,
     /// The phase at which the current dither cycle began, modulo 2^16 (see
-    /// [`HoldState::cycle`]).
+    /// [`HoldState::cycle`]); in the one-sided approach ([`SIDED`]), the stages since the
+    /// piston last moved (see [`HoldState::restage`]).
     pub cycle_start: u16,
     /// The dither cycles of a free piston about the setpoint's count (module doc, "Dither"):
     /// 0 none under way; 1 or -1, a cycle under way, begun when the measurement entered
@@ -792,7 +838,8 @@ pub struct HoldFields {
     /// [`HoldState::started`].
     pub started: bool,
     /// The real fields, in the order of [`HoldFields::REAL_NAMES`]: the directions as -1,
-    /// 0 or 1 (the pulse direction -5 to 5 while creeping), the play and the slow noise
+    /// 0 or 1 (the pulse direction -5 to 5 while creeping, -2 to 2 while tracking or
+    /// holding), the play and the slow noise
     /// level widened to `f64`, the dither cycle's start and state as whole numbers.
     pub reals: [f64; HoldFields::REALS],
 }
@@ -837,7 +884,7 @@ pub enum HoldStateError {
     /// A real field that is not finite (named from [`HoldFields::REAL_NAMES`]).
     NotFinite(&'static str),
     /// A direction or last motion other than -1, 0 or 1 (a direction other than a whole
-    /// number from -5 to 5 while creeping).
+    /// number from -5 to 5 while creeping, or from -2 to 2 while tracking or holding).
     InvalidDirection,
     /// A pulse amplitude below 0 other than [`NO_PULSES`].
     InvalidPulse,
@@ -896,7 +943,7 @@ impl HoldState {
 
     /// The state of `fields` from [`HoldState::fields`], refused unless the mode is known,
     /// every real finite, the directions -1, 0 or 1 (while creeping, the direction a whole
-    /// number from -5 to 5), the pulse amplitude at least 0 or [`NO_PULSES`], the play at
+    /// number from -5 to 5; while tracking or holding, also -2 or 2), the pulse amplitude at least 0 or [`NO_PULSES`], the play at
     /// least 0 and within `f32`, the slow noise level within `f32`, and the dither cycle's
     /// start a whole number in `0..=65535` and its state -2, -1, 0, 1 or 2 (0 while
     /// creeping).
@@ -2129,6 +2176,47 @@ mod tests {
         assert_eq!(sample(&mut state, 10.1, 12.0), held);
     }
 
+    /// A free piston frozen at rest on 10 mm, the setpoint moved to 11 mm: while the law
+    /// asks for more, u is capped at the input that moves the piston by the step less
+    /// [`SIDED_MARGIN`] bands at the family's largest gain, plus [`SIDED_GAIN`] times the
+    /// input of the error left; a rest short of the setpoint with u on the cap starts the
+    /// next stage from the cap.
+    #[test]
+    fn the_one_sided_approach_caps_u_and_goes_on_by_stages() {
+        let config = HoldConfig::new(0.01, 0.596);
+        let mut state = HoldState::AT_REST;
+        let mut last_u = 16.0;
+        let mut sample = |state: &mut HoldState, setpoint: f64, position: f64, u: f64| {
+            let applied = state.apply(&config, setpoint, position, u, last_u);
+            last_u = applied;
+            applied
+        };
+        for _ in 0..100 {
+            sample(&mut state, 10.0, 10.0, 16.0);
+        }
+        assert_eq!(state.mode, HoldMode::Hold);
+        let held = state.held_u;
+        // The setpoint moves: the governor is armed, the law's input passes this sample.
+        assert_eq!(sample(&mut state, 11.0, 10.0, 40.0), 40.0);
+        assert_eq!(state.direction, SIDED);
+        let estimate = held + (1.0 - 0.005) / 0.596 / GAIN_HIGH;
+        let cap = |estimate: f64, left: f64| estimate + SIDED_GAIN * left / 0.596;
+        let capped = sample(&mut state, 11.0, 10.5, 40.0);
+        assert!((capped - cap(estimate, 0.5)).abs() < 1e-9, "{capped}");
+        // Within the cap, the law's own input.
+        assert_eq!(sample(&mut state, 11.0, 10.6, 20.0), 20.0);
+        // At rest 0.2 mm short with u on the cap for SIDED_REST samples: the next stage.
+        for _ in 0..=SIDED_REST - 1 {
+            let applied = sample(&mut state, 11.0, 10.8, 40.0);
+            assert!((applied - cap(estimate, 0.2)).abs() < 1e-9, "{applied}");
+        }
+        let next = cap(estimate, 0.2) + (0.2 - 0.005) / 0.596 / GAIN_HIGH;
+        let applied = sample(&mut state, 11.0, 10.8, 40.0);
+        assert!((applied - cap(next, 0.2)).abs() < 1e-9, "{applied}");
+        assert_eq!(state.direction, SIDED);
+        assert_eq!(state.mode, HoldMode::Track);
+    }
+
     #[test]
     fn from_fields_refuses_invalid_states() {
         let good = sample_state().fields();
@@ -2161,6 +2249,29 @@ mod tests {
         }
         for v in [6.0, -6.0, 2.5, 1e9] {
             f.reals[2] = v;
+            assert_eq!(
+                HoldState::from_fields(&f),
+                Err(HoldStateError::InvalidDirection)
+            );
+        }
+        // Tracking or holding, the direction may also mark the one-sided approach (2 or -2),
+        // nothing beyond; the last motion stays -1, 0 or 1 (pulsing: see below).
+        for mode in [HoldMode::Track, HoldMode::Hold] {
+            let mut f = good;
+            f.mode = mode.code();
+            for v in [-2.0, 2.0] {
+                f.reals[2] = v;
+                assert_eq!(HoldState::from_fields(&f).map(|s| s.direction), Ok(v as i8));
+            }
+            for v in [-3.0, 3.0, 1.5] {
+                f.reals[2] = v;
+                assert_eq!(
+                    HoldState::from_fields(&f),
+                    Err(HoldStateError::InvalidDirection)
+                );
+            }
+            f.reals[2] = 1.0;
+            f.reals[3] = 2.0;
             assert_eq!(
                 HoldState::from_fields(&f),
                 Err(HoldStateError::InvalidDirection)
