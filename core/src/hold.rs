@@ -283,7 +283,9 @@
 //! below) 1178: 309, 371, 46, 184 and 268. The one-sided approach gains on the plants
 //! without friction or play on the 1, 10 and 100 mm steps (38 and 37 of 48 on the 1 mm
 //! steps up and down, from 30 and 34; 44 and 45 on the 10 and 100 mm steps down, from 43
-//! and 42), no run there that met the bounds without the logic losing them. Measured and
+//! and 42), no run there that met the bounds without the logic losing them; it ends a count
+//! short more often (the mean |Sse| of the first stick-slip plant without play, 0.0083 mm
+//! before it, is 0.0096 mm, within the bound). Measured and
 //! rejected: an allowance of 3, 4, 5, 7 or 8 times the error left (1177, 1185, 1181, 1188
 //! and 1187 runs, each breaking a class's count: 4 loses a run with stick-slip and play,
 //! 7 as well); an aim 0.25 or 1 band short (1182, 1181); stage rests of 10 or 40 samples
