@@ -285,16 +285,20 @@
 //! steps up and down, from 30 and 34; 44 and 45 on the 10 and 100 mm steps down, from 43
 //! and 42), no run there that met the bounds without the logic losing them; it ends a count
 //! short more often (the mean |Sse| of the first stick-slip plant without play, 0.0083 mm
-//! before it, is 0.0096 mm, within the bound). Measured and
-//! rejected: an allowance of 3, 4, 5, 7 or 8 times the error left (1177, 1185, 1181, 1188
-//! and 1187 runs, each breaking a class's count: 4 loses a run with stick-slip and play,
-//! 7 as well); an aim 0.25 or 1 band short (1182, 1181); stage rests of 10 or 40 samples
-//! (1183 each); the 0.1 mm steps too (a run that met the bounds without the logic lost);
-//! from the law's rests on every step (1199, but 182 on play without friction, from 184)
-//! or only on the larger ones (1196, 182 there as well); a stage that the piston does not
-//! follow left to the law at once (stick-slip without play: 357 to 364) or always followed
-//! by another (366); a one-sided approach that does not let go when the piston moves back
-//! (197 on the plants without friction or play: the quantized measurement flickers back a
+//! before it, is 0.0096 mm, within the bound). Measured and rejected, each breaking a
+//! class's count or losing a run that met the bounds without the logic: an allowance of 3,
+//! 4, 5, 7 or 8 times the error left (1193, 1195, 1191, 1193 and 1190 runs; at 4, 182 on
+//! play without friction, at 7, 265 with stick-slip and play); an aim 0.25 or 1 band short
+//! (1189, 1192); stage rests of 10 or 40 samples (1187, 1189); the 0.1 mm steps too (1199,
+//! but a run lost on a plant without friction or play; from frozen rests only, 1197 with the
+//! same run lost); from the
+//! law's rests on every step (1199, but 182 on play without friction) or only on the larger
+//! ones (1196, 182 there as well); a stage that the piston does not follow always followed
+//! by another (1166: the Sse bound missed on 17 stick-slip runs without play). On an earlier
+//! form (frozen rests only, steps of at most 1.5 mm, an allowance of 4): such a stage left to
+//! the law at once (357 to 364 stick-slip runs without play, from 371), and a one-sided
+//! approach that does not let go when the piston moves back (197 on the plants without
+//! friction or play, from 312: the quantized measurement flickers back a
 //! count, and the stages then stall short). Before it, the back-off and the dither hold without the creep gave 309, 371,
 //! 46, 33 and 248, the creep without them 289, 371, 46, 184 and 268, with the same counts
 //! per step and direction as the combination. The per-plant figures of the plants with
