@@ -394,8 +394,8 @@ pub const FREE_GOVERNOR_STEP: f64 = 150.0;
 /// The approach governor's allowance, as a multiple of the input of the error left.
 pub const GOVERNOR_GAIN: f64 = 4.0;
 /// The magnitude of [`HoldState::direction`] while tracking that marks the one-sided
-/// approach of a small step on a free piston (see [`HoldState::restage`]).
-const SIDED: i8 = 2;
+/// approach on a free piston (see the module doc, "Approach").
+pub const SIDED: i8 = 2;
 /// The one-sided approach's allowance, as a multiple of the input of the error left (see
 /// the module doc, "Approach", and "Limits" for the values measured).
 pub const SIDED_GAIN: f64 = 6.0;
@@ -809,7 +809,7 @@ pub struct HoldState {
     pub play: f32,
     /// The phase at which the current dither cycle began, modulo 2^16 (see
     /// [`HoldState::cycle`]); in the one-sided approach ([`SIDED`]), the stages since the
-    /// piston last moved (see [`HoldState::restage`]).
+    /// piston last moved (see the module doc, "Approach").
     pub cycle_start: u16,
     /// The dither cycles of a free piston about the setpoint's count (module doc, "Dither"):
     /// 0 none under way; 1 or -1, a cycle under way, begun when the measurement entered
