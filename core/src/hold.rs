@@ -500,7 +500,7 @@ pub const CYCLE_WAIT: u32 = 300;
 /// How far the applied input must lie from its filtered value ([`INPUT_FILTER`]), in stuck
 /// inputs, for a piston moving near the setpoint to count as in a limit cycle through play:
 /// the law swings u across the play while the valve stands still.
-pub const CYCLE_INPUT: f64 = 2.0;
+pub const CYCLE_INPUT: f64 = 1.0;
 /// Distance from the setpoint, in bands, within which the limit cycle is taken over.
 pub const CREEP_RANGE: f64 = 50.0;
 /// The largest step, in bands, a piston whose play has been learned is moved by the creep.
