@@ -1667,7 +1667,7 @@ impl HoldState {
             return self.held_u;
         }
         // From rest across the play as from a hold; a piston still moving is turned.
-        let sub = if self.still >= ARRIVE_SAMPLES {
+        let sub = if self.still >= QUIET_SAMPLES {
             ENGAGING
         } else {
             TURNING
