@@ -501,6 +501,16 @@ pub const CYCLE_WAIT: u32 = 300;
 /// inputs, for a piston moving near the setpoint to count as in a limit cycle through play:
 /// the law swings u across the play while the valve stands still.
 pub const CYCLE_INPUT: f64 = 1.0;
+/// How far the applied input must lie from its filtered value, in stuck inputs, for the law's
+/// motion near the setpoint to count as its fast cycle through play, whatever the noise level
+/// (see the module doc, "Creep"). Under measurement noise of one count the law's own input
+/// stays within about three stuck inputs of its filtered value (a peak-to-peak of at most
+/// 18 units in the noise runs of `core/tests/hunting.rs`); in the fast cycle it swings across
+/// the valve's range. Measured there: 1228, 1234 and 1235 runs of the family within the bounds at 7.5, 7 and
+/// 6.5 (1202 without the fast cycle's take-over), 1210 at 10 and none gained from 15 on.
+pub const FAST_CYCLE_INPUT: f64 = 7.0;
+/// The fewest samples the mean input of a fast cycle is taken over (a few of its periods).
+pub const FAST_WINDOW: u16 = 100;
 /// Distance from the setpoint, in bands, within which the limit cycle is taken over.
 pub const CREEP_RANGE: f64 = 50.0;
 /// The largest step, in bands, a piston whose play has been learned is moved by the creep.
@@ -1520,8 +1530,16 @@ impl HoldState {
                     self.setpoint = setpoint;
                     return self.held_u;
                 }
+                if self.phase < CYCLE_WAIT && self.cycle == 0 && self.direction == 0 {
+                    // The sum of the inputs the fast cycle's mean is taken from starts again.
+                    self.held_u = 0.0;
+                    self.cycle_start = self.phase as u16;
+                }
                 if !was_stuck && self.in_play_cycle(config, setpoint, position, last_u, noisy) {
-                    return self.take_cycle(setpoint, last_u);
+                    return self.take_cycle(setpoint, last_u, false);
+                }
+                if !was_stuck && self.fast_cycle(config, setpoint) {
+                    return self.take_cycle(setpoint, last_u, true);
                 }
                 if !was_stuck || (setpoint - position).abs() > PULSE_RANGE * band {
                     return self.govern(config, setpoint, position, u);
@@ -1565,8 +1583,10 @@ const ENGAGING: i8 = 2;
 const TURNING: i8 = 3;
 const LEARNING: i8 = 4;
 const RETURNING: i8 = 5;
+/// u frozen at the mean input of the law's fast cycle taken over, until the piston rests.
+const SETTLING: i8 = 6;
 /// The largest sub-phase of [`HoldMode::Creep`].
-const CREEP_PHASES: i8 = RETURNING;
+const CREEP_PHASES: i8 = SETTLING;
 
 impl HoldState {
     /// Whether a piston at rest, held, is moved to `setpoint` by the creep: free of friction
@@ -1591,22 +1611,52 @@ impl HoldState {
         last_u: f64,
         noisy: bool,
     ) -> bool {
-        !noisy
-            && self.noise <= NOISE_FLOOR * config.band
-            && self.phase >= CYCLE_WAIT
+        self.phase >= CYCLE_WAIT
             && (self.phase != CREEP_GIVEN_UP || (setpoint - self.setpoint).abs() > config.band)
             && self.still < SETTLE_SAMPLES
             && (setpoint - position).abs() <= CREEP_RANGE * config.band
             && (setpoint - self.position).abs() <= CREEP_RANGE * config.band
             && (position - setpoint) * f64::from(self.last_motion) > 0.0
+            && !noisy
+            && self.noise <= NOISE_FLOOR * config.band
             && (self.u_filtered - last_u) * f64::from(self.last_motion)
                 > CYCLE_INPUT * config.stuck_input
     }
 
+    /// Whether the law's motion is its fast cycle through play, which the noise level cannot
+    /// tell from measurement noise: long after the setpoint moved (the inputs summed over
+    /// at least [`FAST_WINDOW`] samples, the governor not armed and no dither cycle under
+    /// way), the filtered position near the setpoint, the play not measured, the applied
+    /// input (the valve estimate, with no play estimated) further from its filtered value
+    /// than the law's noise takes it ([`FAST_CYCLE_INPUT`]).
+    fn fast_cycle(&self, config: &HoldConfig, setpoint: f64) -> bool {
+        let swing = self.u_filtered - self.valve;
+        self.play == 0.0
+            && self.direction == 0
+            && self.cycle == 0
+            && (self.phase as u16).wrapping_sub(self.cycle_start) >= FAST_WINDOW
+            && self.phase >= CYCLE_WAIT
+            && self.phase != CREEP_GIVEN_UP
+            && (setpoint - self.position).abs() <= CREEP_RANGE * config.band
+            && swing.abs() > FAST_CYCLE_INPUT * config.stuck_input
+    }
+
     /// Takes the law's limit cycle over: u goes on the way the law has turned it, across
-    /// the play, until the piston turns back towards the setpoint.
+    /// the play, until the piston turns back towards the setpoint; the `fast` cycle: u is
+    /// frozen at the mean input since the sum began, and the piston, once at rest, is
+    /// crept in from there.
     #[cold]
-    fn take_cycle(&mut self, setpoint: f64, last_u: f64) -> f64 {
+    fn take_cycle(&mut self, setpoint: f64, last_u: f64, fast: bool) -> f64 {
+        if fast {
+            self.mode = HoldMode::Creep;
+            self.cycle = 0;
+            self.setpoint = setpoint;
+            let samples = (self.phase as u16).wrapping_sub(self.cycle_start);
+            self.held_u /= f64::from(samples);
+            self.direction = SETTLING;
+            self.phase = 0;
+            return self.held_u;
+        }
         self.mode = HoldMode::Creep;
         // The creep uses `held_u` and `pulse_start`: no dither cycle is under way after it.
         self.cycle = 0;
@@ -1782,8 +1832,28 @@ impl HoldState {
     ) -> f64 {
         let band = config.band;
         self.phase = self.phase.saturating_add(1);
-        if noisy {
-            // Its motion could not be told from the noise: left to the law.
+        let sub = self.direction.abs();
+        if sub == SETTLING {
+            if self.phase > CREEP_TIMEOUT {
+                return self.give_up_creep(u);
+            }
+            if self.still >= ARRIVE_SAMPLES && self.noise > NOISE_FLOOR * band {
+                // At rest and still noisy: the measurement's own noise, left to the law.
+                return self.give_up_creep(u);
+            }
+            if self.still >= ARRIVE_SAMPLES {
+                // At rest: across the play from here, as from a hold.
+                let s = if setpoint > position { 1.0 } else { -1.0 };
+                self.direction = (f64::from(ENGAGING) * s) as i8;
+                self.phase = 0;
+                self.setpoint = setpoint;
+                self.pulse_start = (setpoint - position).abs();
+            }
+            return self.held_u;
+        }
+        if noisy && self.noise > NOISE_FLOOR * band {
+            // Its motion could not be told from the noise: left to the law (the slow level
+            // alone may still show the fast cycle taken over).
             return self.end_creep(u);
         }
         if (setpoint - self.setpoint).abs() > band {
@@ -1795,7 +1865,6 @@ impl HoldState {
         if self.phase > CREEP_TIMEOUT {
             return self.give_up_creep(u);
         }
-        let sub = self.direction.abs();
         let s = if self.direction < 0 { -1.0 } else { 1.0 };
         let gain = config.gain.abs();
         if sub == CREEPING {
