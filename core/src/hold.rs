@@ -228,13 +228,41 @@
 //! law keeps: with it taken over at any noise level below [`NOISY_LEVEL`], 297 of the 396
 //! runs of the noise test on the family meet the Sse bound, against 308). The creep acts on
 //! the stick-slip plants with play as well, when the law's cycle there looks like the one
-//! above.
+//! above. The law's swing counts from [`CYCLE_INPUT`] stuck inputs: a law that ramps u
+//! slowly (alpha 0.99) swings it across the play with its filtered value close behind, and
+//! at two stuck inputs its slow cycles were not taken over (1178 runs of the family, 1200 at
+//! one; a new setpoint during the creep crosses the play from rest as soon as the piston
+//! has rested [`QUIET_SAMPLES`], not [`ARRIVE_SAMPLES`]: 1202). It costs one run on the
+//! plant without friction or play with a 30 % gain excess and two samples of delay, outside
+//! the bounds either way: the law's approach there is taken for a cycle and the turn
+//! carries the piston a millimetre past (that plant's worst overshoot 1010 % of the step
+//! instead of 30 %, its worst peak-to-peak 0.08 mm instead of 0.04).
+//!
+//! With a 30 % gain excess and two samples of delay the law's own cycle through play is
+//! fast (a period of about 20 samples, the valve swinging across its whole range, not
+//! only the play): its curvature raises the noise level as a noisy measurement would, and
+//! its position never comes near enough for the test above. Loop-monitoring practice tells
+//! such a cycle from noise by its structure rather than its level: it is periodic, and the
+//! input swings with it far beyond what the measurement's noise makes the law do. So, on a
+//! piston whose play is not measured, once the law's input lies more than
+//! [`FAST_CYCLE_INPUT`] stuck inputs from its filtered value with the filtered position
+//! within [`CREEP_RANGE`] bands of the setpoint, at least [`CYCLE_WAIT`] samples after the
+//! setpoint moved, the cycle is taken over whatever the noise level: u is frozen at the
+//! mean input applied since [`CYCLE_WAIT`] samples after the setpoint moved (at least
+//! [`FAST_WINDOW`] samples, several periods; the mean input over whole periods of a periodic
+//! motion is the one that holds its mean position), the piston comes to rest within the
+//! play's width of the setpoint, and, once it has rested [`ARRIVE_SAMPLES`] with the noise
+//! level within [`NOISE_FLOOR`] bands, is crept in across the play from there as from a
+//! hold (still noisy at rest, it is the measurement's noise: the creep gives way for good).
+//! While the slow noise level still shows the cycle taken over, the creep gives way to the
+//! law only when the fast level shows noise too.
 //!
 //! **Shared fields.** The approach governor, the dither hold and the creep keep their
 //! references in the same fields, each only in its own mode: tracking with the governor
 //! armed (`direction` not 0), `held_u` is the estimated equilibrium and `pulse_start` where
 //! the step began; tracking with it not armed, `held_u` sums the dither cycle's inputs and
-//! `pulse_start` is the last complete cycle's mean; creeping, `direction` carries the
+//! `pulse_start` is the last complete cycle's mean (with no dither cycle under way,
+//! `held_u` sums the inputs from `cycle_start` on, for the mean of a fast cycle); creeping, `direction` carries the
 //! sub-phase, `rest_setpoint` and `rest_u` where the valve engaged, `pulse_start` the
 //! motion still to come and `held_u` the creep's input. Every entry into the creep ends any
 //! dither cycle (a saved state that creeps with one under way is refused), as do a new
@@ -252,12 +280,13 @@
 //! to the dither cycle's sum), and returns; the decisions are in a function of their own.
 //!
 //! **Limits** (measured by `core/tests/hunting.rs`, which prints a breakdown per class of
-//! plant, step and direction). Over the family 1178 of 1584 runs meet all three bounds
-//! (388 without the logic): 309, 371, 46, 184 and 268 of the runs without friction or
+//! plant, step and direction). Over the family 1234 of 1584 runs meet all three bounds
+//! (388 without the logic): 309, 371, 46, 240 and 268 of the runs without friction or
 //! play, stick-slip without play, the realistic preset, play without friction, and
-//! stick-slip with play; the back-off and the dither hold without the creep gave 309, 371,
-//! 46, 33 and 248, the creep without them 289, 371, 46, 184 and 268, with the same counts
-//! per step and direction as the combination. The per-plant figures of the plants with
+//! stick-slip with play; measured before the fast cycle's take-over (at 1178 runs, 184 on
+//! play without friction), the back-off and the dither hold without the creep gave 309,
+//! 371, 46, 33 and 248, the creep without them 289, 371, 46, 184 and 268, with the same
+//! counts per step and direction as the combination. The per-plant figures of the plants with
 //! play are those of the creep alone, and those of the plants without play those of the
 //! back-off and the dither hold alone but for one run: on the plant with a 30 % gain
 //! excess, the dead band and two samples of delay (alpha 0.90, reduced-order observer,
@@ -292,21 +321,29 @@
 //! the amplitudes end a little larger). Capping the valve over the whole approach, not only
 //! its last 0.5 mm, or on the 10 mm steps too, loses runs there.
 //!
-//! On play without friction the creep brings 184 of 384 runs within all three bounds (33
-//! with the logic before it, 18 without the logic): 35 and 27 of 48 on the 100 mm steps up
-//! and down, 26 and 23 on the 10 mm steps, 23 and 24 on the 1 mm steps, 13 and 13 on the
-//! 0.1 mm steps. What is left: with a 30 % gain excess and two samples of delay the law's
-//! own cycle is fast (a period of about 20 samples, the valve swinging across its whole
-//! range, not only the play) and counts as a noisy measurement, so it is not taken over;
-//! a run whose piston the law held at rest before the step, the play not yet measured,
-//! takes the step under the law, which overshoots through the play before the creep takes
-//! its cycle over; and on the 0.1 mm steps the creep across an unmeasured play from rest
-//! ramps slowly and does not always finish. With the hand-back for good, on the 8 plants
-//! with play and no friction no run ends further off than with the logic before the creep:
-//! the worst |Sse| is 0.09 to 0.60 mm (the pulses there act on a piston that only looks
-//! stuck; 0.08 to 0.17 mm with issue 6's law, whose cycle spans a peak-to-peak of 0.58 to
-//! 2.79 mm) and the mean 0.011 to 0.042 mm (before the hand-back, up to 7 mm and 0.16 mm,
-//! with as many runs within the bounds); on the 8 stick-slip plants with play
+//! On play without friction the creep brings 240 of 384 runs within all three bounds (33
+//! with the logic before it, 18 without the logic; 184 before the fast cycle's take-over
+//! and the lower [`CYCLE_INPUT`]): 43 and 32 of 48 on the 100 mm steps up and down, 35 and
+//! 29 on the 10 mm steps, 32 and 32 on the 1 mm steps, 18 and 19 on the 0.1 mm steps; per
+//! plant 22 to 40 of 48 (the two with a 30 % gain excess and two samples of delay 36 and
+//! 40, from 15 and 14). What is left (144 runs): 68 miss the limit-cycle bound (cycles
+//! not taken over, or taken over too late to finish), and most of the others only the
+//! overshoot bound (a run whose piston the law held at rest before the step, the play not
+//! yet measured, takes the step under the law, which overshoots through the play before
+//! the creep takes its cycle over); on the 0.1 mm steps the creep across an unmeasured play
+//! from rest ramps slowly and does not always finish.
+//! On the 8 plants with play and no friction no run ends further off than with the logic
+//! before the creep: the worst |Sse| is 0.03 to 0.34 mm (0.09 to 0.60 mm before the fast
+//! cycle's take-over; the pulses there act on a piston that only looks stuck; 0.08 to
+//! 0.17 mm with issue 6's law, whose cycle spans a peak-to-peak of 0.58 to 2.79 mm) and the
+//! mean 0.003 to 0.037 mm (before the hand-back for good, up to 7 mm and 0.16 mm, with as
+//! many runs within the bounds). Under measurement noise of a count (the noise test on the
+//! family) 306 of its 396 runs meet the Sse bound, against 308 before the fast cycle's
+//! take-over: on the plant with a 30 % gain excess, no dead band and two samples of delay
+//! 8 of its 12 instead of 10, runs whose law still cycles through the play at the end with
+//! or without the take-over (under noise the creep gives way once the piston rests), so
+//! that their mean over the last 2 s falls within a count or not by the cycle's phase; the
+//! plants without play keep their counts. On the 8 stick-slip plants with play
 //! the worst |Sse| is a count except 0.04 and 0.59 mm on two plants with +30 % gain and
 //! two samples of delay (2.09 and 2.15 mm before the hand-back, 0.05 mm with issue 6's
 //! law), for as many runs within all three bounds (1158 of 1584). Measured and rejected:
@@ -695,8 +732,10 @@ pub struct HoldState {
     /// The direction of the last pulse: 1 up, -1 down (0 before the first of a series).
     /// While tracking: the side of the setpoint the approach governor acts towards (0: not
     /// armed). While creeping: the side the setpoint is approached towards (its sign) and
-    /// the creep's sub-phase (its magnitude, 1 to 5: creeping, crossing the play, settling,
-    /// backing off, crossing the play after backing off).
+    /// the creep's sub-phase (its magnitude, 1 to 6: creeping, crossing the play from rest,
+    /// crossing it while the piston moves the other way, crossing it back to measure it, the
+    /// piston returning, the piston settling after the law's fast cycle was taken over; see
+    /// the constants `CREEPING` to `SETTLING`).
     pub direction: i8,
     /// The direction of the last measured motion: 1 up, -1 down, 0 none yet.
     pub last_motion: i8,
@@ -727,7 +766,8 @@ pub struct HoldState {
     pub u_filtered: f64,
     /// The input held while holding or between pulses; while tracking with the approach
     /// governor armed, the estimated equilibrium input at the setpoint; while tracking with
-    /// it not armed, the sum of the inputs applied since the current dither cycle began.
+    /// it not armed, the sum of the inputs applied since the current dither cycle began (with
+    /// none under way, since `cycle_start`).
     pub held_u: f64,
     /// The setpoint in force when holding or pulsing began, mm.
     pub setpoint: f64,
@@ -741,7 +781,8 @@ pub struct HoldState {
     /// `bench/update_instructions.sh`).
     pub play: f32,
     /// The phase at which the current dither cycle began, modulo 2^16 (see
-    /// [`HoldState::cycle`]).
+    /// [`HoldState::cycle`]); with none under way, at which the sum of the inputs in
+    /// `held_u` began.
     pub cycle_start: u16,
     /// The dither cycles of a free piston about the setpoint's count (module doc, "Dither"):
     /// 0 none under way; 1 or -1, a cycle under way, begun when the measurement entered
@@ -776,7 +817,7 @@ pub struct HoldFields {
     /// [`HoldState::started`].
     pub started: bool,
     /// The real fields, in the order of [`HoldFields::REAL_NAMES`]: the directions as -1,
-    /// 0 or 1 (the pulse direction -5 to 5 while creeping), the play and the slow noise
+    /// 0 or 1 (the pulse direction -6 to 6 while creeping), the play and the slow noise
     /// level widened to `f64`, the dither cycle's start and state as whole numbers.
     pub reals: [f64; HoldFields::REALS],
 }
@@ -821,7 +862,7 @@ pub enum HoldStateError {
     /// A real field that is not finite (named from [`HoldFields::REAL_NAMES`]).
     NotFinite(&'static str),
     /// A direction or last motion other than -1, 0 or 1 (a direction other than a whole
-    /// number from -5 to 5 while creeping).
+    /// number from -6 to 6 while creeping).
     InvalidDirection,
     /// A pulse amplitude below 0 other than [`NO_PULSES`].
     InvalidPulse,
@@ -880,7 +921,7 @@ impl HoldState {
 
     /// The state of `fields` from [`HoldState::fields`], refused unless the mode is known,
     /// every real finite, the directions -1, 0 or 1 (while creeping, the direction a whole
-    /// number from -5 to 5), the pulse amplitude at least 0 or [`NO_PULSES`], the play at
+    /// number from -6 to 6), the pulse amplitude at least 0 or [`NO_PULSES`], the play at
     /// least 0 and within `f32`, the slow noise level within `f32`, and the dither cycle's
     /// start a whole number in `0..=65535` and its state -2, -1, 0, 1 or 2 (0 while
     /// creeping).
@@ -1577,7 +1618,8 @@ impl HoldState {
 /// side the setpoint is approached towards): creeping with the valve engaged; crossing the
 /// play from rest; crossing it while the piston still moves the other way; crossing it the
 /// other way from a piston brought in by the creep, which measures the play; u back where
-/// the creep left it, the piston returning to where it rested.
+/// the creep left it, the piston returning to where it rested; u frozen at the mean input
+/// of the law's fast cycle, the piston settling (the sign 1 until it rests).
 const CREEPING: i8 = 1;
 const ENGAGING: i8 = 2;
 const TURNING: i8 = 3;
@@ -2098,7 +2140,7 @@ mod tests {
             HoldState::from_fields(&f),
             Err(HoldStateError::UnknownMode(4))
         );
-        // Creeping, the direction carries the sub-phase: whole numbers up to 5 either way.
+        // Creeping, the direction carries the sub-phase: whole numbers up to 6 either way.
         let mut f = good;
         f.mode = HoldMode::Creep.code();
         // A dither cycle under way while creeping: refused (the creep uses its fields).
@@ -2110,11 +2152,11 @@ mod tests {
             );
         }
         f.reals[18] = 0.0;
-        for v in [-5.0, -2.0, 0.0, 3.0, 5.0] {
+        for v in [-6.0, -5.0, -2.0, 0.0, 3.0, 5.0, 6.0] {
             f.reals[2] = v;
             assert_eq!(HoldState::from_fields(&f).map(|s| s.direction), Ok(v as i8));
         }
-        for v in [6.0, -6.0, 2.5, 1e9] {
+        for v in [7.0, -7.0, 2.5, 1e9] {
             f.reals[2] = v;
             assert_eq!(
                 HoldState::from_fields(&f),
