@@ -252,13 +252,41 @@
 //! law keeps: with it taken over at any noise level below [`NOISY_LEVEL`], 297 of the 396
 //! runs of the noise test on the family meet the Sse bound, against 308). The creep acts on
 //! the stick-slip plants with play as well, when the law's cycle there looks like the one
-//! above.
+//! above. The law's swing counts from [`CYCLE_INPUT`] stuck inputs: a law that ramps u
+//! slowly (alpha 0.99) swings it across the play with its filtered value close behind, and
+//! at two stuck inputs its slow cycles were not taken over (1178 runs of the family, 1200 at
+//! one; a new setpoint during the creep crosses the play from rest as soon as the piston
+//! has rested [`QUIET_SAMPLES`], not [`ARRIVE_SAMPLES`]: 1202). It costs one run on the
+//! plant without friction or play with a 30 % gain excess and two samples of delay, outside
+//! the bounds either way: the law's approach there is taken for a cycle and the turn
+//! carries the piston a millimetre past (that plant's worst overshoot 1010 % of the step
+//! instead of 30 %, its worst peak-to-peak 0.08 mm instead of 0.04).
+//!
+//! With a 30 % gain excess and two samples of delay the law's own cycle through play is
+//! fast (a period of about 20 samples, the valve swinging across its whole range, not
+//! only the play): its curvature raises the noise level as a noisy measurement would, and
+//! its position never comes near enough for the test above. Loop-monitoring practice tells
+//! such a cycle from noise by its structure rather than its level: it is periodic, and the
+//! input swings with it far beyond what the measurement's noise makes the law do. So, on a
+//! piston whose play is not measured, once the law's input lies more than
+//! [`FAST_CYCLE_INPUT`] stuck inputs from its filtered value with the filtered position
+//! within [`CREEP_RANGE`] bands of the setpoint, at least [`CYCLE_WAIT`] samples after the
+//! setpoint moved, the cycle is taken over whatever the noise level: u is frozen at the
+//! mean input applied since [`CYCLE_WAIT`] samples after the setpoint moved (at least
+//! [`FAST_WINDOW`] samples, several periods; the mean input over whole periods of a periodic
+//! motion is the one that holds its mean position), the piston comes to rest within the
+//! play's width of the setpoint, and, once it has rested [`ARRIVE_SAMPLES`] with the noise
+//! level within [`NOISE_FLOOR`] bands, is crept in across the play from there as from a
+//! hold (still noisy at rest, it is the measurement's noise: the creep gives way for good).
+//! While the slow noise level still shows the cycle taken over, the creep gives way to the
+//! law only when the fast level shows noise too.
 //!
 //! **Shared fields.** The approach governor, the dither hold and the creep keep their
 //! references in the same fields, each only in its own mode: tracking with the governor
 //! armed (`direction` not 0), `held_u` is the estimated equilibrium and `pulse_start` where
 //! the step began; tracking with it not armed, `held_u` sums the dither cycle's inputs and
-//! `pulse_start` is the last complete cycle's mean; creeping, `direction` carries the
+//! `pulse_start` is the last complete cycle's mean (with no dither cycle under way,
+//! `held_u` sums the inputs from `cycle_start` on, for the mean of a fast cycle); creeping, `direction` carries the
 //! sub-phase, `rest_setpoint` and `rest_u` where the valve engaged, `pulse_start` the
 //! motion still to come and `held_u` the creep's input. Every entry into the creep ends any
 //! dither cycle (a saved state that creeps with one under way is refused), as do a new
@@ -336,21 +364,29 @@
 //! the amplitudes end a little larger). Capping the valve over the whole approach, not only
 //! its last 0.5 mm, or on the 10 mm steps too, loses runs there.
 //!
-//! On play without friction the creep brings 184 of 384 runs within all three bounds (33
-//! with the logic before it, 18 without the logic): 35 and 27 of 48 on the 100 mm steps up
-//! and down, 26 and 23 on the 10 mm steps, 23 and 24 on the 1 mm steps, 13 and 13 on the
-//! 0.1 mm steps. What is left: with a 30 % gain excess and two samples of delay the law's
-//! own cycle is fast (a period of about 20 samples, the valve swinging across its whole
-//! range, not only the play) and counts as a noisy measurement, so it is not taken over;
-//! a run whose piston the law held at rest before the step, the play not yet measured,
-//! takes the step under the law, which overshoots through the play before the creep takes
-//! its cycle over; and on the 0.1 mm steps the creep across an unmeasured play from rest
-//! ramps slowly and does not always finish. With the hand-back for good, on the 8 plants
-//! with play and no friction no run ends further off than with the logic before the creep:
-//! the worst |Sse| is 0.09 to 0.60 mm (the pulses there act on a piston that only looks
-//! stuck; 0.08 to 0.17 mm with issue 6's law, whose cycle spans a peak-to-peak of 0.58 to
-//! 2.79 mm) and the mean 0.011 to 0.042 mm (before the hand-back, up to 7 mm and 0.16 mm,
-//! with as many runs within the bounds); on the 8 stick-slip plants with play
+//! On play without friction the creep brings 240 of 384 runs within all three bounds (33
+//! with the logic before it, 18 without the logic; 184 before the fast cycle's take-over
+//! and the lower [`CYCLE_INPUT`]): 43 and 32 of 48 on the 100 mm steps up and down, 35 and
+//! 29 on the 10 mm steps, 32 and 32 on the 1 mm steps, 18 and 19 on the 0.1 mm steps; per
+//! plant 22 to 40 of 48 (the two with a 30 % gain excess and two samples of delay 36 and
+//! 40, from 15 and 14). What is left (144 runs): 68 miss the limit-cycle bound (cycles
+//! not taken over, or taken over too late to finish), and most of the others only the
+//! overshoot bound (a run whose piston the law held at rest before the step, the play not
+//! yet measured, takes the step under the law, which overshoots through the play before
+//! the creep takes its cycle over); on the 0.1 mm steps the creep across an unmeasured play
+//! from rest ramps slowly and does not always finish.
+//! On the 8 plants with play and no friction no run ends further off than with the logic
+//! before the creep: the worst |Sse| is 0.03 to 0.34 mm (0.09 to 0.60 mm before the fast
+//! cycle's take-over; the pulses there act on a piston that only looks stuck; 0.08 to
+//! 0.17 mm with issue 6's law, whose cycle spans a peak-to-peak of 0.58 to 2.79 mm) and the
+//! mean 0.003 to 0.037 mm (before the hand-back for good, up to 7 mm and 0.16 mm, with as
+//! many runs within the bounds). Under measurement noise of a count (the noise test on the
+//! family) 306 of its 396 runs meet the Sse bound, against 308 before the fast cycle's
+//! take-over: on the plant with a 30 % gain excess, no dead band and two samples of delay
+//! 8 of its 12 instead of 10, runs whose law still cycles through the play at the end with
+//! or without the take-over (under noise the creep gives way once the piston rests), so
+//! that their mean over the last 2 s falls within a count or not by the cycle's phase; the
+//! plants without play keep their counts. On the 8 stick-slip plants with play
 //! the worst |Sse| is a count except 0.04 and 0.59 mm on two plants with +30 % gain and
 //! two samples of delay (2.09 and 2.15 mm before the hand-back, 0.05 mm with issue 6's
 //! law), for as many runs within all three bounds (1158 of 1584). Measured and rejected:
@@ -576,7 +612,17 @@ pub const CYCLE_WAIT: u32 = 300;
 /// How far the applied input must lie from its filtered value ([`INPUT_FILTER`]), in stuck
 /// inputs, for a piston moving near the setpoint to count as in a limit cycle through play:
 /// the law swings u across the play while the valve stands still.
-pub const CYCLE_INPUT: f64 = 2.0;
+pub const CYCLE_INPUT: f64 = 1.0;
+/// How far the applied input must lie from its filtered value, in stuck inputs, for the law's
+/// motion near the setpoint to count as its fast cycle through play, whatever the noise level
+/// (see the module doc, "Creep"). Under measurement noise of one count the law's own input
+/// stays within about three stuck inputs of its filtered value (a peak-to-peak of at most
+/// 18 units in the noise runs of `core/tests/hunting.rs`); in the fast cycle it swings across
+/// the valve's range. Measured there: 1228, 1234 and 1235 runs of the family within the bounds at 7.5, 7 and
+/// 6.5 (1202 without the fast cycle's take-over), 1210 at 10 and none gained from 15 on.
+pub const FAST_CYCLE_INPUT: f64 = 7.0;
+/// The fewest samples the mean input of a fast cycle is taken over (a few of its periods).
+pub const FAST_WINDOW: u16 = 100;
 /// Distance from the setpoint, in bands, within which the limit cycle is taken over.
 pub const CREEP_RANGE: f64 = 50.0;
 /// The largest step, in bands, a piston whose play has been learned is moved by the creep.
@@ -761,9 +807,11 @@ pub struct HoldState {
     /// The direction of the last pulse: 1 up, -1 down (0 before the first of a series).
     /// While tracking: the side of the setpoint the approach governor acts towards (0: not
     /// armed; 2 or -2, the one-sided approach on that side, [`SIDED`], which a freeze
-    /// leaves in place while holding). While creeping: the side the setpoint is approached towards (its sign) and
-    /// the creep's sub-phase (its magnitude, 1 to 5: creeping, crossing the play, settling,
-    /// backing off, crossing the play after backing off).
+    /// leaves in place while holding). While creeping: the side the setpoint is approached
+    /// towards (its sign) and the creep's sub-phase (its magnitude, 1 to 6: creeping,
+    /// crossing the play from rest, crossing it while the piston moves the other way,
+    /// crossing it back to measure it, the piston returning, the piston settling after the
+    /// law's fast cycle was taken over; see the constants `CREEPING` to `SETTLING`).
     pub direction: i8,
     /// The direction of the last measured motion: 1 up, -1 down, 0 none yet.
     pub last_motion: i8,
@@ -794,7 +842,8 @@ pub struct HoldState {
     pub u_filtered: f64,
     /// The input held while holding or between pulses; while tracking with the approach
     /// governor armed, the estimated equilibrium input at the setpoint; while tracking with
-    /// it not armed, the sum of the inputs applied since the current dither cycle began.
+    /// it not armed, the sum of the inputs applied since the current dither cycle began (with
+    /// none under way, since `cycle_start`).
     pub held_u: f64,
     /// The setpoint in force when holding or pulsing began, mm.
     pub setpoint: f64,
@@ -809,7 +858,8 @@ pub struct HoldState {
     pub play: f32,
     /// The phase at which the current dither cycle began, modulo 2^16 (see
     /// [`HoldState::cycle`]); in the one-sided approach ([`SIDED`]), the stages since the
-    /// piston last moved (see the module doc, "Approach").
+    /// piston last moved (see the module doc, "Approach"); with neither under way, at which
+    /// the sum of the inputs in `held_u` began.
     pub cycle_start: u16,
     /// The dither cycles of a free piston about the setpoint's count (module doc, "Dither"):
     /// 0 none under way; 1 or -1, a cycle under way, begun when the measurement entered
@@ -844,7 +894,7 @@ pub struct HoldFields {
     /// [`HoldState::started`].
     pub started: bool,
     /// The real fields, in the order of [`HoldFields::REAL_NAMES`]: the directions as -1,
-    /// 0 or 1 (the pulse direction -5 to 5 while creeping, -2 to 2 while tracking or
+    /// 0 or 1 (the pulse direction -6 to 6 while creeping, -2 to 2 while tracking or
     /// holding), the play and the slow noise
     /// level widened to `f64`, the dither cycle's start and state as whole numbers.
     pub reals: [f64; HoldFields::REALS],
@@ -890,7 +940,7 @@ pub enum HoldStateError {
     /// A real field that is not finite (named from [`HoldFields::REAL_NAMES`]).
     NotFinite(&'static str),
     /// A direction or last motion other than -1, 0 or 1 (a direction other than a whole
-    /// number from -5 to 5 while creeping, or from -2 to 2 while tracking or holding).
+    /// number from -6 to 6 while creeping, or from -2 to 2 while tracking or holding).
     InvalidDirection,
     /// A pulse amplitude below 0 other than [`NO_PULSES`].
     InvalidPulse,
@@ -949,7 +999,8 @@ impl HoldState {
 
     /// The state of `fields` from [`HoldState::fields`], refused unless the mode is known,
     /// every real finite, the directions -1, 0 or 1 (while creeping, the direction a whole
-    /// number from -5 to 5; while tracking or holding, also -2 or 2), the pulse amplitude at least 0 or [`NO_PULSES`], the play at
+    /// number from -6 to 6; while tracking or holding, also -2 or 2), the pulse amplitude
+    /// at least 0 or [`NO_PULSES`], the play at
     /// least 0 and within `f32`, the slow noise level within `f32`, and the dither cycle's
     /// start a whole number in `0..=65535` and its state -2, -1, 0, 1 or 2 (0 while
     /// creeping).
@@ -1687,8 +1738,16 @@ impl HoldState {
                     self.setpoint = setpoint;
                     return self.held_u;
                 }
+                if self.phase < CYCLE_WAIT && self.cycle == 0 && self.direction == 0 {
+                    // The sum of the inputs the fast cycle's mean is taken from starts again.
+                    self.held_u = 0.0;
+                    self.cycle_start = self.phase as u16;
+                }
                 if !was_stuck && self.in_play_cycle(config, setpoint, position, last_u, noisy) {
-                    return self.take_cycle(setpoint, last_u);
+                    return self.take_cycle(setpoint, last_u, false);
+                }
+                if !was_stuck && self.fast_cycle(config, setpoint) {
+                    return self.take_cycle(setpoint, last_u, true);
                 }
                 if !was_stuck || (setpoint - position).abs() > PULSE_RANGE * band {
                     return self.govern(config, setpoint, position, u);
@@ -1726,14 +1785,17 @@ impl HoldState {
 /// side the setpoint is approached towards): creeping with the valve engaged; crossing the
 /// play from rest; crossing it while the piston still moves the other way; crossing it the
 /// other way from a piston brought in by the creep, which measures the play; u back where
-/// the creep left it, the piston returning to where it rested.
+/// the creep left it, the piston returning to where it rested; u frozen at the mean input
+/// of the law's fast cycle, the piston settling (the sign 1 until it rests).
 const CREEPING: i8 = 1;
 const ENGAGING: i8 = 2;
 const TURNING: i8 = 3;
 const LEARNING: i8 = 4;
 const RETURNING: i8 = 5;
+/// u frozen at the mean input of the law's fast cycle taken over, until the piston rests.
+const SETTLING: i8 = 6;
 /// The largest sub-phase of [`HoldMode::Creep`].
-const CREEP_PHASES: i8 = RETURNING;
+const CREEP_PHASES: i8 = SETTLING;
 
 impl HoldState {
     /// Whether a piston at rest, held, is moved to `setpoint` by the creep: free of friction
@@ -1758,22 +1820,52 @@ impl HoldState {
         last_u: f64,
         noisy: bool,
     ) -> bool {
-        !noisy
-            && self.noise <= NOISE_FLOOR * config.band
-            && self.phase >= CYCLE_WAIT
+        self.phase >= CYCLE_WAIT
             && (self.phase != CREEP_GIVEN_UP || (setpoint - self.setpoint).abs() > config.band)
             && self.still < SETTLE_SAMPLES
             && (setpoint - position).abs() <= CREEP_RANGE * config.band
             && (setpoint - self.position).abs() <= CREEP_RANGE * config.band
             && (position - setpoint) * f64::from(self.last_motion) > 0.0
+            && !noisy
+            && self.noise <= NOISE_FLOOR * config.band
             && (self.u_filtered - last_u) * f64::from(self.last_motion)
                 > CYCLE_INPUT * config.stuck_input
     }
 
+    /// Whether the law's motion is its fast cycle through play, which the noise level cannot
+    /// tell from measurement noise: long after the setpoint moved (the inputs summed over
+    /// at least [`FAST_WINDOW`] samples, the governor not armed and no dither cycle under
+    /// way), the filtered position near the setpoint, the play not measured, the applied
+    /// input (the valve estimate, with no play estimated) further from its filtered value
+    /// than the law's noise takes it ([`FAST_CYCLE_INPUT`]).
+    fn fast_cycle(&self, config: &HoldConfig, setpoint: f64) -> bool {
+        let swing = self.u_filtered - self.valve;
+        self.play == 0.0
+            && self.direction == 0
+            && self.cycle == 0
+            && (self.phase as u16).wrapping_sub(self.cycle_start) >= FAST_WINDOW
+            && self.phase >= CYCLE_WAIT
+            && self.phase != CREEP_GIVEN_UP
+            && (setpoint - self.position).abs() <= CREEP_RANGE * config.band
+            && swing.abs() > FAST_CYCLE_INPUT * config.stuck_input
+    }
+
     /// Takes the law's limit cycle over: u goes on the way the law has turned it, across
-    /// the play, until the piston turns back towards the setpoint.
+    /// the play, until the piston turns back towards the setpoint; the `fast` cycle: u is
+    /// frozen at the mean input since the sum began, and the piston, once at rest, is
+    /// crept in from there.
     #[cold]
-    fn take_cycle(&mut self, setpoint: f64, last_u: f64) -> f64 {
+    fn take_cycle(&mut self, setpoint: f64, last_u: f64, fast: bool) -> f64 {
+        if fast {
+            self.mode = HoldMode::Creep;
+            self.cycle = 0;
+            self.setpoint = setpoint;
+            let samples = (self.phase as u16).wrapping_sub(self.cycle_start);
+            self.held_u /= f64::from(samples);
+            self.direction = SETTLING;
+            self.phase = 0;
+            return self.held_u;
+        }
         self.mode = HoldMode::Creep;
         // The creep uses `held_u` and `pulse_start`: no dither cycle is under way after it.
         self.cycle = 0;
@@ -1834,7 +1926,7 @@ impl HoldState {
             return self.held_u;
         }
         // From rest across the play as from a hold; a piston still moving is turned.
-        let sub = if self.still >= ARRIVE_SAMPLES {
+        let sub = if self.still >= QUIET_SAMPLES {
             ENGAGING
         } else {
             TURNING
@@ -1949,8 +2041,28 @@ impl HoldState {
     ) -> f64 {
         let band = config.band;
         self.phase = self.phase.saturating_add(1);
-        if noisy {
-            // Its motion could not be told from the noise: left to the law.
+        let sub = self.direction.abs();
+        if sub == SETTLING {
+            if self.phase > CREEP_TIMEOUT {
+                return self.give_up_creep(u);
+            }
+            if self.still >= ARRIVE_SAMPLES && self.noise > NOISE_FLOOR * band {
+                // At rest and still noisy: the measurement's own noise, left to the law.
+                return self.give_up_creep(u);
+            }
+            if self.still >= ARRIVE_SAMPLES {
+                // At rest: across the play from here, as from a hold.
+                let s = if setpoint > position { 1.0 } else { -1.0 };
+                self.direction = (f64::from(ENGAGING) * s) as i8;
+                self.phase = 0;
+                self.setpoint = setpoint;
+                self.pulse_start = (setpoint - position).abs();
+            }
+            return self.held_u;
+        }
+        if noisy && self.noise > NOISE_FLOOR * band {
+            // Its motion could not be told from the noise: left to the law (the slow level
+            // alone may still show the fast cycle taken over).
             return self.end_creep(u);
         }
         if (setpoint - self.setpoint).abs() > band {
@@ -1962,7 +2074,6 @@ impl HoldState {
         if self.phase > CREEP_TIMEOUT {
             return self.give_up_creep(u);
         }
-        let sub = self.direction.abs();
         let s = if self.direction < 0 { -1.0 } else { 1.0 };
         let gain = config.gain.abs();
         if sub == CREEPING {
@@ -2237,7 +2348,7 @@ mod tests {
             HoldState::from_fields(&f),
             Err(HoldStateError::UnknownMode(4))
         );
-        // Creeping, the direction carries the sub-phase: whole numbers up to 5 either way.
+        // Creeping, the direction carries the sub-phase: whole numbers up to 6 either way.
         let mut f = good;
         f.mode = HoldMode::Creep.code();
         // A dither cycle under way while creeping: refused (the creep uses its fields).
@@ -2249,11 +2360,11 @@ mod tests {
             );
         }
         f.reals[18] = 0.0;
-        for v in [-5.0, -2.0, 0.0, 3.0, 5.0] {
+        for v in [-6.0, -5.0, -2.0, 0.0, 3.0, 5.0, 6.0] {
             f.reals[2] = v;
             assert_eq!(HoldState::from_fields(&f).map(|s| s.direction), Ok(v as i8));
         }
-        for v in [6.0, -6.0, 2.5, 1e9] {
+        for v in [7.0, -7.0, 2.5, 1e9] {
             f.reals[2] = v;
             assert_eq!(
                 HoldState::from_fields(&f),
