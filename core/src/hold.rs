@@ -666,6 +666,13 @@ impl HoldConfig {
     pub fn is_on(&self) -> bool {
         self.band > 0.0
     }
+
+    /// How far a free piston's frozen input is moved back against the side it came in from
+    /// (units of u, signed with the model's gain): [`FREE_HOLD_BACKOFF`] bands' worth of
+    /// input.
+    fn backoff(&self) -> f64 {
+        FREE_HOLD_BACKOFF * self.band * self.inv_gain
+    }
 }
 
 /// The hold logic's running state (part of [`crate::DynamicState`]).
@@ -1338,17 +1345,12 @@ impl HoldState {
                 // in from, as a free piston's frozen input is (see [`Self::backoff`]): a
                 // dither that still creeps towards the setpoint needs more than the input
                 // that holds its mean position.
-                let back = FREE_HOLD_BACKOFF * config.band * config.inv_gain;
-                let held = 0.5 * (mean + self.pulse_start) - f64::from(side) * back;
-                self.cycle = 0;
+                let held = 0.5 * (mean + self.pulse_start) - f64::from(side) * config.backoff();
                 self.last_motion = side;
                 self.anchor = here;
                 self.still = 0;
                 self.rest_u = last_u;
-                self.mode = HoldMode::Hold;
-                self.held_u = held;
-                self.setpoint = setpoint;
-                return Some(held);
+                return Some(self.freeze_free(setpoint, held));
             }
             self.pulse_start = mean;
             self.cycle = 2 * side;
@@ -1371,7 +1373,17 @@ impl HoldState {
         if self.amplitude != 0.0 || step.abs() <= band || step.abs() > FREE_GOVERNOR_STEP * band {
             return 0.0;
         }
-        FREE_HOLD_BACKOFF * band * config.inv_gain * step.signum()
+        config.backoff() * step.signum()
+    }
+
+    /// Freezes the input of a free piston (one not known to stick) at `held` for `setpoint`:
+    /// the free hold at rest on the setpoint's count and the dither hold end here.
+    fn freeze_free(&mut self, setpoint: f64, held: f64) -> f64 {
+        self.mode = HoldMode::Hold;
+        self.held_u = held;
+        self.cycle = 0;
+        self.setpoint = setpoint;
+        held
     }
 
     /// The decisions of [`Self::apply`] after the filters: `last_u` is the input the rests
@@ -1514,11 +1526,8 @@ impl HoldState {
                 {
                     // At rest on the setpoint's count: frozen there, so that the
                     // quantization does not make the law hunt between counts.
-                    self.mode = HoldMode::Hold;
-                    self.held_u = last_u - self.backoff(config, setpoint);
-                    self.cycle = 0;
-                    self.setpoint = setpoint;
-                    return self.held_u;
+                    let held = last_u - self.backoff(config, setpoint);
+                    return self.freeze_free(setpoint, held);
                 }
                 if !was_stuck && self.in_play_cycle(config, setpoint, position, last_u, noisy) {
                     return self.take_cycle(setpoint, last_u);
@@ -1567,6 +1576,16 @@ const LEARNING: i8 = 4;
 const RETURNING: i8 = 5;
 /// The largest sub-phase of [`HoldMode::Creep`].
 const CREEP_PHASES: i8 = RETURNING;
+
+/// The creep's sub-phase `sub` as kept in `direction`: signed with the side `s` (±1) the
+/// creep moves the valve to.
+fn signed(sub: i8, s: f64) -> i8 {
+    if s > 0.0 {
+        sub
+    } else {
+        -sub
+    }
+}
 
 impl HoldState {
     /// Whether a piston at rest, held, is moved to `setpoint` by the creep: free of friction
@@ -1632,16 +1651,13 @@ impl HoldState {
         let play = f64::from(self.play);
         let edge = self.valve + s * play;
         if (edge - self.held_u) * s <= ENGAGED_GAP {
-            self.direction = (CREEPING as f64 * s) as i8;
+            self.direction = signed(CREEPING, s);
             self.rest_setpoint = position;
             self.rest_u = self.held_u;
             self.pulse_start = 0.0;
         } else {
-            self.direction = (ENGAGING as f64 * s) as i8;
-            let near = edge - s * PLAY_MARGIN;
-            if (near - self.held_u) * s > 0.0 {
-                self.held_u = near;
-            }
+            self.direction = signed(ENGAGING, s);
+            self.jump_to_edge(s);
         }
         self.held_u
     }
@@ -1654,14 +1670,14 @@ impl HoldState {
         let s = if setpoint > position { 1.0 } else { -1.0 };
         self.setpoint = setpoint;
         self.phase = 0;
-        if self.direction == (f64::from(CREEPING) * s) as i8 {
+        if self.direction == signed(CREEPING, s) {
             return self.held_u;
         }
-        if self.direction == (-f64::from(LEARNING) * s) as i8 {
+        if self.direction == signed(LEARNING, -s) {
             // Crossing the play back to measure it, the valve not moved yet: back to the
             // input the creep left, which has the valve engaged towards the new setpoint.
             self.held_u = self.rest_u;
-            self.direction = (f64::from(CREEPING) * s) as i8;
+            self.direction = signed(CREEPING, s);
             self.rest_setpoint = position;
             self.pulse_start = 0.0;
             return self.held_u;
@@ -1672,16 +1688,21 @@ impl HoldState {
         } else {
             TURNING
         };
-        self.direction = (f64::from(sub) * s) as i8;
+        self.direction = signed(sub, s);
         self.pulse_start = (setpoint - position).abs();
-        let play = f64::from(self.play);
-        if play >= PLAY_MIN {
-            let near = self.valve + s * (play - PLAY_MARGIN);
-            if (near - self.held_u) * s > 0.0 {
-                self.held_u = near;
-            }
+        if f64::from(self.play) >= PLAY_MIN {
+            self.jump_to_edge(s);
         }
         self.held_u
+    }
+
+    /// Moves the input across the measured play towards `s`, to [`PLAY_MARGIN`] short of the
+    /// play's estimated edge, if that lies ahead of it.
+    fn jump_to_edge(&mut self, s: f64) {
+        let near = self.valve + s * (f64::from(self.play) - PLAY_MARGIN);
+        if (near - self.held_u) * s > 0.0 {
+            self.held_u = near;
+        }
     }
 
     /// Leaves the creep to the law: the rest references are those of the creep's setpoint
@@ -1725,7 +1746,7 @@ impl HoldState {
         if self.play != 0.0 {
             return self.hold_here();
         }
-        self.direction = (-f64::from(LEARNING) * s) as i8;
+        self.direction = signed(LEARNING, -s);
         self.phase = 0;
         // Where the crossing starts, the valve on the edge towards `s`.
         self.rest_u = self.held_u;
@@ -1802,7 +1823,7 @@ impl HoldState {
             if (position - setpoint) * s >= band {
                 // Passed: u turns back across the play, and the piston comes in again from
                 // this side.
-                self.direction = (-f64::from(TURNING) * s) as i8;
+                self.direction = signed(TURNING, -s);
                 self.phase = 0;
                 self.pulse_start = (setpoint - position).abs();
                 return self.held_u;
@@ -1862,17 +1883,17 @@ impl HoldState {
                     // travelled beyond, and the piston returns there.
                     self.held_u = self.rest_u;
                     self.valve = self.held_u + s * play;
-                    self.direction = (-f64::from(RETURNING) * s) as i8;
+                    self.direction = signed(RETURNING, -s);
                     self.phase = 0;
                     return self.held_u;
                 }
                 // No play to speak of: the piston comes in again the other way.
-                self.direction = (-f64::from(TURNING) * s) as i8;
+                self.direction = signed(TURNING, -s);
                 self.phase = 0;
                 self.pulse_start = (setpoint - position).abs();
                 return self.held_u;
             }
-            self.direction = (f64::from(CREEPING) * s) as i8;
+            self.direction = signed(CREEPING, s);
             self.phase = 0;
             self.rest_setpoint = position - s * band;
             self.rest_u = self.held_u - s * shown;
