@@ -2074,7 +2074,7 @@ impl HoldState {
             if self.still >= ARRIVE_SAMPLES {
                 // At rest: across the play from here, as from a hold.
                 let s = if setpoint > position { 1.0 } else { -1.0 };
-                self.direction = (f64::from(ENGAGING) * s) as i8;
+                self.direction = signed(ENGAGING, s);
                 self.phase = 0;
                 self.setpoint = setpoint;
                 self.pulse_start = (setpoint - position).abs();
