@@ -304,11 +304,14 @@
 //! to the dither cycle's sum), and returns; the decisions are in a function of their own.
 //!
 //! **Limits** (measured by `core/tests/hunting.rs`, which prints a breakdown per class of
-//! plant, step and direction). Over the family 1197 of 1584 runs meet all three bounds
-//! (388 without the logic): 324, 373, 47, 184 and 269 of the runs without friction or
+//! plant, step and direction). Over the family 1253 of 1584 runs meet all three bounds
+//! (388 without the logic): 324, 373, 47, 240 and 269 of the runs without friction or
 //! play, stick-slip without play, the realistic preset, play without friction, and
-//! stick-slip with play. Without the one-sided approach (figures measured before it,
-//! below) 1178: 309, 371, 46, 184 and 268. The one-sided approach gains on the plants
+//! stick-slip with play. The one-sided approach and the fast cycle's take-over (see
+//! "Creep") reach different runs: the approach alone gave 1197 (324, 373, 47, 184 and
+//! 269), the take-over alone 1234 (309, 371, 46, 240 and 268), and the combination is
+//! their sum. Without either (figures measured before them, below) 1178: 309, 371, 46,
+//! 184 and 268. The one-sided approach gains on the plants
 //! without friction or play on the 1, 10 and 100 mm steps (38 and 37 of 48 on the 1 mm
 //! steps up and down, from 30 and 34; 44 and 45 on the 10 and 100 mm steps down, from 43
 //! and 42), no run there that met the bounds without the logic losing them; it ends a count
