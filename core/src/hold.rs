@@ -417,6 +417,21 @@ pub const NOISY_MOVE: f64 = 0.5;
 /// With a noisy measurement, holding ends only when the filtered error also exceeds this
 /// multiple of the noise level.
 pub const NOISY_RELEASE: f64 = 1.5;
+/// Samples a free piston must rest through the noise on the setpoint before u is frozen.
+pub const NOISY_SETTLE_SAMPLES: u32 = 40;
+/// A free piston frozen through the noise is released when the filtered error exceeds this
+/// many bands.
+pub const NOISY_FREE_RELEASE: f64 = 4.0;
+/// The value of [`HoldState::cycle`] that marks a hold as that of a free piston through the
+/// noise.
+const NOISY_FREE_HOLD: i8 = 1;
+/// A free piston frozen through the noise whose correction has moved u by this many bands'
+/// worth of input during a rest sticks: the correction stops.
+pub const NOISY_STUCK: f64 = 4.0;
+/// Dead zone of the slow correction of a frozen input through the noise, in bands.
+pub const NOISY_DEAD_ZONE: f64 = 1.0;
+/// Integral gain of the slow correction of a free piston's frozen input through the noise.
+pub const NOISY_HOLD_GAIN: f64 = 0.005;
 /// With a noise level above the floor, the measurement counts as moved when it leaves the
 /// rest position by more than this multiple of the level.
 pub const NOISE_FACTOR: f64 = 2.0;
@@ -1374,6 +1389,34 @@ impl HoldState {
         FREE_HOLD_BACKOFF * band * config.inv_gain * step.signum()
     }
 
+    /// One sample of the hold of a free piston through the noise (see "Noise"): released
+    /// when the filtered error leaves [`NOISY_FREE_RELEASE`] bands, else the frozen input,
+    /// corrected slowly on the filtered error beyond [`NOISY_DEAD_ZONE`] bands.
+    #[cold]
+    fn hold_free_noisy(&mut self, config: &HoldConfig, setpoint: f64, u: f64) -> f64 {
+        let band = config.band;
+        let error = setpoint - self.position;
+        let capped =
+            (self.held_u - self.pulse_start).abs() > NOISY_STUCK * band * config.inv_gain.abs();
+        if error.abs() > NOISY_FREE_RELEASE * band
+            || (capped && error.abs() > NOISY_DEAD_ZONE * band)
+        {
+            // Drifted off, or held off by friction against the correction: the law takes
+            // over, from a new rest.
+            self.mode = HoldMode::Track;
+            self.direction = 0;
+            self.cycle = 0;
+            self.rest_u = self.held_u;
+            self.still = 0;
+            self.held_u = 0.0;
+            return u;
+        }
+        if !capped && error.abs() > NOISY_DEAD_ZONE * band {
+            self.held_u += NOISY_HOLD_GAIN * error * config.inv_gain;
+        }
+        self.held_u
+    }
+
     /// The decisions of [`Self::apply`] after the filters: `last_u` is the input the rests
     /// are judged with (filtered when the measurement is noisy), `rest` how the measurement
     /// was judged.
@@ -1430,10 +1473,22 @@ impl HoldState {
             }
         } else {
             self.still = self.still.saturating_add(1);
+            if noisy && self.still == 1 && self.mode == HoldMode::Track && self.direction == 0 {
+                // A rest through the noise begins: `held_u` sums the law's inputs over it
+                // (see [`Self::govern`]), for the free hold's mean input.
+                self.held_u = 0.0;
+                self.cycle = 0;
+            }
         }
         let error = (setpoint - self.position).abs();
         match self.mode {
             HoldMode::Hold => {
+                if self.cycle == NOISY_FREE_HOLD {
+                    if noisy && (setpoint - self.setpoint).abs() <= band {
+                        return self.hold_free_noisy(config, setpoint, u);
+                    }
+                    self.cycle = 0;
+                }
                 if (setpoint - self.setpoint).abs() > band {
                     // A new setpoint near a piston known to stick (pulses have worked): on
                     // by pulses from the held input, without the law's breakaway.
@@ -1517,6 +1572,23 @@ impl HoldState {
                     self.mode = HoldMode::Hold;
                     self.held_u = last_u - self.backoff(config, setpoint);
                     self.cycle = 0;
+                    self.setpoint = setpoint;
+                    return self.held_u;
+                }
+                if noisy
+                    && !was_stuck
+                    && self.still >= NOISY_SETTLE_SAMPLES
+                    && (last_u - self.rest_u).abs() <= FREE_INPUT * config.stuck_input
+                    && (setpoint - self.rest_setpoint).abs() <= band
+                    && error <= ENTRY_FACTOR * band
+                {
+                    // A free piston at rest through the noise on the setpoint: frozen at the
+                    // filtered input, corrected slowly on the filtered error (see "Noise").
+                    self.mode = HoldMode::Hold;
+                    self.held_u /= f64::from(self.still - 1);
+                    self.rest_u = self.held_u;
+                    self.pulse_start = self.held_u;
+                    self.cycle = NOISY_FREE_HOLD;
                     self.setpoint = setpoint;
                     return self.held_u;
                 }
