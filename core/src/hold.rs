@@ -419,6 +419,10 @@ pub const NOISY_MOVE: f64 = 0.5;
 pub const NOISY_RELEASE: f64 = 1.5;
 /// Samples a free piston must rest through the noise on the setpoint before u is frozen.
 pub const NOISY_SETTLE_SAMPLES: u32 = 40;
+/// A free piston at rest through the noise is frozen once its filtered error is within this
+/// many bands (about one standard deviation of the filtered position for white noise of a
+/// band).
+pub const NOISY_ENTRY: f64 = 0.25;
 /// A free piston frozen through the noise is released when the filtered error exceeds this
 /// many bands.
 pub const NOISY_FREE_RELEASE: f64 = 4.0;
@@ -1580,7 +1584,7 @@ impl HoldState {
                     && self.still >= NOISY_SETTLE_SAMPLES
                     && (last_u - self.rest_u).abs() <= FREE_INPUT * config.stuck_input
                     && (setpoint - self.rest_setpoint).abs() <= band
-                    && error <= ENTRY_FACTOR * band
+                    && error <= NOISY_ENTRY * band
                 {
                     // A free piston at rest through the noise on the setpoint: frozen at the
                     // filtered input, corrected slowly on the filtered error (see "Noise").
