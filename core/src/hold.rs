@@ -129,8 +129,43 @@
 //! law; its rests are then judged on the filtered position (moved by [`NOISY_MOVE`] times
 //! the noise level) and the filtered input ([`INPUT_FILTER`]), a stuck piston is held at the
 //! filtered input within half a band, released only beyond [`NOISY_RELEASE`] times the
-//! noise level, and a free piston is not frozen (its equilibrium input is not known well
-//! enough through the noise).
+//! noise level. A free piston is frozen too, as positioners hold the valve once the
+//! filtered position is in band: one that has rested [`NOISY_SETTLE_SAMPLES`] through the
+//! noise (the law's filtered input moving by at most [`FREE_INPUT`] stuck inputs), its
+//! filtered position within [`NOISY_ENTRY`] bands of the setpoint, is frozen at the mean of
+//! the law's inputs over the rest: without friction or play the piston settles at the
+//! plant's gain times a constant input, and the law's mean input holds the mean position.
+//! The filtered input is too short an average for it (the law passes the noise to u with a
+//! peak-to-peak of 6 to 18 units): frozen there, a piston at a 30 % gain excess and two
+//! samples of delay drifted four bands off within 20 samples in the runs traced. The mean
+//! is still off by the noise through the law, so the frozen input is corrected slowly, an
+//! integrator updated only out of a dead band: each sample by [`NOISY_HOLD_GAIN`] times the
+//! input of the filtered error while that error exceeds [`NOISY_DEAD_ZONE`] bands (inside
+//! it u stays exactly frozen; the filtered position's noise is a quarter band). A
+//! correction of more than [`NOISY_STUCK`] bands' worth of input in all has met a piston
+//! that sticks: u stays frozen if the piston is in the dead band, else the law takes over
+//! from a new rest (a piston stuck a count off is not held there). The hold ends when the
+//! filtered error exceeds [`NOISY_FREE_RELEASE`] bands (a drift the correction did not
+//! catch) or the setpoint moves. Measured by the noise test on the family of
+//! `core/tests/hunting.rs` (steps of 1 and 0.1 mm up, 396 runs): the Sse bound holds in
+//! 311 runs and u's peak-to-peak is at most the plain law's in 257, against 308 and 149
+//! without the free hold through the noise; the runs without noise are unchanged. On every
+//! plant without friction or play u is frozen in all 12 runs (none before), and in all 12
+//! runs of the noise test on two sticky plants (`with_noise`; 11 before). Measured and
+//! rejected (on the same 396 runs: within the Sse bound, u's peak-to-peak at most the
+//! plain law's): a first form, frozen at the filtered input and only on a piston never
+//! seen stuck, 311 and 203 (the first seconds of noise, before its slow level rises, look
+//! like sticking to the rest tests, so most free pistons count as sticky); frozen at the
+//! filtered input rather than the rest's mean, 307 and 258 against 309 and 258 (both at a
+//! gain of 0.002, without the limit on the correction), a plant without friction or play
+//! losing a run the law keeps; a dead band of half a band, 311 and 250, and u frozen in only 7 of the 12
+//! runs of `with_noise` (stuck pistons' u corrected on the noise in the hold phase); a
+//! correction used up against friction ending in pulses from the frozen input, 310 and 257,
+//! with two of those runs held a count off; no pulses at all under noise, 275 and 211 (the
+//! pulses position the stick-slip plants with play); the counter-pulses of "Play" under
+//! noise, 296 and 249. Rests of 60 or 100 samples, corrections of at most 3 bands' worth, a
+//! gain of 0.003, a dead band of 0.75 bands or an entry within 0.15 bands gave 310 to 313
+//! and 254 to 258.
 //!
 //! **Approach.** Positioning practice slows the last part of an approach (a creep zone
 //! before the target) so that a piston does not land past it. After a step of at most
@@ -236,7 +271,10 @@
 //! the step began; tracking with it not armed, `held_u` sums the dither cycle's inputs and
 //! `pulse_start` is the last complete cycle's mean; creeping, `direction` carries the
 //! sub-phase, `rest_setpoint` and `rest_u` where the valve engaged, `pulse_start` the
-//! motion still to come and `held_u` the creep's input. Every entry into the creep ends any
+//! motion still to come and `held_u` the creep's input. Through the noise (where the dither
+//! is not timed), tracking with the governor not armed, `held_u` sums the law's inputs
+//! since the rest began (the free hold's mean); holding a free piston through the noise,
+//! `cycle` is 1 and `pulse_start` the input it was frozen at. Every entry into the creep ends any
 //! dither cycle (a saved state that creeps with one under way is refused), as do a new
 //! setpoint and a freeze. Where each acts: the back-off
 //! and the dither hold on a piston never seen stuck whose play is not measured, the creep
@@ -417,24 +455,33 @@ pub const NOISY_MOVE: f64 = 0.5;
 /// With a noisy measurement, holding ends only when the filtered error also exceeds this
 /// multiple of the noise level.
 pub const NOISY_RELEASE: f64 = 1.5;
-/// Samples a free piston must rest through the noise on the setpoint before u is frozen.
+/// Samples a free piston must rest through the noise on the setpoint before u is frozen at
+/// the mean of the law's inputs over the rest (see the module doc, "Noise"); 310 and 312 of
+/// the 396 runs of the noise test on the family within the Sse bound at 60 and 100 (311 at
+/// 40).
 pub const NOISY_SETTLE_SAMPLES: u32 = 40;
 /// A free piston at rest through the noise is frozen once its filtered error is within this
 /// many bands (about one standard deviation of the filtered position for white noise of a
-/// band).
+/// band). Within half a band, a piston stuck a count off was frozen again and again, its
+/// filtered position brought within half a band by the noise.
 pub const NOISY_ENTRY: f64 = 0.25;
 /// A free piston frozen through the noise is released when the filtered error exceeds this
-/// many bands.
+/// many bands: a drift its correction did not catch.
 pub const NOISY_FREE_RELEASE: f64 = 4.0;
 /// The value of [`HoldState::cycle`] that marks a hold as that of a free piston through the
-/// noise.
+/// noise (the dither cycles are only timed while tracking).
 const NOISY_FREE_HOLD: i8 = 1;
-/// A free piston frozen through the noise whose correction has moved u by this many bands'
-/// worth of input during a rest sticks: the correction stops.
+/// The most a free piston's frozen input is corrected through the noise, in bands' worth of
+/// input at the model's gain: a free piston follows such a correction visibly, so a larger
+/// one meets a piston that sticks.
 pub const NOISY_STUCK: f64 = 4.0;
-/// Dead zone of the slow correction of a frozen input through the noise, in bands.
+/// The dead band, in bands of filtered error, within which a free piston's frozen input is
+/// not corrected through the noise (u stays exactly frozen there).
 pub const NOISY_DEAD_ZONE: f64 = 1.0;
-/// Integral gain of the slow correction of a free piston's frozen input through the noise.
+/// The correction of a free piston's frozen input through the noise: this fraction of the
+/// input of the filtered error, each sample (a time constant of 200 samples at the model's
+/// gain, about twice the actuator's slow one). 313 of the 396 runs of the noise test on the
+/// family within the Sse bound and 254 calm at 0.003, 311 and 257 at 0.005.
 pub const NOISY_HOLD_GAIN: f64 = 0.005;
 /// With a noise level above the floor, the measurement counts as moved when it leaves the
 /// rest position by more than this multiple of the level.
@@ -696,7 +743,8 @@ pub struct HoldState {
     pub phase: u32,
     /// The measured position where the last pulse began, mm; while tracking with the
     /// approach governor armed, where the step began; while tracking with it not armed and
-    /// a dither cycle complete ([`HoldState::cycle`] 2 or -2), that cycle's mean input.
+    /// a dither cycle complete ([`HoldState::cycle`] 2 or -2), that cycle's mean input; while
+    /// holding a free piston through the noise, the input it was frozen at.
     pub pulse_start: f64,
     /// The amplitude of the next pulse (units of u; 0 before the first, [`NO_PULSES`] once
     /// pulses have failed).
@@ -736,7 +784,8 @@ pub struct HoldState {
     pub u_filtered: f64,
     /// The input held while holding or between pulses; while tracking with the approach
     /// governor armed, the estimated equilibrium input at the setpoint; while tracking with
-    /// it not armed, the sum of the inputs applied since the current dither cycle began.
+    /// it not armed, the sum of the inputs applied since the current dither cycle began
+    /// (through the noise, since the current rest began).
     pub held_u: f64,
     /// The setpoint in force when holding or pulsing began, mm.
     pub setpoint: f64,
@@ -755,7 +804,8 @@ pub struct HoldState {
     /// The dither cycles of a free piston about the setpoint's count (module doc, "Dither"):
     /// 0 none under way; 1 or -1, a cycle under way, begun when the measurement entered
     /// the setpoint's count upwards or downwards; 2 or -2, the same, the cycle before it
-    /// (the same way) complete, its mean input in `pulse_start`.
+    /// (the same way) complete, its mean input in `pulse_start`. While holding: 1 marks the
+    /// hold of a free piston through the noise (module doc, "Noise"), 0 any other.
     pub cycle: i8,
 }
 
@@ -1018,6 +1068,9 @@ impl HoldState {
         self.mode = HoldMode::Pulse;
         // A new series: the valve is taken from its estimate (see [`Self::pulse`]).
         self.direction = 0;
+        // No dither cycle is timed on a piston known to stick, and a hold the pulses end in
+        // is not a free piston's.
+        self.cycle = 0;
         // A piston that came to rest moving towards the setpoint may have stopped with an
         // input that would push it on once a pulse breaks it loose: start below that.
         let towards = if setpoint > position { 1.0 } else { -1.0 };
@@ -1393,9 +1446,11 @@ impl HoldState {
         FREE_HOLD_BACKOFF * band * config.inv_gain * step.signum()
     }
 
-    /// One sample of the hold of a free piston through the noise (see "Noise"): released
-    /// when the filtered error leaves [`NOISY_FREE_RELEASE`] bands, else the frozen input,
-    /// corrected slowly on the filtered error beyond [`NOISY_DEAD_ZONE`] bands.
+    /// One sample of the hold of a free piston through the noise (module doc, "Noise";
+    /// `pulse_start` is the input it was frozen at): released when the filtered error leaves
+    /// [`NOISY_FREE_RELEASE`] bands, or leaves the dead band once the correction is used up
+    /// ([`NOISY_STUCK`]), else the frozen input, corrected slowly on the filtered error
+    /// beyond [`NOISY_DEAD_ZONE`] bands.
     #[cold]
     fn hold_free_noisy(&mut self, config: &HoldConfig, setpoint: f64, u: f64) -> f64 {
         let band = config.band;
@@ -1581,13 +1636,16 @@ impl HoldState {
                 }
                 if noisy
                     && !was_stuck
+                    && self.direction == 0
                     && self.still >= NOISY_SETTLE_SAMPLES
                     && (last_u - self.rest_u).abs() <= FREE_INPUT * config.stuck_input
                     && (setpoint - self.rest_setpoint).abs() <= band
                     && error <= NOISY_ENTRY * band
                 {
                     // A free piston at rest through the noise on the setpoint: frozen at the
-                    // filtered input, corrected slowly on the filtered error (see "Noise").
+                    // mean of the law's inputs over the rest (summed in `held_u` since the
+                    // rest's first sample), corrected slowly on the filtered error (see
+                    // "Noise").
                     self.mode = HoldMode::Hold;
                     self.held_u /= f64::from(self.still - 1);
                     self.rest_u = self.held_u;
@@ -1604,6 +1662,7 @@ impl HoldState {
                 }
                 if !moved && error <= hold_factor(noisy) * band {
                     self.mode = HoldMode::Hold;
+                    self.cycle = 0;
                     // The piston is known to stick: pulses may come next.
                     if self.amplitude == 0.0 {
                         self.amplitude = FIRST_PULSE * config.stuck_input;

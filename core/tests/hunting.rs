@@ -531,10 +531,11 @@ fn a_breakaway_moves_the_piston_by_at_least_this_much() {
 /// With 0.01 mm (1 sigma) measurement noise: Sse and u's peak-to-peak in the hold phase of
 /// the plain paper law, issue 6's offset-free law and the hold logic, on the realistic
 /// preset and a stick-slip plant, 10 -> 11 mm. The hold logic must freeze u (its
-/// peak-to-peak 0, below the plain law's) in 11 of the 12 runs, as it does today, with the
-/// Sse bound met wherever it does, and u must nowhere chatter more than with issue 6's law.
-/// (In the twelfth run, the realistic preset at alpha 0.99 with the full-order observer,
-/// the piston is never seen stuck through the noise: the run is issue 6's.)
+/// peak-to-peak 0, below the plain law's) in all 12 runs, as it does today, with the Sse
+/// bound met wherever it does, and u must nowhere chatter more than with issue 6's law.
+/// (Before the free hold through the noise, `pfc_core::hold`, "Noise", the piston of the
+/// realistic preset at alpha 0.99 with the full-order observer was never seen stuck through
+/// the noise, and that run was issue 6's.)
 #[test]
 fn with_noise() {
     let plants = [
@@ -601,14 +602,24 @@ fn with_noise() {
     }
     println!("u frozen in {held} of 12 runs");
     assert!(failures.is_empty(), "{failures:#?}");
-    assert!(held >= 11, "u frozen in only {held} of 12 runs");
+    assert!(held >= 12, "u frozen in only {held} of 12 runs");
 }
+
+/// The fewest of the 396 runs of [`with_noise_on_the_family`] that must meet the Sse bound
+/// with the hold logic.
+const NOISE_MINIMUM_SSE: usize = 311;
+/// The fewest of those runs in which u's peak-to-peak with the hold logic must be at most the
+/// plain paper law's.
+const NOISE_MINIMUM_CALM: usize = 257;
 
 /// With 0.01 mm (1 sigma) measurement noise on the whole family: steps of 1 and 0.1 mm up,
 /// alpha 0.90, 0.95, 0.99, both observers (12 runs per plant); per plant, the runs within
 /// the Sse bound for issue 6's law ("before") and with the hold logic ("after"), and the
 /// runs where u's peak-to-peak in the hold phase is at most the plain paper law's. On every
-/// plant without play, at least as many runs meet the Sse bound after as before.
+/// plant without play, at least as many runs meet the Sse bound after as before; over the
+/// family, at least [`NOISE_MINIMUM_SSE`] runs meet it after and u's peak-to-peak is at most
+/// the plain law's in at least [`NOISE_MINIMUM_CALM`] (what the logic achieves now: a change
+/// may raise these, never lower them).
 #[test]
 fn with_noise_on_the_family() {
     println!("noise 0.01 mm (1 sigma), steps 1 and 0.1 mm up, 12 runs per plant");
@@ -670,6 +681,18 @@ fn with_noise_on_the_family() {
         "of {runs} runs: Sse within the bound before {}, after {}; u p-p at most the paper law's before {}, after {}",
         totals[0], totals[1], totals[2], totals[3]
     );
+    if totals[1] < NOISE_MINIMUM_SSE {
+        failures.push(format!(
+            "Sse within the bound in {} of {runs} runs, at least {NOISE_MINIMUM_SSE} required",
+            totals[1]
+        ));
+    }
+    if totals[3] < NOISE_MINIMUM_CALM {
+        failures.push(format!(
+            "u p-p at most the paper law's in {} of {runs} runs, at least {NOISE_MINIMUM_CALM} required",
+            totals[3]
+        ));
+    }
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
