@@ -148,12 +148,15 @@
 //! filtered error exceeds [`NOISY_FREE_RELEASE`] bands (a drift the correction did not
 //! catch) or the setpoint moves. Measured by the noise test on the family of
 //! `core/tests/hunting.rs` (steps of 1 and 0.1 mm up, 396 runs): the Sse bound holds in
-//! 311 runs and u's peak-to-peak is at most the plain law's in 257, against 308 and 149
+//! 312 runs and u's peak-to-peak is at most the plain law's in 258, against 308 and 149
 //! without the free hold through the noise; the runs without noise are unchanged. On every
-//! plant without friction or play u is frozen in all 12 runs (none before), and in all 12
-//! runs of the noise test on two sticky plants (`with_noise`; 11 before). Measured and
+//! plant without play u's peak-to-peak is at most the plain law's in all 12 runs (on those
+//! without friction in none before), and u is frozen in all 12 runs of the noise test on two
+//! sticky plants (`with_noise`; 11 before). On the plants with play and no friction u still
+//! carries the noise in all but one run. Measured and
 //! rejected (on the same 396 runs: within the Sse bound, u's peak-to-peak at most the
-//! plain law's): a first form, frozen at the filtered input and only on a piston never
+//! plain law's; 311 and 257 with a dead band of one band, at which the forms below but the
+//! first were measured): a first form, frozen at the filtered input and only on a piston never
 //! seen stuck, 311 and 203 (the first seconds of noise, before its slow level rises, look
 //! like sticking to the rest tests, so most free pistons count as sticky); frozen at the
 //! filtered input rather than the rest's mean, 307 and 258 against 309 and 258 (both at a
@@ -164,8 +167,8 @@
 //! with two of those runs held a count off; no pulses at all under noise, 275 and 211 (the
 //! pulses position the stick-slip plants with play); the counter-pulses of "Play" under
 //! noise, 296 and 249. Rests of 60 or 100 samples, corrections of at most 3 bands' worth, a
-//! gain of 0.003, a dead band of 0.75 bands or an entry within 0.15 bands gave 310 to 313
-//! and 254 to 258.
+//! gain of 0.003, dead bands of 0.75 and 0.8 bands or an entry within 0.15 bands gave 310 to
+//! 313 and 254 to 258.
 //!
 //! **Approach.** Positioning practice slows the last part of an approach (a creep zone
 //! before the target) so that a piston does not land past it. After a step of at most
@@ -458,7 +461,7 @@ pub const NOISY_RELEASE: f64 = 1.5;
 /// Samples a free piston must rest through the noise on the setpoint before u is frozen at
 /// the mean of the law's inputs over the rest (see the module doc, "Noise"); 310 and 312 of
 /// the 396 runs of the noise test on the family within the Sse bound at 60 and 100 (311 at
-/// 40).
+/// 40; all three with a dead band of one band, [`NOISY_DEAD_ZONE`]).
 pub const NOISY_SETTLE_SAMPLES: u32 = 40;
 /// A free piston at rest through the noise is frozen once its filtered error is within this
 /// many bands (about one standard deviation of the filtered position for white noise of a
@@ -476,12 +479,15 @@ const NOISY_FREE_HOLD: i8 = 1;
 /// one meets a piston that sticks.
 pub const NOISY_STUCK: f64 = 4.0;
 /// The dead band, in bands of filtered error, within which a free piston's frozen input is
-/// not corrected through the noise (u stays exactly frozen there).
-pub const NOISY_DEAD_ZONE: f64 = 1.0;
+/// not corrected through the noise (u stays exactly frozen there): 312 of the 396 runs of
+/// the noise test on the family within the Sse bound and 258 calm, 311 and 257 at 0.8 and
+/// at 1, 311 and 258 at 0.75.
+pub const NOISY_DEAD_ZONE: f64 = 0.9;
 /// The correction of a free piston's frozen input through the noise: this fraction of the
 /// input of the filtered error, each sample (a time constant of 200 samples at the model's
 /// gain, about twice the actuator's slow one). 313 of the 396 runs of the noise test on the
-/// family within the Sse bound and 254 calm at 0.003, 311 and 257 at 0.005.
+/// family within the Sse bound and 254 calm at 0.003, 311 and 257 at 0.005 (with a dead band
+/// of one band, [`NOISY_DEAD_ZONE`]).
 pub const NOISY_HOLD_GAIN: f64 = 0.005;
 /// With a noise level above the floor, the measurement counts as moved when it leaves the
 /// rest position by more than this multiple of the level.

@@ -607,10 +607,10 @@ fn with_noise() {
 
 /// The fewest of the 396 runs of [`with_noise_on_the_family`] that must meet the Sse bound
 /// with the hold logic.
-const NOISE_MINIMUM_SSE: usize = 311;
+const NOISE_MINIMUM_SSE: usize = 312;
 /// The fewest of those runs in which u's peak-to-peak with the hold logic must be at most the
 /// plain paper law's.
-const NOISE_MINIMUM_CALM: usize = 257;
+const NOISE_MINIMUM_CALM: usize = 258;
 
 /// With 0.01 mm (1 sigma) measurement noise on the whole family: steps of 1 and 0.1 mm up,
 /// alpha 0.90, 0.95, 0.99, both observers (12 runs per plant); per plant, the runs within
