@@ -1691,6 +1691,7 @@ impl HoldState {
             self.rest_u = self.held_u;
             self.still = 0;
             self.held_u = 0.0;
+            self.cycle_start = (self.phase as u16).wrapping_add(1);
             return u;
         }
         if !capped && error.abs() > NOISY_DEAD_ZONE * band {
@@ -1759,6 +1760,7 @@ impl HoldState {
                 && self.still == 1
                 && self.mode == HoldMode::Track
                 && self.direction == 0
+                && self.phase < CYCLE_WAIT
                 && (self.u_filtered - self.valve).abs() <= FAST_CYCLE_INPUT * config.stuck_input
             {
                 // A rest through the noise begins: `held_u` sums the law's inputs over it
@@ -1768,7 +1770,6 @@ impl HoldState {
                 self.cycle = 0;
                 self.cycle_start = (self.phase as u16).wrapping_add(1);
             }
-
         }
         let error = (setpoint - self.position).abs();
         match self.mode {
@@ -1878,8 +1879,7 @@ impl HoldState {
                     && !was_stuck
                     && self.direction == 0
                     && self.still >= NOISY_SETTLE_SAMPLES
-                    && (self.u_filtered - self.valve).abs()
-                        <= FAST_CYCLE_INPUT * config.stuck_input
+                    && (self.u_filtered - self.valve).abs() <= FAST_CYCLE_INPUT * config.stuck_input
                     && (last_u - self.rest_u).abs() <= FREE_INPUT * config.stuck_input
                     && (setpoint - self.rest_setpoint).abs() <= band
                     && error <= NOISY_ENTRY * band
@@ -1889,7 +1889,7 @@ impl HoldState {
                     // rest's first sample), corrected slowly on the filtered error (see
                     // "Noise").
                     self.mode = HoldMode::Hold;
-                    self.held_u /= f64::from(self.still - 1);
+                    self.held_u /= f64::from((self.phase as u16).wrapping_sub(self.cycle_start));
                     self.rest_u = self.held_u;
                     self.pulse_start = self.held_u;
                     self.cycle = NOISY_FREE_HOLD;

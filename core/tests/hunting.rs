@@ -257,7 +257,7 @@ const CLASSES: [&str; 5] = [
 /// The fewest runs per class of [`CLASSES`] that must meet all three bounds with the hold
 /// logic (of 384, 384, 48, 384 and 384 runs): what the logic achieves now. A change may
 /// raise these, never lower them.
-const MINIMUM_MET: [usize; 5] = [324, 373, 47, 240, 269];
+const MINIMUM_MET: [usize; 5] = [324, 373, 47, 241, 269];
 
 /// The index in [`CLASSES`] of a plant's class.
 fn class_of(plant: &FamilyPlant) -> usize {
@@ -607,7 +607,7 @@ fn with_noise() {
 
 /// The fewest of the 396 runs of [`with_noise_on_the_family`] that must meet the Sse bound
 /// with the hold logic.
-const NOISE_MINIMUM_SSE: usize = 312;
+const NOISE_MINIMUM_SSE: usize = 313;
 /// The fewest of those runs in which u's peak-to-peak with the hold logic must be at most the
 /// plain paper law's.
 const NOISE_MINIMUM_CALM: usize = 258;
