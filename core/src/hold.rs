@@ -135,6 +135,17 @@
 //! filtered position within [`NOISY_ENTRY`] bands of the setpoint, is frozen at the mean of
 //! the law's inputs over the rest: without friction or play the piston settles at the
 //! plant's gain times a constant input, and the law's mean input holds the mean position.
+//! A rest that begins [`CYCLE_WAIT`] samples or more after the setpoint moved keeps the sum
+//! of the law's fast cycle instead (see "Creep"), since a rest through the noise and that
+//! cycle cannot be told apart by the noise level: u is then frozen at the mean input since
+//! the wait ended, and neither the sum's restart nor the freeze comes while the input lies
+//! more than [`FAST_CYCLE_INPUT`] stuck inputs from its filtered value (the fast cycle's
+//! swing). Restarting the sum at every rest through the noise instead, also after the wait,
+//! let the fast cycle's take-over freeze u at the mean of too short a stretch of it (on a
+//! plant with a 30 % gain excess, a dead band, play and two samples of delay, whose fast
+//! cycle's mean position swung by 1.2 mm with a period of about 400 samples: taken over
+//! 104 samples after a rest through the noise began, u was frozen 7.25 mm off):
+//! 1252 of the 1584 runs of the grid, 311 and 257 of the noise test's below.
 //! The filtered input is too short an average for it (the law passes the noise to u with a
 //! peak-to-peak of 6 to 18 units): frozen there, a piston at a 30 % gain excess and two
 //! samples of delay drifted four bands off within 20 samples in the runs traced. The mean
@@ -148,8 +159,9 @@
 //! filtered error exceeds [`NOISY_FREE_RELEASE`] bands (a drift the correction did not
 //! catch) or the setpoint moves. Measured by the noise test on the family of
 //! `core/tests/hunting.rs` (steps of 1 and 0.1 mm up, 396 runs): the Sse bound holds in
-//! 312 runs and u's peak-to-peak is at most the plain law's in 258, against 308 and 149
-//! without the free hold through the noise; the runs without noise are unchanged. On every
+//! 313 runs and u's peak-to-peak is at most the plain law's in 258, against 306 and 149
+//! without the free hold through the noise; on the grid without noise, 1254 of 1584 runs
+//! meet the bounds against 1253 (one more on a plant with play and no friction). On every
 //! plant without play u's peak-to-peak is at most the plain law's in all 12 runs (on those
 //! without friction in none before), and u is frozen in all 12 runs of the noise test on two
 //! sticky plants (`with_noise`; 11 before). On the plants with play and no friction u still
@@ -310,7 +322,8 @@
 //! [`FAST_CYCLE_INPUT`] stuck inputs from its filtered value with the filtered position
 //! within [`CREEP_RANGE`] bands of the setpoint, at least [`CYCLE_WAIT`] samples after the
 //! setpoint moved, the cycle is taken over whatever the noise level: u is frozen at the
-//! mean input applied since [`CYCLE_WAIT`] samples after the setpoint moved (at least
+//! mean input applied since [`CYCLE_WAIT`] samples after the setpoint moved, or since a
+//! rest through the noise that began before then and lasted past it (at least
 //! [`FAST_WINDOW`] samples, several periods; the mean input over whole periods of a periodic
 //! motion is the one that holds its mean position), the piston comes to rest within the
 //! play's width of the setpoint, and, once it has rested [`ARRIVE_SAMPLES`] with the noise
@@ -324,11 +337,14 @@
 //! armed (`direction` not 0), `held_u` is the estimated equilibrium and `pulse_start` where
 //! the step began; tracking with it not armed, `held_u` sums the dither cycle's inputs and
 //! `pulse_start` is the last complete cycle's mean (with no dither cycle under way,
-//! `held_u` sums the inputs from `cycle_start` on, for the mean of a fast cycle); creeping, `direction` carries the
+//! `held_u` sums the inputs from `cycle_start` on, for the mean of a fast cycle and of the
+//! free hold through the noise); creeping, `direction` carries the
 //! sub-phase, `rest_setpoint` and `rest_u` where the valve engaged, `pulse_start` the
-//! motion still to come and `held_u` the creep's input. Through the noise (where the dither
-//! is not timed), tracking with the governor not armed, `held_u` sums the law's inputs
-//! since the rest began (the free hold's mean); holding a free piston through the noise,
+//! motion still to come and `held_u` the creep's input. The sum from `cycle_start` restarts
+//! every sample until [`CYCLE_WAIT`] samples after the setpoint moved, except through a
+//! rest through the noise (where the dither is not timed), which restarts it at its first
+//! sample; after the wait it runs on for both, restarted only by a dither cycle or the end
+//! of a free hold through the noise; holding a free piston through the noise,
 //! `cycle` is 1 and `pulse_start` the input it was frozen at. Every entry into the creep ends any
 //! dither cycle (a saved state that creeps with one under way is refused), as do a new
 //! setpoint and a freeze. Where each acts: the back-off
@@ -405,12 +421,13 @@
 //! the amplitudes end a little larger). Capping the valve over the whole approach, not only
 //! its last 0.5 mm, or on the 10 mm steps too, loses runs there.
 //!
-//! On play without friction the creep brings 240 of 384 runs within all three bounds (33
+//! On play without friction the creep brings 241 of 384 runs within all three bounds (33
 //! with the logic before it, 18 without the logic; 184 before the fast cycle's take-over
-//! and the lower [`CYCLE_INPUT`]): 43 and 32 of 48 on the 100 mm steps up and down, 35 and
-//! 29 on the 10 mm steps, 32 and 32 on the 1 mm steps, 18 and 19 on the 0.1 mm steps; per
-//! plant 22 to 40 of 48 (the two with a 30 % gain excess and two samples of delay 36 and
-//! 40, from 15 and 14). What is left (144 runs): 68 miss the limit-cycle bound (cycles
+//! and the lower [`CYCLE_INPUT`], 240 before the free hold through the noise): 42 and 32 of
+//! 48 on the 100 mm steps up and down, 35 and 30 on the 10 mm steps, 32 and 32 on the 1 mm
+//! steps, 18 and 20 on the 0.1 mm steps; per plant 22 to 40 of 48 (the two with a 30 % gain
+//! excess and two samples of delay 37 and 40, from 15 and 14). What is left (143 runs): 68
+//! miss the limit-cycle bound (cycles
 //! not taken over, or taken over too late to finish), and most of the others only the
 //! overshoot bound (a run whose piston the law held at rest before the step, the play not
 //! yet measured, takes the step under the law, which overshoots through the play before
@@ -916,7 +933,8 @@ pub struct HoldState {
     /// The input held while holding or between pulses; while tracking with the approach
     /// governor armed, the estimated equilibrium input at the setpoint; while tracking with
     /// it not armed, the sum of the inputs applied since the current dither cycle began (with
-    /// none under way, since `cycle_start`; through the noise, since the current rest began).
+    /// none under way, since `cycle_start`: through the noise, since the current rest began
+    /// if it began less than [`CYCLE_WAIT`] samples after the setpoint moved).
     pub held_u: f64,
     /// The setpoint in force when holding or pulsing began, mm.
     pub setpoint: f64,
@@ -1684,7 +1702,7 @@ impl HoldState {
             || (capped && error.abs() > NOISY_DEAD_ZONE * band)
         {
             // Drifted off, or held off by friction against the correction: the law takes
-            // over, from a new rest.
+            // over, from a new rest, and the sum of its inputs starts again.
             self.mode = HoldMode::Track;
             self.direction = 0;
             self.cycle = 0;
@@ -1763,9 +1781,11 @@ impl HoldState {
                 && self.phase < CYCLE_WAIT
                 && (self.u_filtered - self.valve).abs() <= FAST_CYCLE_INPUT * config.stuck_input
             {
-                // A rest through the noise begins: `held_u` sums the law's inputs over it
-                // (see [`Self::govern`]), for the free hold's mean input; not in the law's
-                // fast cycle through play, whose sum runs on (see [`Self::fast_cycle`]).
+                // A rest through the noise begins before the fast cycle's wait is over:
+                // `held_u` sums the law's inputs from here on (see [`Self::govern`]), for the
+                // free hold's mean input. After the wait, and in the law's fast cycle through
+                // play, the sum from `cycle_start` runs on (see [`Self::fast_cycle`]): the
+                // mean of a fast cycle must span whole periods of it.
                 self.held_u = 0.0;
                 self.cycle = 0;
                 self.cycle_start = (self.phase as u16).wrapping_add(1);
@@ -1880,14 +1900,16 @@ impl HoldState {
                     && self.direction == 0
                     && self.still >= NOISY_SETTLE_SAMPLES
                     && (self.u_filtered - self.valve).abs() <= FAST_CYCLE_INPUT * config.stuck_input
+                    && (self.phase as u16).wrapping_sub(self.cycle_start)
+                        >= NOISY_SETTLE_SAMPLES as u16 - 1
                     && (last_u - self.rest_u).abs() <= FREE_INPUT * config.stuck_input
                     && (setpoint - self.rest_setpoint).abs() <= band
                     && error <= NOISY_ENTRY * band
                 {
                     // A free piston at rest through the noise on the setpoint: frozen at the
-                    // mean of the law's inputs over the rest (summed in `held_u` since the
-                    // rest's first sample), corrected slowly on the filtered error (see
-                    // "Noise").
+                    // mean of the law's inputs summed in `held_u` since `cycle_start` (the
+                    // rest's first sample, or, for a rest begun after the fast cycle's wait,
+                    // the wait's end), corrected slowly on the filtered error (see "Noise").
                     self.mode = HoldMode::Hold;
                     self.held_u /= f64::from((self.phase as u16).wrapping_sub(self.cycle_start));
                     self.rest_u = self.held_u;
