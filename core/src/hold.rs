@@ -590,7 +590,9 @@ pub const NOISY_RELEASE: f64 = 1.5;
 /// Samples a free piston must rest through the noise on the setpoint before u is frozen at
 /// the mean of the law's inputs over the rest (see the module doc, "Noise"); 310 and 312 of
 /// the 396 runs of the noise test on the family within the Sse bound at 60 and 100 (311 at
-/// 40; all three with a dead band of one band, [`NOISY_DEAD_ZONE`]).
+/// 40; all three with a dead band of one band, [`NOISY_DEAD_ZONE`]). With the sum shared
+/// with the fast cycle's take-over and a dead band of 0.9 bands: 313 at 40, 311 at 100 (and
+/// u frozen in only 11 of the 12 runs of the noise test on two sticky plants).
 pub const NOISY_SETTLE_SAMPLES: u32 = 40;
 /// A free piston at rest through the noise is frozen once its filtered error is within this
 /// many bands (about one standard deviation of the filtered position for white noise of a
@@ -610,7 +612,8 @@ pub const NOISY_STUCK: f64 = 4.0;
 /// The dead band, in bands of filtered error, within which a free piston's frozen input is
 /// not corrected through the noise (u stays exactly frozen there): 312 of the 396 runs of
 /// the noise test on the family within the Sse bound and 258 calm, 311 and 257 at 0.8 and
-/// at 1, 311 and 258 at 0.75.
+/// at 1, 311 and 258 at 0.75 (before the sum was shared with the fast cycle's take-over;
+/// with it, 313 and 258 at 0.9 and at 0.8).
 pub const NOISY_DEAD_ZONE: f64 = 0.9;
 /// The correction of a free piston's frozen input through the noise: this fraction of the
 /// input of the filtered error, each sample (a time constant of 200 samples at the model's
