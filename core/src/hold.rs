@@ -129,8 +129,58 @@
 //! law; its rests are then judged on the filtered position (moved by [`NOISY_MOVE`] times
 //! the noise level) and the filtered input ([`INPUT_FILTER`]), a stuck piston is held at the
 //! filtered input within half a band, released only beyond [`NOISY_RELEASE`] times the
-//! noise level, and a free piston is not frozen (its equilibrium input is not known well
-//! enough through the noise).
+//! noise level. A free piston is frozen too, as positioners hold the valve once the
+//! filtered position is in band: one that has rested [`NOISY_SETTLE_SAMPLES`] through the
+//! noise (the law's filtered input moving by at most [`FREE_INPUT`] stuck inputs), its
+//! filtered position within [`NOISY_ENTRY`] bands of the setpoint, is frozen at the mean of
+//! the law's inputs over the rest: without friction or play the piston settles at the
+//! plant's gain times a constant input, and the law's mean input holds the mean position.
+//! A rest that begins [`CYCLE_WAIT`] samples or more after the setpoint moved keeps the sum
+//! of the law's fast cycle instead (see "Creep"), since a rest through the noise and that
+//! cycle cannot be told apart by the noise level: u is then frozen at the mean input since
+//! the wait ended, and neither the sum's restart nor the freeze comes while the input lies
+//! more than [`FAST_CYCLE_INPUT`] stuck inputs from its filtered value (the fast cycle's
+//! swing). Restarting the sum at every rest through the noise instead, also after the wait,
+//! let the fast cycle's take-over freeze u at the mean of too short a stretch of it (on a
+//! plant with a 30 % gain excess, a dead band, play and two samples of delay, whose fast
+//! cycle's mean position swung by 1.2 mm with a period of about 400 samples: taken over
+//! 104 samples after a rest through the noise began, u was frozen 7.25 mm off):
+//! 1252 of the 1584 runs of the grid, 311 and 257 of the noise test's below.
+//! The filtered input is too short an average for it (the law passes the noise to u with a
+//! peak-to-peak of 6 to 18 units): frozen there, a piston at a 30 % gain excess and two
+//! samples of delay drifted four bands off within 20 samples in the runs traced. The mean
+//! is still off by the noise through the law, so the frozen input is corrected slowly, an
+//! integrator updated only out of a dead band: each sample by [`NOISY_HOLD_GAIN`] times the
+//! input of the filtered error while that error exceeds [`NOISY_DEAD_ZONE`] bands (inside
+//! it u stays exactly frozen; the filtered position's noise is a quarter band). A
+//! correction of more than [`NOISY_STUCK`] bands' worth of input in all has met a piston
+//! that sticks: u stays frozen if the piston is in the dead band, else the law takes over
+//! from a new rest (a piston stuck a count off is not held there). The hold ends when the
+//! filtered error exceeds [`NOISY_FREE_RELEASE`] bands (a drift the correction did not
+//! catch) or the setpoint moves. Measured by the noise test on the family of
+//! `core/tests/hunting.rs` (steps of 1 and 0.1 mm up, 396 runs): the Sse bound holds in
+//! 313 runs and u's peak-to-peak is at most the plain law's in 258, against 306 and 149
+//! without the free hold through the noise; on the grid without noise, 1254 of 1584 runs
+//! meet the bounds against 1253 (one more on a plant with play and no friction). On every
+//! plant without play u's peak-to-peak is at most the plain law's in all 12 runs (on those
+//! without friction in none before), and u is frozen in all 12 runs of the noise test on two
+//! sticky plants (`with_noise`; 11 before). On the plants with play and no friction u still
+//! carries the noise in all but one run. Measured and
+//! rejected (on the same 396 runs: within the Sse bound, u's peak-to-peak at most the
+//! plain law's; 311 and 257 with a dead band of one band, at which the forms below but the
+//! first were measured): a first form, frozen at the filtered input and only on a piston never
+//! seen stuck, 311 and 203 (the first seconds of noise, before its slow level rises, look
+//! like sticking to the rest tests, so most free pistons count as sticky); frozen at the
+//! filtered input rather than the rest's mean, 307 and 258 against 309 and 258 (both at a
+//! gain of 0.002, without the limit on the correction), a plant without friction or play
+//! losing a run the law keeps; a dead band of half a band, 311 and 250, and u frozen in only 7 of the 12
+//! runs of `with_noise` (stuck pistons' u corrected on the noise in the hold phase); a
+//! correction used up against friction ending in pulses from the frozen input, 310 and 257,
+//! with two of those runs held a count off; no pulses at all under noise, 275 and 211 (the
+//! pulses position the stick-slip plants with play); the counter-pulses of "Play" under
+//! noise, 296 and 249. Rests of 60 or 100 samples, corrections of at most 3 bands' worth, a
+//! gain of 0.003, dead bands of 0.75 and 0.8 bands or an entry within 0.15 bands gave 310 to
+//! 313 and 254 to 258.
 //!
 //! **Approach.** Positioning practice slows the last part of an approach (a creep zone
 //! before the target) so that a piston does not land past it. After a step of at most
@@ -272,7 +322,8 @@
 //! [`FAST_CYCLE_INPUT`] stuck inputs from its filtered value with the filtered position
 //! within [`CREEP_RANGE`] bands of the setpoint, at least [`CYCLE_WAIT`] samples after the
 //! setpoint moved, the cycle is taken over whatever the noise level: u is frozen at the
-//! mean input applied since [`CYCLE_WAIT`] samples after the setpoint moved (at least
+//! mean input applied since [`CYCLE_WAIT`] samples after the setpoint moved, or since a
+//! rest through the noise that began before then and lasted past it (at least
 //! [`FAST_WINDOW`] samples, several periods; the mean input over whole periods of a periodic
 //! motion is the one that holds its mean position), the piston comes to rest within the
 //! play's width of the setpoint, and, once it has rested [`ARRIVE_SAMPLES`] with the noise
@@ -286,9 +337,15 @@
 //! armed (`direction` not 0), `held_u` is the estimated equilibrium and `pulse_start` where
 //! the step began; tracking with it not armed, `held_u` sums the dither cycle's inputs and
 //! `pulse_start` is the last complete cycle's mean (with no dither cycle under way,
-//! `held_u` sums the inputs from `cycle_start` on, for the mean of a fast cycle); creeping, `direction` carries the
+//! `held_u` sums the inputs from `cycle_start` on, for the mean of a fast cycle and of the
+//! free hold through the noise); creeping, `direction` carries the
 //! sub-phase, `rest_setpoint` and `rest_u` where the valve engaged, `pulse_start` the
-//! motion still to come and `held_u` the creep's input. Every entry into the creep ends any
+//! motion still to come and `held_u` the creep's input. The sum from `cycle_start` restarts
+//! every sample until [`CYCLE_WAIT`] samples after the setpoint moved, except through a
+//! rest through the noise (where the dither is not timed), which restarts it at its first
+//! sample; after the wait it runs on for both, restarted only by a dither cycle or the end
+//! of a free hold through the noise; holding a free piston through the noise,
+//! `cycle` is 1 and `pulse_start` the input it was frozen at. Every entry into the creep ends any
 //! dither cycle (a saved state that creeps with one under way is refused), as do a new
 //! setpoint and a freeze. Where each acts: the back-off
 //! and the dither hold on a piston never seen stuck whose play is not measured, the creep
@@ -367,12 +424,13 @@
 //! the amplitudes end a little larger). Capping the valve over the whole approach, not only
 //! its last 0.5 mm, or on the 10 mm steps too, loses runs there.
 //!
-//! On play without friction the creep brings 240 of 384 runs within all three bounds (33
+//! On play without friction the creep brings 241 of 384 runs within all three bounds (33
 //! with the logic before it, 18 without the logic; 184 before the fast cycle's take-over
-//! and the lower [`CYCLE_INPUT`]): 43 and 32 of 48 on the 100 mm steps up and down, 35 and
-//! 29 on the 10 mm steps, 32 and 32 on the 1 mm steps, 18 and 19 on the 0.1 mm steps; per
-//! plant 22 to 40 of 48 (the two with a 30 % gain excess and two samples of delay 36 and
-//! 40, from 15 and 14). What is left (144 runs): 68 miss the limit-cycle bound (cycles
+//! and the lower [`CYCLE_INPUT`], 240 before the free hold through the noise): 42 and 32 of
+//! 48 on the 100 mm steps up and down, 35 and 30 on the 10 mm steps, 32 and 32 on the 1 mm
+//! steps, 18 and 20 on the 0.1 mm steps; per plant 22 to 40 of 48 (the two with a 30 % gain
+//! excess and two samples of delay 37 and 40, from 15 and 14). What is left (143 runs): 68
+//! miss the limit-cycle bound (cycles
 //! not taken over, or taken over too late to finish), and most of the others only the
 //! overshoot bound (a run whose piston the law held at rest before the step, the play not
 //! yet measured, takes the step under the law, which overshoots through the play before
@@ -532,6 +590,40 @@ pub const NOISY_MOVE: f64 = 0.5;
 /// With a noisy measurement, holding ends only when the filtered error also exceeds this
 /// multiple of the noise level.
 pub const NOISY_RELEASE: f64 = 1.5;
+/// Samples a free piston must rest through the noise on the setpoint before u is frozen at
+/// the mean of the law's inputs over the rest (see the module doc, "Noise"); 310 and 312 of
+/// the 396 runs of the noise test on the family within the Sse bound at 60 and 100 (311 at
+/// 40; all three with a dead band of one band, [`NOISY_DEAD_ZONE`]). With the sum shared
+/// with the fast cycle's take-over and a dead band of 0.9 bands: 313 at 40, 311 at 100 (and
+/// u frozen in only 11 of the 12 runs of the noise test on two sticky plants).
+pub const NOISY_SETTLE_SAMPLES: u32 = 40;
+/// A free piston at rest through the noise is frozen once its filtered error is within this
+/// many bands (about one standard deviation of the filtered position for white noise of a
+/// band). Within half a band, a piston stuck a count off was frozen again and again, its
+/// filtered position brought within half a band by the noise.
+pub const NOISY_ENTRY: f64 = 0.25;
+/// A free piston frozen through the noise is released when the filtered error exceeds this
+/// many bands: a drift its correction did not catch.
+pub const NOISY_FREE_RELEASE: f64 = 4.0;
+/// The value of [`HoldState::cycle`] that marks a hold as that of a free piston through the
+/// noise (the dither cycles are only timed while tracking).
+const NOISY_FREE_HOLD: i8 = 1;
+/// The most a free piston's frozen input is corrected through the noise, in bands' worth of
+/// input at the model's gain: a free piston follows such a correction visibly, so a larger
+/// one meets a piston that sticks.
+pub const NOISY_STUCK: f64 = 4.0;
+/// The dead band, in bands of filtered error, within which a free piston's frozen input is
+/// not corrected through the noise (u stays exactly frozen there): 312 of the 396 runs of
+/// the noise test on the family within the Sse bound and 258 calm, 311 and 257 at 0.8 and
+/// at 1, 311 and 258 at 0.75 (before the sum was shared with the fast cycle's take-over;
+/// with it, 313 and 258 at 0.9 and at 0.8).
+pub const NOISY_DEAD_ZONE: f64 = 0.9;
+/// The correction of a free piston's frozen input through the noise: this fraction of the
+/// input of the filtered error, each sample (a time constant of 200 samples at the model's
+/// gain, about twice the actuator's slow one). 313 of the 396 runs of the noise test on the
+/// family within the Sse bound and 254 calm at 0.003, 311 and 257 at 0.005 (with a dead band
+/// of one band, [`NOISY_DEAD_ZONE`]).
+pub const NOISY_HOLD_GAIN: f64 = 0.005;
 /// With a noise level above the floor, the measurement counts as moved when it leaves the
 /// rest position by more than this multiple of the level.
 pub const NOISE_FACTOR: f64 = 2.0;
@@ -809,7 +901,8 @@ pub struct HoldState {
     pub phase: u32,
     /// The measured position where the last pulse began, mm; while tracking with the
     /// approach governor armed, where the step began; while tracking with it not armed and
-    /// a dither cycle complete ([`HoldState::cycle`] 2 or -2), that cycle's mean input.
+    /// a dither cycle complete ([`HoldState::cycle`] 2 or -2), that cycle's mean input; while
+    /// holding a free piston through the noise, the input it was frozen at.
     pub pulse_start: f64,
     /// The amplitude of the next pulse (units of u; 0 before the first, [`NO_PULSES`] once
     /// pulses have failed).
@@ -853,7 +946,8 @@ pub struct HoldState {
     /// The input held while holding or between pulses; while tracking with the approach
     /// governor armed, the estimated equilibrium input at the setpoint; while tracking with
     /// it not armed, the sum of the inputs applied since the current dither cycle began (with
-    /// none under way, since `cycle_start`).
+    /// none under way, since `cycle_start`: through the noise, since the current rest began
+    /// if it began less than [`CYCLE_WAIT`] samples after the setpoint moved).
     pub held_u: f64,
     /// The setpoint in force when holding or pulsing began, mm.
     pub setpoint: f64,
@@ -874,7 +968,8 @@ pub struct HoldState {
     /// The dither cycles of a free piston about the setpoint's count (module doc, "Dither"):
     /// 0 none under way; 1 or -1, a cycle under way, begun when the measurement entered
     /// the setpoint's count upwards or downwards; 2 or -2, the same, the cycle before it
-    /// (the same way) complete, its mean input in `pulse_start`.
+    /// (the same way) complete, its mean input in `pulse_start`. While holding: 1 marks the
+    /// hold of a free piston through the noise (module doc, "Noise"), 0 any other.
     pub cycle: i8,
 }
 
@@ -1143,6 +1238,9 @@ impl HoldState {
         self.mode = HoldMode::Pulse;
         // A new series: the valve is taken from its estimate (see [`Self::pulse`]).
         self.direction = 0;
+        // No dither cycle is timed on a piston known to stick, and a hold the pulses end in
+        // is not a free piston's.
+        self.cycle = 0;
         // A piston that came to rest moving towards the setpoint may have stopped with an
         // input that would push it on once a pulse breaks it loose: start below that.
         let towards = if setpoint > position { 1.0 } else { -1.0 };
@@ -1607,6 +1705,37 @@ impl HoldState {
         held
     }
 
+    /// One sample of the hold of a free piston through the noise (module doc, "Noise";
+    /// `pulse_start` is the input it was frozen at): released when the filtered error leaves
+    /// [`NOISY_FREE_RELEASE`] bands, or leaves the dead band once the correction is used up
+    /// ([`NOISY_STUCK`]), else the frozen input, corrected slowly on the filtered error
+    /// beyond [`NOISY_DEAD_ZONE`] bands.
+    #[cold]
+    fn hold_free_noisy(&mut self, config: &HoldConfig, setpoint: f64, u: f64) -> f64 {
+        let band = config.band;
+        let error = setpoint - self.position;
+        let capped =
+            (self.held_u - self.pulse_start).abs() > NOISY_STUCK * band * config.inv_gain.abs();
+        if error.abs() > NOISY_FREE_RELEASE * band
+            || (capped && error.abs() > NOISY_DEAD_ZONE * band)
+        {
+            // Drifted off, or held off by friction against the correction: the law takes
+            // over, from a new rest, and the sum of its inputs starts again.
+            self.mode = HoldMode::Track;
+            self.direction = 0;
+            self.cycle = 0;
+            self.rest_u = self.held_u;
+            self.still = 0;
+            self.held_u = 0.0;
+            self.cycle_start = (self.phase as u16).wrapping_add(1);
+            return u;
+        }
+        if !capped && error.abs() > NOISY_DEAD_ZONE * band {
+            self.held_u += NOISY_HOLD_GAIN * error * config.inv_gain;
+        }
+        self.held_u
+    }
+
     /// The decisions of [`Self::apply`] after the filters: `last_u` is the input the rests
     /// are judged with (filtered when the measurement is noisy), `rest` how the measurement
     /// was judged.
@@ -1663,10 +1792,32 @@ impl HoldState {
             }
         } else {
             self.still = self.still.saturating_add(1);
+            if noisy
+                && self.still == 1
+                && self.mode == HoldMode::Track
+                && self.direction == 0
+                && self.phase < CYCLE_WAIT
+                && (self.u_filtered - self.valve).abs() <= FAST_CYCLE_INPUT * config.stuck_input
+            {
+                // A rest through the noise begins before the fast cycle's wait is over:
+                // `held_u` sums the law's inputs from here on (see [`Self::govern`]), for the
+                // free hold's mean input. After the wait, and in the law's fast cycle through
+                // play, the sum from `cycle_start` runs on (see [`Self::fast_cycle`]): the
+                // mean of a fast cycle must span whole periods of it.
+                self.held_u = 0.0;
+                self.cycle = 0;
+                self.cycle_start = (self.phase as u16).wrapping_add(1);
+            }
         }
         let error = (setpoint - self.position).abs();
         match self.mode {
             HoldMode::Hold => {
+                if self.cycle == NOISY_FREE_HOLD {
+                    if noisy && (setpoint - self.setpoint).abs() <= band {
+                        return self.hold_free_noisy(config, setpoint, u);
+                    }
+                    self.cycle = 0;
+                }
                 if (setpoint - self.setpoint).abs() > band {
                     // A new setpoint near a piston known to stick (pulses have worked): on
                     // by pulses from the held input, without the law's breakaway.
@@ -1750,10 +1901,37 @@ impl HoldState {
                     let held = last_u - self.backoff(config, setpoint);
                     return self.freeze_free(setpoint, held);
                 }
-                if self.phase < CYCLE_WAIT && self.cycle == 0 && self.direction == 0 {
+                if self.phase < CYCLE_WAIT
+                    && self.cycle == 0
+                    && self.direction == 0
+                    && !(noisy && self.still > 0)
+                {
                     // The sum of the inputs the fast cycle's mean is taken from starts again.
                     self.held_u = 0.0;
                     self.cycle_start = self.phase as u16;
+                }
+                if noisy
+                    && !was_stuck
+                    && self.direction == 0
+                    && self.still >= NOISY_SETTLE_SAMPLES
+                    && (self.u_filtered - self.valve).abs() <= FAST_CYCLE_INPUT * config.stuck_input
+                    && (self.phase as u16).wrapping_sub(self.cycle_start)
+                        >= NOISY_SETTLE_SAMPLES as u16 - 1
+                    && (last_u - self.rest_u).abs() <= FREE_INPUT * config.stuck_input
+                    && (setpoint - self.rest_setpoint).abs() <= band
+                    && error <= NOISY_ENTRY * band
+                {
+                    // A free piston at rest through the noise on the setpoint: frozen at the
+                    // mean of the law's inputs summed in `held_u` since `cycle_start` (the
+                    // rest's first sample, or, for a rest begun after the fast cycle's wait,
+                    // the wait's end), corrected slowly on the filtered error (see "Noise").
+                    self.mode = HoldMode::Hold;
+                    self.held_u /= f64::from((self.phase as u16).wrapping_sub(self.cycle_start));
+                    self.rest_u = self.held_u;
+                    self.pulse_start = self.held_u;
+                    self.cycle = NOISY_FREE_HOLD;
+                    self.setpoint = setpoint;
+                    return self.held_u;
                 }
                 if !was_stuck && self.in_play_cycle(config, setpoint, position, last_u, noisy) {
                     return self.take_cycle(setpoint, last_u, false);
@@ -1766,6 +1944,7 @@ impl HoldState {
                 }
                 if !moved && error <= hold_factor(noisy) * band {
                     self.mode = HoldMode::Hold;
+                    self.cycle = 0;
                     // The piston is known to stick: pulses may come next.
                     if self.amplitude == 0.0 {
                         self.amplitude = FIRST_PULSE * config.stuck_input;
