@@ -1915,8 +1915,7 @@ impl HoldState {
                     && self.direction == 0
                     && self.still >= NOISY_SETTLE_SAMPLES
                     && (self.u_filtered - self.valve).abs() <= FAST_CYCLE_INPUT * config.stuck_input
-                    && (self.phase as u16).wrapping_sub(self.cycle_start)
-                        >= NOISY_SETTLE_SAMPLES as u16 - 1
+                    && self.summed() >= NOISY_SETTLE_SAMPLES as u16 - 1
                     && (last_u - self.rest_u).abs() <= FREE_INPUT * config.stuck_input
                     && (setpoint - self.rest_setpoint).abs() <= band
                     && error <= NOISY_ENTRY * band
@@ -1926,7 +1925,7 @@ impl HoldState {
                     // rest's first sample, or, for a rest begun after the fast cycle's wait,
                     // the wait's end), corrected slowly on the filtered error (see "Noise").
                     self.mode = HoldMode::Hold;
-                    self.held_u /= f64::from((self.phase as u16).wrapping_sub(self.cycle_start));
+                    self.held_u /= f64::from(self.summed());
                     self.rest_u = self.held_u;
                     self.pulse_start = self.held_u;
                     self.cycle = NOISY_FREE_HOLD;
@@ -2033,6 +2032,20 @@ impl HoldState {
                 > CYCLE_INPUT * config.stuck_input
     }
 
+    /// How many inputs the sum in `held_u` holds since `cycle_start` (while tracking, the
+    /// governor not armed and no dither cycle under way), or 0 once the phase has passed
+    /// `u16::MAX`: the count is kept modulo 2^16, so after that it no longer tells how many
+    /// inputs were summed, and the means taken from the sum (the fast cycle's, the free hold
+    /// through the noise) are not taken and the law goes on. [`CREEP_GIVEN_UP`], a phase
+    /// past `u16::MAX`, gives 0 as well.
+    fn summed(&self) -> u16 {
+        if self.phase <= u32::from(u16::MAX) {
+            (self.phase as u16).wrapping_sub(self.cycle_start)
+        } else {
+            0
+        }
+    }
+
     /// Whether the law's motion is its fast cycle through play, which the noise level cannot
     /// tell from measurement noise: long after the setpoint moved (the inputs summed over
     /// at least [`FAST_WINDOW`] samples, the governor not armed and no dither cycle under
@@ -2044,9 +2057,8 @@ impl HoldState {
         self.play == 0.0
             && self.direction == 0
             && self.cycle == 0
-            && (self.phase as u16).wrapping_sub(self.cycle_start) >= FAST_WINDOW
+            && self.summed() >= FAST_WINDOW
             && self.phase >= CYCLE_WAIT
-            && self.phase != CREEP_GIVEN_UP
             && (setpoint - self.position).abs() <= CREEP_RANGE * config.band
             && swing.abs() > FAST_CYCLE_INPUT * config.stuck_input
     }
@@ -2061,7 +2073,7 @@ impl HoldState {
             self.mode = HoldMode::Creep;
             self.cycle = 0;
             self.setpoint = setpoint;
-            let samples = (self.phase as u16).wrapping_sub(self.cycle_start);
+            let samples = self.summed();
             self.held_u /= f64::from(samples);
             self.direction = SETTLING;
             self.phase = 0;
@@ -2501,6 +2513,30 @@ mod tests {
     /// [`SIDED_MARGIN`] bands at the family's largest gain, plus [`SIDED_GAIN`] times the
     /// input of the error left; a rest short of the setpoint with u on the cap starts the
     /// next stage from the cap.
+    #[test]
+    fn the_sum_of_inputs_is_not_used_once_its_count_has_wrapped() {
+        let config = HoldConfig::new(0.01, 0.596);
+        let mut state = HoldState::AT_REST;
+        state.play = 0.0;
+        state.direction = 0;
+        state.cycle = 0;
+        state.position = 10.0;
+        state.valve = 16.0;
+        // The law's input far from its filtered value, as in the fast cycle through play.
+        state.u_filtered = 16.0 + 2.0 * FAST_CYCLE_INPUT * config.stuck_input;
+        state.held_u = 1000.0 * 16.0;
+        state.phase = 1000 + u32::from(FAST_WINDOW);
+        state.cycle_start = 1000;
+        assert_eq!(state.summed(), FAST_WINDOW);
+        assert!(state.fast_cycle(&config, 10.0));
+        // The same count modulo 2^16 after more than 65 535 samples: not a count any more.
+        state.phase += 1 << 16;
+        assert_eq!(state.summed(), 0);
+        assert!(!state.fast_cycle(&config, 10.0));
+        state.phase = CREEP_GIVEN_UP;
+        assert!(!state.fast_cycle(&config, 10.0));
+    }
+
     #[test]
     fn the_one_sided_approach_caps_u_and_goes_on_by_stages() {
         let config = HoldConfig::new(0.01, 0.596);
