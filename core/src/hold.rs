@@ -343,8 +343,10 @@
 //! motion still to come and `held_u` the creep's input. The sum from `cycle_start` restarts
 //! every sample until [`CYCLE_WAIT`] samples after the setpoint moved, except through a
 //! rest through the noise (where the dither is not timed), which restarts it at its first
-//! sample; after the wait it runs on for both, restarted only by a dither cycle or the end
-//! of a free hold through the noise; holding a free piston through the noise,
+//! sample; after the wait it runs on for both, restarted only by a dither cycle, the end
+//! of a free hold through the noise, or the governor letting go (its estimate is no sum);
+//! the count is kept modulo 2^16 and trusted only up to that many samples after the
+//! setpoint moved. Holding a free piston through the noise,
 //! `cycle` is 1 and `pulse_start` the input it was frozen at. Every entry into the creep ends any
 //! dither cycle (a saved state that creeps with one under way is refused), as do a new
 //! setpoint and a freeze. Where each acts: the back-off
@@ -1536,7 +1538,7 @@ impl HoldState {
                 if moved && left <= PULSE_RANGE * band {
                     return self.start_pulses(config, setpoint, position, base, true);
                 }
-                return u;
+                return self.disarm(u);
             }
             self.held_u += sided_input(config, setpoint - position, s);
         } else {
@@ -1561,6 +1563,16 @@ impl HoldState {
         }
     }
 
+    /// The approach governor lets go: `held_u`, its equilibrium estimate while armed, sums
+    /// the inputs from here on (see [`Self::fast_cycle`]).
+    #[cold]
+    fn disarm(&mut self, u: f64) -> f64 {
+        self.direction = 0;
+        self.held_u = 0.0;
+        self.cycle_start = self.phase as u16;
+        u
+    }
+
     /// The approach governor: in an approach after a setpoint change (`direction` the
     /// side the setpoint lies on), within [`GOVERNOR_RANGE`] bands of the setpoint, u may
     /// push beyond the estimated equilibrium input `held_u` only by the input of
@@ -1582,8 +1594,7 @@ impl HoldState {
         if (self.still >= QUIET_SAMPLES && !sided)
             || (self.still == 0 && self.last_motion == -self.direction.signum())
         {
-            self.direction = 0;
-            return u;
+            return self.disarm(u);
         }
         // The error left towards the setpoint: passed, the governor lets go (the one-sided
         // approach once past the setpoint's count); outside its range, it waits (the
@@ -1591,8 +1602,7 @@ impl HoldState {
         let s = f64::from(self.direction.signum());
         let left = (setpoint - position) * s;
         if left < -ENTRY_FACTOR * config.band || (left <= 0.0 && !sided) {
-            self.direction = 0;
-            return u;
+            return self.disarm(u);
         }
         if sided {
             return self.sided_cap(config, s, left, u);
@@ -2513,6 +2523,30 @@ mod tests {
     /// [`SIDED_MARGIN`] bands at the family's largest gain, plus [`SIDED_GAIN`] times the
     /// input of the error left; a rest short of the setpoint with u on the cap starts the
     /// next stage from the cap.
+    #[test]
+    fn the_governor_letting_go_restarts_the_sum_of_inputs() {
+        let config = HoldConfig::new(0.01, 0.596);
+        let mut state = HoldState::AT_REST;
+        // Armed long after the setpoint moved, `held_u` its equilibrium estimate and
+        // `cycle_start` left from before the step.
+        state.direction = 1;
+        state.held_u = 30.0;
+        state.phase = CYCLE_WAIT + 200;
+        state.cycle_start = 7;
+        state.still = QUIET_SAMPLES;
+        // At rest short of the setpoint: it lets go, and the law's input passes.
+        assert_eq!(state.govern(&config, 10.0, 9.0, 12.0), 12.0);
+        assert_eq!(state.direction, 0);
+        assert_eq!(state.summed(), 0);
+        // From here the sum is the inputs', its mean theirs.
+        for u in [4.0, 5.0, 6.0] {
+            state.govern(&config, 10.0, 9.0, u);
+            state.phase += 1;
+        }
+        assert_eq!(state.summed(), 3);
+        assert_eq!(state.held_u / f64::from(state.summed()), 5.0);
+    }
+
     #[test]
     fn the_sum_of_inputs_is_not_used_once_its_count_has_wrapped() {
         let config = HoldConfig::new(0.01, 0.596);
