@@ -581,9 +581,11 @@ pub const NOISE_FLOOR: f64 = 1.0;
 /// Weight of a new sample in the slow running mean of `|y(k) - 2 y(k-1) + y(k-2)|` (a time
 /// constant of 5 s at the paper's sample period), which a transient raises little.
 pub const SLOW_NOISE_FILTER: f64 = 0.002;
-/// Above this slow noise level, in bands, the measurement counts as noisy: rests are judged and
-/// held with the filtered input and no pulses are made (white noise of one band's standard
-/// deviation gives a level of about two bands; a quantized motion stays under one).
+/// Above this slow noise level, in bands, the measurement counts as noisy: rests are judged
+/// on the filtered position and held with the filtered input; pulses are still made, judged
+/// on the filtered position once the noise level exceeds [`NOISE_FLOOR`] bands (white noise
+/// of one band's standard deviation gives a level of about two bands; a quantized motion
+/// stays under one).
 pub const NOISY_LEVEL: f64 = 1.5;
 /// With a noisy measurement, the filtered position counts as moved when it leaves the rest
 /// position by more than this multiple of the noise level (about four standard deviations
@@ -1434,8 +1436,9 @@ impl HoldState {
             self.valve = last_u + play;
         }
         // A noisy measurement passes its noise to u through the law: rests are then judged
-        // and held with the filtered input, and no pulses are made (their effect could not
-        // be told from the noise). Its rests are judged on the filtered position.
+        // on the filtered position and held with the filtered input. Pulses are still made
+        // (they position the stick-slip plants with play), judged on the filtered position
+        // once the noise level exceeds NOISE_FLOOR bands.
         let noisy = slow_noise > NOISY_LEVEL * band;
         let (here, threshold, last_u) = if noisy {
             (self.position, NOISY_MOVE * self.noise, self.u_filtered)
