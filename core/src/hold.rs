@@ -343,9 +343,9 @@
 //! motion still to come and `held_u` the creep's input. The sum from `cycle_start` restarts
 //! every sample until [`CYCLE_WAIT`] samples after the setpoint moved, except through a
 //! rest through the noise (where the dither is not timed), which restarts it at its first
-//! sample; after the wait it runs on for both, restarted only by a dither cycle, the end
-//! of a free hold through the noise, or the governor letting go (its estimate is no sum);
-//! the count is kept modulo 2^16 and trusted only up to that many samples after the
+//! sample; after the wait it runs on for both, restarted only by a dither cycle, or when
+//! the law takes over again from the governor, a hold or the pulses (whose inputs are no
+//! sum); the count is kept modulo 2^16 and trusted only up to that many samples after the
 //! setpoint moved. Holding a free piston through the noise,
 //! `cycle` is 1 and `pulse_start` the input it was frozen at. Every entry into the creep ends any
 //! dither cycle (a saved state that creeps with one under way is refused), as do a new
@@ -1324,15 +1324,11 @@ impl HoldState {
             position
         };
         let error = setpoint - here;
-        if (setpoint - self.setpoint).abs() > band {
+        if (setpoint - self.setpoint).abs() > band
+            || error.abs() > RELEASE_FACTOR * PULSE_RANGE * band
+        {
             self.mode = HoldMode::Track;
-            self.direction = 0;
-            return u;
-        }
-        if error.abs() > RELEASE_FACTOR * PULSE_RANGE * band {
-            self.mode = HoldMode::Track;
-            self.direction = 0;
-            return u;
+            return self.let_go(u);
         }
         if self.phase < PULSE_WAIT || self.still < QUIET_SAMPLES {
             if moved
@@ -1541,7 +1537,7 @@ impl HoldState {
                 if moved && left <= PULSE_RANGE * band {
                     return self.start_pulses(config, setpoint, position, base, true);
                 }
-                return self.disarm(u);
+                return self.let_go(u);
             }
             self.held_u += sided_input(config, setpoint - position, s);
         } else {
@@ -1566,10 +1562,12 @@ impl HoldState {
         }
     }
 
-    /// The approach governor lets go: `held_u`, its equilibrium estimate while armed, sums
-    /// the inputs from here on (see [`Self::fast_cycle`]).
+    /// The law's input `u` from here on, the governor not armed: when the governor lets go,
+    /// or a hold releases the piston to the law. `held_u`, the governor's equilibrium
+    /// estimate or the held input until now, sums the inputs from here on (see
+    /// [`Self::fast_cycle`]).
     #[cold]
-    fn disarm(&mut self, u: f64) -> f64 {
+    fn let_go(&mut self, u: f64) -> f64 {
         self.direction = 0;
         self.held_u = 0.0;
         self.cycle_start = self.phase as u16;
@@ -1597,7 +1595,7 @@ impl HoldState {
         if (self.still >= QUIET_SAMPLES && !sided)
             || (self.still == 0 && self.last_motion == -self.direction.signum())
         {
-            return self.disarm(u);
+            return self.let_go(u);
         }
         // The error left towards the setpoint: passed, the governor lets go (the one-sided
         // approach once past the setpoint's count); outside its range, it waits (the
@@ -1605,7 +1603,7 @@ impl HoldState {
         let s = f64::from(self.direction.signum());
         let left = (setpoint - position) * s;
         if left < -ENTRY_FACTOR * config.band || (left <= 0.0 && !sided) {
-            return self.disarm(u);
+            return self.let_go(u);
         }
         if sided {
             return self.sided_cap(config, s, left, u);
@@ -1869,8 +1867,7 @@ impl HoldState {
                 };
                 if error > (release * band).max(margin) {
                     self.mode = HoldMode::Track;
-                    self.direction = 0;
-                    return u;
+                    return self.let_go(u);
                 }
                 self.held_u
             }
@@ -2527,7 +2524,7 @@ mod tests {
     /// input of the error left; a rest short of the setpoint with u on the cap starts the
     /// next stage from the cap.
     #[test]
-    fn the_governor_letting_go_restarts_the_sum_of_inputs() {
+    fn letting_go_to_the_law_restarts_the_sum_of_inputs() {
         let config = HoldConfig::new(0.01, 0.596);
         let mut state = HoldState::AT_REST;
         // Armed long after the setpoint moved, `held_u` its equilibrium estimate and
