@@ -1569,8 +1569,7 @@ impl HoldState {
     #[cold]
     fn let_go(&mut self, u: f64) -> f64 {
         self.direction = 0;
-        self.held_u = 0.0;
-        self.cycle_start = self.phase as u16;
+        self.restart_sum(self.phase as u16);
         u
     }
 
@@ -1687,8 +1686,7 @@ impl HoldState {
         } else {
             self.cycle = side;
         }
-        self.cycle_start = phase;
-        self.held_u = 0.0;
+        self.restart_sum(phase);
         None
     }
 
@@ -1737,8 +1735,7 @@ impl HoldState {
             self.cycle = 0;
             self.rest_u = self.held_u;
             self.still = 0;
-            self.held_u = 0.0;
-            self.cycle_start = (self.phase as u16).wrapping_add(1);
+            self.restart_sum((self.phase as u16).wrapping_add(1));
             return u;
         }
         if !capped && error.abs() > NOISY_DEAD_ZONE * band {
@@ -1815,9 +1812,8 @@ impl HoldState {
                 // free hold's mean input. After the wait, and in the law's fast cycle through
                 // play, the sum from `cycle_start` runs on (see [`Self::fast_cycle`]): the
                 // mean of a fast cycle must span whole periods of it.
-                self.held_u = 0.0;
                 self.cycle = 0;
-                self.cycle_start = (self.phase as u16).wrapping_add(1);
+                self.restart_sum((self.phase as u16).wrapping_add(1));
             }
         }
         let error = (setpoint - self.position).abs();
@@ -1917,8 +1913,7 @@ impl HoldState {
                     && !(noisy && self.still > 0)
                 {
                     // The sum of the inputs the fast cycle's mean is taken from starts again.
-                    self.held_u = 0.0;
-                    self.cycle_start = self.phase as u16;
+                    self.restart_sum(self.phase as u16);
                 }
                 if noisy
                     && !was_stuck
@@ -2054,6 +2049,14 @@ impl HoldState {
         } else {
             0
         }
+    }
+
+    /// Restarts the sum of inputs in `held_u` (see [`Self::summed`]): empty, counted from
+    /// phase `at` (modulo 2^16).
+    #[inline]
+    fn restart_sum(&mut self, at: u16) {
+        self.held_u = 0.0;
+        self.cycle_start = at;
     }
 
     /// Whether the law's motion is its fast cycle through play, which the noise level cannot
