@@ -286,7 +286,7 @@ fn class_of(plant: &FamilyPlant) -> usize {
 ///   "Limits"); on each of those plants at least five runs in six meet all three bounds.
 ///
 /// - on every plant with static friction and play in the valve, more runs meet the bounds
-///   than before (the pulses' play inverse, `pfc_core::hold`, "Play").
+///   than before (the pulses' play inverse, `core/src/hold/pulses.rs`, "Play").
 ///
 /// - in each class, at least [`MINIMUM_MET`] runs meet all three bounds.
 ///
@@ -295,7 +295,7 @@ fn class_of(plant: &FamilyPlant) -> usize {
 ///   that is more (issue 6's law never rests there): no run ends further off than issue 6's
 ///   law leaves the piston.
 ///
-/// On the plants with play but no friction the one-sided creep (`pfc_core::hold`, "Creep")
+/// On the plants with play but no friction the one-sided creep (`core/src/hold/creep.rs`, "Creep")
 /// positions the piston; their runs are held to [`MINIMUM_MET`] only, as the law's own
 /// limit cycle (30 % gain excess, two samples of delay) is not taken over. A breakdown per
 /// class, step and direction prints which bounds the runs miss.
@@ -533,7 +533,7 @@ fn a_breakaway_moves_the_piston_by_at_least_this_much() {
 /// preset and a stick-slip plant, 10 -> 11 mm. The hold logic must freeze u (its
 /// peak-to-peak 0, below the plain law's) in all 12 runs, as it does today, with the Sse
 /// bound met wherever it does, and u must nowhere chatter more than with issue 6's law.
-/// (Before the free hold through the noise, `pfc_core::hold`, "Noise", the piston of the
+/// (Before the free hold through the noise, `core/src/hold/freeze.rs`, "Noise", the piston of the
 /// realistic preset at alpha 0.99 with the full-order observer was never seen stuck through
 /// the noise, and that run was issue 6's.)
 #[test]

@@ -1,0 +1,314 @@
+//! The approach governor and the one-sided approach: u capped on the last part of an
+//! approach after a step, so that the piston does not land past the setpoint.
+//!
+//! **Approach.** Positioning practice slows the last part of an approach (a creep zone
+//! before the target) so that a piston does not land past it. After a step of at most
+//! [`GOVERNOR_STEP`] bands on a piston known to stick (pulses have been used on it), or of
+//! more than [`FREE_GOVERNOR_STEP`] bands on one not known to stick that was frozen at rest
+//! before the step, from a rest with input `u0` at `y0`, the logic estimates the
+//! setpoint's equilibrium input `u0 + (r - y0) / G`. Within [`GOVERNOR_RANGE`] bands of the
+//! setpoint, u may lie beyond that estimate (towards the setpoint) only by the input of
+//! [`GOVERNOR_GAIN`] times the error left, at the model's gain. The estimate is off by the
+//! gain error times the step, so the governor may stop the piston short: it lets go for the
+//! rest of the approach as soon as the piston rests [`QUIET_SAMPLES`], moves back (judged
+//! on a sample of motion: until the piston first moves after the step, the last motion is
+//! the one that ended the rest before it) or passes the setpoint. The pulses then finish
+//! the positioning; a piston the governor stops at the edge of its range, an estimate far
+//! off, rests beyond the pulses' [`PULSE_RANGE`] and is left to the law. Larger steps (an
+//! estimate further off than the pulses reach) and noisy measurements are not governed.
+//! A piston that never came to rest before the step (the law's limit cycle through play)
+//! gives no input that held it, and is not governed unless known to stick.
+//!
+//! On a piston not known to stick and whose play is not measured, the estimate at the
+//! model's gain would carry a plant of larger gain past the setpoint (the law itself, with
+//! a 30 % gain excess and two samples of delay, lands a count or several past on the small
+//! steps). Positioning practice approaches such a target from one side, in stages that each
+//! end short of it (a reference governor whose admissible set holds for every plant of the
+//! family): after a step of more than [`SIDED_STEP`] bands from a rest (frozen on the
+//! count before the step, or, on a step of at most [`FREE_GOVERNOR_STEP`] bands, the law's
+//! rest), u may lie beyond the input that moves the piston by the step less
+//! [`SIDED_MARGIN`] bands *at the family's largest gain* ([`GAIN_HIGH`] times the model's),
+//! only by [`SIDED_GAIN`] times the input of the error left, on the whole approach, not
+//! only within [`GOVERNOR_RANGE`]. At any gain of the family the equilibrium of that cap
+//! lies short of the setpoint; a slower plant stops further short. Each rest of
+//! [`SIDED_REST`] samples with u on the cap starts the next stage from there, from the
+//! input that holds the piston (the cap): the distance left shrinks geometrically (by at
+//! least the ratio of the smallest gain to the largest a stage), always from the same side.
+//! A stage the piston does not follow (less than [`SIDED_PROGRESS`] of the distance it aimed
+//! at) adds its input to the last one; once those stages would have moved a free piston by
+//! [`SIDED_STUCK`] bands at the smallest gain ([`GAIN_LOW`]), the piston sticks: pulses
+//! from the cap take over if it has moved since the step (the stage before stopped it
+//! where the breakaway left it), else the law (behind play, or friction the law's ramp
+//! breaks). A rest with the law's own input within the cap is the law's, and a piston
+//! past the setpoint's count, or moving back, is left to the law as well. On the
+//! setpoint's count the free hold freezes it (see "Hold" in `hold/freeze.rs`).
+//!
+//! With play learned (`w` > 0), on a step of at most [`GOVERNOR_VALVE_STEP`] bands, the
+//! governor caps the valve, not the input:
+//! the law's input moves the valve only once it has crossed the play, so a cap on the input
+//! would leave the valve wherever the law's first push put it, and the valve would keep
+//! pushing the piston on while the law's input comes back through the play. This is the
+//! creep zone through the backlash inverse of the pulses: the equilibrium estimate is the
+//! valve's (`V0 + (r - y0) / G`, `V0` the valve estimate at the rest), the input is left as
+//! the law has it while it keeps the valve within the cap (a reversal inside the play moves
+//! nothing), is held on the play's edge where it would carry the valve past the cap, and is
+//! brought across the play to put the valve back on the cap when the shrinking cap has
+//! passed it.
+
+use super::creep::{GAIN_HIGH, GAIN_LOW};
+use super::pulses::{PULSE_RANGE, QUIET_SAMPLES};
+use super::{HoldConfig, HoldState, ENTRY_FACTOR, HOLD_FACTOR};
+
+/// Distance from the setpoint, in bands, within which the approach governor acts: a little
+/// beyond [`PULSE_RANGE`], so that a piston the governor stops at the edge of its range (an
+/// estimate far off) rests out of the pulses' reach and is left to the law.
+pub const GOVERNOR_RANGE: f64 = 55.0;
+/// The largest step, in bands, the approach governor acts on.
+pub const GOVERNOR_STEP: f64 = 1500.0;
+/// The smallest step, in bands, the approach governor acts on for a piston not known to stick
+/// (one frozen at rest on the setpoint's count before the step: its input held it) whose
+/// play estimate is not 0 (the creep's measurement; with the estimate 0 the one-sided
+/// approach acts instead, [`SIDED_STEP`]). The largest step, too, the one-sided approach
+/// takes from a rest of the law's own, not frozen (on larger ones it lost runs on the
+/// plants with play and no friction, measured by `core/tests/hunting.rs`), and on which a
+/// free piston's frozen input is moved back ([`FREE_HOLD_BACKOFF`]).
+///
+/// [`FREE_HOLD_BACKOFF`]: super::FREE_HOLD_BACKOFF
+pub const FREE_GOVERNOR_STEP: f64 = 150.0;
+/// The approach governor's allowance, as a multiple of the input of the error left.
+pub const GOVERNOR_GAIN: f64 = 4.0;
+/// The magnitude of [`HoldState::direction`] while tracking that marks the one-sided
+/// approach on a free piston (see the module doc, "Approach").
+pub const SIDED: i8 = 2;
+/// The one-sided approach's allowance, as a multiple of the input of the error left (see
+/// the module doc, "Approach", and "Limits" in `hold/mod.rs` for the values measured).
+pub const SIDED_GAIN: f64 = 6.0;
+/// The smallest step, in bands, of the one-sided approach: the 0.1 mm steps of the grid of
+/// `core/tests/hunting.rs` are left to the law, the dither hold and the back-off (with them,
+/// a run that met the bounds without the logic lost them).
+pub const SIDED_STEP: f64 = 20.0;
+/// Samples a piston in the one-sided approach must rest, u on the cap, before the next
+/// stage.
+pub const SIDED_REST: u32 = 20;
+/// The least share of the distance a stage of the one-sided approach aimed at that it must
+/// cover for the next stage to follow (a free piston covers at least the smallest gain's
+/// share over the largest's).
+pub const SIDED_PROGRESS: f64 = 0.25;
+/// A stage of the one-sided approach that would have moved a free piston by at least this
+/// many bands at the smallest gain ([`GAIN_LOW`]) and did not move it shows that the
+/// piston sticks: pulses take over.
+pub const SIDED_STUCK: f64 = 2.0;
+/// The one-sided approach aims this many bands short of the setpoint.
+pub const SIDED_MARGIN: f64 = 0.5;
+
+/// The input change that takes a piston by `step` (mm, towards side `s`) less
+/// [`SIDED_MARGIN`] bands at the family's largest gain ([`GAIN_HIGH`] times the model's):
+/// at any gain of the family it ends short of the setpoint.
+fn sided_input(config: &HoldConfig, step: f64, s: f64) -> f64 {
+    (step - s * SIDED_MARGIN * config.band) * config.inv_gain / GAIN_HIGH
+}
+
+// The approach governor through play.
+
+/// The largest step, in bands, on which the approach governor, with play learned, caps the
+/// valve behind the play rather than the input. On larger steps the cap is on the input:
+/// there the valve's equilibrium estimate is off by the gain error times the step (0.6 mm
+/// at 30 % on 2 mm), more than the governor's range, and in the runs traced a cap on the
+/// valve there lost runs (the pulses did not finish where it stopped the piston).
+pub const GOVERNOR_VALVE_STEP: f64 = 200.0;
+
+impl HoldState {
+    /// Arms the approach governor for a step to `setpoint` from a piston at rest at
+    /// `position` with the input `base` (`held`: the input it was frozen at).
+    pub(super) fn arm(
+        &mut self,
+        config: &HoldConfig,
+        setpoint: f64,
+        position: f64,
+        base: f64,
+        noisy: bool,
+        held: bool,
+    ) {
+        let step = setpoint - position;
+        if step.abs() > SIDED_STEP * config.band
+            && (held || step.abs() <= FREE_GOVERNOR_STEP * config.band)
+            && self.amplitude == 0.0
+            && self.play == 0.0
+            && !noisy
+        {
+            let s: i8 = if step > 0.0 { 1 } else { -1 };
+            self.direction = SIDED * s;
+            self.pulse_start = position;
+            self.cycle_start = 0;
+            self.held_u = base + sided_input(config, step, f64::from(s));
+        } else if step.abs() > config.band
+            && step.abs() <= GOVERNOR_STEP * config.band
+            && (self.amplitude > 0.0
+                || (held && self.amplitude == 0.0 && step.abs() > FREE_GOVERNOR_STEP * config.band))
+            && !noisy
+        {
+            self.direction = if step > 0.0 { 1 } else { -1 };
+            self.held_u = base + step * config.inv_gain;
+            // Where the step began (unused by the pulses until they start).
+            self.pulse_start = position;
+            if self.play > 0.0 && step.abs() <= GOVERNOR_VALVE_STEP * config.band {
+                // With play, the estimate is the valve's (see [`Self::govern_valve`]).
+                self.held_u = self.valve + step * config.inv_gain;
+            }
+        } else {
+            self.direction = 0;
+        }
+    }
+
+    /// The one-sided approach at a rest of the piston at `position` (the governor armed
+    /// with [`SIDED`], `held_u` the stage's equilibrium estimate, `pulse_start` where the
+    /// piston was when the stage began, `cycle_start` the stages since it last moved),
+    /// while the law's input `u` pushes beyond the cap: the next stage starts from the
+    /// input that holds the piston here, aimed [`SIDED_MARGIN`] bands short of the setpoint
+    /// at the family's largest gain. A stage the piston does not follow adds its input to
+    /// the last one; once those would have moved a free piston by [`SIDED_STUCK`] bands at
+    /// the smallest gain, the piston sticks: pulses from the input that held it if it
+    /// moved since the step, else the law (see the module doc, "Approach"). Returns the
+    /// input.
+    #[cold]
+    fn restage(&mut self, config: &HoldConfig, setpoint: f64, position: f64, u: f64) -> f64 {
+        let s = f64::from(self.direction.signum());
+        let left = (setpoint - position) * s;
+        let band = config.band;
+        let cap = self.held_u + s * SIDED_GAIN * left.max(0.0) * config.inv_gain;
+        if left < ENTRY_FACTOR * band || (u - cap) * config.gain * s <= 0.0 {
+            // On the setpoint's count (the free hold freezes it there), or the law's input
+            // within the cap (the law's own approach: its rests are the law's).
+            return self.sided_cap(config, s, left, u);
+        }
+        // The cap held the piston at this rest.
+        let base = cap;
+        let aimed = (setpoint - self.pulse_start) * s - SIDED_MARGIN * band;
+        let progress = (position - self.pulse_start) * s;
+        if progress < (SIDED_PROGRESS * aimed).max(ENTRY_FACTOR * band) {
+            self.cycle_start = self.cycle_start.saturating_add(1);
+            let aim = (left - SIDED_MARGIN * band).max(0.0) * GAIN_LOW / GAIN_HIGH;
+            if f64::from(self.cycle_start) * aim >= SIDED_STUCK * band && left > HOLD_FACTOR * band
+            {
+                self.direction = 0;
+                self.cycle_start = 0;
+                // Not moved since the step (play, or friction the law breaks): the law's.
+                let moved = (self.pulse_start - self.setpoint).abs() > HOLD_FACTOR * band;
+                if moved && left <= PULSE_RANGE * band {
+                    return self.start_pulses(config, setpoint, position, base, true);
+                }
+                return self.let_go(u);
+            }
+            self.held_u += sided_input(config, setpoint - position, s);
+        } else {
+            self.cycle_start = 0;
+            self.pulse_start = position;
+            self.held_u = base + sided_input(config, setpoint - position, s);
+        }
+        self.still = 0;
+        self.anchor = position;
+        self.sided_cap(config, s, left, u)
+    }
+
+    /// The law's input `u` within the one-sided approach's cap: the stage's equilibrium
+    /// estimate `held_u` plus [`SIDED_GAIN`] times the input of the error `left` (towards
+    /// side `s`).
+    fn sided_cap(&self, config: &HoldConfig, s: f64, left: f64, u: f64) -> f64 {
+        let allowed = SIDED_GAIN * left.max(0.0);
+        if (u - self.held_u) * config.gain * s > allowed {
+            self.held_u + s * allowed * config.inv_gain
+        } else {
+            u
+        }
+    }
+
+    /// The law's input `u` from here on, the governor not armed: when the governor lets go,
+    /// or a hold releases the piston to the law. `held_u`, the governor's equilibrium
+    /// estimate or the held input until now, sums the inputs from here on (see
+    /// [`Self::fast_cycle`]).
+    #[cold]
+    pub(super) fn let_go(&mut self, u: f64) -> f64 {
+        self.direction = 0;
+        self.restart_sum(self.phase as u16);
+        u
+    }
+
+    /// The approach governor: in an approach after a setpoint change (`direction` the
+    /// side the setpoint lies on), within [`GOVERNOR_RANGE`] bands of the setpoint, u may
+    /// push beyond the estimated equilibrium input `held_u` only by the input of
+    /// [`GOVERNOR_GAIN`] times the error left.
+    #[inline(always)]
+    pub(super) fn govern(
+        &mut self,
+        config: &HoldConfig,
+        setpoint: f64,
+        position: f64,
+        u: f64,
+    ) -> f64 {
+        if self.direction == 0 {
+            // Not armed: `held_u` sums the inputs of a dither cycle (see [`Self::dither`]).
+            self.held_u += u;
+            return u;
+        }
+        // The one-sided approach goes on by stages from each rest (see [`Self::restage`]).
+        let sided = self.direction.abs() == SIDED;
+        if sided && self.still >= SIDED_REST {
+            return self.restage(config, setpoint, position, u);
+        }
+        // Moved back: judged only on a sample of motion, as the last motion before the
+        // piston first moves may be that of the approach before the step.
+        if (self.still >= QUIET_SAMPLES && !sided)
+            || (self.still == 0 && self.last_motion == -self.direction.signum())
+        {
+            return self.let_go(u);
+        }
+        // The error left towards the setpoint: passed, the governor lets go (the one-sided
+        // approach once past the setpoint's count); outside its range, it waits (the
+        // one-sided approach has no range).
+        let s = f64::from(self.direction.signum());
+        let left = (setpoint - position) * s;
+        if left < -ENTRY_FACTOR * config.band || (left <= 0.0 && !sided) {
+            return self.let_go(u);
+        }
+        if sided {
+            return self.sided_cap(config, s, left, u);
+        }
+        if left > GOVERNOR_RANGE * config.band {
+            return u;
+        }
+        if self.play > 0.0
+            && (setpoint - self.pulse_start).abs() <= GOVERNOR_VALVE_STEP * config.band
+        {
+            return self.govern_valve(config, s, left, u);
+        }
+        // Where u would hold the piston, at the model's gain, beyond the estimate's
+        // setpoint (mm): at most GOVERNOR_GAIN times the error left.
+        let allowed = GOVERNOR_GAIN * left;
+        if (u - self.held_u) * config.gain * s > allowed {
+            self.held_u + s * allowed * config.inv_gain
+        } else {
+            u
+        }
+    }
+
+    /// The approach governor on a plant with play: the cap of [`Self::govern`] on the
+    /// valve behind the play (estimate `valve`, half-width `play`), `held_u` the valve's
+    /// estimated equilibrium, `s` the side of the setpoint and `left` the error left
+    /// (within the governor's range). The law's input moves the valve only once it has
+    /// crossed the play, so a cap on the input would leave the valve wherever the law's
+    /// first push put it: the input is kept where the valve stays within the cap, and
+    /// brought across the play to put the valve back on the cap when the cap has moved
+    /// past it.
+    #[cold]
+    fn govern_valve(&self, config: &HoldConfig, s: f64, left: f64, u: f64) -> f64 {
+        let play = f64::from(self.play);
+        let cap = self.held_u + s * GOVERNOR_GAIN * left * config.inv_gain;
+        if (self.valve - cap) * s > 0.0 {
+            cap - s * play
+        } else if (u - cap) * s > play {
+            cap + s * play
+        } else {
+            u
+        }
+    }
+}

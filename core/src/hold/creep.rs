@@ -1,0 +1,510 @@
+//! The one-sided creep across play: a piston free of friction behind play positioned by a
+//! monotonic creep of u, the play measured on its first arrival.
+//!
+//! **Creep.** On a piston free of friction behind play the law limit-cycles: at each
+//! reversal its disturbance estimate has to swing across the whole play while the valve
+//! stands still, and the valve overshoots again. The piston never rests, so none of the other
+//! mechanisms acts on it. Machine-tool practice against backlash is unidirectional positioning: the
+//! target is always approached from one side, slowly in the last part (the final creep), and
+//! a piston that passed it is backed off beyond the play and brought in again. Without
+//! friction the piston settles at the model's gain times the valve, and a valve pushed
+//! monotonically stays where the push left it once u stops, so such an approach ends at rest
+//! with no reversal and no play crossed. The logic takes the law's cycle over
+//! ([`HoldMode::Creep`]) when, at least [`CYCLE_WAIT`] samples after the setpoint moved and
+//! within [`CREEP_RANGE`] bands of it, a piston not at rest moves away past the setpoint
+//! while the law's input swings back against the motion by more than [`CYCLE_INPUT`] stuck
+//! inputs from its filtered value (the valve, behind the play, has not followed it). u then
+//! ramps on the way the law turned it ([`ENGAGE_RATE`] a sample) until the piston turns
+//! towards the setpoint: for a first-order piston the valve's equilibrium is where it turns,
+//! so nothing is left to come. From there u creeps monotonically towards the setpoint: each
+//! sample by [`CREEP_GAIN`] times the input of the error left after the motion still to come,
+//! which is the model's lag (the valve's travel at the model's gain, decaying with
+//! [`LAG_POLE`]) scaled by the plant's gain as the motion seen since the valve engaged shows
+//! it against the model's (a count's allowance for the quantization, at most [`GAIN_HIGH`]
+//! times the model's gain), and at least the measured speed times the slow time constant.
+//! The creep aims [`CREEP_MARGIN`] bands short of the setpoint, stops on its count, and
+//! holds the piston there once it has rested [`ARRIVE_SAMPLES`]. A piston carried a band past
+//! is turned back across the play and brought in from the other side.
+//!
+//! The first arrival measures the play: u ramps back from the input the creep left
+//! ([`ENGAGE_RATE`]) until the piston moves a count; the input's travel is the play's width
+//! (the valve rested on one edge, and moves once u reaches the other) plus the valve's travel
+//! before the piston shows it ([`SHOWN_FACTOR`], the parabola of the slow pole at the
+//! smallest gain, [`GAIN_LOW`], plus [`LAG_SAMPLES`] of lag: an upper bound, so the play is
+//! not overestimated). u then goes straight back to the input the creep left: pushed from the
+//! other side now, the valve returns exactly where it held the piston, whatever it
+//! travelled beyond, and the piston returns there and is held. With the play measured (at
+//! least [`PLAY_MIN`] units; [`PLAY_NONE`] marks a measurement that found less), a step from
+//! a hold (of at most [`CREEP_STEP`] bands) and a new setpoint during the creep are crept
+//! from the valve estimate: at once if u rests on the edge of the play towards the
+//! setpoint (within [`ENGAGED_GAP`]), else after a jump to [`PLAY_MARGIN`] short of the
+//! play's far edge and a ramp, from rest, slow enough that the valve's travel before the
+//! piston shows it moves the piston by at most [`SHOWN_SHARE`] of the distance at the largest
+//! gain. A new setpoint while the play is being measured goes back to the input the creep
+//! left (the valve has not moved), which creeps on towards it. The pulses and the hold
+//! are otherwise unchanged.
+//!
+//! Friction gives itself away in the creep: a piston that moves by more than [`JUMP_BANDS`]
+//! in a sample, and by more than [`JUMP_FACTOR`] times its recent speed, broke away, and one
+//! that rests [`TURN_REST`] samples while u ramps to turn it sticks; either way the creep
+//! gives way to the law and the pulses (the piston is marked as sticking). A creep whose
+//! measurement turns noisy gives way too. The creep hands the piston back to the law for
+//! good on its setpoint ([`CREEP_GIVEN_UP`]: the law's cycle is not taken over again until
+//! the setpoint moves) when it has not finished a sub-phase within [`CREEP_TIMEOUT`]
+//! samples, and when a piston known to stick, its play learned, is carried more than
+//! [`TURN_GUARD`] bands from the setpoint while being turned (or further than it was when the
+//! turn began): a positioner that cannot bring the piston in within a time, or that lets
+//! it run away, leaves it to the loop that keeps it near the setpoint rather than try again.
+//! A piston never seen stuck is then left to the law alone (no pulses: a piston free of
+//! friction inside the play only looks stuck to them). Without this, in the runs traced,
+//! the creep took the law's cycle over again and again: a creep across an unmeasured play
+//! from rest ramps so slowly that it timed out 30 s after the step, and the law's cycle
+//! taken over again a few seconds before the end of the run, its turn across the play
+//! (20 units at [`ENGAGE_RATE`]) carried the piston 7 mm away; on a stick-slip plant with
+//! play each new turn carried the piston 2.7 mm away before it stuck. The cycle is taken
+//! over only while the noise level stays within
+//! [`NOISE_FLOOR`] bands (under measurement noise of a count the creep would lose runs the
+//! law keeps: with it taken over at any noise level below [`NOISY_LEVEL`], 297 of the 396
+//! runs of the noise test on the family meet the Sse bound, against 308). The creep acts on
+//! the stick-slip plants with play as well, when the law's cycle there looks like the one
+//! above. The law's swing counts from [`CYCLE_INPUT`] stuck inputs: a law that ramps u
+//! slowly (alpha 0.99) swings it across the play with its filtered value close behind, and
+//! at two stuck inputs its slow cycles were not taken over (1178 runs of the family, 1200 at
+//! one; a new setpoint during the creep crosses the play from rest as soon as the piston
+//! has rested [`QUIET_SAMPLES`], not [`ARRIVE_SAMPLES`]: 1202). It costs one run on the
+//! plant without friction or play with a 30 % gain excess and two samples of delay, outside
+//! the bounds either way: the law's approach there is taken for a cycle and the turn
+//! carries the piston a millimetre past (that plant's worst overshoot 1010 % of the step
+//! instead of 30 %, its worst peak-to-peak 0.08 mm instead of 0.04).
+//!
+//! [`CYCLE_WAIT`]: super::CYCLE_WAIT
+//! [`CREEP_RANGE`]: super::CREEP_RANGE
+//! [`CYCLE_INPUT`]: super::CYCLE_INPUT
+//! [`NOISY_LEVEL`]: super::NOISY_LEVEL
+
+use super::pulses::{FIRST_PULSE, NO_PULSES, QUIET_SAMPLES};
+use super::{sqrt, HoldConfig, HoldMode, HoldState, NOISE_FLOOR, POSITION_FILTER};
+
+/// The largest step, in bands, a piston whose play has been learned is moved by the creep.
+pub const CREEP_STEP: f64 = 15000.0;
+/// The fastest ramp of u, units per sample, while crossing the play.
+pub const ENGAGE_RATE: f64 = 0.05;
+/// The valve's travel before a piston at rest shows it by a count grows as the root of this
+/// factor times the band, the ramp and the model's inverse gain: twice the slow time
+/// constant (100 samples) over the smallest gain of the family ([`GAIN_LOW`]).
+pub const SHOWN_FACTOR: f64 = 2.0 * 100.0 / GAIN_LOW;
+/// The share of the distance to the setpoint the valve's travel before the piston shows it
+/// may move the piston by, at the largest gain, when the play is crossed from rest.
+pub const SHOWN_SHARE: f64 = 0.5;
+/// How close, units of u, the input must lie to the estimated edge of the play for the valve
+/// to count as engaged.
+pub const ENGAGED_GAP: f64 = 0.05;
+/// The margin, units of u, left short of the learned play when the input jumps across it.
+pub const PLAY_MARGIN: f64 = 0.2;
+/// Creep speed: u moves by this fraction of the predicted error left's input each sample.
+pub const CREEP_GAIN: f64 = 0.01;
+/// The fastest creep, units of u per sample.
+pub const CREEP_RATE: f64 = 0.2;
+/// The creep aims this many bands short of the setpoint (the measurement's rounding).
+pub const CREEP_MARGIN: f64 = 0.3;
+/// The gain the creep's prediction assumes, as a multiple of the model's: the largest of the
+/// family, so that the motion still to come is never underestimated.
+pub const GAIN_HIGH: f64 = 1.4;
+/// The smallest gain, as a multiple of the model's, for the valve's travel before the
+/// piston shows it.
+pub const GAIN_LOW: f64 = 0.6;
+/// The pole the creep's prediction lets its motion still to come decay with (a little
+/// slower than the model's slow pole, 0.989).
+pub const LAG_POLE: f64 = 0.99;
+/// Samples of lag beyond the slow pole (the fast pole and the transport delay) in the
+/// valve's travel before the piston shows it.
+pub const LAG_SAMPLES: f64 = 6.0;
+/// A move of more than this many bands in one sample while u ramps across the play is a
+/// breakaway: the piston sticks, and the creep gives way.
+pub const JUMP_BANDS: f64 = 3.0;
+/// The least play, units of u, the creep counts as play: below it, steps are left to the law.
+pub const PLAY_MIN: f64 = 2.0;
+/// The play estimate that marks the play as measured and found below [`PLAY_MIN`] (or not
+/// yet found: the probe is under way).
+pub const PLAY_NONE: f32 = f32::MIN_POSITIVE;
+/// Samples a piston the creep brought onto the setpoint's count must rest there before it is
+/// held.
+pub const ARRIVE_SAMPLES: u32 = 30;
+/// Samples a piston returning after the play's measurement may rest off the setpoint's count
+/// before it is crept on from there.
+pub const RETURN_SAMPLES: u32 = 100;
+/// A breakaway moves the piston by more than this multiple of its recent speed in a sample.
+pub const JUMP_FACTOR: f64 = 2.0;
+/// Samples a piston may rest while u ramps to turn it before it counts as stuck (a piston
+/// free of friction turning under the ramp stays within a count for about 20).
+pub const TURN_REST: u32 = 120;
+/// A creep that has not finished after this many samples gives way to the law.
+pub const CREEP_TIMEOUT: u32 = 3000;
+/// A piston being turned by the creep that is carried further than this many bands from the
+/// setpoint (or than it was when the turn began, if further) is handed back to the law for
+/// good on this setpoint.
+pub const TURN_GUARD: f64 = 200.0;
+/// The tracking phase that marks the creep as given up on the current setpoint: the law's
+/// cycle is not taken over again until the setpoint moves.
+pub const CREEP_GIVEN_UP: u32 = u32::MAX;
+/// Sub-phases of [`HoldMode::Creep`], the magnitude of [`HoldState::direction`] (its sign the
+/// side the setpoint is approached towards): creeping with the valve engaged; crossing the
+/// play from rest; crossing it while the piston still moves the other way; crossing it the
+/// other way from a piston brought in by the creep, which measures the play; u back where
+/// the creep left it, the piston returning to where it rested; u frozen at the mean input
+/// of the law's fast cycle, the piston settling (the sign 1 until it rests).
+const CREEPING: i8 = 1;
+const ENGAGING: i8 = 2;
+pub(super) const TURNING: i8 = 3;
+const LEARNING: i8 = 4;
+const RETURNING: i8 = 5;
+/// u frozen at the mean input of the law's fast cycle taken over, until the piston rests.
+pub(super) const SETTLING: i8 = 6;
+/// The largest sub-phase of [`HoldMode::Creep`].
+pub(super) const CREEP_PHASES: i8 = SETTLING;
+
+/// The creep's sub-phase `sub` as kept in `direction`: signed with the side `s` (±1) the
+/// creep moves the valve to.
+fn signed(sub: i8, s: f64) -> i8 {
+    if s > 0.0 {
+        sub
+    } else {
+        -sub
+    }
+}
+
+impl HoldState {
+    /// Whether a piston at rest, held, is moved to `setpoint` by the creep: free of friction
+    /// (never seen stuck), its play measured, a clean measurement, a step of at most
+    /// [`CREEP_STEP`] bands.
+    pub(super) fn creeps_to(
+        &self,
+        config: &HoldConfig,
+        setpoint: f64,
+        position: f64,
+        noisy: bool,
+    ) -> bool {
+        self.amplitude == 0.0
+            && f64::from(self.play) >= PLAY_MIN
+            && !noisy
+            && (setpoint - position).abs() <= CREEP_STEP * config.band
+    }
+
+    /// Starts the creep from a piston held at `position` to the new `setpoint`, the play
+    /// measured: at once if the valve rests on the edge of the play towards it, else across
+    /// the play (a jump to [`PLAY_MARGIN`] short of its estimated edge, then the ramp).
+    #[cold]
+    pub(super) fn start_creep(&mut self, setpoint: f64, position: f64) -> f64 {
+        self.mode = HoldMode::Creep;
+        self.cycle = 0;
+        self.setpoint = setpoint;
+        self.phase = 0;
+        let s = if setpoint > position { 1.0 } else { -1.0 };
+        let play = f64::from(self.play);
+        let edge = self.valve + s * play;
+        if (edge - self.held_u) * s <= ENGAGED_GAP {
+            self.direction = signed(CREEPING, s);
+            self.rest_setpoint = position;
+            self.rest_u = self.held_u;
+            self.pulse_start = 0.0;
+        } else {
+            self.direction = signed(ENGAGING, s);
+            self.jump_to_edge(s);
+        }
+        self.held_u
+    }
+
+    /// A new setpoint during the creep: on towards it if the valve is engaged its way, else
+    /// across the play (from [`PLAY_MARGIN`] short of its estimated edge, once the play is
+    /// measured) until the piston turns towards it.
+    #[cold]
+    fn retarget(&mut self, setpoint: f64, position: f64) -> f64 {
+        let s = if setpoint > position { 1.0 } else { -1.0 };
+        self.setpoint = setpoint;
+        self.phase = 0;
+        if self.direction == signed(CREEPING, s) {
+            return self.held_u;
+        }
+        if self.direction == signed(LEARNING, -s) {
+            // Crossing the play back to measure it, the valve not moved yet: back to the
+            // input the creep left, which has the valve engaged towards the new setpoint.
+            self.held_u = self.rest_u;
+            self.direction = signed(CREEPING, s);
+            self.rest_setpoint = position;
+            self.pulse_start = 0.0;
+            return self.held_u;
+        }
+        // From rest across the play as from a hold; a piston still moving is turned.
+        let sub = if self.still >= QUIET_SAMPLES {
+            ENGAGING
+        } else {
+            TURNING
+        };
+        self.direction = signed(sub, s);
+        self.pulse_start = (setpoint - position).abs();
+        if f64::from(self.play) >= PLAY_MIN {
+            self.jump_to_edge(s);
+        }
+        self.held_u
+    }
+
+    /// Moves the input across the measured play towards `s`, to [`PLAY_MARGIN`] short of the
+    /// play's estimated edge, if that lies ahead of it.
+    fn jump_to_edge(&mut self, s: f64) {
+        let near = self.valve + s * (f64::from(self.play) - PLAY_MARGIN);
+        if (near - self.held_u) * s > 0.0 {
+            self.held_u = near;
+        }
+    }
+
+    /// Leaves the creep to the law: the rest references are those of the creep's setpoint
+    /// and input, so that a new setpoint counts as one.
+    #[cold]
+    fn end_creep(&mut self, u: f64) -> f64 {
+        self.mode = HoldMode::Track;
+        self.direction = 0;
+        self.phase = 0;
+        self.rest_setpoint = self.setpoint;
+        self.rest_u = self.held_u;
+        u
+    }
+
+    /// Leaves the creep to the law for good on this setpoint ([`CREEP_GIVEN_UP`]).
+    #[cold]
+    fn give_up_creep(&mut self, u: f64) -> f64 {
+        let u = self.end_creep(u);
+        self.phase = CREEP_GIVEN_UP;
+        if self.amplitude == 0.0 {
+            self.amplitude = NO_PULSES;
+        }
+        u
+    }
+
+    /// The creep holds the piston at the setpoint: u frozen, the rest references its own.
+    #[cold]
+    fn hold_here(&mut self) -> f64 {
+        self.mode = HoldMode::Hold;
+        self.direction = 0;
+        self.rest_setpoint = self.setpoint;
+        self.rest_u = self.held_u;
+        self.held_u
+    }
+
+    /// The end of a creep at the setpoint, approached towards `s`: held there, or, the
+    /// first time, before the play is measured, u is brought back across the play, which
+    /// measures it, and the piston in again the same way (see "Creep").
+    #[cold]
+    fn arrive(&mut self, s: f64) -> f64 {
+        if self.play != 0.0 {
+            return self.hold_here();
+        }
+        self.direction = signed(LEARNING, -s);
+        self.phase = 0;
+        // Where the crossing starts, the valve on the edge towards `s`.
+        self.rest_u = self.held_u;
+        // Marks the play as measured (none so far): the measurement is made once.
+        self.play = PLAY_NONE;
+        self.held_u
+    }
+
+    /// Whether the piston moved by more than [`JUMP_BANDS`] over the last sample, and by
+    /// more than [`JUMP_FACTOR`] times its recent speed (from the lag of the filtered
+    /// position), while u ramps across the play: a breakaway, not the smooth motion of a
+    /// piston free of friction.
+    fn jumped(&self, config: &HoldConfig, position: f64) -> bool {
+        let step = (position - self.last_position[1]).abs();
+        let speed = (position - self.position).abs() * POSITION_FILTER / (1.0 - POSITION_FILTER);
+        step > JUMP_BANDS * config.band && step > JUMP_FACTOR * speed
+    }
+
+    /// The piston broke away: it sticks, and is left to the law and the pulses.
+    #[cold]
+    fn sticks(&mut self, config: &HoldConfig, u: f64) -> f64 {
+        self.amplitude = FIRST_PULSE * config.stuck_input;
+        self.end_creep(u)
+    }
+
+    /// The valve's travel, units of u, before a piston at rest shows it by a count, when u
+    /// ramps at `rate`: at most (the smallest gain) the travel of the slow pole's parabola
+    /// to one count, plus the lag beyond it.
+    fn shown_travel(config: &HoldConfig, rate: f64) -> f64 {
+        sqrt(SHOWN_FACTOR * config.band * rate * config.inv_gain.abs()) + LAG_SAMPLES * rate
+    }
+
+    /// The ramp across the play from rest at `distance` (mm) from the setpoint: at most
+    /// [`ENGAGE_RATE`], and slow enough that the valve's travel before the piston shows it
+    /// moves the piston, at the largest gain, by at most [`SHOWN_SHARE`] of the distance.
+    fn engage_rate(config: &HoldConfig, distance: f64) -> f64 {
+        // shown_travel(rate) = a x + LAG_SAMPLES x^2 with x = sqrt(rate).
+        let a = sqrt(SHOWN_FACTOR * config.band * config.inv_gain.abs());
+        let most = SHOWN_SHARE * distance * config.inv_gain.abs() / GAIN_HIGH;
+        let x = (-a + sqrt(a * a + 4.0 * LAG_SAMPLES * most)) / (2.0 * LAG_SAMPLES);
+        (x * x).min(ENGAGE_RATE)
+    }
+
+    /// One sample of the creep.
+    #[cold]
+    pub(super) fn creeping(
+        &mut self,
+        config: &HoldConfig,
+        setpoint: f64,
+        position: f64,
+        u: f64,
+        moved: bool,
+        noisy: bool,
+    ) -> f64 {
+        let band = config.band;
+        self.phase = self.phase.saturating_add(1);
+        let sub = self.direction.abs();
+        if sub == SETTLING {
+            if self.phase > CREEP_TIMEOUT {
+                return self.give_up_creep(u);
+            }
+            if self.still >= ARRIVE_SAMPLES && self.noise > NOISE_FLOOR * band {
+                // At rest and still noisy: the measurement's own noise, left to the law.
+                return self.give_up_creep(u);
+            }
+            if self.still >= ARRIVE_SAMPLES {
+                // At rest: across the play from here, as from a hold.
+                let s = if setpoint > position { 1.0 } else { -1.0 };
+                self.direction = signed(ENGAGING, s);
+                self.phase = 0;
+                self.setpoint = setpoint;
+                self.pulse_start = (setpoint - position).abs();
+            }
+            return self.held_u;
+        }
+        if noisy && self.noise > NOISE_FLOOR * band {
+            // Its motion could not be told from the noise: left to the law (the slow level
+            // alone may still show the fast cycle taken over).
+            return self.end_creep(u);
+        }
+        if (setpoint - self.setpoint).abs() > band {
+            if (setpoint - position).abs() > CREEP_STEP * band {
+                return self.end_creep(u);
+            }
+            return self.retarget(setpoint, position);
+        }
+        if self.phase > CREEP_TIMEOUT {
+            return self.give_up_creep(u);
+        }
+        let s = if self.direction < 0 { -1.0 } else { 1.0 };
+        let gain = config.gain.abs();
+        if sub == CREEPING {
+            if (position - setpoint) * s >= band {
+                // Passed: u turns back across the play, and the piston comes in again from
+                // this side.
+                self.direction = signed(TURNING, -s);
+                self.phase = 0;
+                self.pulse_start = (setpoint - position).abs();
+                return self.held_u;
+            }
+            if (setpoint - position) * s <= 0.5 * band {
+                // On the setpoint's count: u stays, and the piston is held once it rests.
+                if self.still >= ARRIVE_SAMPLES {
+                    return self.arrive(s);
+                }
+                return self.held_u;
+            }
+            return self.creep_step(config, setpoint, position, s);
+        }
+        if sub == RETURNING {
+            if (setpoint - position).abs() <= 0.5 * band && self.still >= ARRIVE_SAMPLES {
+                return self.hold_here();
+            }
+            if self.still >= RETURN_SAMPLES {
+                // At rest off the setpoint's count: crept on from here.
+                return self.start_creep(setpoint, position);
+            }
+            return self.held_u;
+        }
+        // A piston turned across the play comes to rest only where it turns, briefly; one
+        // that rests longer while u ramps sticks. From rest, one that jumps broke away.
+        if self.jumped(config, position) || (sub == TURNING && self.still >= TURN_REST) {
+            return self.sticks(config, u);
+        }
+        if sub == TURNING
+            && self.amplitude > 0.0
+            && self.play > 0.0
+            && (setpoint - position) * s > (TURN_GUARD * band).max(self.pulse_start)
+        {
+            return self.give_up_creep(u);
+        }
+        let rate = if sub == ENGAGING {
+            Self::engage_rate(config, (setpoint - position).abs())
+        } else {
+            ENGAGE_RATE
+        };
+        if moved && f64::from(self.last_motion) == s {
+            // The valve moves the piston towards `s`: from rest, it has travelled a little
+            // before the piston showed it; turning a moving piston, the piston turns where
+            // it stands at the valve's equilibrium (nothing left to come).
+            let shown = if sub == TURNING {
+                0.0
+            } else {
+                Self::shown_travel(config, rate)
+            };
+            if sub == LEARNING {
+                let travel = (self.held_u - self.rest_u) * s;
+                let play = 0.5 * (travel - shown);
+                if play >= PLAY_MIN {
+                    self.play = play as f32;
+                    // Back to the input the creep left: the valve, pushed from the other
+                    // side now, returns exactly where the piston rested, whatever it
+                    // travelled beyond, and the piston returns there.
+                    self.held_u = self.rest_u;
+                    self.valve = self.held_u + s * play;
+                    self.direction = signed(RETURNING, -s);
+                    self.phase = 0;
+                    return self.held_u;
+                }
+                // No play to speak of: the piston comes in again the other way.
+                self.direction = signed(TURNING, -s);
+                self.phase = 0;
+                self.pulse_start = (setpoint - position).abs();
+                return self.held_u;
+            }
+            self.direction = signed(CREEPING, s);
+            self.phase = 0;
+            self.rest_setpoint = position - s * band;
+            self.rest_u = self.held_u - s * shown;
+            self.pulse_start = gain * shown;
+            return self.creep_step(config, setpoint, position, s);
+        }
+        // (A move the other way is the piston still settling, or moving on: the valve,
+        // inside the play, has not turned it yet.)
+        self.held_u += s * rate;
+        self.held_u
+    }
+
+    /// One step of the creep in direction `s`, the valve engaged: u moves towards the
+    /// setpoint while the position predicted with the motion still to come is short of it.
+    /// The motion still to come (`pulse_start`) is the model's, at its gain, for the valve's
+    /// travel; the plant's gain is judged from the motion seen since the valve engaged
+    /// against the model's (with a count's allowance for the quantization, at most
+    /// [`GAIN_HIGH`] times the model's), so that the motion to come is not underestimated.
+    fn creep_step(&mut self, config: &HoldConfig, setpoint: f64, position: f64, s: f64) -> f64 {
+        let gain = config.gain.abs();
+        self.pulse_start *= LAG_POLE;
+        let expected = gain * (self.held_u - self.rest_u) * s - self.pulse_start;
+        let seen = (position - self.rest_setpoint) * s + config.band;
+        let ratio = if seen < GAIN_HIGH * expected {
+            seen / expected
+        } else {
+            GAIN_HIGH
+        };
+        // The motion still to come, also as the measured speed shows it (a free piston
+        // covers its speed times the slow time constant; the filtered position lags the
+        // measurement by its speed times `1 / POSITION_FILTER - 1` samples).
+        let speed = (position - self.position) * s * POSITION_FILTER / (1.0 - POSITION_FILTER);
+        let to_come = (ratio * self.pulse_start).max(speed / (1.0 - LAG_POLE));
+        let predicted = position + s * to_come;
+        let left = (setpoint - predicted) * s - CREEP_MARGIN * config.band;
+        if left > 0.0 {
+            let du = (CREEP_GAIN * left * config.inv_gain.abs()).min(CREEP_RATE);
+            self.held_u += s * du;
+            self.pulse_start += gain * du;
+        }
+        self.held_u
+    }
+}

@@ -1,0 +1,143 @@
+//! The take-over of the law's limit cycle through play: the slow cycle that the creep
+//! turns, and the fast cycle whose mean input is frozen; the sum of inputs those means are
+//! taken from (`held_u` from `cycle_start`).
+//!
+//! With a 30 % gain excess and two samples of delay the law's own cycle through play is
+//! fast (a period of about 20 samples, the valve swinging across its whole range, not
+//! only the play): its curvature raises the noise level as a noisy measurement would, and
+//! its position never comes near enough for the test above. Loop-monitoring practice tells
+//! such a cycle from noise by its structure rather than its level: it is periodic, and the
+//! input swings with it far beyond what the measurement's noise makes the law do. So, on a
+//! piston whose play is not measured, once the law's input lies more than
+//! [`FAST_CYCLE_INPUT`] stuck inputs from its filtered value with the filtered position
+//! within [`CREEP_RANGE`] bands of the setpoint, at least [`CYCLE_WAIT`] samples after the
+//! setpoint moved, the cycle is taken over whatever the noise level: u is frozen at the
+//! mean input applied since [`CYCLE_WAIT`] samples after the setpoint moved, or since a
+//! rest through the noise that began before then and lasted past it (at least
+//! [`FAST_WINDOW`] samples, several periods; the mean input over whole periods of a periodic
+//! motion is the one that holds its mean position), the piston comes to rest within the
+//! play's width of the setpoint, and, once it has rested [`ARRIVE_SAMPLES`] with the noise
+//! level within [`NOISE_FLOOR`] bands, is crept in across the play from there as from a
+//! hold (still noisy at rest, it is the measurement's noise: the creep gives way for good).
+//! While the slow noise level still shows the cycle taken over, the creep gives way to the
+//! law only when the fast level shows noise too.
+//!
+//! [`ARRIVE_SAMPLES`]: super::ARRIVE_SAMPLES
+
+use super::creep::{CREEP_GIVEN_UP, SETTLING, TURNING};
+use super::{HoldConfig, HoldMode, HoldState, NOISE_FLOOR, SETTLE_SAMPLES};
+
+/// Samples after a setpoint change before the law's motion near it counts as a limit cycle
+/// through play.
+pub const CYCLE_WAIT: u32 = 300;
+/// How far the applied input must lie from its filtered value ([`INPUT_FILTER`]), in stuck
+/// inputs, for a piston moving near the setpoint to count as in a limit cycle through play:
+/// the law swings u across the play while the valve stands still.
+///
+/// [`INPUT_FILTER`]: super::INPUT_FILTER
+pub const CYCLE_INPUT: f64 = 1.0;
+/// How far the applied input must lie from its filtered value, in stuck inputs, for the law's
+/// motion near the setpoint to count as its fast cycle through play, whatever the noise level
+/// (see the module doc). Under measurement noise of one count the law's own input
+/// stays within about three stuck inputs of its filtered value (a peak-to-peak of at most
+/// 18 units in the noise runs of `core/tests/hunting.rs`); in the fast cycle it swings across
+/// the valve's range. Measured there: 1228, 1234 and 1235 runs of the family within the bounds at 7.5, 7 and
+/// 6.5 (1202 without the fast cycle's take-over), 1210 at 10 and none gained from 15 on.
+pub const FAST_CYCLE_INPUT: f64 = 7.0;
+/// The fewest samples the mean input of a fast cycle is taken over (a few of its periods).
+pub const FAST_WINDOW: u16 = 100;
+/// Distance from the setpoint, in bands, within which the limit cycle is taken over.
+pub const CREEP_RANGE: f64 = 50.0;
+
+impl HoldState {
+    /// Whether the law's motion near the setpoint is its limit cycle through play: long
+    /// after the setpoint moved, a piston never seen stuck, moving slowly away past the
+    /// setpoint, near it, while u swings back against the motion far from its filtered
+    /// value (the valve, behind the play, has not followed it yet).
+    pub(super) fn in_play_cycle(
+        &self,
+        config: &HoldConfig,
+        setpoint: f64,
+        position: f64,
+        last_u: f64,
+        noisy: bool,
+    ) -> bool {
+        self.phase >= CYCLE_WAIT
+            && (self.phase != CREEP_GIVEN_UP || (setpoint - self.setpoint).abs() > config.band)
+            && self.still < SETTLE_SAMPLES
+            && (setpoint - position).abs() <= CREEP_RANGE * config.band
+            && (setpoint - self.position).abs() <= CREEP_RANGE * config.band
+            && (position - setpoint) * f64::from(self.last_motion) > 0.0
+            && !noisy
+            && self.noise <= NOISE_FLOOR * config.band
+            && (self.u_filtered - last_u) * f64::from(self.last_motion)
+                > CYCLE_INPUT * config.stuck_input
+    }
+
+    /// How many inputs the sum in `held_u` holds since `cycle_start` (while tracking, the
+    /// governor not armed and no dither cycle under way), or 0 once the phase has passed
+    /// `u16::MAX`: the count is kept modulo 2^16, so after that it no longer tells how many
+    /// inputs were summed, and the means taken from the sum (the fast cycle's, the free hold
+    /// through the noise) are not taken and the law goes on. [`CREEP_GIVEN_UP`], a phase
+    /// past `u16::MAX`, gives 0 as well.
+    pub(super) fn summed(&self) -> u16 {
+        if self.phase <= u32::from(u16::MAX) {
+            (self.phase as u16).wrapping_sub(self.cycle_start)
+        } else {
+            0
+        }
+    }
+
+    /// Restarts the sum of inputs in `held_u` (see [`Self::summed`]): empty, counted from
+    /// phase `at` (modulo 2^16).
+    #[inline]
+    pub(super) fn restart_sum(&mut self, at: u16) {
+        self.held_u = 0.0;
+        self.cycle_start = at;
+    }
+
+    /// Whether the law's motion is its fast cycle through play, which the noise level cannot
+    /// tell from measurement noise: long after the setpoint moved (the inputs summed over
+    /// at least [`FAST_WINDOW`] samples, the governor not armed and no dither cycle under
+    /// way), the filtered position near the setpoint, the play not measured, the applied
+    /// input (the valve estimate, with no play estimated) further from its filtered value
+    /// than the law's noise takes it ([`FAST_CYCLE_INPUT`]).
+    pub(super) fn fast_cycle(&self, config: &HoldConfig, setpoint: f64) -> bool {
+        let swing = self.u_filtered - self.valve;
+        self.play == 0.0
+            && self.direction == 0
+            && self.cycle == 0
+            && self.summed() >= FAST_WINDOW
+            && self.phase >= CYCLE_WAIT
+            && (setpoint - self.position).abs() <= CREEP_RANGE * config.band
+            && swing.abs() > FAST_CYCLE_INPUT * config.stuck_input
+    }
+
+    /// Takes the law's limit cycle over: u goes on the way the law has turned it, across
+    /// the play, until the piston turns back towards the setpoint; the `fast` cycle: u is
+    /// frozen at the mean input since the sum began, and the piston, once at rest, is
+    /// crept in from there.
+    #[cold]
+    pub(super) fn take_cycle(&mut self, setpoint: f64, last_u: f64, fast: bool) -> f64 {
+        if fast {
+            self.mode = HoldMode::Creep;
+            self.cycle = 0;
+            self.setpoint = setpoint;
+            let samples = self.summed();
+            self.held_u /= f64::from(samples);
+            self.direction = SETTLING;
+            self.phase = 0;
+            return self.held_u;
+        }
+        self.mode = HoldMode::Creep;
+        // The creep uses `held_u` and `pulse_start`: no dither cycle is under way after it.
+        self.cycle = 0;
+        self.setpoint = setpoint;
+        self.held_u = last_u;
+        self.direction = -TURNING * self.last_motion;
+        self.phase = 0;
+        // The distance the turn began at, for its guard.
+        self.pulse_start = (setpoint - self.last_position[0]).abs();
+        self.held_u
+    }
+}
