@@ -4,8 +4,8 @@
 
 use super::cycle::{CYCLE_WAIT, FAST_CYCLE_INPUT};
 use super::freeze::{
-    DITHER_BANDS, FREE_INPUT, FREE_SETTLE_SAMPLES, NOISY_ENTRY, NOISY_FREE_HOLD,
-    NOISY_SETTLE_SAMPLES,
+    DITHER_BANDS, FREE_INPUT, FREE_RESETTLE_SAMPLES, FREE_SETTLE_SAMPLES, NOISY_ENTRY,
+    NOISY_FREE_HOLD, NOISY_SETTLE_SAMPLES,
 };
 use super::pulses::{FIRST_PULSE, NO_PULSES, PULSE_RANGE, QUIET_SAMPLES};
 use super::{
@@ -254,7 +254,12 @@ impl HoldState {
                 }
                 if !was_stuck
                     && !noisy
-                    && self.still >= FREE_SETTLE_SAMPLES
+                    && self.still
+                        >= if (setpoint - self.setpoint).abs() > band {
+                            FREE_SETTLE_SAMPLES
+                        } else {
+                            FREE_RESETTLE_SAMPLES
+                        }
                     && (last_u - self.rest_u).abs() <= FREE_INPUT * config.stuck_input
                     && (setpoint - self.rest_setpoint).abs() <= band
                     && (setpoint - position).abs() <= ENTRY_FACTOR * band

@@ -20,6 +20,14 @@
 //! stick, the frozen input is moved back against the side the setpoint came from by
 //! [`FREE_HOLD_BACKOFF`] bands' worth of input at the model's gain, so that a drift ends
 //! short of the setpoint (a count short is within the band) rather than a count past it.
+//! The long rest guards the first freeze after a step, while the slow mode of the approach
+//! may still move the piston; a piston that a free hold on the same setpoint released (it
+//! drifted a count off) has already come to rest there once, and is frozen again after a
+//! rest of [`FREE_RESETTLE_SAMPLES`], as long as the stuck test's (with the long rest
+//! throughout, 1256 runs of the grid, 1257 at 30 samples, 1260 at 20 and 1256 at 15;
+//! the short rest for the first freeze too, 1260 at 25, but a run lost that met the
+//! bounds without the logic: 10 mm up at a 30 % gain excess and two samples of delay, the
+//! piston frozen too early, released and frozen again and again).
 //!
 //! **Dither.** A free piston need not come to rest at all: with a 30 % gain excess and two
 //! samples of delay the law's response to one encoder count (in a traced run, u jumps by
@@ -43,7 +51,13 @@
 //! alone held the piston a count up, over the edge of the setpoint's count; moved back, it
 //! left the piston a count short, within the band. Cycles of a few samples, or mean inputs
 //! that do not agree, are a piston still on its way (a cycle of 4 samples taken alone, in
-//! another run traced, gave an input 5 counts' worth off).
+//! another run traced, gave an input 5 counts' worth off). A cycle that swings across the
+//! setpoint's count (the law's own limit cycle at alpha 0.90 with a 30 % gain excess and
+//! two samples of delay: two counts either side, a period of 18 to 27 samples, repeating
+//! bit for bit) enters it from both sides in every period; an entry from the other side
+//! within [`DITHER_MAX`] samples of the cycle's start does not restart the cycle, so that
+//! it is timed over a whole period, between entries from the same side (restarted by each
+//! entry, such a cycle was never timed: 1254 runs of the grid, against 1256).
 //!
 //! **Noise.** A measurement whose slow noise level ([`SLOW_NOISE_FILTER`], which a
 //! transient raises little) exceeds [`NOISY_LEVEL`] bands passes its noise to u through the
@@ -121,6 +135,10 @@ use super::{HoldConfig, HoldMode, HoldState};
 /// Samples a piston not known to be stuck must rest on the setpoint's count, with u all but
 /// constant, before u is frozen there.
 pub const FREE_SETTLE_SAMPLES: u32 = 40;
+/// Samples a piston not known to stick must rest on the setpoint's count to be frozen
+/// again once a free hold on the same setpoint has released it (see the module doc,
+/// "Hold").
+pub const FREE_RESETTLE_SAMPLES: u32 = 20;
 /// How little u may have moved over that rest, in stuck inputs.
 pub const FREE_INPUT: f64 = 0.5;
 /// After a small step (at most [`FREE_GOVERNOR_STEP`] bands) on a piston not known to
@@ -191,7 +209,8 @@ impl HoldState {
     /// A free piston's measurement has entered the setpoint's count at `here` from the
     /// count next to it (tracking, the governor not armed): ends a dither cycle begun by
     /// the last such entry the same way, and, if the cycle before it agrees, freezes u
-    /// at the mean input of the two (returned); else a new cycle begins here. While a
+    /// at the mean input of the two (returned); else a new cycle begins here (an entry
+    /// the other way within [`DITHER_MAX`] samples of its start leaves it under way). While a
     /// cycle is under way `held_u` sums the inputs applied (see [`Self::govern`]).
     #[cold]
     pub(super) fn dither(
@@ -205,6 +224,11 @@ impl HoldState {
         // The phase modulo 2^16: ample for cycles of at most DITHER_MAX samples.
         let phase = self.phase as u16;
         let length = phase.wrapping_sub(self.cycle_start);
+        // A cycle across the setpoint's count enters it from both sides: timed between
+        // entries from the same side.
+        if self.cycle.signum() == -side && length <= DITHER_MAX {
+            return None;
+        }
         let complete = self.cycle.signum() == side && (DITHER_MIN..=DITHER_MAX).contains(&length);
         if complete {
             let mean = self.held_u / f64::from(length);

@@ -84,8 +84,8 @@
 //! to the dither cycle's sum), and returns; the decisions are in a function of their own.
 //!
 //! **Limits** (measured by `core/tests/hunting.rs`, which prints a breakdown per class of
-//! plant, step and direction). Over the family 1253 of 1584 runs meet all three bounds
-//! (388 without the logic): 324, 373, 47, 240 and 269 of the runs without friction or
+//! plant, step and direction). Over the family 1260 of 1584 runs meet all three bounds
+//! (388 without the logic): 328, 373, 47, 243 and 269 of the runs without friction or
 //! play, stick-slip without play, the realistic preset, play without friction, and
 //! stick-slip with play. The one-sided approach and the fast cycle's take-over (see
 //! `hold/cycle.rs`) reach different runs: the approach alone gave 1197 (324, 373, 47, 184 and
@@ -125,14 +125,16 @@
 //! less). It is still missed on part of the 10 and 100 mm steps down and of the small
 //! steps: the law's own approach carries the piston past before it first sticks, or before
 //! it comes within the governor's range. On the plants without friction or play no run that
-//! met the bounds loses them (324 of 384 runs within all three bounds, 263 without the
-//! logic, 289 without the back-off and the dither hold); the one-sided approach acts there
+//! met the bounds loses them (328 of 384 runs within all three bounds, 263 without the
+//! logic, 289 without the back-off and the dither hold, 324 with dither cycles restarted by
+//! an entry from either side and 326 with the long rest for every free freeze); the
+//! one-sided approach acts there
 //! on the steps of more than [`SIDED_STEP`] bands (the 0.1 mm steps are left to the law, the
-//! dither hold and the back-off). Most of the 60 runs left there overshoot on the 1 and
-//! 0.1 mm steps (47 of them): with a 30 % gain excess and two
-//! samples of delay at alpha 0.90 the law itself overshoots by several counts on arrival
-//! and limit-cycles with a peak-to-peak of four counts (no cycle of two counts to stop), at
-//! 0.95 the dither passes the setpoint within its first cycles; on the other plants a
+//! dither hold and the back-off). Most of the 56 runs left there overshoot on the 1 and
+//! 0.1 mm steps (46 of them, 12 of those first after u was frozen): with a 30 % gain excess
+//! and two samples of delay at alpha 0.90 the law itself overshoots by several counts on
+//! arrival (its limit cycle across the setpoint's count after that is frozen by the dither
+//! hold), at 0.95 the dither passes the setpoint within its first cycles; on the other plants a
 //! piston frozen at rest still drifts a count past now and then (the back-off is 0.75 bands'
 //! worth at the model's gain, half a count's worth at a 30 % gain shortfall). On the
 //! plants with friction and play the play inverse makes the pulses work once the play is
@@ -221,8 +223,8 @@ pub use cycle::{CREEP_RANGE, CYCLE_INPUT, CYCLE_WAIT, FAST_CYCLE_INPUT, FAST_WIN
 pub use fields::{HoldFields, HoldStateError};
 pub use freeze::{
     DITHER_AGREE, DITHER_BANDS, DITHER_MAX, DITHER_MIN, FREE_HOLD_BACKOFF, FREE_INPUT,
-    FREE_SETTLE_SAMPLES, NOISY_DEAD_ZONE, NOISY_ENTRY, NOISY_FREE_RELEASE, NOISY_HOLD_GAIN,
-    NOISY_SETTLE_SAMPLES, NOISY_STUCK,
+    FREE_RESETTLE_SAMPLES, FREE_SETTLE_SAMPLES, NOISY_DEAD_ZONE, NOISY_ENTRY, NOISY_FREE_RELEASE,
+    NOISY_HOLD_GAIN, NOISY_SETTLE_SAMPLES, NOISY_STUCK,
 };
 pub use pulses::{
     BASE_MARGIN, BASE_STEP, CARRIED_BANDS, COUNTER_PULSE, FIRST_PULSE, NO_PULSES, PLAY_LEARN,
