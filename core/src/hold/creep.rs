@@ -41,8 +41,30 @@
 //! play's far edge and a ramp, from rest, slow enough that the valve's travel before the
 //! piston shows it moves the piston by at most [`SHOWN_SHARE`] of the distance at the largest
 //! gain. A new setpoint while the play is being measured goes back to the input the creep
-//! left (the valve has not moved), which creeps on towards it. The pulses and the hold
-//! are otherwise unchanged.
+//! left (the valve has not moved), which creeps on towards it, if it lies on the side the
+//! creep came from; on the side the measurement crosses towards, the measurement goes on
+//! (the piston then returns, and is crept in across the measured play). A new setpoint for
+//! a creep at rest whose play is not measured yet (and that is not creeping its way
+//! already) makes the crossing towards it the measurement, as on arrival, rather than a
+//! ramp from rest across an unknown play (a measurement that moves the piston towards the
+//! setpoint before any play is crossed found the valve engaged its way, and the creep goes
+//! on from there; the arrival's measurement turns such a piston back, as it moves away
+//! from its setpoint): that ramp, slow enough for a small step's distance, could not
+//! cross 20 units of play within the creep's time (in a traced run, 0.1 mm up from a creep
+//! resting a count above the old setpoint, it had moved u by 1.4 units when it timed out
+//! 30 s later, and the law then cycled with a peak-to-peak of 0.78 mm). The same crossing
+//! measures the play of a piston held after pulses that drifts back out of the band, away
+//! from the side the pulses pushed it to, with u frozen: a piston that sticks stays where
+//! the pulses left it, one free of friction returns to where the valve holds it whatever
+//! the pulses do (in a traced run, 10 mm up at alpha 0.99 with a 30 % gain shortfall, the
+//! pulses' play estimate 10.9 units against 10, each series kicked the piston a count or
+//! two up, it drifted back and the hold released it two counts short, the law's ramp
+//! inside the play looked like sticking, and the pulses began again, all run long). Such a
+//! piston is marked as not sticking, its pulse-learned play set aside, and it is crept in
+//! across the play it measures. Only a drift out of the band on the measurement, moving
+//! away, counts: right after the hold begins the filtered position may still lag outside
+//! the band, and taken as a drift that lost 14 runs on the stick-slip plants with play and
+//! 2 on those without. The pulses and the hold are otherwise unchanged.
 //!
 //! Friction gives itself away in the creep: a piston that moves by more than [`JUMP_BANDS`]
 //! in a sample, and by more than [`JUMP_FACTOR`] times its recent speed, broke away, and one
@@ -75,11 +97,19 @@
 //! plant without friction or play with a 30 % gain excess and two samples of delay, outside
 //! the bounds either way: the law's approach there is taken for a cycle and the turn
 //! carries the piston a millimetre past (that plant's worst overshoot 1010 % of the step
-//! instead of 30 %, its worst peak-to-peak 0.08 mm instead of 0.04).
+//! instead of 30 %, its worst peak-to-peak 0.08 mm instead of 0.04). While no play is
+//! estimated (none learned by pulses or measured by the creep) the swing counts from
+//! [`FREE_CYCLE_INPUT`], half a stuck input: at alpha 0.99 the law's slow cycles through
+//! play ramp u with its filtered value within a stuck input of it (1285 runs against 1277
+//! at one stuck input; on the plants without friction or play 329 against 324, though the
+//! two with a 30 % gain excess and two samples of delay now overshoot by up to 92 and 340 %
+//! of the step and end with a peak-to-peak of up to 0.10 mm, their law's approach taken
+//! for a cycle more often).
 //!
 //! [`CYCLE_WAIT`]: super::CYCLE_WAIT
 //! [`CREEP_RANGE`]: super::CREEP_RANGE
 //! [`CYCLE_INPUT`]: super::CYCLE_INPUT
+//! [`FREE_CYCLE_INPUT`]: super::FREE_CYCLE_INPUT
 //! [`NOISY_LEVEL`]: super::NOISY_LEVEL
 
 use super::pulses::{FIRST_PULSE, NO_PULSES, QUIET_SAMPLES};
@@ -222,7 +252,8 @@ impl HoldState {
         let s = if setpoint > position { 1.0 } else { -1.0 };
         self.setpoint = setpoint;
         self.phase = 0;
-        if self.direction == signed(CREEPING, s) {
+        // Creeping its way, or crossing the play its way to measure it: on as before.
+        if self.direction == signed(CREEPING, s) || self.direction == signed(LEARNING, s) {
             return self.held_u;
         }
         if self.direction == signed(LEARNING, -s) {
@@ -232,6 +263,16 @@ impl HoldState {
             self.direction = signed(CREEPING, s);
             self.rest_setpoint = position;
             self.pulse_start = 0.0;
+            return self.held_u;
+        }
+        if self.play == 0.0 && self.still >= QUIET_SAMPLES {
+            // The play not measured yet, the piston at rest, the valve not known to be
+            // engaged towards the new setpoint: the crossing towards it measures the play,
+            // as on arrival, and the piston is then crept in across the measured play (or on
+            // at once, if the valve was engaged its way after all).
+            self.direction = signed(LEARNING, s);
+            self.rest_u = self.held_u;
+            self.play = PLAY_NONE;
             return self.held_u;
         }
         // From rest across the play as from a hold; a piston still moving is turned.
@@ -245,6 +286,24 @@ impl HoldState {
         if f64::from(self.play) >= PLAY_MIN {
             self.jump_to_edge(s);
         }
+        self.held_u
+    }
+
+    /// A piston held after pulses drifted off, back against the pulses' direction, with u
+    /// frozen: it is free of friction (a sticking piston stays where the pulses left it),
+    /// and returns where the valve holds it whatever the pulses do. The play the pulses
+    /// learned is set aside; the crossing towards the setpoint measures it, as on arrival,
+    /// and the piston is crept in across it.
+    #[cold]
+    pub(super) fn drifted(&mut self, setpoint: f64) -> f64 {
+        let s = f64::from(self.direction);
+        self.mode = HoldMode::Creep;
+        self.amplitude = 0.0;
+        self.play = PLAY_NONE;
+        self.setpoint = setpoint;
+        self.phase = 0;
+        self.direction = signed(LEARNING, s);
+        self.rest_u = self.held_u;
         self.held_u
     }
 
@@ -457,6 +516,16 @@ impl HoldState {
                     self.direction = signed(RETURNING, -s);
                     self.phase = 0;
                     return self.held_u;
+                }
+                if (setpoint - position) * s > band {
+                    // Moved towards the setpoint before any play was crossed: the valve was
+                    // engaged its way, and the creep goes on from here.
+                    self.direction = signed(CREEPING, s);
+                    self.phase = 0;
+                    self.rest_setpoint = position - s * band;
+                    self.rest_u = self.held_u - s * shown;
+                    self.pulse_start = gain * shown;
+                    return self.creep_step(config, setpoint, position, s);
                 }
                 // No play to speak of: the piston comes in again the other way.
                 self.direction = signed(TURNING, -s);

@@ -36,6 +36,16 @@ pub const CYCLE_WAIT: u32 = 300;
 ///
 /// [`INPUT_FILTER`]: super::INPUT_FILTER
 pub const CYCLE_INPUT: f64 = 1.0;
+/// [`CYCLE_INPUT`] while no play is estimated (neither learned by pulses nor measured by
+/// the creep): the law's slow cycles at alpha 0.99 ramp u across the play with its filtered
+/// value within a stuck input of it (in a traced run, 1 mm down at a 30 % gain excess and
+/// a dead band, half a unit, a cycle of 800 samples and 0.5 mm peak-to-peak to the end).
+/// Measured by `core/tests/hunting.rs`: 1285 runs of the family within the bounds at 0.5
+/// (329, 373, 47, 267 and 269 per class) against 1277 at 1; 1278 at 0.6 and 1275 at 0.75
+/// (259 and 262 with play and no friction), 1268 at 0.4 (9 runs lost on the plants without
+/// friction or play); at 0.5 for every piston 1289, but a run lost with stick-slip and play
+/// (268), and only for pistons never seen stuck 1281 (264 with play and no friction).
+pub const FREE_CYCLE_INPUT: f64 = 0.5;
 /// How far the applied input must lie from its filtered value, in stuck inputs, for the law's
 /// motion near the setpoint to count as its fast cycle through play, whatever the noise level
 /// (see the module doc). Under measurement noise of one count the law's own input
@@ -71,7 +81,11 @@ impl HoldState {
             && !noisy
             && self.noise <= NOISE_FLOOR * config.band
             && (self.u_filtered - last_u) * f64::from(self.last_motion)
-                > CYCLE_INPUT * config.stuck_input
+                > if self.play == 0.0 {
+                    FREE_CYCLE_INPUT
+                } else {
+                    CYCLE_INPUT
+                } * config.stuck_input
     }
 
     /// How many inputs the sum in `held_u` holds since `cycle_start` (while tracking, the

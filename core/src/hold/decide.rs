@@ -220,6 +220,14 @@ impl HoldState {
                     0.0
                 };
                 if error > (release * band).max(margin) {
+                    if self.amplitude > 0.0
+                        && self.play > 0.0
+                        && !noisy
+                        && self.last_motion == -self.direction
+                        && (setpoint - position) * f64::from(self.direction) > release * band
+                    {
+                        return self.drifted(setpoint);
+                    }
                     self.mode = HoldMode::Track;
                     return self.let_go(u);
                 }

@@ -149,24 +149,38 @@
 //! the amplitudes end a little larger). Capping the valve over the whole approach, not only
 //! its last 0.5 mm, or on the 10 mm steps too, loses runs there.
 //!
-//! On play without friction the creep brings 241 of 384 runs within all three bounds (33
+//! On play without friction the creep brings 267 of 384 runs within all three bounds (33
 //! with the logic before it, 18 without the logic; 184 before the fast cycle's take-over
-//! and the lower [`CYCLE_INPUT`], 240 before the free hold through the noise): 42 and 32 of
-//! 48 on the 100 mm steps up and down, 35 and 30 on the 10 mm steps, 32 and 32 on the 1 mm
-//! steps, 18 and 20 on the 0.1 mm steps; per plant 22 to 40 of 48 (the two with a 30 % gain
-//! excess and two samples of delay 37 and 40, from 15 and 14). What is left (143 runs): 68
-//! miss the limit-cycle bound (cycles
-//! not taken over, or taken over too late to finish), and most of the others only the
-//! overshoot bound (a run whose piston the law held at rest before the step, the play not
-//! yet measured, takes the step under the law, which overshoots through the play before
-//! the creep takes its cycle over); on the 0.1 mm steps the creep across an unmeasured play
-//! from rest ramps slowly and does not always finish.
+//! and the lower [`CYCLE_INPUT`], 240 before the free hold through the noise, 241 before
+//! the play was measured on a new setpoint and from a drifted hold, 264 before
+//! [`FREE_CYCLE_INPUT`]): 42 and 34 of 48 on the 100 mm steps up and down, 36 and 31 on
+//! the 10 mm steps, 32 and 34 on the 1 mm steps, 30 and 28 on the 0.1 mm steps (18 and 20
+//! before those measurements); per plant 28 to 43 of 48 (the two with a 30 % gain excess
+//! and two samples of delay 37 and 43, from 15 and 14).
+//! What is left (117 runs): 38 miss the limit-cycle bound (cycles not taken over, among
+//! them the law's fast cycle on two plants with a 30 % gain excess and two samples of
+//! delay at the reduced-order observer, whose input, on the samples the decisions see,
+//! lies at most about 4 stuck inputs from its filtered value; or taken over too late to
+//! finish), and most of the others only the overshoot bound (a run whose piston the law
+//! held at rest before the step, the play not yet measured, takes the step under the law,
+//! which overshoots through the play before the creep takes its cycle over; at alpha 0.99
+//! the law's slow ramp inside the play looks like sticking, and pulses act on a piston
+//! that only looks stuck). Measured and rejected, before [`FREE_CYCLE_INPUT`]: the
+//! one-sided approach's stage that the
+//! piston does not follow, on a piston never seen stuck and the play not measured, going
+//! on by the creep's ramp across the play instead of the law (268 runs on this class, but
+//! 268 with stick-slip and play, from 269: a breakaway under the ramp, not a jump in one
+//! sample, slid the piston past); that with a creep also handing a piston that moves
+//! further than the valve's travel can take it at the largest gain to the law (241 and
+//! 267); a faster ramp across the rest of the play after it was measured from a drifted
+//! hold ([`SHOWN_SHARE`] 0.75 or 1) or a smaller [`PLAY_MARGIN`] (0.1 or 0): the same
+//! counts (the runs it would reach, on the 100 mm steps, still do not finish in time).
 //! On the 8 plants with play and no friction no run ends further off than with the logic
-//! before the creep: the worst |Sse| is 0.03 to 0.34 mm (0.09 to 0.60 mm before the fast
-//! cycle's take-over; the pulses there act on a piston that only looks stuck; 0.08 to
-//! 0.17 mm with issue 6's law, whose cycle spans a peak-to-peak of 0.58 to 2.79 mm) and the
-//! mean 0.003 to 0.037 mm (before the hand-back for good, up to 7 mm and 0.16 mm, with as
-//! many runs within the bounds). Under measurement noise of a count (the noise test on the
+//! before the creep: the worst |Sse| is 0.011 to 0.55 mm (0.39 mm at most before
+//! [`FREE_CYCLE_INPUT`]; 0.09 to 0.60 mm before the fast cycle's take-over; 0.08 to
+//! 0.17 mm with issue 6's law, whose cycle spans a peak-to-peak of 0.58 to 2.79 mm) and
+//! the mean 0.001 to 0.038 mm (before the hand-back
+//! for good, up to 7 mm and 0.16 mm, with as many runs within the bounds). Under measurement noise of a count (the noise test on the
 //! family) 306 of its 396 runs meet the Sse bound, against 308 before the fast cycle's
 //! take-over: on the plant with a 30 % gain excess, no dead band and two samples of delay
 //! 8 of its 12 instead of 10, runs whose law still cycles through the play at the end with
@@ -219,7 +233,9 @@ pub use creep::{
     LAG_POLE, LAG_SAMPLES, PLAY_MARGIN, PLAY_MIN, PLAY_NONE, RETURN_SAMPLES, SHOWN_FACTOR,
     SHOWN_SHARE, TURN_GUARD, TURN_REST,
 };
-pub use cycle::{CREEP_RANGE, CYCLE_INPUT, CYCLE_WAIT, FAST_CYCLE_INPUT, FAST_WINDOW};
+pub use cycle::{
+    CREEP_RANGE, CYCLE_INPUT, CYCLE_WAIT, FAST_CYCLE_INPUT, FAST_WINDOW, FREE_CYCLE_INPUT,
+};
 pub use fields::{HoldFields, HoldStateError};
 pub use freeze::{
     DITHER_AGREE, DITHER_BANDS, DITHER_MAX, DITHER_MIN, FREE_HOLD_BACKOFF, FREE_INPUT,
