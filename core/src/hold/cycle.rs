@@ -72,13 +72,13 @@ impl HoldState {
         last_u: f64,
         noisy: bool,
     ) -> bool {
-        self.phase >= CYCLE_WAIT
+        !noisy
+            && self.phase >= CYCLE_WAIT
             && (self.phase != CREEP_GIVEN_UP || (setpoint - self.setpoint).abs() > config.band)
             && self.still < SETTLE_SAMPLES
             && (setpoint - position).abs() <= CREEP_RANGE * config.band
             && (setpoint - self.position).abs() <= CREEP_RANGE * config.band
             && (position - setpoint) * f64::from(self.last_motion) > 0.0
-            && !noisy
             && self.noise <= NOISE_FLOOR * config.band
             && (self.u_filtered - last_u) * f64::from(self.last_motion)
                 > if self.play == 0.0 {
@@ -118,7 +118,8 @@ impl HoldState {
     /// than the law's noise takes it ([`FAST_CYCLE_INPUT`]).
     pub(super) fn fast_cycle(&self, config: &HoldConfig, setpoint: f64) -> bool {
         let swing = self.u_filtered - self.valve;
-        self.play == 0.0
+        // (`play` is never below 0 nor NaN: `<= 0.0` is `== 0.0`, in one comparison.)
+        self.play <= 0.0
             && self.direction == 0
             && self.cycle == 0
             && self.summed() >= FAST_WINDOW

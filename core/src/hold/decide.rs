@@ -15,18 +15,6 @@ use super::{
     STEP_WINDOW, STICKY_FACTOR,
 };
 
-/// How [`HoldState::apply`] judged this sample's measurement against the current rest, for
-/// the decisions after the filters. Small enough (16 bytes) to be passed in registers.
-#[derive(Debug, Clone, Copy)]
-struct Rest {
-    /// The position the rest is judged on (the filtered one when `noisy`), mm.
-    here: f64,
-    /// Whether the measurement counts as noisy (see [`NOISY_LEVEL`]).
-    noisy: bool,
-    /// Whether `here` left the rest this sample.
-    moved: bool,
-}
-
 impl HoldState {
     /// The first measurement: the filters and the rest start there.
     #[cold]
@@ -68,13 +56,13 @@ impl HoldState {
         self.slow_noise = slow_noise as f32;
         self.last_position = [position, self.last_position[0]];
         self.u_filtered += INPUT_FILTER * (last_u - self.u_filtered);
-        // The valve behind the play (not `clamp`, which panics on NaN bounds).
+        // The valve behind the play (not `clamp`, which panics on NaN bounds): two selects,
+        // without branches (the lower edge `lo` never exceeds the upper one, so the second
+        // leaves a valve the first moved where it is).
         let play = f64::from(self.play);
-        if self.valve < last_u - play {
-            self.valve = last_u - play;
-        } else if self.valve > last_u + play {
-            self.valve = last_u + play;
-        }
+        let (lo, hi) = (last_u - play, last_u + play);
+        let valve = if lo > self.valve { lo } else { self.valve };
+        self.valve = if hi < valve { hi } else { valve };
         // A noisy measurement passes its noise to u through the law: rests are then judged
         // on the filtered position and held with the filtered input. Pulses are still made
         // (they position the stick-slip plants with play), judged on the filtered position
@@ -98,14 +86,20 @@ impl HoldState {
             self.phase = self.phase.saturating_add(1);
             return self.govern(config, setpoint, position, u);
         }
-        let rest = Rest { here, noisy, moved };
-        self.decide(config, setpoint, position, u, last_u, rest)
+        self.decide(config, setpoint, position, u, last_u, here, noisy, moved)
     }
 
     /// The decisions of [`Self::apply`] after the filters: `last_u` is the input the rests
-    /// are judged with (filtered when the measurement is noisy), `rest` how the measurement
-    /// was judged.
+    /// are judged with (filtered when the measurement is noisy), how the measurement was
+    /// judged against the current rest: `here` the position the rest is judged on (the
+    /// filtered one when `noisy`, see [`NOISY_LEVEL`]), `moved` whether it left the rest
+    /// this sample. (Passed one by one, in registers: gathered in a struct they were passed
+    /// through memory, some 6 instructions more a call, `bench/update_instructions.sh`.)
     #[inline(never)]
+    #[allow(
+        clippy::too_many_arguments,
+        reason = "the judged rest in registers rather than a struct passed through memory"
+    )]
     fn decide(
         &mut self,
         config: &HoldConfig,
@@ -113,21 +107,21 @@ impl HoldState {
         position: f64,
         u: f64,
         last_u: f64,
-        rest: Rest,
+        here: f64,
+        noisy: bool,
+        moved: bool,
     ) -> f64 {
-        let Rest { here, noisy, moved } = rest;
         let band = config.band;
         // Before this sample: was the piston stuck (at rest while u moved), and where.
         // Once the piston has shown that it sticks (pulses have begun: a pulse amplitude),
         // a shorter rest is enough.
-        let (settle, stuck_input) = if self.amplitude > 0.0 {
-            (QUIET_SAMPLES, STICKY_FACTOR * config.stuck_input)
+        // (The stuck input of the shorter rest is computed only once that rest is long enough.)
+        let was_stuck = if self.amplitude > 0.0 {
+            self.still >= QUIET_SAMPLES
+                && (last_u - self.rest_u).abs() > STICKY_FACTOR * config.stuck_input
         } else {
-            (SETTLE_SAMPLES, config.stuck_input)
-        };
-        let was_stuck = self.still >= settle
-            && (last_u - self.rest_u).abs() > stuck_input
-            && (setpoint - self.rest_setpoint).abs() <= band;
+            self.still >= SETTLE_SAMPLES && (last_u - self.rest_u).abs() > config.stuck_input
+        } && (setpoint - self.rest_setpoint).abs() <= band;
         let stuck_u = self.rest_u;
         if moved
             && self.mode == HoldMode::Track
