@@ -75,7 +75,12 @@
 //! plant without friction or play with a 30 % gain excess and two samples of delay, outside
 //! the bounds either way: the law's approach there is taken for a cycle and the turn
 //! carries the piston a millimetre past (that plant's worst overshoot 1010 % of the step
-//! instead of 30 %, its worst peak-to-peak 0.08 mm instead of 0.04).
+//! instead of 30 %, its worst peak-to-peak 0.08 mm instead of 0.04). Part of that was a
+//! step taken while the piston moved, whose samples were counted from the step before: the
+//! cycle test fired 3 samples after it. A setpoint that moves while the piston moves now
+//! restarts the count since the step at the next sample the decisions take (the short path
+//! of the law in motion leaves `rest_setpoint` at the step's), and with that the plant's
+//! worst peak-to-peak is 0.04 mm again, its runs within the bounds unchanged.
 //!
 //! [`CYCLE_WAIT`]: super::CYCLE_WAIT
 //! [`CREEP_RANGE`]: super::CREEP_RANGE

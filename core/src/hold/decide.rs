@@ -90,11 +90,12 @@ impl HoldState {
         let moved = (here - self.anchor).abs() > threshold;
         // Tracking a piston that moved this sample and the one before: it was not stuck
         // (no rest of even [`QUIET_SAMPLES`]), and nothing is decided but the new rest.
+        // `rest_setpoint` stays the step's: a setpoint moved meanwhile is seen, and the
+        // count since the step restarted, by the decisions at the next sample they take.
         if moved && self.still == 0 && self.mode == HoldMode::Track {
             self.last_motion = if here > self.anchor { 1 } else { -1 };
             self.anchor = here;
             self.rest_u = last_u;
-            self.rest_setpoint = setpoint;
             self.phase = self.phase.saturating_add(1);
             return self.govern(config, setpoint, position, u);
         }
@@ -147,6 +148,15 @@ impl HoldState {
             self.last_motion = if here > self.anchor { 1 } else { -1 };
             self.anchor = here;
             self.still = 0;
+            // A setpoint that moved while the piston was moving (the short path above
+            // leaves `rest_setpoint` where the step began): the count since the step, the
+            // governor and the sum of inputs start again from this sample.
+            if self.mode == HoldMode::Track && (setpoint - self.rest_setpoint).abs() > band {
+                self.phase = 0;
+                self.cycle = 0;
+                self.direction = 0;
+                self.restart_sum(0);
+            }
             // (The creep keeps its own references in these.)
             if self.mode != HoldMode::Creep {
                 self.rest_u = last_u;

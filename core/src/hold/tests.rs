@@ -279,3 +279,47 @@ fn from_fields_refuses_invalid_states() {
     assert_eq!(with(17, 65535.0).map(|s| s.cycle_start), Ok(u16::MAX));
     assert_eq!(with(18, 2.0).map(|s| s.cycle), Ok(2));
 }
+
+/// A setpoint that moves while the piston is moving restarts the count of samples since
+/// the step, as one that moves at a rest does: the decisions timed from the step (the
+/// limit cycle's wait, the sum of inputs) are timed from the new one, not the old.
+#[test]
+fn a_setpoint_change_while_the_piston_moves_restarts_the_count_since_the_step() {
+    let config = HoldConfig::new(0.01, 0.596);
+    let u = 20.0;
+    // The piston moving two counts a sample, far from the setpoint, past the limit
+    // cycle's wait; the setpoint then moves while it goes on moving, and it comes to rest.
+    let mut state = HoldState::AT_REST;
+    let mut position = 50.0;
+    for _ in 0..CYCLE_WAIT + 100 {
+        assert_eq!(state.apply(&config, 100.0, position, u, u), u);
+        position += 0.02;
+    }
+    assert!(state.phase >= CYCLE_WAIT);
+    for _ in 0..3 {
+        assert_eq!(state.apply(&config, 200.0, position, u, u), u);
+        position += 0.02;
+    }
+    position -= 0.02;
+    assert_eq!(state.apply(&config, 200.0, position, u, u), u);
+    assert!(state.phase < 4, "phase {}", state.phase);
+    // The setpoint moves on the sample the piston moves again after a rest: the count,
+    // the governor and the sum of inputs start again there.
+    let mut state = HoldState::AT_REST;
+    let mut position = 50.0;
+    for _ in 0..CYCLE_WAIT + 100 {
+        state.apply(&config, 100.0, position, u, u);
+        position += 0.02;
+    }
+    position -= 0.02;
+    for _ in 0..2 {
+        assert_eq!(state.apply(&config, 100.0, position, u, u), u);
+    }
+    state.cycle_start = 7;
+    state.held_u = 3.0;
+    assert_eq!(state.apply(&config, 200.0, position + 0.02, u, u), u);
+    assert_eq!(state.phase, 1);
+    assert_eq!(state.direction, 0);
+    assert_eq!(state.summed(), 1);
+    assert_eq!(state.held_u, u);
+}
