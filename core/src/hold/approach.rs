@@ -19,6 +19,23 @@
 //! A piston that never came to rest before the step (the law's limit cycle through play)
 //! gives no input that held it, and is not governed unless known to stick.
 //!
+//! A small step (at most [`SIDED_STEP`] bands, the grid's 0.1 mm steps) on a piston not
+//! known to stick and frozen at rest before it is governed as well, with the estimate at
+//! the family's largest gain ([`GAIN_HIGH`] times the model's), as the one-sided
+//! approach's below: the law's own arrival there, with a 30 % gain error and two samples of
+//! delay, lands a count past, and the cap, whose equilibrium lies short of the setpoint at
+//! any gain of the family, slows the last counts of the approach (the creep zone); the
+//! governor lets go as above (a rest of [`QUIET_SAMPLES`], a move back, the setpoint
+//! passed), and the law, the free hold and the back-off finish. Measured by `core/tests/hunting.rs`: 331 runs of 384 within the bounds on the
+//! plants without friction or play, from 328 (0.1 mm steps up and down 37 and 37 of 48,
+//! from 36 and 35), 1263 over the family, from 1260, the other classes unchanged; with the
+//! estimate at the model's gain, 330 (and a run lost on the plant with a 30 % gain excess and
+//! neither dead band nor delay that met the bounds without the logic), at
+//! the one-sided approach's input (aimed half a band short as well), 330 with the same run lost. The
+//! count is sensitive to the gain assumed: at 1.2, 1.3, 1.5 and 1.7 times the model's
+//! 1260, 1264, 1259 and 1263 runs (at 1.2 and 1.5 a run lost); [`GAIN_HIGH`] is kept as
+//! the one bound on the family's gain that the one-sided approach uses too.
+//!
 //! On a piston not known to stick and whose play is not measured, the estimate at the
 //! model's gain would carry a plant of larger gain past the setpoint (the law itself, with
 //! a 30 % gain excess and two samples of delay, lands a count or several past on the small
@@ -71,7 +88,9 @@ pub const GOVERNOR_STEP: f64 = 1500.0;
 /// approach acts instead, [`SIDED_STEP`]). The largest step, too, the one-sided approach
 /// takes from a rest of the law's own, not frozen (on larger ones it lost runs on the
 /// plants with play and no friction, measured by `core/tests/hunting.rs`), and on which a
-/// free piston's frozen input is moved back ([`FREE_HOLD_BACKOFF`]).
+/// free piston's frozen input is moved back ([`FREE_HOLD_BACKOFF`]). Steps of at most
+/// [`SIDED_STEP`] bands from such a hold are governed too, with the estimate at the
+/// family's largest gain (see the module doc, "Approach").
 ///
 /// [`FREE_HOLD_BACKOFF`]: super::FREE_HOLD_BACKOFF
 pub const FREE_GOVERNOR_STEP: f64 = 150.0;
@@ -84,8 +103,9 @@ pub const SIDED: i8 = 2;
 /// the module doc, "Approach", and "Limits" in `hold/mod.rs` for the values measured).
 pub const SIDED_GAIN: f64 = 6.0;
 /// The smallest step, in bands, of the one-sided approach: the 0.1 mm steps of the grid of
-/// `core/tests/hunting.rs` are left to the law, the dither hold and the back-off (with them,
-/// a run that met the bounds without the logic lost them).
+/// `core/tests/hunting.rs` are left to the approach governor from a free hold (at the
+/// family's largest gain), the law, the dither hold and the back-off (with the one-sided
+/// approach on them, a run that met the bounds without the logic lost them).
 pub const SIDED_STEP: f64 = 20.0;
 /// Samples a piston in the one-sided approach must rest, u on the cap, before the next
 /// stage.
@@ -130,6 +150,8 @@ impl HoldState {
         held: bool,
     ) {
         let step = setpoint - position;
+        // A small step (the one-sided approach's smallest and below) from a free hold.
+        let small = self.amplitude == 0.0 && step.abs() <= SIDED_STEP * config.band;
         if step.abs() > SIDED_STEP * config.band
             && (held || step.abs() <= FREE_GOVERNOR_STEP * config.band)
             && self.amplitude == 0.0
@@ -144,11 +166,17 @@ impl HoldState {
         } else if step.abs() > config.band
             && step.abs() <= GOVERNOR_STEP * config.band
             && (self.amplitude > 0.0
-                || (held && self.amplitude == 0.0 && step.abs() > FREE_GOVERNOR_STEP * config.band))
+                || (held
+                    && self.amplitude == 0.0
+                    && (step.abs() > FREE_GOVERNOR_STEP * config.band || small)))
             && !noisy
         {
             self.direction = if step > 0.0 { 1 } else { -1 };
-            self.held_u = base + step * config.inv_gain;
+            // After a small step from a free hold, the estimate at the family's largest
+            // gain, as the one-sided approach's: at any gain of the family it lies at or
+            // short of the setpoint.
+            let gain = if small { GAIN_HIGH } else { 1.0 };
+            self.held_u = base + step * config.inv_gain / gain;
             // Where the step began (unused by the pulses until they start).
             self.pulse_start = position;
             if self.play > 0.0 && step.abs() <= GOVERNOR_VALVE_STEP * config.band {

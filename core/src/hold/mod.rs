@@ -84,8 +84,8 @@
 //! to the dither cycle's sum), and returns; the decisions are in a function of their own.
 //!
 //! **Limits** (measured by `core/tests/hunting.rs`, which prints a breakdown per class of
-//! plant, step and direction). Over the family 1260 of 1584 runs meet all three bounds
-//! (388 without the logic): 328, 373, 47, 243 and 269 of the runs without friction or
+//! plant, step and direction). Over the family 1263 of 1584 runs meet all three bounds
+//! (388 without the logic): 331, 373, 47, 243 and 269 of the runs without friction or
 //! play, stick-slip without play, the realistic preset, play without friction, and
 //! stick-slip with play. The one-sided approach and the fast cycle's take-over (see
 //! `hold/cycle.rs`) reach different runs: the approach alone gave 1197 (324, 373, 47, 184 and
@@ -125,13 +125,15 @@
 //! less). It is still missed on part of the 10 and 100 mm steps down and of the small
 //! steps: the law's own approach carries the piston past before it first sticks, or before
 //! it comes within the governor's range. On the plants without friction or play no run that
-//! met the bounds loses them (328 of 384 runs within all three bounds, 263 without the
+//! met the bounds loses them (331 of 384 runs within all three bounds, 263 without the
 //! logic, 289 without the back-off and the dither hold, 324 with dither cycles restarted by
-//! an entry from either side and 326 with the long rest for every free freeze); the
-//! one-sided approach acts there
-//! on the steps of more than [`SIDED_STEP`] bands (the 0.1 mm steps are left to the law, the
-//! dither hold and the back-off). Most of the 56 runs left there overshoot on the 1 and
-//! 0.1 mm steps (46 of them, 12 of those first after u was frozen): with a 30 % gain excess
+//! an entry from either side, 326 with the long rest for every free freeze and 328 without
+//! the governor on the 0.1 mm steps); the one-sided approach acts there
+//! on the steps of more than [`SIDED_STEP`] bands (the 0.1 mm steps from a free hold are
+//! governed with the estimate at the family's largest gain, see `hold/approach.rs`, and
+//! left to the law, the dither hold and the back-off). Most of the 53 runs left there
+//! overshoot on the 1 and 0.1 mm steps (43 of them, 21 of those first after u was frozen):
+//! with a 30 % gain excess
 //! and two samples of delay at alpha 0.90 the law itself overshoots by several counts on
 //! arrival (its limit cycle across the setpoint's count after that is frozen by the dither
 //! hold), at 0.95 the dither passes the setpoint within its first cycles; on the other plants a
