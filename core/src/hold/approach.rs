@@ -34,7 +34,10 @@
 //! the one-sided approach's input (aimed half a band short as well), 330 with the same run lost. The
 //! count is sensitive to the gain assumed: at 1.2, 1.3, 1.5 and 1.7 times the model's
 //! 1260, 1264, 1259 and 1263 runs (at 1.2 and 1.5 a run lost); [`GAIN_HIGH`] is kept as
-//! the one bound on the family's gain that the one-sided approach uses too.
+//! the one bound on the family's gain that the one-sided approach uses too. Also measured
+//! and rejected, each losing a run that met the bounds without the logic: an allowance of
+//! 2, 6 or 10 times the error left on those steps (1263, 1262 and 1259 runs), and the
+//! governor on small steps from the law's rests too, not only from a free hold (1261).
 //!
 //! On a piston not known to stick and whose play is not measured, the estimate at the
 //! model's gain would carry a plant of larger gain past the setpoint (the law itself, with
