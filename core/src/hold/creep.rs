@@ -97,7 +97,13 @@
 //! plant without friction or play with a 30 % gain excess and two samples of delay, outside
 //! the bounds either way: the law's approach there is taken for a cycle and the turn
 //! carries the piston a millimetre past (that plant's worst overshoot 1010 % of the step
-//! instead of 30 %, its worst peak-to-peak 0.08 mm instead of 0.04). While no play is
+//! instead of 30 %, its worst peak-to-peak 0.08 mm instead of 0.04). Part of that was a
+//! step taken while the piston moved, whose samples were counted from the step before: the
+//! cycle test fired 3 samples after it. A setpoint that moves while the piston moves now
+//! restarts the count since the step at the next sample the decisions take (the short path
+//! of the law in motion leaves `rest_setpoint` at the step's), and with that the plant's
+//! worst peak-to-peak is 0.04 mm again, its runs within the bounds unchanged.
+//! While no play is
 //! estimated (none learned by pulses or measured by the creep) the swing counts from
 //! [`FREE_CYCLE_INPUT`], half a stuck input: at alpha 0.99 the law's slow cycles through
 //! play ramp u with its filtered value within a stuck input of it (1285 runs against 1277
