@@ -14,7 +14,17 @@
 //! on a sample of motion: until the piston first moves after the step, the last motion is
 //! the one that ended the rest before it) or passes the setpoint. The pulses then finish
 //! the positioning; a piston the governor stops at the edge of its range, an estimate far
-//! off, rests beyond the pulses' [`PULSE_RANGE`] and is left to the law. Larger steps (an
+//! off, rests beyond the pulses' [`PULSE_RANGE`] and is left to the law. A piston known to
+//! stick that rests while its valve estimate has moved by more than [`BREAKAWAY_VALVE`]
+//! stuck inputs since the step is being broken loose: static friction holds it while the
+//! law's input builds up, and a law let go there ramps on through the breakaway, its
+//! integrator charged, and carries the piston past (in a traced run, 1 mm up at a 30 % gain
+//! shortfall with a dead band, play and two samples of delay, the governor let go 10
+//! samples after the step with the piston still stuck, and the law's ramp, the valve
+//! following it only across the play, took the piston 0.41 mm past). Stiction compensation
+//! in positioners keeps the approach's limit through the breakaway instead: the governor
+//! stays armed over such a rest, and lets go only once the piston has rested
+//! [`GOVERNOR_STUCK_REST`] samples with u on its cap (the estimate stopped it short). Larger steps (an
 //! estimate further off than the pulses reach) and noisy measurements are not governed.
 //! A piston that never came to rest before the step (the law's limit cycle through play)
 //! gives no input that held it, and is not governed unless known to stick.
@@ -38,8 +48,12 @@
 //! at) adds its input to the last one; once those stages would have moved a free piston by
 //! [`SIDED_STUCK`] bands at the smallest gain ([`GAIN_LOW`]), the piston sticks: pulses
 //! from the cap take over if it has moved since the step (the stage before stopped it
-//! where the breakaway left it), else the law (behind play, or friction the law's ramp
-//! breaks). A rest with the law's own input within the cap is the law's, and a piston
+//! where the breakaway left it), else the approach governor of a piston known to stick,
+//! its estimate the cap's input plus the step's at the model's gain, with the law's ramp
+//! breaking the piston loose (behind play, or friction the law's ramp breaks) and the
+//! governor's cap limiting the approach after the breakaway (handed to the law alone, in a
+//! traced run, 1 mm up at a 30 % gain shortfall with play, the law's ramp carried the
+//! piston 0.29 mm past; 0.14 mm with the governor). A rest with the law's own input within the cap is the law's, and a piston
 //! past the setpoint's count, or moving back, is left to the law as well. On the
 //! setpoint's count the free hold freezes it (see "Hold" in `hold/freeze.rs`).
 //!
@@ -53,10 +67,11 @@
 //! the law has it while it keeps the valve within the cap (a reversal inside the play moves
 //! nothing), is held on the play's edge where it would carry the valve past the cap, and is
 //! brought across the play to put the valve back on the cap when the shrinking cap has
-//! passed it.
+//! passed it, across [`GOVERNOR_PLAY_MARGIN`] times the play estimate (learned from
+//! pulses, it errs short, and a valve left past the cap carries the piston past).
 
 use super::creep::{GAIN_HIGH, GAIN_LOW};
-use super::pulses::{PULSE_RANGE, QUIET_SAMPLES};
+use super::pulses::{FIRST_PULSE, PULSE_RANGE, QUIET_SAMPLES};
 use super::{HoldConfig, HoldState, ENTRY_FACTOR, HOLD_FACTOR};
 
 /// Distance from the setpoint, in bands, within which the approach governor acts: a little
@@ -65,6 +80,28 @@ use super::{HoldConfig, HoldState, ENTRY_FACTOR, HOLD_FACTOR};
 pub const GOVERNOR_RANGE: f64 = 55.0;
 /// The largest step, in bands, the approach governor acts on.
 pub const GOVERNOR_STEP: f64 = 1500.0;
+/// When the shrinking cap of the approach governor through play ([`GOVERNOR_VALVE_STEP`])
+/// has passed the valve estimate, the input is brought back across this many times the
+/// play estimate beyond the cap, not once: the estimate learned from pulses errs short
+/// (in a traced run, 1 mm up at a 30 % gain shortfall with a dead band, play of 10 units
+/// and two samples of delay, alpha 0.99, an estimate of 5.9 units left the valve 2 units
+/// past the cap and the piston ran 4 counts past the setpoint; with the margin it ends
+/// without passing it). Measured by `core/tests/hunting.rs`:
+/// 1274, 1273, 1273, 1268 and 1263 of 1584 runs within the bounds at 1.1, 1.25, 1.5, 1.75
+/// and 2 (286, 285, 285, 280 and 275 of them with stick-slip and play), 1271 at 1, with
+/// the valve capped on steps of at most 200 bands (before [`GOVERNOR_VALVE_STEP`] was
+/// raised to every governed step). With it, 1270, 1274, 1278, 1274, 1275, 1276, 1268 and
+/// 1261 at 1, 1.05, 1.1, 1.15, 1.2, 1.25, 1.5 and 1.75 (at 1.05 and 1.15, 240 on play
+/// without friction, at 1.2 241). 1.1 gave two runs more, but an isolated peak (both its
+/// neighbours lose a run on play without friction); 1.25 is kept.
+pub const GOVERNOR_PLAY_MARGIN: f64 = 1.25;
+/// How far the valve estimate of a piston known to stick must have moved since the step,
+/// in stuck inputs, for a rest in the governed approach to count as the piston being
+/// broken loose (the governor stays armed; see the module doc, "Approach").
+pub const BREAKAWAY_VALVE: f64 = 0.5;
+/// Samples a piston in the governed approach must rest with u on the cap before the
+/// governor lets go, when the piston is being broken loose (see [`BREAKAWAY_VALVE`]).
+pub const GOVERNOR_STUCK_REST: u32 = 100;
 /// The smallest step, in bands, the approach governor acts on for a piston not known to stick
 /// (one frozen at rest on the setpoint's count before the step: its input held it) whose
 /// play estimate is not 0 (the creep's measurement; with the estimate 0 the one-sided
@@ -111,11 +148,16 @@ fn sided_input(config: &HoldConfig, step: f64, s: f64) -> f64 {
 // The approach governor through play.
 
 /// The largest step, in bands, on which the approach governor, with play learned, caps the
-/// valve behind the play rather than the input. On larger steps the cap is on the input:
-/// there the valve's equilibrium estimate is off by the gain error times the step (0.6 mm
-/// at 30 % on 2 mm), more than the governor's range, and in the runs traced a cap on the
-/// valve there lost runs (the pulses did not finish where it stopped the piston).
-pub const GOVERNOR_VALVE_STEP: f64 = 200.0;
+/// valve behind the play rather than the input: every step it governs ([`GOVERNOR_STEP`]).
+/// On larger steps the valve's equilibrium estimate is off by the gain error times the
+/// step (0.6 mm at 30 % on 2 mm), more than the governor's range; with the input brought
+/// back across the play by less than [`GOVERNOR_PLAY_MARGIN`] times its estimate a cap on
+/// the valve there lost runs (the pulses did not finish where it stopped the piston), and
+/// with the margin, as measured by `core/tests/hunting.rs`, a cap on the input there lets
+/// the valve, behind the play, carry the piston on: 1273 of 1584 runs within the bounds
+/// with the valve capped on steps of at most 200 bands (285 with stick-slip and play, 241
+/// on play without friction), 1276 on all (287 and 242).
+pub const GOVERNOR_VALVE_STEP: f64 = GOVERNOR_STEP;
 
 impl HoldState {
     /// Arms the approach governor for a step to `setpoint` from a piston at rest at
@@ -168,7 +210,9 @@ impl HoldState {
     /// at the family's largest gain. A stage the piston does not follow adds its input to
     /// the last one; once those would have moved a free piston by [`SIDED_STUCK`] bands at
     /// the smallest gain, the piston sticks: pulses from the input that held it if it
-    /// moved since the step, else the law (see the module doc, "Approach"). Returns the
+    /// moved since the step and is within their range, the approach governor of a piston
+    /// known to stick if it did not move, else the law (see the module doc, "Approach").
+    /// Returns the
     /// input.
     #[cold]
     fn restage(&mut self, config: &HoldConfig, setpoint: f64, position: f64, u: f64) -> f64 {
@@ -192,10 +236,20 @@ impl HoldState {
             {
                 self.direction = 0;
                 self.cycle_start = 0;
-                // Not moved since the step (play, or friction the law breaks): the law's.
                 let moved = (self.pulse_start - self.setpoint).abs() > HOLD_FACTOR * band;
                 if moved && left <= PULSE_RANGE * band {
                     return self.start_pulses(config, setpoint, position, base, true);
+                }
+                if !moved {
+                    // Not moved since the step (play, or friction the law's ramp breaks):
+                    // the law's ramp breaks it loose, under the governor of a piston known
+                    // to stick, its estimate from the cap.
+
+                    self.amplitude = FIRST_PULSE * config.stuck_input;
+                    self.direction = s as i8;
+                    self.pulse_start = position;
+                    self.held_u = base + (setpoint - position) * config.inv_gain;
+                    return u;
                 }
                 return self.let_go(u);
             }
@@ -255,9 +309,10 @@ impl HoldState {
         if sided && self.still >= SIDED_REST {
             return self.restage(config, setpoint, position, u);
         }
-        // Moved back: judged only on a sample of motion, as the last motion before the
-        // piston first moves may be that of the approach before the step.
-        if (self.still >= QUIET_SAMPLES && !sided)
+        // At rest, unless being broken loose; moved back: judged only on a sample of
+        // motion, as the last motion before the piston first moves may be that of the
+        // approach before the step.
+        if (self.still >= QUIET_SAMPLES && !sided && !self.breaking_away(config, setpoint))
             || (self.still == 0 && self.last_motion == -self.direction.signum())
         {
             return self.let_go(u);
@@ -276,19 +331,37 @@ impl HoldState {
         if left > GOVERNOR_RANGE * config.band {
             return u;
         }
-        if self.play > 0.0
+        let capped = if self.play > 0.0
             && (setpoint - self.pulse_start).abs() <= GOVERNOR_VALVE_STEP * config.band
         {
-            return self.govern_valve(config, s, left, u);
-        }
-        // Where u would hold the piston, at the model's gain, beyond the estimate's
-        // setpoint (mm): at most GOVERNOR_GAIN times the error left.
-        let allowed = GOVERNOR_GAIN * left;
-        if (u - self.held_u) * config.gain * s > allowed {
-            self.held_u + s * allowed * config.inv_gain
+            self.govern_valve(config, s, left, u)
         } else {
-            u
+            // Where u would hold the piston, at the model's gain, beyond the estimate's
+            // setpoint (mm): at most GOVERNOR_GAIN times the error left.
+            let allowed = GOVERNOR_GAIN * left;
+            if (u - self.held_u) * config.gain * s > allowed {
+                self.held_u + s * allowed * config.inv_gain
+            } else {
+                u
+            }
+        };
+        if self.still >= GOVERNOR_STUCK_REST && capped != u {
+            // Held at rest by the cap: the estimate stopped it short, the pulses or the
+            // law finish the positioning.
+            return self.let_go(u);
         }
+        capped
+    }
+
+    /// Whether a piston known to stick is being broken loose in the governed approach: the
+    /// valve estimate has moved by more than half a stuck input from where it was at the
+    /// step (`held_u` less the step's input at the model's gain). Its rest is then the
+    /// friction holding it while the law's input builds up, no reason to let go (see the
+    /// module doc, "Approach").
+    #[cold]
+    fn breaking_away(&self, config: &HoldConfig, setpoint: f64) -> bool {
+        let base = self.held_u - (setpoint - self.pulse_start) * config.inv_gain;
+        self.amplitude > 0.0 && (self.valve - base).abs() > BREAKAWAY_VALVE * config.stuck_input
     }
 
     /// The approach governor on a plant with play: the cap of [`Self::govern`] on the
@@ -304,7 +377,9 @@ impl HoldState {
         let play = f64::from(self.play);
         let cap = self.held_u + s * GOVERNOR_GAIN * left * config.inv_gain;
         if (self.valve - cap) * s > 0.0 {
-            cap - s * play
+            // Brought back across the play as the estimate has it and a margin beyond:
+            // learned from pulses, the estimate errs short of the play.
+            cap - s * GOVERNOR_PLAY_MARGIN * play
         } else if (u - cap) * s > play {
             cap + s * play
         } else {

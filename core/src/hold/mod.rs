@@ -120,7 +120,7 @@
 //! for 4 samples and gives way, and the run, outside the limit-cycle bound either way, ends
 //! with a peak-to-peak of 0.06 mm instead of 0.04 (the plant's worst with the creep alone
 //! is 0.06 mm too). On the stick-slip plants without play and the realistic
-//! preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs, and 420 of them
+//! preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs, and 423 of them
 //! meet the overshoot bound too (0.3 % of the step, under one count on steps of 1 mm and
 //! less). It is still missed on part of the 10 and 100 mm steps down and of the small
 //! steps: the law's own approach carries the piston past before it first sticks, or before
@@ -187,7 +187,7 @@
 //! or without the take-over (under noise the creep gives way once the piston rests), so
 //! that their mean over the last 2 s falls within a count or not by the cycle's phase; the
 //! plants without play keep their counts. On the 8 stick-slip plants with play
-//! the worst |Sse| is a count except 0.04 and 0.59 mm on two plants with +30 % gain and
+//! the worst |Sse| is a count except 0.05 and 0.59 mm on two plants with +30 % gain and
 //! two samples of delay (2.09 and 2.15 mm before the hand-back, 0.05 mm with issue 6's
 //! law), for as many runs within all three bounds (1158 of 1584). Measured and rejected:
 //! the hand-back when any turned piston is carried more than 1, 2 or 4 mm away (1066, 1111

@@ -21,7 +21,11 @@
 //! (from [`PULSE_WAIT`] samples on, or at once once it is carried more than
 //! [`CARRIED_BANDS`] from where the pulse began, further than a pulse moves it) the held
 //! input moves against the motion by [`BASE_STEP`] stuck inputs a sample. Pulses end
-//! when the setpoint moves, or the error exceeds 1.5 pulse ranges (the law takes over), and
+//! when the setpoint moves (the approach governor of a piston known to stick takes the
+//! step, from the input held between pulses, see "Approach": given to the law alone, a
+//! step that comes while the pulses are still positioning the piston is not governed;
+//! 3 more runs of the grid below meet the bounds with it), or the error exceeds 1.5 pulse
+//! ranges (the law takes over), and
 //! are given up for good ([`NO_PULSES`]) when the piston is still moving [`PULSE_TIMEOUT`]
 //! samples after a pulse.
 //!
@@ -215,7 +219,19 @@ impl HoldState {
             || error.abs() > RELEASE_FACTOR * PULSE_RANGE * band
         {
             self.mode = HoldMode::Track;
-            return self.let_go(u);
+            let moved = (setpoint - self.setpoint).abs() > band;
+            let held = self.held_u;
+            let u = self.let_go(u);
+            if moved {
+                // A new setpoint: the approach governor of a piston known to stick, from
+                // the input held between pulses (the rest starts again).
+                self.rest_setpoint = setpoint;
+                self.phase = 0;
+                self.anchor = position;
+                self.still = 0;
+                self.arm(config, setpoint, position, held, noisy, false);
+            }
+            return u;
         }
         if self.phase < PULSE_WAIT || self.still < QUIET_SAMPLES {
             if moved
