@@ -86,14 +86,14 @@ pub const GOVERNOR_STEP: f64 = 1500.0;
 /// (in a traced run, 1 mm up at a 30 % gain shortfall with a dead band, play of 10 units
 /// and two samples of delay, alpha 0.99, an estimate of 5.9 units left the valve 2 units
 /// past the cap and the piston ran 4 counts past the setpoint; with the margin it ends
-/// without passing it). Measured by `core/tests/hunting.rs`:
-/// 1274, 1273, 1273, 1268 and 1263 of 1584 runs within the bounds at 1.1, 1.25, 1.5, 1.75
-/// and 2 (286, 285, 285, 280 and 275 of them with stick-slip and play), 1271 at 1, with
-/// the valve capped on steps of at most 200 bands (before [`GOVERNOR_VALVE_STEP`] was
-/// raised to every governed step). With it, 1270, 1274, 1278, 1274, 1275, 1276, 1268 and
-/// 1261 at 1, 1.05, 1.1, 1.15, 1.2, 1.25, 1.5 and 1.75 (at 1.05 and 1.15, 240 on play
-/// without friction, at 1.2 241). 1.1 gave two runs more, but an isolated peak (both its
-/// neighbours lose a run on play without friction); 1.25 is kept.
+/// without passing it). Measured by `core/tests/hunting.rs`, with the valve capped on steps
+/// of at most [`GOVERNOR_VALVE_STEP`] bands: 1311, 1314, 1313, 1312, 1311, 1312, 1311,
+/// 1312 and 1312 of 1584 runs within the bounds at 1, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.4
+/// and 1.5 (288 to 291 of them with stick-slip and play, 269 or 270 on play without
+/// friction), flat within three runs, and the margin is kept in its middle at 1.25. (On
+/// an earlier stage of the logic, 1274, 1273, 1273, 1268 and 1263 at 1.1, 1.25, 1.5,
+/// 1.75 and 2, 1271 at 1; with the valve capped on every governed step, 1270, 1274, 1278,
+/// 1274, 1275, 1276, 1268 and 1261 at 1, 1.05, 1.1, 1.15, 1.2, 1.25, 1.5 and 1.75.)
 pub const GOVERNOR_PLAY_MARGIN: f64 = 1.25;
 /// How far the valve estimate of a piston known to stick must have moved since the step,
 /// in stuck inputs, for a rest in the governed approach to count as the piston being
@@ -148,16 +148,22 @@ fn sided_input(config: &HoldConfig, step: f64, s: f64) -> f64 {
 // The approach governor through play.
 
 /// The largest step, in bands, on which the approach governor, with play learned, caps the
-/// valve behind the play rather than the input: every step it governs ([`GOVERNOR_STEP`]).
-/// On larger steps the valve's equilibrium estimate is off by the gain error times the
-/// step (0.6 mm at 30 % on 2 mm), more than the governor's range; with the input brought
-/// back across the play by less than [`GOVERNOR_PLAY_MARGIN`] times its estimate a cap on
-/// the valve there lost runs (the pulses did not finish where it stopped the piston), and
-/// with the margin, as measured by `core/tests/hunting.rs`, a cap on the input there lets
-/// the valve, behind the play, carry the piston on: 1273 of 1584 runs within the bounds
-/// with the valve capped on steps of at most 200 bands (285 with stick-slip and play, 241
-/// on play without friction), 1276 on all (287 and 242).
-pub const GOVERNOR_VALVE_STEP: f64 = GOVERNOR_STEP;
+/// valve behind the play rather than the input. On larger steps the cap is on the input:
+/// there the valve's equilibrium estimate is off by the gain error times the step (0.6 mm
+/// at 30 % on 2 mm), more than the governor's range. A piston shows that it sticks by
+/// pulses having been used on it, and on a plant with play and no friction the pulses are
+/// used too (the valve must cross the play before the piston moves): the piston is "known
+/// to stick" there by its play alone, and drifts on after the valve moved. A cap on the
+/// valve on every governed step (the 10 mm steps of the grid too), as measured by
+/// `core/tests/hunting.rs`, wins and loses runs about evenly on the 10 mm steps and costs
+/// the plants with play and no friction: 1312 of 1584 runs within the bounds either way,
+/// 268 on play without friction and 290 with stick-slip and play on every governed step
+/// (at 30 % gain shortfall without dead band or delay, 27 of 48 runs on that plant instead
+/// of 29: at alpha 0.99, full-order observer, 10 mm up and down, the governor let go after
+/// bringing the valve back across the play and the law carried the piston 0.13 mm past up,
+/// 0.04 mm past down, where it ended 4 counts past), 269 and 289 with the cap on the valve
+/// up to this step.
+pub const GOVERNOR_VALVE_STEP: f64 = 200.0;
 
 impl HoldState {
     /// Arms the approach governor for a step to `setpoint` from a piston at rest at
