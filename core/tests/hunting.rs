@@ -280,9 +280,9 @@ fn class_of(plant: &FamilyPlant) -> usize {
 /// - on every stick-slip plant without play, and on the realistic preset, more runs meet the
 ///   bounds and the mean limit cycle and the mean |Sse| are smaller than before;
 /// - on those 9 plants (432 runs) the Sse and limit-cycle bounds hold on every run: the
-///   pulses put the piston within a count of the setpoint. The overshoot
-///   bound is not asserted run by run: it is missed on part of the small steps, where the
-///   law's own approach carries the piston a count or more past (see `pfc_core::hold`,
+///   pulses put the piston within a count of the setpoint. The overshoot bound is not
+///   asserted run by run: it is missed on part of the 10 and 100 mm steps, where the law's
+///   own approach carries the piston past before it first sticks (see `pfc_core::hold`,
 ///   "Limits"); on each of those plants at least five runs in six meet all three bounds.
 ///
 /// - on every plant with static friction and play in the valve, more runs meet the bounds

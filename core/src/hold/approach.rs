@@ -31,23 +31,24 @@
 //!
 //! A small step (at most [`SIDED_STEP`] bands, the grid's 0.1 mm steps) on a piston not
 //! known to stick and frozen at rest before it is governed as well, with the estimate at
-//! the family's largest gain ([`GAIN_HIGH`] times the model's), as the one-sided
-//! approach's below: the law's own arrival there, with a 30 % gain error and two samples of
-//! delay, lands a count past, and the cap, whose equilibrium lies short of the setpoint at
-//! any gain of the family, slows the last counts of the approach (the creep zone); the
-//! governor lets go as above (a rest of [`QUIET_SAMPLES`], a move back, the setpoint
-//! passed), and the law, the free hold and the back-off finish. Measured by `core/tests/hunting.rs`: 331 runs of 384 within the bounds on the
-//! plants without friction or play, from 328 (0.1 mm steps up and down 37 and 37 of 48,
-//! from 36 and 35), 1263 over the family, from 1260, the other classes unchanged; with the
-//! estimate at the model's gain, 330 (and a run lost on the plant with a 30 % gain excess and
-//! neither dead band nor delay that met the bounds without the logic), at
-//! the one-sided approach's input (aimed half a band short as well), 330 with the same run lost. The
-//! count is sensitive to the gain assumed: at 1.2, 1.3, 1.5 and 1.7 times the model's
-//! 1260, 1264, 1259 and 1263 runs (at 1.2 and 1.5 a run lost); [`GAIN_HIGH`] is kept as
-//! the one bound on the family's gain that the one-sided approach uses too. Also measured
-//! and rejected, each losing a run that met the bounds without the logic: an allowance of
-//! 2, 6 or 10 times the error left on those steps (1263, 1262 and 1259 runs), and the
-//! governor on small steps from the law's rests too, not only from a free hold (1261).
+//! the family's largest gain ([`GAIN_HIGH`] times the model's), as the one-sided approach's
+//! below: the law's own arrival there, with a 30 % gain error and two samples of delay,
+//! lands a count past, and the cap, whose equilibrium lies short of the setpoint at any
+//! gain of the family, slows the last counts of the approach (the creep zone); the governor
+//! lets go as above (a rest of [`QUIET_SAMPLES`], a move back, the setpoint passed), and
+//! the law, the free hold and the back-off finish. When it was added it raised the runs
+//! within the bounds on the plants without friction or play from 328 to 331 of 384 (0.1 mm
+//! steps up and down 37 and 37 of 48, from 36 and 35), and over the family from 1260 to
+//! 1263, the other classes unchanged (measured by `core/tests/hunting.rs`); with the
+//! estimate at the model's gain, 330 (and a run lost on the plant with a 30 % gain excess
+//! and neither dead band nor delay that met the bounds without the logic), at the one-sided
+//! approach's input (aimed half a band short as well), 330 with the same run lost. The
+//! count is sensitive to the gain assumed: at 1.2, 1.3, 1.5 and 1.7 times the model's 1260,
+//! 1264, 1259 and 1263 runs (at 1.2 and 1.5 a run lost); [`GAIN_HIGH`] is kept as the one
+//! bound on the family's gain that the one-sided approach uses too. Also measured and
+//! rejected, each losing a run that met the bounds without the logic: an allowance of 2, 6
+//! or 10 times the error left on those steps (1263, 1262 and 1259 runs), and the governor
+//! on small steps from the law's rests too, not only from a free hold (1261).
 //!
 //! On a piston not known to stick and whose play is not measured, the estimate at the
 //! model's gain would carry a plant of larger gain past the setpoint (the law itself, with
@@ -77,6 +78,30 @@
 //! past the setpoint's count, or moving back, is left to the law as well. On the
 //! setpoint's count the free hold freezes it (see "Hold" in `hold/freeze.rs`).
 //!
+//! Measured by `core/tests/hunting.rs` when the one-sided approach was added, together with
+//! the fast cycle's take-over of `hold/cycle.rs`, which reaches different runs: the
+//! approach alone gave 1197 runs of the family within the bounds (324, 373, 47, 184 and 269
+//! per class), the take-over alone 1234 (309, 371, 46, 240 and 268), the combination their
+//! sum, and neither 1178 (309, 371, 46, 184 and 268). The approach gained on the plants
+//! without friction or play on the 1, 10 and 100 mm steps (38 and 37 of 48 on the 1 mm
+//! steps up and down, from 30 and 34; 44 and 45 on the 10 and 100 mm steps down, from 43
+//! and 42), no run there that had met the bounds without the logic losing them; it ends a
+//! count short more often (the mean |Sse| of the first stick-slip plant without play,
+//! 0.0083 mm before it, became 0.0096 mm, within the bound). Measured and rejected, each
+//! breaking a class's count or losing a run that met the bounds without the logic: an
+//! allowance of 3, 4, 5, 7 or 8 times the error left (1193, 1195, 1191, 1193 and 1190 runs;
+//! at 4, 182 on play without friction, at 7, 265 with stick-slip and play); an aim 0.25 or
+//! 1 band short (1189, 1192); stage rests of 10 or 40 samples (1187, 1189); the 0.1 mm
+//! steps too (1199, but a run lost on a plant without friction or play; from frozen rests
+//! only, 1197 with the same run lost); from the law's rests on every step (1199, but 182 on
+//! play without friction) or only on the larger ones (1196, 182 there as well); a stage
+//! that the piston does not follow always followed by another (1166: the Sse bound missed
+//! on 17 stick-slip runs without play). On an earlier form (frozen rests only, steps of at
+//! most 1.5 mm, an allowance of 4): such a stage left to the law at once (357 to 364
+//! stick-slip runs without play, from 371), and a one-sided approach that does not let go
+//! when the piston moves back (197 on the plants without friction or play, from 312: the
+//! quantized measurement flickers back a count, and the stages then stall short).
+//!
 //! With play learned (`w` > 0), on a step of at most [`GOVERNOR_VALVE_STEP`] bands, the
 //! governor caps the valve, not the input:
 //! the law's input moves the valve only once it has crossed the play, so a cap on the input
@@ -89,6 +114,15 @@
 //! brought across the play to put the valve back on the cap when the shrinking cap has
 //! passed it, across [`GOVERNOR_PLAY_MARGIN`] times the play estimate (learned from
 //! pulses, it errs short, and a valve left past the cap carries the piston past).
+//!
+//! Capping the valve over the whole approach, not only its last 0.5 mm, or on the 10 mm
+//! steps too, lost runs on the plants with friction and play. The governor of a piston
+//! known to stick, as it is (armed through a breakaway, taking over a stalled one-sided
+//! approach, the input brought back across [`GOVERNOR_PLAY_MARGIN`] times the play
+//! estimate, armed by a new setpoint while pulsing), raised the runs within the bounds from
+//! 1290 to 1312 of 1584 when it was added (373 to 375 on the stick-slip plants without
+//! play, 47 to 48 on the realistic preset, 270 to 289 on the stick-slip plants with play;
+//! measured by `core/tests/hunting.rs`).
 
 use super::creep::{GAIN_HIGH, GAIN_LOW};
 use super::pulses::{FIRST_PULSE, PULSE_RANGE, QUIET_SAMPLES};
@@ -140,7 +174,7 @@ pub const GOVERNOR_GAIN: f64 = 4.0;
 /// approach on a free piston (see the module doc, "Approach").
 pub const SIDED: i8 = 2;
 /// The one-sided approach's allowance, as a multiple of the input of the error left (see
-/// the module doc, "Approach", and "Limits" in `hold/mod.rs` for the values measured).
+/// the module doc, "Approach", for the values measured).
 pub const SIDED_GAIN: f64 = 6.0;
 /// The smallest step, in bands, of the one-sided approach: the 0.1 mm steps of the grid of
 /// `core/tests/hunting.rs` are left to the approach governor from a free hold (at the

@@ -102,15 +102,63 @@
 //! cycle test fired 3 samples after it. A setpoint that moves while the piston moves now
 //! restarts the count since the step at the next sample the decisions take (the short path
 //! of the law in motion leaves `rest_setpoint` at the step's), and with that the plant's
-//! worst peak-to-peak is 0.04 mm again, its runs within the bounds unchanged.
-//! While no play is
-//! estimated (none learned by pulses or measured by the creep) the swing counts from
+//! worst peak-to-peak is 0.04 mm again, its runs within the bounds unchanged. While no play
+//! is estimated (none learned by pulses or measured by the creep) the swing counts from
 //! [`FREE_CYCLE_INPUT`], half a stuck input: at alpha 0.99 the law's slow cycles through
 //! play ramp u with its filtered value within a stuck input of it (1285 runs against 1277
 //! at one stuck input; on the plants without friction or play 329 against 324, though the
-//! two with a 30 % gain excess and two samples of delay now overshoot by up to 92 and 340 %
-//! of the step and end with a peak-to-peak of up to 0.10 mm, their law's approach taken
+//! two with a 30 % gain excess and two samples of delay then overshot by up to 92 and 340 %
+//! of the step and ended with a peak-to-peak of up to 0.10 mm, their law's approach taken
 //! for a cycle more often).
+//!
+//! **Measured.** On play without friction the creep brought 267 of 384 runs within all
+//! three bounds when [`FREE_CYCLE_INPUT`] was added (33 with the logic before the creep, 18
+//! without the logic; 184 before the fast cycle's take-over and the lower [`CYCLE_INPUT`],
+//! 240 before the free hold through the noise, 241 before the play was measured on a new
+//! setpoint and from a drifted hold, 264 before [`FREE_CYCLE_INPUT`]; on the 0.1 mm steps
+//! up and down 30 and 28 of 48, 18 and 20 before those measurements; on the two plants with
+//! a 30 % gain excess and two samples of delay 37 and 43 of 48, from 15 and 14). Measured
+//! and rejected, before [`FREE_CYCLE_INPUT`]: the one-sided approach's stage that the
+//! piston does not follow, on a piston never seen stuck and the play not measured, going on
+//! by the creep's ramp across the play instead of the law (268 runs on this class, but 268
+//! with stick-slip and play, from 269: a breakaway under the ramp, not a jump in one
+//! sample, slid the piston past); that with a creep also handing a piston that moves
+//! further than the valve's travel can take it at the largest gain to the law (241 and
+//! 267); a faster ramp across the rest of the play after it was measured from a drifted
+//! hold ([`SHOWN_SHARE`] 0.75 or 1) or a smaller [`PLAY_MARGIN`] (0.1 or 0): the same
+//! counts (the runs it would reach, on the 100 mm steps, still do not finish in time).
+//!
+//! The worst |Sse| on the 8 plants with play and no friction was 0.39 mm at most before
+//! [`FREE_CYCLE_INPUT`] and 0.09 to 0.60 mm before the fast cycle's take-over; before the
+//! hand-back for good, up to 7 mm (the mean up to 0.16 mm), with as many runs within the
+//! bounds. On the 8 stick-slip plants with play, when the hand-back was added, the worst
+//! |Sse| was a count except 0.05 and 0.59 mm on two plants with +30 % gain and two samples
+//! of delay (2.09 and 2.15 mm before the hand-back), for as many runs within all three
+//! bounds (1158 of 1584). Measured and rejected: the hand-back when any turned piston is
+//! carried more than 1, 2 or 4 mm away (1066, 1111 and 1144 runs; it also hands back
+//! pistons free of friction that the turn would have brought in); a faster turn across the
+//! play, 0.07 to 0.2 units a sample (1114 to 1150 runs, and runs still ending up to 2.7 mm
+//! off at 0.07); not taking the law's cycle over on a piston pulses were used on (1127);
+//! the hand-back for good also when a turned piston sticks, which leaves no run 0.59 mm off
+//! but loses one run with stick-slip and play (1157: 267 there). Variants measured and
+//! rejected: freezing u when the cycle is detected and starting from the rest (the valve is
+//! left wherever the law's last push put it, up to 0.9 mm off; 53 runs); a creep whose lag
+//! assumes the largest gain throughout, without judging the plant's gain from the motion
+//! (too slow to finish: 47); measuring the play from every hold, also the law's own (206 to
+//! 216 runs on this class, but the measurement changes the state at the step on the plants
+//! without play, 2 to 5 of their runs lost, and on the stick-slip plants without play,
+//! whose first hold may come before any sticking shows, 12 to 27 lost); creep speeds of
+//! 0.005, 0.02 and 0.04 (1130, 1142 and 1142 runs of the family, against 1158 with 0.01); a
+//! turning rest of 30, 40, 60, 80 or 200 samples before a piston counts as stuck (1108,
+//! 1140, 1145, 1147 and 1149 runs, against 1150 with 120, measured before the last change,
+//! the re-aimed play measurement).
+//!
+//! A play inverse inside the law's loop would be undone by the disturbance estimate (an
+//! argument, not a measurement: with the inverse the valve follows the law's input, the
+//! input the observer sees differs from it by the play's half-width on the side of the last
+//! motion, and at each reversal the estimate has to swing by the whole width of the play,
+//! which the law's input, and now the valve, follows; without the inverse the valve stands
+//! still through the same swing).
 //!
 //! [`CYCLE_WAIT`]: super::CYCLE_WAIT
 //! [`CREEP_RANGE`]: super::CREEP_RANGE

@@ -22,6 +22,14 @@
 //! While the slow noise level still shows the cycle taken over, the creep gives way to the
 //! law only when the fast level shows noise too.
 //!
+//! Under measurement noise of a count (the noise test on the family of
+//! `core/tests/hunting.rs`) 306 of its 396 runs met the Sse bound when the take-over was
+//! added, against 308 before it: on the plant with a 30 % gain excess, no dead band and two
+//! samples of delay 8 of its 12 instead of 10, runs whose law still cycles through the play
+//! at the end with or without the take-over (under noise the creep gives way once the
+//! piston rests), so that their mean over the last 2 s falls within a count or not by the
+//! cycle's phase; the plants without play keep their counts.
+//!
 //! [`ARRIVE_SAMPLES`]: super::ARRIVE_SAMPLES
 
 use super::creep::{CREEP_GIVEN_UP, SETTLING, TURNING};

@@ -6,28 +6,29 @@
 //! [`POSITION_FILTER`]): u is frozen at the mean of the inputs at the start and at the end
 //! of the rest (both held the piston, u moved monotonically in between, and the mean stays
 //! clear of inputs still on their way through a transport delay). The hold ends when the
-//! filtered error exceeds [`RELEASE_FACTOR`] bands or the setpoint moves by more than a band.
-//! Any plant, stuck or not, that rests [`FREE_SETTLE_SAMPLES`] on the setpoint's count while
-//! u moves by at most [`FREE_INPUT`] stuck inputs is frozen there too, so that the encoder's
-//! quantization does not make the law's integrator hunt between counts (released as soon as
-//! the filtered error leaves [`HOLD_FACTOR`] bands, as such a piston may drift). Such a
-//! piston does drift: the law's input settles while the measurement stays on one count,
-//! but the actuator's slow mode may still be moving the piston inside the count (in a
-//! traced run, 1 mm up at a 30 % gain excess, the input frozen there held the piston
-//! 1.3 counts past the setpoint, and it crept over the count's edge 6 samples after the
-//! freeze). Positioning practice settles on the near side of a target rather than past it:
-//! after a small step (at most [`FREE_GOVERNOR_STEP`] bands) on a piston not known to
-//! stick, the frozen input is moved back against the side the setpoint came from by
+//! filtered error exceeds [`RELEASE_FACTOR`] bands or the setpoint moves by more than a
+//! band. Any plant, stuck or not, that rests [`FREE_SETTLE_SAMPLES`] on the setpoint's
+//! count while u moves by at most [`FREE_INPUT`] stuck inputs is frozen there too, so that
+//! the encoder's quantization does not make the law's integrator hunt between counts
+//! (released as soon as the filtered error leaves [`HOLD_FACTOR`] bands, as such a piston
+//! may drift). Such a piston does drift: the law's input settles while the measurement
+//! stays on one count, but the actuator's slow mode may still be moving the piston inside
+//! the count (in a traced run, 1 mm up at a 30 % gain excess, the input frozen there held
+//! the piston 1.3 counts past the setpoint, and it crept over the count's edge 6 samples
+//! after the freeze). Positioning practice settles on the near side of a target rather than
+//! past it: after a small step (at most [`FREE_GOVERNOR_STEP`] bands) on a piston not known
+//! to stick, the frozen input is moved back against the side the setpoint came from by
 //! [`FREE_HOLD_BACKOFF`] bands' worth of input at the model's gain, so that a drift ends
 //! short of the setpoint (a count short is within the band) rather than a count past it.
 //! The long rest guards the first freeze after a step, while the slow mode of the approach
 //! may still move the piston; a piston that a free hold on the same setpoint released (it
 //! drifted a count off) has already come to rest there once, and is frozen again after a
 //! rest of [`FREE_RESETTLE_SAMPLES`], as long as the stuck test's (with the long rest
-//! throughout, 1256 runs of the grid, 1257 at 30 samples, 1260 at 20 and 1256 at 15;
-//! the short rest for the first freeze too, 1260 at 25, but a run lost that met the
-//! bounds without the logic: 10 mm up at a 30 % gain excess and two samples of delay, the
-//! piston frozen too early, released and frozen again and again).
+//! throughout, 1256 runs of the grid, 1257 at 30 samples, 1260 at 20, with 328 runs on the
+//! plants without friction or play and 243 on those with play and no friction, from 326 and
+//! 241, and 1256 at 15; the short rest for the first freeze too, 1260 at 25, but a run lost
+//! that met the bounds without the logic: 10 mm up at a 30 % gain excess and two samples of
+//! delay, the piston frozen too early, released and frozen again and again).
 //!
 //! **Dither.** A free piston need not come to rest at all: with a 30 % gain excess and two
 //! samples of delay the law's response to one encoder count (in a traced run, u jumps by
@@ -57,66 +58,77 @@
 //! bit for bit) enters it from both sides in every period; an entry from the other side
 //! within [`DITHER_MAX`] samples of the cycle's start does not restart the cycle, so that
 //! it is timed over a whole period, between entries from the same side (restarted by each
-//! entry, such a cycle was never timed: 1254 runs of the grid, against 1256).
+//! entry, such a cycle was never timed: 1254 runs of the grid, against 1256, and 324
+//! against 326 on the plants without friction or play).
+//!
+//! When the creep was added, the back-off and the dither hold without the creep gave 309,
+//! 371, 46, 33 and 248, the creep without them 289, 371, 46, 184 and 268 runs per class,
+//! with the same counts per step and direction as the combination. The per-plant figures of
+//! the plants with play are those of the creep alone, and those of the plants without play
+//! those of the back-off and the dither hold alone but for one run: on the plant with a
+//! 30 % gain excess, the dead band and two samples of delay (alpha 0.90, reduced-order
+//! observer, 10 mm down) the law's approach looks like a cycle through play, the creep
+//! takes it over for 4 samples and gives way, and the run, outside the limit-cycle bound
+//! either way, ends with a peak-to-peak of 0.06 mm instead of 0.04 (the plant's worst with
+//! the creep alone is 0.06 mm too).
 //!
 //! **Noise.** A measurement whose slow noise level ([`SLOW_NOISE_FILTER`], which a
 //! transient raises little) exceeds [`NOISY_LEVEL`] bands passes its noise to u through the
 //! law; its rests are then judged on the filtered position (moved by [`NOISY_MOVE`] times
-//! the noise level) and the filtered input ([`INPUT_FILTER`]), a stuck piston is held at the
-//! filtered input within half a band, released only beyond [`NOISY_RELEASE`] times the
+//! the noise level) and the filtered input ([`INPUT_FILTER`]), a stuck piston is held at
+//! the filtered input within half a band, released only beyond [`NOISY_RELEASE`] times the
 //! noise level. A free piston is frozen too, as positioners hold the valve once the
 //! filtered position is in band: one that has rested [`NOISY_SETTLE_SAMPLES`] through the
 //! noise (the law's filtered input moving by at most [`FREE_INPUT`] stuck inputs), its
 //! filtered position within [`NOISY_ENTRY`] bands of the setpoint, is frozen at the mean of
 //! the law's inputs over the rest: without friction or play the piston settles at the
-//! plant's gain times a constant input, and the law's mean input holds the mean position.
-//! A rest that begins [`CYCLE_WAIT`] samples or more after the setpoint moved keeps the sum
-//! of the law's fast cycle instead (see `hold/cycle.rs`), since a rest through the noise and that
-//! cycle cannot be told apart by the noise level: u is then frozen at the mean input since
-//! the wait ended, and neither the sum's restart nor the freeze comes while the input lies
-//! more than [`FAST_CYCLE_INPUT`] stuck inputs from its filtered value (the fast cycle's
-//! swing). Restarting the sum at every rest through the noise instead, also after the wait,
-//! let the fast cycle's take-over freeze u at the mean of too short a stretch of it (on a
-//! plant with a 30 % gain excess, a dead band, play and two samples of delay, whose fast
-//! cycle's mean position swung by 1.2 mm with a period of about 400 samples: taken over
-//! 104 samples after a rest through the noise began, u was frozen 7.25 mm off):
-//! 1252 of the 1584 runs of the grid, 311 and 257 of the noise test's below.
-//! The filtered input is too short an average for it (the law passes the noise to u with a
-//! peak-to-peak of 6 to 18 units): frozen there, a piston at a 30 % gain excess and two
-//! samples of delay drifted four bands off within 20 samples in the runs traced. The mean
-//! is still off by the noise through the law, so the frozen input is corrected slowly, an
-//! integrator updated only out of a dead band: each sample by [`NOISY_HOLD_GAIN`] times the
-//! input of the filtered error while that error exceeds [`NOISY_DEAD_ZONE`] bands (inside
-//! it u stays exactly frozen; the filtered position's noise is a quarter band). A
-//! correction of more than [`NOISY_STUCK`] bands' worth of input in all has met a piston
-//! that sticks: u stays frozen if the piston is in the dead band, else the law takes over
-//! from a new rest (a piston stuck a count off is not held there). The hold ends when the
-//! filtered error exceeds [`NOISY_FREE_RELEASE`] bands (a drift the correction did not
-//! catch) or the setpoint moves. Measured by the noise test on the family of
-//! `core/tests/hunting.rs` (steps of 1 and 0.1 mm up, 396 runs): the Sse bound holds in
-//! 313 runs and u's peak-to-peak is at most the plain law's in 258, against 306 and 149
-//! without the free hold through the noise; on the grid without noise, 1254 of 1584 runs
-//! meet the bounds against 1253 (one more on a plant with play and no friction). On every
+//! plant's gain times a constant input, and the law's mean input holds the mean position. A
+//! rest that begins [`CYCLE_WAIT`] samples or more after the setpoint moved keeps the sum
+//! of the law's fast cycle instead (see `hold/cycle.rs`), since a rest through the noise
+//! and that cycle cannot be told apart by the noise level: u is then frozen at the mean
+//! input since the wait ended, and neither the sum's restart nor the freeze comes while the
+//! input lies more than [`FAST_CYCLE_INPUT`] stuck inputs from its filtered value (the fast
+//! cycle's swing). Restarting the sum at every rest through the noise instead, also after
+//! the wait, let the fast cycle's take-over freeze u at the mean of too short a stretch of
+//! it (on a plant with a 30 % gain excess, a dead band, play and two samples of delay,
+//! whose fast cycle's mean position swung by 1.2 mm with a period of about 400 samples:
+//! taken over 104 samples after a rest through the noise began, u was frozen 7.25 mm off):
+//! 1252 of the 1584 runs of the grid, 311 and 257 of the noise test's below. The filtered
+//! input is too short an average for it (the law passes the noise to u with a peak-to-peak
+//! of 6 to 18 units): frozen there, a piston at a 30 % gain excess and two samples of delay
+//! drifted four bands off within 20 samples in the runs traced. The mean is still off by
+//! the noise through the law, so the frozen input is corrected slowly, an integrator
+//! updated only out of a dead band: each sample by [`NOISY_HOLD_GAIN`] times the input of
+//! the filtered error while that error exceeds [`NOISY_DEAD_ZONE`] bands (inside it u stays
+//! exactly frozen; the filtered position's noise is a quarter band). A correction of more
+//! than [`NOISY_STUCK`] bands' worth of input in all has met a piston that sticks: u stays
+//! frozen if the piston is in the dead band, else the law takes over from a new rest (a
+//! piston stuck a count off is not held there). The hold ends when the filtered error
+//! exceeds [`NOISY_FREE_RELEASE`] bands (a drift the correction did not catch) or the
+//! setpoint moves. Measured by the noise test on the family of `core/tests/hunting.rs`
+//! (steps of 1 and 0.1 mm up, 396 runs): the Sse bound holds in 313 runs and u's
+//! peak-to-peak is at most the plain law's in 258, against 306 and 149 without the free
+//! hold through the noise; on the grid without noise, 1254 of 1584 runs met the bounds
+//! against 1253 when it was added (one more on a plant with play and no friction). On every
 //! plant without play u's peak-to-peak is at most the plain law's in all 12 runs (on those
-//! without friction in none before), and u is frozen in all 12 runs of the noise test on two
-//! sticky plants (`with_noise`; 11 before). On the plants with play and no friction u still
-//! carries the noise in all but one run. Measured and
-//! rejected (on the same 396 runs: within the Sse bound, u's peak-to-peak at most the
-//! plain law's; 311 and 257 with a dead band of one band, at which the forms below but the
-//! first were measured): a first form, frozen at the filtered input and only on a piston never
-//! seen stuck, 311 and 203 (the first seconds of noise, before its slow level rises, look
-//! like sticking to the rest tests, so most free pistons count as sticky); frozen at the
-//! filtered input rather than the rest's mean, 307 and 258 against 309 and 258 (both at a
-//! gain of 0.002, without the limit on the correction), a plant without friction or play
-//! losing a run the law keeps; a dead band of half a band, 311 and 250, and u frozen in only 7 of the 12
-//! runs of `with_noise` (stuck pistons' u corrected on the noise in the hold phase); a
-//! correction used up against friction ending in pulses from the frozen input, 310 and 257,
-//! with two of those runs held a count off; no pulses at all under noise, 275 and 211 (the
-//! pulses position the stick-slip plants with play); the counter-pulses of "Play" (in
-//! `hold/pulses.rs`) under
-//! noise, 296 and 249. Rests of 60 or 100 samples, corrections of at most 3 bands' worth, a
-//! gain of 0.003, dead bands of 0.75 and 0.8 bands or an entry within 0.15 bands gave 310 to
-//! 313 and 254 to 258.
+//! without friction in none before), and u is frozen in all 12 runs of the noise test on
+//! two sticky plants (`with_noise`; 11 before). On the plants with play and no friction u
+//! still carries the noise in all but one run. Measured and rejected (on the same 396 runs:
+//! within the Sse bound, u's peak-to-peak at most the plain law's; 311 and 257 with a dead
+//! band of one band, at which the forms below but the first were measured): a first form,
+//! frozen at the filtered input and only on a piston never seen stuck, 311 and 203 (the
+//! first seconds of noise, before its slow level rises, look like sticking to the rest
+//! tests, so most free pistons count as sticky); frozen at the filtered input rather than
+//! the rest's mean, 307 and 258 against 309 and 258 (both at a gain of 0.002, without the
+//! limit on the correction), a plant without friction or play losing a run the law keeps; a
+//! dead band of half a band, 311 and 250, and u frozen in only 7 of the 12 runs of
+//! `with_noise` (stuck pistons' u corrected on the noise in the hold phase); a correction
+//! used up against friction ending in pulses from the frozen input, 310 and 257, with two
+//! of those runs held a count off; no pulses at all under noise, 275 and 211 (the pulses
+//! position the stick-slip plants with play); the counter-pulses of "Play" (in
+//! `hold/pulses.rs`) under noise, 296 and 249. Rests of 60 or 100 samples, corrections of
+//! at most 3 bands' worth, a gain of 0.003, dead bands of 0.75 and 0.8 bands or an entry
+//! within 0.15 bands gave 310 to 313 and 254 to 258.
 //!
 //! [`HOLD_FACTOR`]: super::HOLD_FACTOR
 //! [`POSITION_FILTER`]: super::POSITION_FILTER

@@ -73,8 +73,9 @@
 //! setpoint and a freeze. Where each acts: the back-off
 //! and the dither hold on a piston never seen stuck whose play is not measured, the creep
 //! on the law's cycle near the setpoint of a piston never seen stuck, and from a hold once
-//! the play is measured; on the grid of `core/tests/hunting.rs` each class, step and
-//! direction keeps the count of the mechanism that acts there alone (below).
+//! the play is measured; when the creep was added, each class, step and direction of the
+//! grid of `core/tests/hunting.rs` kept the count of the mechanism that acts there alone
+//! (see "Dither" in `hold/freeze.rs`).
 //!
 //! The observer runs on the applied input throughout, so the law resumes from a consistent
 //! estimate.
@@ -84,136 +85,63 @@
 //! to the dither cycle's sum), and returns; the decisions are in a function of their own.
 //!
 //! **Limits** (measured by `core/tests/hunting.rs`, which prints a breakdown per class of
-//! plant, step and direction). Over the family 1263 of 1584 runs meet all three bounds
-//! (388 without the logic): 331, 373, 47, 243 and 269 of the runs without friction or
-//! play, stick-slip without play, the realistic preset, play without friction, and
-//! stick-slip with play. The one-sided approach and the fast cycle's take-over (see
-//! `hold/cycle.rs`) reach different runs: the approach alone gave 1197 (324, 373, 47, 184 and
-//! 269), the take-over alone 1234 (309, 371, 46, 240 and 268), and the combination is
-//! their sum. Without either (figures measured before them, below) 1178: 309, 371, 46,
-//! 184 and 268. The one-sided approach gains on the plants
-//! without friction or play on the 1, 10 and 100 mm steps (38 and 37 of 48 on the 1 mm
-//! steps up and down, from 30 and 34; 44 and 45 on the 10 and 100 mm steps down, from 43
-//! and 42), no run there that met the bounds without the logic losing them; it ends a count
-//! short more often (the mean |Sse| of the first stick-slip plant without play, 0.0083 mm
-//! before it, is 0.0096 mm, within the bound). Measured and rejected, each breaking a
-//! class's count or losing a run that met the bounds without the logic: an allowance of 3,
-//! 4, 5, 7 or 8 times the error left (1193, 1195, 1191, 1193 and 1190 runs; at 4, 182 on
-//! play without friction, at 7, 265 with stick-slip and play); an aim 0.25 or 1 band short
-//! (1189, 1192); stage rests of 10 or 40 samples (1187, 1189); the 0.1 mm steps too (1199,
-//! but a run lost on a plant without friction or play; from frozen rests only, 1197 with the
-//! same run lost); from the
-//! law's rests on every step (1199, but 182 on play without friction) or only on the larger
-//! ones (1196, 182 there as well); a stage that the piston does not follow always followed
-//! by another (1166: the Sse bound missed on 17 stick-slip runs without play). On an earlier
-//! form (frozen rests only, steps of at most 1.5 mm, an allowance of 4): such a stage left to
-//! the law at once (357 to 364 stick-slip runs without play, from 371), and a one-sided
-//! approach that does not let go when the piston moves back (197 on the plants without
-//! friction or play, from 312: the quantized measurement flickers back a
-//! count, and the stages then stall short). Before it, the back-off and the dither hold without the creep gave 309, 371,
-//! 46, 33 and 248, the creep without them 289, 371, 46, 184 and 268, with the same counts
-//! per step and direction as the combination. The per-plant figures of the plants with
-//! play are those of the creep alone, and those of the plants without play those of the
-//! back-off and the dither hold alone but for one run: on the plant with a 30 % gain
-//! excess, the dead band and two samples of delay (alpha 0.90, reduced-order observer,
-//! 10 mm down) the law's approach looks like a cycle through play, the creep takes it over
-//! for 4 samples and gives way, and the run, outside the limit-cycle bound either way, ends
-//! with a peak-to-peak of 0.06 mm instead of 0.04 (the plant's worst with the creep alone
-//! is 0.06 mm too). On the stick-slip plants without play and the realistic
-//! preset the Sse and limit-cycle bounds of issue 16 hold on all 432 runs, and 423 of them
-//! meet the overshoot bound too (0.3 % of the step, under one count on steps of 1 mm and
-//! less). It is still missed on part of the 10 and 100 mm steps down and of the small
-//! steps: the law's own approach carries the piston past before it first sticks, or before
-//! it comes within the governor's range. On the plants without friction or play no run that
-//! met the bounds loses them (331 of 384 runs within all three bounds, 263 without the
-//! logic, 289 without the back-off and the dither hold, 324 with dither cycles restarted by
-//! an entry from either side, 326 with the long rest for every free freeze and 328 without
-//! the governor on the 0.1 mm steps); the one-sided approach acts there
-//! on the steps of more than [`SIDED_STEP`] bands (the 0.1 mm steps from a free hold are
-//! governed with the estimate at the family's largest gain, see `hold/approach.rs`, and
-//! left to the law, the dither hold and the back-off). Most of the 53 runs left there
-//! overshoot on the 1 and 0.1 mm steps (43 of them, 21 of those first after u was frozen):
-//! with a 30 % gain excess
-//! and two samples of delay at alpha 0.90 the law itself overshoots by several counts on
-//! arrival (its limit cycle across the setpoint's count after that is frozen by the dither
-//! hold), at 0.95 the dither passes the setpoint within its first cycles; on the other plants a
-//! piston frozen at rest still drifts a count past now and then (the back-off is 0.75 bands'
-//! worth at the model's gain, half a count's worth at a 30 % gain shortfall). On the
-//! plants with friction and play the play inverse makes the pulses work once the play is
-//! learned, and the counter-pulses keep the first series after a step, which does not know
-//! the play yet, from ratcheting the valve (248 of 384 runs within all three bounds without
-//! the creep, 35 without the logic, 230 with plain pulses in that first series); the creep,
-//! taking over the law's cycles there, raises that to 268 (its friction tests hand the piston
-//! back: without the test of a piston resting while u turns it, 238). Most of the runs
-//! left there overshoot, mostly on the 1 mm steps and the 0.1 mm steps down. On the plants
-//! without play the counter-pulses leave as many runs within the bounds, with a slightly
-//! larger mean error (a pulse that set the piston moving is braked by its counter-pulse, so
-//! the amplitudes end a little larger). Capping the valve over the whole approach, not only
-//! its last 0.5 mm, or on the 10 mm steps too, loses runs there.
+//! plant, step and direction; what each mechanism gained when it was added, and the
+//! variants measured and rejected, are in its module's doc). Over the family 1315 of 1584
+//! runs meet all three bounds (388 without the logic): 334, 375, 48, 269 and 289 of the
+//! runs without friction or play, stick-slip without play, the realistic preset, play
+//! without friction, and stick-slip with play (263, 61, 11, 18 and 35 without the logic).
 //!
-//! On play without friction the creep brings 267 of 384 runs within all three bounds (33
-//! with the logic before it, 18 without the logic; 184 before the fast cycle's take-over
-//! and the lower [`CYCLE_INPUT`], 240 before the free hold through the noise, 241 before
-//! the play was measured on a new setpoint and from a drifted hold, 264 before
-//! [`FREE_CYCLE_INPUT`]): 42 and 34 of 48 on the 100 mm steps up and down, 36 and 31 on
-//! the 10 mm steps, 32 and 34 on the 1 mm steps, 30 and 28 on the 0.1 mm steps (18 and 20
-//! before those measurements); per plant 28 to 43 of 48 (the two with a 30 % gain excess
-//! and two samples of delay 37 and 43, from 15 and 14).
-//! What is left (117 runs): 38 miss the limit-cycle bound (cycles not taken over, among
-//! them the law's fast cycle on two plants with a 30 % gain excess and two samples of
-//! delay at the reduced-order observer, whose input, on the samples the decisions see,
-//! lies at most about 4 stuck inputs from its filtered value; or taken over too late to
-//! finish), and most of the others only the overshoot bound (a run whose piston the law
+//! On the stick-slip plants without play and the realistic preset the Sse and limit-cycle
+//! bounds of issue 16 hold on all 432 runs, and 423 of them meet the overshoot bound too
+//! (0.3 % of the step, under one count on steps of 1 mm and less). The 9 left overshoot on
+//! the 100 mm steps down (5) and on the 10 mm steps (2 up, 2 down): the law's own approach
+//! carries the piston past before it first sticks, or before it comes within the governor's
+//! range.
+//!
+//! On the plants without friction or play no run that met the bounds without the logic
+//! loses them, and 334 of 384 meet all three (47 and 46 of 48 on the 100 mm steps up and
+//! down, 45 and 46 on the 10 mm steps, 39 and 37 on the 1 mm steps, 37 and 37 on the 0.1 mm
+//! steps). Of the 50 runs left, 42 overshoot on the 1 and 0.1 mm steps (23 of those first
+//! after u was held): with a 30 % gain excess and two samples of delay at alpha 0.90 the
+//! law itself overshoots by several counts on arrival (its limit cycle across the
+//! setpoint's count after that is frozen by the dither hold), at 0.95 the dither passes the
+//! setpoint within its first cycles; on the other plants a piston frozen at rest still
+//! drifts a count past now and then (the back-off is 0.75 bands' worth at the model's gain,
+//! half a count's worth at a 30 % gain shortfall). The two plants with a 30 % gain excess
+//! and two samples of delay keep 28 and 25 of their 48 runs, with a worst peak-to-peak of
+//! 0.10 mm and a worst overshoot of 50 % of the step.
+//!
+//! On play without friction 269 of 384 runs meet all three bounds: 43 and 35 of 48 on the
+//! 100 mm steps up and down, 36 and 31 on the 10 mm steps, 32 and 34 on the 1 mm steps, 30
+//! and 28 on the 0.1 mm steps; per plant 29 to 43 of 48 (the two with a 30 % gain excess
+//! and two samples of delay 37 and 43). Of the 115 runs left, 40 miss the limit-cycle bound
+//! (cycles not taken over, among them the law's fast cycle on two plants with a 30 % gain
+//! excess and two samples of delay at the reduced-order observer, whose input, on the
+//! samples the decisions see, lies at most about 4 stuck inputs from its filtered value; or
+//! taken over too late to finish), and 112 the overshoot bound (a run whose piston the law
 //! held at rest before the step, the play not yet measured, takes the step under the law,
 //! which overshoots through the play before the creep takes its cycle over; at alpha 0.99
-//! the law's slow ramp inside the play looks like sticking, and pulses act on a piston
-//! that only looks stuck). Measured and rejected, before [`FREE_CYCLE_INPUT`]: the
-//! one-sided approach's stage that the
-//! piston does not follow, on a piston never seen stuck and the play not measured, going
-//! on by the creep's ramp across the play instead of the law (268 runs on this class, but
-//! 268 with stick-slip and play, from 269: a breakaway under the ramp, not a jump in one
-//! sample, slid the piston past); that with a creep also handing a piston that moves
-//! further than the valve's travel can take it at the largest gain to the law (241 and
-//! 267); a faster ramp across the rest of the play after it was measured from a drifted
-//! hold ([`SHOWN_SHARE`] 0.75 or 1) or a smaller [`PLAY_MARGIN`] (0.1 or 0): the same
-//! counts (the runs it would reach, on the 100 mm steps, still do not finish in time).
-//! On the 8 plants with play and no friction no run ends further off than with the logic
-//! before the creep: the worst |Sse| is 0.011 to 0.55 mm (0.39 mm at most before
-//! [`FREE_CYCLE_INPUT`]; 0.09 to 0.60 mm before the fast cycle's take-over; 0.08 to
-//! 0.17 mm with issue 6's law, whose cycle spans a peak-to-peak of 0.58 to 2.79 mm) and
-//! the mean 0.001 to 0.038 mm (before the hand-back
-//! for good, up to 7 mm and 0.16 mm, with as many runs within the bounds). Under measurement noise of a count (the noise test on the
-//! family) 306 of its 396 runs meet the Sse bound, against 308 before the fast cycle's
-//! take-over: on the plant with a 30 % gain excess, no dead band and two samples of delay
-//! 8 of its 12 instead of 10, runs whose law still cycles through the play at the end with
-//! or without the take-over (under noise the creep gives way once the piston rests), so
-//! that their mean over the last 2 s falls within a count or not by the cycle's phase; the
-//! plants without play keep their counts. On the 8 stick-slip plants with play
-//! the worst |Sse| is a count except 0.05 and 0.59 mm on two plants with +30 % gain and
-//! two samples of delay (2.09 and 2.15 mm before the hand-back, 0.05 mm with issue 6's
-//! law), for as many runs within all three bounds (1158 of 1584). Measured and rejected:
-//! the hand-back when any turned piston is carried more than 1, 2 or 4 mm away (1066, 1111
-//! and 1144 runs; it also hands back pistons free of friction that the turn would have
-//! brought in); a faster turn across the play, 0.07 to 0.2 units a sample (1114 to 1150
-//! runs, and runs still ending up to 2.7 mm off at 0.07); not taking the law's cycle over on
-//! a piston pulses were used on (1127); the hand-back for good also when a turned piston
-//! sticks, which leaves no run 0.59 mm off but loses one run with stick-slip and play (1157:
-//! 267 there). Variants measured and rejected: freezing u when
-//! the cycle is detected and starting from the rest (the valve is left wherever the law's
-//! last push put it, up to 0.9 mm off; 53 runs); a creep whose lag assumes the largest gain
-//! throughout, without judging the plant's gain from the motion (too slow to finish: 47);
-//! measuring the play from every hold, also the law's own (206 to 216 runs on this class,
-//! but the measurement changes the state at the step on the plants without play, 2 to 5 of
-//! their runs lost, and on the stick-slip plants without play, whose first hold may come
-//! before any sticking shows, 12 to 27 lost); creep speeds of 0.005, 0.02 and 0.04 (1130,
-//! 1142 and 1142 runs of the family, against 1158 with 0.01); a turning rest of 30, 40, 60,
-//! 80 or 200 samples before a piston counts as stuck (1108, 1140, 1145, 1147 and 1149 runs,
-//! against 1150 with 120, measured before the last change, the re-aimed play measurement). A play inverse inside the law's loop would
-//! be undone by the disturbance estimate (an argument, not a measurement: with the inverse
-//! the valve follows the law's input, the input the observer sees differs from it by the
-//! play's half-width on the side of the last motion, and at each reversal the estimate has
-//! to swing by the whole width of the play, which the law's input, and now the valve,
-//! follows; without the inverse the valve stands still through the same swing).
+//! the law's slow ramp inside the play looks like sticking, and pulses act on a piston that
+//! only looks stuck). The worst |Sse| on these 8 plants is 0.011 to 0.46 mm and the mean
+//! 0.001 to 0.032 mm (issue 6's law, never resting there: 0.08 to 0.17 mm, its cycle
+//! spanning a peak-to-peak of 0.58 to 2.79 mm).
+//!
+//! On the plants with friction and play 289 of 384 runs meet all three bounds: 43 and 40 of
+//! 48 on the 100 mm steps up and down, 35 and 33 on the 10 mm steps, 35 and 31 on the 1 mm
+//! steps, 42 and 30 on the 0.1 mm steps. The play inverse makes the pulses work once the
+//! play is learned, the counter-pulses keep the first series after a step, which does not
+//! know the play yet, from ratcheting the valve, the creep takes the law's cycles over, and
+//! the approach governor of a piston known to stick stays armed through a breakaway. All 95
+//! runs left overshoot (51 of them first after u was held; 1 misses the Sse bound too, 2
+//! the limit-cycle bound). The worst |Sse| is a count on every plant but one, 0.59 mm with
+//! a 30 % gain excess, a dead band and two samples of delay (0.05 mm with issue 6's law);
+//! the two plants with a 30 % gain excess and two samples of delay end runs with a
+//! peak-to-peak of up to 0.57 and 2.40 mm.
+//!
+//! Under measurement noise of a count (the noise test on the family: steps of 1 and 0.1 mm
+//! up, 396 runs) 313 runs meet the Sse bound (248 without the logic) and u's peak-to-peak
+//! is at most the plain law's in 258 (none without); on the plants with play and no
+//! friction u carries the noise in all but one run.
 
 mod approach;
 mod creep;

@@ -63,6 +63,15 @@
 //! brakes the piston a pulse set moving, so it is kept below the pulse (a full one loses
 //! runs on the plants with play and no friction, and on a dead band).
 //!
+//! Measured by `core/tests/hunting.rs` when the creep was added: on the plants with
+//! friction and play 248 of 384 runs met all three bounds without the creep (35 without the
+//! logic, 230 with plain pulses in the first series after a step), and the creep, taking
+//! over the law's cycles there, raised that to 268 (its friction tests hand the piston
+//! back: without the test of a piston resting while u turns it, 238). On the plants without
+//! play the counter-pulses left as many runs within the bounds, with a slightly larger mean
+//! error (a pulse that set the piston moving is braked by its counter-pulse, so the
+//! amplitudes end a little larger).
+//!
 //! [`FIRST_STUCK_FACTOR`]: super::FIRST_STUCK_FACTOR
 //! [`HOLD_FACTOR`]: super::HOLD_FACTOR
 
