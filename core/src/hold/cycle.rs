@@ -30,6 +30,22 @@
 //! piston rests), so that their mean over the last 2 s falls within a count or not by the
 //! cycle's phase; the plants without play keep their counts.
 //!
+//! The samples that test sees are those where the piston is judged at rest or near it:
+//! with the cycle's curvature taken for noise, the rest is judged on the filtered position,
+//! whose reversals fall a quarter of a period after the measurement's, where u crosses its
+//! mean (in a traced run without the test below, 100 mm up on the plant without dead band,
+//! reduced-order observer, alpha 0.95: u swings from 109 to 174 units with a period of 18
+//! samples, but lies within 18 units of its filtered value on those samples, under
+//! [`FAST_CYCLE_INPUT`]'s 23). What shows the cycle there is the lag of the filter itself:
+//! at a reversal of the judged motion the measurement has already moved back by most of the
+//! swing, 0.2-0.25 mm from the filtered position, where a count of measurement noise leaves
+//! it a few counts from it (the sum of 12 uniforms is bounded at six sigma) and the law's
+//! approach reverses only once it has slowed down. So at each reversal (rare: the short
+//! path of a piston moving on the same way has no test) the cycle is taken over the same
+//! way when the measurement lies more than [`FAST_LEAD`] bands from its filtered value,
+//! under the conditions of the test above but the input's swing
+//! ([`HoldState::fast_reversal`]).
+//!
 //! [`ARRIVE_SAMPLES`]: super::ARRIVE_SAMPLES
 
 use super::creep::{CREEP_GIVEN_UP, SETTLING, TURNING};
@@ -62,6 +78,16 @@ pub const FREE_CYCLE_INPUT: f64 = 0.5;
 /// the valve's range. Measured there: 1228, 1234 and 1235 runs of the family within the bounds at 7.5, 7 and
 /// 6.5 (1202 without the fast cycle's take-over), 1210 at 10 and none gained from 15 on.
 pub const FAST_CYCLE_INPUT: f64 = 7.0;
+/// How far the measured position must lie from its filtered value ([`POSITION_FILTER`]), in
+/// bands, at a reversal of the judged motion, for the law's motion near the setpoint to count
+/// as its fast cycle through play (see the module doc). Measured by `core/tests/hunting.rs`
+/// (1290 runs of the family within the bounds without it): 1302 runs (281 with play and no
+/// friction, from 269) at 10, 12, 15, 18 and 20 bands, 1291 at 25; but the noise runs
+/// within the Sse bound are 304, 310, 313, 312 and 312 (313 before): only 15 keeps them.
+/// Testing the input's swing there as well ([`FAST_CYCLE_INPUT`]) changes no run.
+///
+/// [`POSITION_FILTER`]: super::POSITION_FILTER
+pub const FAST_LEAD: f64 = 15.0;
 /// The fewest samples the mean input of a fast cycle is taken over (a few of its periods).
 pub const FAST_WINDOW: u16 = 100;
 /// Distance from the setpoint, in bands, within which the limit cycle is taken over.
@@ -134,6 +160,23 @@ impl HoldState {
             && self.phase >= CYCLE_WAIT
             && (setpoint - self.position).abs() <= CREEP_RANGE * config.band
             && swing.abs() > FAST_CYCLE_INPUT * config.stuck_input
+    }
+
+    /// Whether a reversal of the judged motion (at `position`, the measurement) is one of
+    /// the law's fast cycle through play: the conditions of [`Self::fast_cycle`] (long after
+    /// the setpoint moved, the inputs summed over at least [`FAST_WINDOW`] samples, the
+    /// governor not armed, no dither cycle under way, the filtered position near the
+    /// setpoint, the play not measured), but, instead of the input's swing, the measurement
+    /// more than [`FAST_LEAD`] bands from the filtered position.
+    #[cold]
+    pub(super) fn fast_reversal(&self, config: &HoldConfig, setpoint: f64, position: f64) -> bool {
+        self.play <= 0.0
+            && self.phase >= CYCLE_WAIT
+            && self.summed() >= FAST_WINDOW
+            && self.direction == 0
+            && self.cycle == 0
+            && (setpoint - self.position).abs() <= CREEP_RANGE * config.band
+            && (position - self.position).abs() > FAST_LEAD * config.band
     }
 
     /// Takes the law's limit cycle over: u goes on the way the law has turned it, across

@@ -79,9 +79,10 @@ impl HoldState {
         // Tracking a piston that moved this sample and the one before: it was not stuck
         // (no rest of even [`QUIET_SAMPLES`]), and nothing is decided but the new rest.
         // `rest_setpoint` stays the step's: a setpoint moved meanwhile is seen, and the
-        // count since the step restarted, by the decisions at the next sample they take.
-        if moved && self.still == 0 && self.mode == HoldMode::Track {
-            self.last_motion = if here > self.anchor { 1 } else { -1 };
+        // count since the step restarted, by the decisions at the next sample they take. A
+        // reversal of the motion goes to the decisions too (the fast cycle's test).
+        let motion = if here > self.anchor { 1 } else { -1 };
+        if moved && self.still == 0 && self.mode == HoldMode::Track && motion == self.last_motion {
             self.anchor = here;
             self.rest_u = last_u;
             self.phase = self.phase.saturating_add(1);
@@ -139,7 +140,9 @@ impl HoldState {
             }
         }
         if moved {
-            self.last_motion = if here > self.anchor { 1 } else { -1 };
+            let motion = if here > self.anchor { 1 } else { -1 };
+            let reversed = motion != self.last_motion;
+            self.last_motion = motion;
             self.anchor = here;
             self.still = 0;
             // A setpoint that moved while the piston was moving (the short path above
@@ -158,6 +161,9 @@ impl HoldState {
             }
             if self.mode == HoldMode::Track && !was_stuck {
                 self.phase = self.phase.saturating_add(1);
+                if reversed && self.fast_reversal(config, setpoint, position) {
+                    return self.take_cycle(setpoint, last_u, true);
+                }
                 return self.govern(config, setpoint, position, u);
             }
         } else {

@@ -164,7 +164,8 @@ pub use creep::{
     SHOWN_SHARE, TURN_GUARD, TURN_REST,
 };
 pub use cycle::{
-    CREEP_RANGE, CYCLE_INPUT, CYCLE_WAIT, FAST_CYCLE_INPUT, FAST_WINDOW, FREE_CYCLE_INPUT,
+    CREEP_RANGE, CYCLE_INPUT, CYCLE_WAIT, FAST_CYCLE_INPUT, FAST_LEAD, FAST_WINDOW,
+    FREE_CYCLE_INPUT,
 };
 pub use fields::{HoldFields, HoldStateError};
 pub use freeze::{

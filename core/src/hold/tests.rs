@@ -323,3 +323,35 @@ fn a_setpoint_change_while_the_piston_moves_restarts_the_count_since_the_step() 
     assert_eq!(state.summed(), 1);
     assert_eq!(state.held_u, u);
 }
+
+#[test]
+fn a_reversal_far_from_the_filtered_position_is_the_fast_cycle() {
+    let config = HoldConfig::new(0.01, 0.596);
+    let mut state = HoldState::AT_REST;
+    state.play = 0.0;
+    state.direction = 0;
+    state.cycle = 0;
+    state.position = 10.0;
+    state.held_u = 1000.0 * 16.0;
+    state.phase = 1000 + u32::from(FAST_WINDOW);
+    state.cycle_start = 1000;
+    let lead = FAST_LEAD * config.band;
+    assert!(state.fast_reversal(&config, 10.0, 10.0 + 1.5 * lead));
+    assert!(state.fast_reversal(&config, 10.0, 10.0 - 1.5 * lead));
+    // Within the lead (a count of noise), or the play measured: not the fast cycle.
+    assert!(!state.fast_reversal(&config, 10.0, 10.0 + 0.5 * lead));
+    state.play = 1.0;
+    assert!(!state.fast_reversal(&config, 10.0, 10.0 + 1.5 * lead));
+    state.play = 0.0;
+    // Too soon after the setpoint moved, the governor armed, or far from the setpoint.
+    state.phase = CYCLE_WAIT - 1;
+    assert!(!state.fast_reversal(&config, 10.0, 10.0 + 1.5 * lead));
+    state.phase = 1000 + u32::from(FAST_WINDOW);
+    state.direction = 1;
+    assert!(!state.fast_reversal(&config, 10.0, 10.0 + 1.5 * lead));
+    state.direction = 0;
+    assert!(!state.fast_reversal(&config, 11.0, 10.0 + 1.5 * lead));
+    // The sum's count wrapped: no mean to freeze at.
+    state.phase += 1 << 16;
+    assert!(!state.fast_reversal(&config, 10.0, 10.0 + 1.5 * lead));
+}
