@@ -44,9 +44,14 @@
 //! path of a piston moving on the same way has no test) the cycle is taken over the same
 //! way when the measurement lies more than [`FAST_LEAD`] bands from its filtered value,
 //! under the conditions of the test above but the input's swing
-//! ([`HoldState::fast_reversal`]).
+//! ([`HoldState::fast_reversal`]). The test is taken only while the rest is judged on the
+//! filtered position (the measurement noisy, see [`NOISY_LEVEL`]), whose lag it reads: on
+//! the raw measurement a reversal shows no such lead (taken there as well, it changes no
+//! noise-free run and costs a noise run). And only while the inputs have been summed over at
+//! most [`FAST_SPAN`] samples: a mean over a longer sum is not the cycle's.
 //!
 //! [`ARRIVE_SAMPLES`]: super::ARRIVE_SAMPLES
+//! [`NOISY_LEVEL`]: super::NOISY_LEVEL
 
 use super::creep::{CREEP_GIVEN_UP, SETTLING, TURNING};
 use super::{HoldConfig, HoldMode, HoldState, NOISE_FLOOR, SETTLE_SAMPLES};
@@ -82,12 +87,29 @@ pub const FAST_CYCLE_INPUT: f64 = 7.0;
 /// bands, at a reversal of the judged motion, for the law's motion near the setpoint to count
 /// as its fast cycle through play (see the module doc). Measured by `core/tests/hunting.rs`
 /// (1290 runs of the family within the bounds without it): 1302 runs (281 with play and no
-/// friction, from 269) at 10, 12, 15, 18 and 20 bands, 1291 at 25; but the noise runs
-/// within the Sse bound are 304, 310, 313, 312 and 312 (313 before): only 15 keeps them.
-/// Testing the input's swing there as well ([`FAST_CYCLE_INPUT`]) changes no run.
+/// friction, from 269) at 10, 12, 15, 18 and 20 bands, 1291 at 25. With the test taken only
+/// on the filtered position and over at most [`FAST_SPAN`] samples (on the day's hold logic,
+/// 1315 runs without the test, 1327 with it, 281 with play and no friction), the noise runs
+/// within the Sse bound are 310, 313, 312, 315, 315, 311, 311 and 312 at 10, 12, 13, 14, 15,
+/// 16, 18 and 20 bands (313 without the test; 1326 runs of the family at 20, 1327 at the
+/// others): the noise runs it changes are those of the plants without friction with play,
+/// which cycle under noise by 0.5 to 3 mm with or without the test, and meet the Sse bound or
+/// not by the cycle's phase over the last 2 s. Testing the input's swing there as well
+/// ([`FAST_CYCLE_INPUT`]) changes no run.
 ///
 /// [`POSITION_FILTER`]: super::POSITION_FILTER
 pub const FAST_LEAD: f64 = 15.0;
+/// The most samples the mean input of a fast cycle caught at a reversal
+/// ([`HoldState::fast_reversal`]) is taken over: a sum begun long before (the creep's wait,
+/// a slow approach at alpha 0.99) holds inputs of the approach, not of the cycle, and u
+/// frozen at its mean drives the piston millimetres away, which the creep under noise, giving
+/// way to the law, does not bring back. In the noise-free runs of `core/tests/hunting.rs` the
+/// cycle is caught after 100 to 145 summed samples; under noise also after some 600 and 3000
+/// (two runs there 0.26 and 0.49 mm off after 4 s of drift at the frozen input). The noise
+/// runs within the Sse bound (with [`FAST_LEAD`] 15): 312, 312, 315, 315, 314, 314 and 313 at
+/// 150, 250, 400, 500, 800, 1000 and 1500 (312 without the bound); the runs of the family
+/// within the bounds 1327 at each.
+pub const FAST_SPAN: u16 = 500;
 /// The fewest samples the mean input of a fast cycle is taken over (a few of its periods).
 pub const FAST_WINDOW: u16 = 100;
 /// Distance from the setpoint, in bands, within which the limit cycle is taken over.
@@ -167,12 +189,14 @@ impl HoldState {
     /// the setpoint moved, the inputs summed over at least [`FAST_WINDOW`] samples, the
     /// governor not armed, no dither cycle under way, the filtered position near the
     /// setpoint, the play not measured), but, instead of the input's swing, the measurement
-    /// more than [`FAST_LEAD`] bands from the filtered position.
+    /// more than [`FAST_LEAD`] bands from the filtered position, and the inputs summed over
+    /// at most [`FAST_SPAN`] samples. (Taken only while the measurement is judged noisy.)
     #[cold]
     pub(super) fn fast_reversal(&self, config: &HoldConfig, setpoint: f64, position: f64) -> bool {
         self.play <= 0.0
             && self.phase >= CYCLE_WAIT
             && self.summed() >= FAST_WINDOW
+            && self.summed() <= FAST_SPAN
             && self.direction == 0
             && self.cycle == 0
             && (setpoint - self.position).abs() <= CREEP_RANGE * config.band

@@ -161,7 +161,8 @@ impl HoldState {
             }
             if self.mode == HoldMode::Track && !was_stuck {
                 self.phase = self.phase.saturating_add(1);
-                if reversed && self.fast_reversal(config, setpoint, position) {
+                // (The fast cycle's lead is that of the filtered position: judged on it only.)
+                if reversed && noisy && self.fast_reversal(config, setpoint, position) {
                     return self.take_cycle(setpoint, last_u, true);
                 }
                 return self.govern(config, setpoint, position, u);

@@ -351,6 +351,12 @@ fn a_reversal_far_from_the_filtered_position_is_the_fast_cycle() {
     assert!(!state.fast_reversal(&config, 10.0, 10.0 + 1.5 * lead));
     state.direction = 0;
     assert!(!state.fast_reversal(&config, 11.0, 10.0 + 1.5 * lead));
+    // A sum longer than FAST_SPAN: its mean is not the cycle's.
+    state.phase = 1000 + u32::from(FAST_SPAN);
+    assert!(state.fast_reversal(&config, 10.0, 10.0 + 1.5 * lead));
+    state.phase += 1;
+    assert!(!state.fast_reversal(&config, 10.0, 10.0 + 1.5 * lead));
+    state.phase = 1000 + u32::from(FAST_WINDOW);
     // The sum's count wrapped: no mean to freeze at.
     state.phase += 1 << 16;
     assert!(!state.fast_reversal(&config, 10.0, 10.0 + 1.5 * lead));
