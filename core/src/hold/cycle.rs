@@ -47,7 +47,7 @@
 //! ([`HoldState::fast_reversal`]). The test is taken only while the rest is judged on the
 //! filtered position (the measurement noisy, see [`NOISY_LEVEL`]), whose lag it reads: on
 //! the raw measurement a reversal shows no such lead (taken there as well, it changes no
-//! noise-free run and costs a noise run). And only while the inputs have been summed over at
+//! noise-free run and costs a noise run: 314 within the Sse bound, 315 without). And only while the inputs have been summed over at
 //! most [`FAST_SPAN`] samples: a mean over a longer sum is not the cycle's.
 //!
 //! [`ARRIVE_SAMPLES`]: super::ARRIVE_SAMPLES
@@ -103,12 +103,13 @@ pub const FAST_LEAD: f64 = 15.0;
 /// ([`HoldState::fast_reversal`]) is taken over: a sum begun long before (the creep's wait,
 /// a slow approach at alpha 0.99) holds inputs of the approach, not of the cycle, and u
 /// frozen at its mean drives the piston millimetres away, which the creep under noise, giving
-/// way to the law, does not bring back. In the noise-free runs of `core/tests/hunting.rs` the
-/// cycle is caught after 100 to 145 summed samples; under noise also after some 600 and 3000
-/// (two runs there 0.26 and 0.49 mm off after 4 s of drift at the frozen input). The noise
-/// runs within the Sse bound (with [`FAST_LEAD`] 15): 312, 312, 315, 315, 314, 314 and 313 at
-/// 150, 250, 400, 500, 800, 1000 and 1500 (312 without the bound); the runs of the family
-/// within the bounds 1327 at each.
+/// way to the law, does not bring back. In the noise-free runs of `core/tests/hunting.rs` on
+/// the plants with play and no friction the cycle is caught after 100 to 145 summed samples;
+/// under noise also after some 600 and 3000 (two runs there 0.26 and 0.49 mm off after 4 s
+/// of drift at the frozen input). The noise runs within the Sse bound (with [`FAST_LEAD`]
+/// 15): 312, 313, 312, 313, 315, 315, 314, 314 and 313 at 150, 200, 250, 300, 400, 500, 800,
+/// 1000 and 1500 (312 without the bound); the runs of the family within the bounds 1327 at
+/// each.
 pub const FAST_SPAN: u16 = 500;
 /// The fewest samples the mean input of a fast cycle is taken over (a few of its periods).
 pub const FAST_WINDOW: u16 = 100;
