@@ -99,8 +99,8 @@ pub const FAST_CYCLE_INPUT: f64 = 7.0;
 ///
 /// [`POSITION_FILTER`]: super::POSITION_FILTER
 pub const FAST_LEAD: f64 = 15.0;
-/// The most samples the mean input of a fast cycle caught at a reversal
-/// ([`HoldState::fast_reversal`]) is taken over: a sum begun long before (the creep's wait,
+/// The most samples the mean input of a fast cycle caught at a reversal of the judged
+/// motion (see the module doc) is taken over: a sum begun long before (the creep's wait,
 /// a slow approach at alpha 0.99) holds inputs of the approach, not of the cycle, and u
 /// frozen at its mean drives the piston millimetres away, which the creep under noise, giving
 /// way to the law, does not bring back. In the noise-free runs of `core/tests/hunting.rs` on
