@@ -86,8 +86,8 @@
 //!
 //! **Limits** (measured by `core/tests/hunting.rs`, which prints a breakdown per class of
 //! plant, step and direction; what each mechanism gained when it was added, and the
-//! variants measured and rejected, are in its module's doc). Over the family 1315 of 1584
-//! runs meet all three bounds (388 without the logic): 334, 375, 48, 269 and 289 of the
+//! variants measured and rejected, are in its module's doc). Over the family 1327 of 1584
+//! runs meet all three bounds (388 without the logic): 334, 375, 48, 281 and 289 of the
 //! runs without friction or play, stick-slip without play, the realistic preset, play
 //! without friction, and stick-slip with play (263, 61, 11, 18 and 35 without the logic).
 //!
@@ -111,19 +111,18 @@
 //! and two samples of delay keep 28 and 25 of their 48 runs, with a worst peak-to-peak of
 //! 0.10 mm and a worst overshoot of 50 % of the step.
 //!
-//! On play without friction 269 of 384 runs meet all three bounds: 43 and 35 of 48 on the
-//! 100 mm steps up and down, 36 and 31 on the 10 mm steps, 32 and 34 on the 1 mm steps, 30
-//! and 28 on the 0.1 mm steps; per plant 29 to 43 of 48 (the two with a 30 % gain excess
-//! and two samples of delay 37 and 43). Of the 115 runs left, 40 miss the limit-cycle bound
-//! (cycles not taken over, among them the law's fast cycle on two plants with a 30 % gain
-//! excess and two samples of delay at the reduced-order observer, whose input, on the
-//! samples the decisions see, lies at most about 4 stuck inputs from its filtered value; or
-//! taken over too late to finish), and 112 the overshoot bound (a run whose piston the law
+//! On play without friction 281 of 384 runs meet all three bounds: 44 and 37 of 48 on the
+//! 100 mm steps up and down, 37 and 34 on the 10 mm steps, 33 and 36 on the 1 mm steps, 31
+//! and 29 on the 0.1 mm steps; per plant 29 to 47 of 48 (the two with a 30 % gain excess
+//! and two samples of delay 45 and 47, their law's fast cycle caught at the reversals, see
+//! `hold/cycle.rs`). Of the 103 runs left, 28 miss the limit-cycle bound (cycles not taken
+//! over, mostly alpha 0.99's slow ones, or taken over too late to finish), and 100 the
+//! overshoot bound (a run whose piston the law
 //! held at rest before the step, the play not yet measured, takes the step under the law,
 //! which overshoots through the play before the creep takes its cycle over; at alpha 0.99
 //! the law's slow ramp inside the play looks like sticking, and pulses act on a piston that
-//! only looks stuck). The worst |Sse| on these 8 plants is 0.011 to 0.46 mm and the mean
-//! 0.001 to 0.032 mm (issue 6's law, never resting there: 0.08 to 0.17 mm, its cycle
+//! only looks stuck). The worst |Sse| on these 8 plants is 0.010 to 0.46 mm and the mean
+//! 0.0002 to 0.032 mm (issue 6's law, never resting there: 0.08 to 0.17 mm, its cycle
 //! spanning a peak-to-peak of 0.58 to 2.79 mm).
 //!
 //! On the plants with friction and play 289 of 384 runs meet all three bounds: 43 and 40 of
@@ -139,7 +138,7 @@
 //! peak-to-peak of up to 0.57 and 2.40 mm.
 //!
 //! Under measurement noise of a count (the noise test on the family: steps of 1 and 0.1 mm
-//! up, 396 runs) 313 runs meet the Sse bound (248 without the logic) and u's peak-to-peak
+//! up, 396 runs) 315 runs meet the Sse bound (248 without the logic) and u's peak-to-peak
 //! is at most the plain law's in 258 (none without); on the plants with play and no
 //! friction u carries the noise in all but one run.
 
