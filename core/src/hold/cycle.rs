@@ -175,6 +175,16 @@ impl HoldState {
     /// than the law's noise takes it ([`FAST_CYCLE_INPUT`]).
     pub(super) fn fast_cycle(&self, config: &HoldConfig, setpoint: f64) -> bool {
         let swing = self.u_filtered - self.valve;
+        self.may_take_fast_cycle(config, setpoint)
+            && swing.abs() > FAST_CYCLE_INPUT * config.stuck_input
+    }
+
+    /// What both tests of the fast cycle ask first: the play not measured, no governor
+    /// armed and no dither cycle under way, the inputs summed over at least
+    /// [`FAST_WINDOW`] samples, long after the setpoint moved ([`CYCLE_WAIT`]), and the
+    /// filtered position near the setpoint ([`CREEP_RANGE`]).
+    #[inline]
+    fn may_take_fast_cycle(&self, config: &HoldConfig, setpoint: f64) -> bool {
         // (`play` is never below 0 nor NaN: `<= 0.0` is `== 0.0`, in one comparison.)
         self.play <= 0.0
             && self.direction == 0
@@ -182,7 +192,6 @@ impl HoldState {
             && self.summed() >= FAST_WINDOW
             && self.phase >= CYCLE_WAIT
             && (setpoint - self.position).abs() <= CREEP_RANGE * config.band
-            && swing.abs() > FAST_CYCLE_INPUT * config.stuck_input
     }
 
     /// Whether a reversal of the judged motion (at `position`, the measurement) is one of
@@ -194,13 +203,8 @@ impl HoldState {
     /// at most [`FAST_SPAN`] samples. (Taken only while the measurement is judged noisy.)
     #[cold]
     pub(super) fn fast_reversal(&self, config: &HoldConfig, setpoint: f64, position: f64) -> bool {
-        self.play <= 0.0
-            && self.phase >= CYCLE_WAIT
-            && self.summed() >= FAST_WINDOW
+        self.may_take_fast_cycle(config, setpoint)
             && self.summed() <= FAST_SPAN
-            && self.direction == 0
-            && self.cycle == 0
-            && (setpoint - self.position).abs() <= CREEP_RANGE * config.band
             && (position - self.position).abs() > FAST_LEAD * config.band
     }
 

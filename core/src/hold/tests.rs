@@ -96,11 +96,6 @@ fn a_dither_is_frozen_at_the_mean_input_of_two_agreeing_cycles() {
     assert_eq!(sample(&mut state, 10.1, 12.0), held);
 }
 
-/// A free piston frozen at rest on 10 mm, the setpoint moved to 11 mm: while the law
-/// asks for more, u is capped at the input that moves the piston by the step less
-/// [`SIDED_MARGIN`] bands at the family's largest gain, plus [`SIDED_GAIN`] times the
-/// input of the error left; a rest short of the setpoint with u on the cap starts the
-/// next stage from the cap.
 #[test]
 fn letting_go_to_the_law_restarts_the_sum_of_inputs() {
     let config = HoldConfig::new(0.01, 0.596);
@@ -149,6 +144,11 @@ fn the_sum_of_inputs_is_not_used_once_its_count_has_wrapped() {
     assert!(!state.fast_cycle(&config, 10.0));
 }
 
+/// A free piston frozen at rest on 10 mm, the setpoint moved to 11 mm: while the law
+/// asks for more, u is capped at the input that moves the piston by the step less
+/// [`SIDED_MARGIN`] bands at the family's largest gain, plus [`SIDED_GAIN`] times the
+/// input of the error left; a rest short of the setpoint with u on the cap starts the
+/// next stage from the cap.
 #[test]
 fn the_one_sided_approach_caps_u_and_goes_on_by_stages() {
     let config = HoldConfig::new(0.01, 0.596);
