@@ -211,6 +211,14 @@ pub const PLAY_MIN: f64 = 2.0;
 /// The play estimate that marks the play as measured and found below [`PLAY_MIN`] (or not
 /// yet found: the probe is under way).
 pub const PLAY_NONE: f32 = f32::MIN_POSITIVE;
+/// How far back, in bands' worth of input at the model's gain, u is stepped when a piston
+/// whose play was measured and found below [`PLAY_MIN`] ([`PLAY_NONE`]) passes the
+/// setpoint's count while crept: with no play to cross, turning it back by a ramp across
+/// the play overshoots the other way (the transport delay and the lag let the ramp run on
+/// before the piston shows the turn, a creep cycle of some 70 samples and 0.05 mm), so u
+/// steps back by this much and the piston is left to return, as after the play's
+/// measurement: held once it rests on the setpoint's count, crept on from where it rests.
+pub const FREE_BACK: f64 = 1.0;
 /// Samples a piston the creep brought onto the setpoint's count must rest there before it is
 /// held.
 pub const ARRIVE_SAMPLES: u32 = 30;
@@ -505,6 +513,12 @@ impl HoldState {
         let gain = config.gain.abs();
         if sub == CREEPING {
             if (position - setpoint) * s >= band {
+                if self.play == PLAY_NONE {
+                    self.held_u -= s * FREE_BACK * band * config.inv_gain.abs();
+                    self.direction = signed(RETURNING, -s);
+                    self.phase = 0;
+                    return self.held_u;
+                }
                 // Passed: u turns back across the play, and the piston comes in again from
                 // this side.
                 self.direction = signed(TURNING, -s);
