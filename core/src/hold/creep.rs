@@ -521,6 +521,8 @@ impl HoldState {
                 }
                 // Passed: u turns back across the play, and the piston comes in again from
                 // this side.
+                // Where the turn starts: a turn by less than [`PLAY_MIN`] finds no play.
+                self.rest_u = self.held_u;
                 self.direction = signed(TURNING, -s);
                 self.phase = 0;
                 self.pulse_start = (setpoint - position).abs();
@@ -600,6 +602,11 @@ impl HoldState {
                 self.phase = 0;
                 self.pulse_start = (setpoint - position).abs();
                 return self.held_u;
+            }
+            if sub == TURNING && self.play == 0.0 && (self.held_u - self.rest_u) * s < PLAY_MIN {
+                // Turned by less than the least play from where it passed the setpoint's
+                // count: no play to speak of (see [`FREE_BACK`]).
+                self.play = PLAY_NONE;
             }
             self.direction = signed(CREEPING, s);
             self.phase = 0;

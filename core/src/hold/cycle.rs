@@ -53,7 +53,7 @@
 //! [`ARRIVE_SAMPLES`]: super::ARRIVE_SAMPLES
 //! [`NOISY_LEVEL`]: super::NOISY_LEVEL
 
-use super::creep::{CREEP_GIVEN_UP, SETTLING, TURNING};
+use super::creep::{CREEP_GIVEN_UP, PLAY_MIN, SETTLING, TURNING};
 use super::{HoldConfig, HoldMode, HoldState, NOISE_FLOOR, SETTLE_SAMPLES};
 
 /// Samples after a setpoint change before the law's motion near it counts as a limit cycle
@@ -229,6 +229,9 @@ impl HoldState {
         self.cycle = 0;
         self.setpoint = setpoint;
         self.held_u = last_u;
+        // The turn is counted as begun at least the least play back: the law's input may
+        // already lie partway across the play, so that this turn measures nothing.
+        self.rest_u = last_u + f64::from(self.last_motion) * PLAY_MIN;
         self.direction = -TURNING * self.last_motion;
         self.phase = 0;
         // The distance the turn began at, for its guard.
