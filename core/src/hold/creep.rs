@@ -24,7 +24,8 @@
 //! times the model's gain), and at least the measured speed times the slow time constant.
 //! The creep aims [`CREEP_MARGIN`] bands short of the setpoint, stops on its count, and
 //! holds the piston there once it has rested [`ARRIVE_SAMPLES`]. A piston carried a band past
-//! is turned back across the play and brought in from the other side.
+//! is turned back across the play and brought in from the other side; on a piston with no
+//! play to speak of (see [`FREE_BACK`]) u steps back instead and the piston returns.
 //!
 //! The first arrival measures the play: u ramps back from the input the creep left
 //! ([`ENGAGE_RATE`]) until the piston moves a count; the input's travel is the play's width
@@ -109,7 +110,9 @@
 //! at one stuck input; on the plants without friction or play 329 against 324, though the
 //! two with a 30 % gain excess and two samples of delay then overshot by up to 92 and 340 %
 //! of the step and ended with a peak-to-peak of up to 0.10 mm, their law's approach taken
-//! for a cycle more often).
+//! for a cycle more often; the creep's own cycle on a piston without play, since stepped
+//! back instead, see [`FREE_BACK`]: 32 and 27 of their 48 runs, from 28 and 25, a worst
+//! peak-to-peak of 0.03 and 0.06 mm).
 //!
 //! **Measured.** On play without friction the creep brought 267 of 384 runs within all
 //! three bounds when [`FREE_CYCLE_INPUT`] was added (33 with the logic before the creep, 18
@@ -212,12 +215,37 @@ pub const PLAY_MIN: f64 = 2.0;
 /// yet found: the probe is under way).
 pub const PLAY_NONE: f32 = f32::MIN_POSITIVE;
 /// How far back, in bands' worth of input at the model's gain, u is stepped when a piston
-/// whose play was measured and found below [`PLAY_MIN`] ([`PLAY_NONE`]) passes the
-/// setpoint's count while crept: with no play to cross, turning it back by a ramp across
-/// the play overshoots the other way (the transport delay and the lag let the ramp run on
-/// before the piston shows the turn, a creep cycle of some 70 samples and 0.05 mm), so u
-/// steps back by this much and the piston is left to return, as after the play's
-/// measurement: held once it rests on the setpoint's count, crept on from where it rests.
+/// with no play to speak of ([`PLAY_NONE`]) passes the setpoint's count while crept.
+///
+/// On the plants without play with a 30 % gain excess and two samples of delay the law's
+/// own cycle after arrival (a period of some 15 samples, decaying) passes the take-over's
+/// test for a cycle through play ([`FREE_CYCLE_INPUT`]: the piston moves on past the
+/// setpoint while u has swung back). The creep then had no play to cross: each time the
+/// piston passed the setpoint's count, u ramped back across a play that is not there, and
+/// the transport delay and the lag let the ramp run on before the piston showed the turn,
+/// so the piston passed the other way (in a traced run, 100 mm down, reduced-order
+/// observer, alpha 0.90: a creep cycle of about 68 samples, u between 12.56 and 13.36, the
+/// piston between -0.03 and +0.04 mm of the setpoint, to the end). Positioning practice on
+/// a drive without backlash needs no one-sided approach: u steps back by this much and the
+/// piston is left to return, as after the play's measurement (held once it rests on the
+/// setpoint's count, crept on from where it rests). The play is known to be none once it
+/// was measured below [`PLAY_MIN`], or once a turn from a passed count turned the piston
+/// before u had moved by [`PLAY_MIN`] (through play the valve needs the play's width; the
+/// turn of the take-over itself does not count, u may then lie partway across the play
+/// already). Measured by `core/tests/hunting.rs` (1327 runs of the family within the
+/// bounds before, 334 without friction or play; those two plants 28 and 25 of 48, worst
+/// peak-to-peak 0.10 mm): with the step back only after a measured play 1331 (338; 30
+/// and 27), 1330 at 0 bands and 1331 at 2; with the short turn as a measurement as
+/// well 1333 (340; 32 and 27, worst peak-to-peak 0.03 and 0.06 mm), at a short turn's
+/// limit of 1.5 units the same, at 3 units 1322. Rejected: the piston left to the law for
+/// good on the pass (1326: the cycle's peak-to-peak under 0.02 mm, but the next step under
+/// the law overshoots by 8 %), u frozen there (1324), a creep on from the pass the other
+/// way (1325), the short turn counted from the take-over's turn as well (1289: 236 runs
+/// with play and no friction), any pass with the play not measured stepped back (1274:
+/// 248), and, in the take-over's test, a noise level under 0.5, 0.7 or 0.85 bands asked
+/// of the free piston (1287, 1309, 1322).
+///
+/// [`FREE_CYCLE_INPUT`]: super::FREE_CYCLE_INPUT
 pub const FREE_BACK: f64 = 1.0;
 /// Samples a piston the creep brought onto the setpoint's count must rest there before it is
 /// held.

@@ -86,8 +86,8 @@
 //!
 //! **Limits** (measured by `core/tests/hunting.rs`, which prints a breakdown per class of
 //! plant, step and direction; what each mechanism gained when it was added, and the
-//! variants measured and rejected, are in its module's doc). Over the family 1327 of 1584
-//! runs meet all three bounds (388 without the logic): 334, 375, 48, 281 and 289 of the
+//! variants measured and rejected, are in its module's doc). Over the family 1333 of 1584
+//! runs meet all three bounds (388 without the logic): 340, 375, 48, 281 and 289 of the
 //! runs without friction or play, stick-slip without play, the realistic preset, play
 //! without friction, and stick-slip with play (263, 61, 11, 18 and 35 without the logic).
 //!
@@ -99,17 +99,19 @@
 //! range.
 //!
 //! On the plants without friction or play no run that met the bounds without the logic
-//! loses them, and 334 of 384 meet all three (47 and 46 of 48 on the 100 mm steps up and
-//! down, 45 and 46 on the 10 mm steps, 39 and 37 on the 1 mm steps, 37 and 37 on the 0.1 mm
-//! steps). Of the 50 runs left, 42 overshoot on the 1 and 0.1 mm steps (23 of those first
+//! loses them, and 340 of 384 meet all three (48 and 47 of 48 on the 100 mm steps up and
+//! down, 45 and 46 on the 10 mm steps, 39 and 38 on the 1 mm steps, 38 and 39 on the 0.1 mm
+//! steps). Of the 44 runs left, 38 overshoot on the 1 and 0.1 mm steps (18 of those first
 //! after u was held): with a 30 % gain excess and two samples of delay at alpha 0.90 the
 //! law itself overshoots by several counts on arrival (its limit cycle across the
 //! setpoint's count after that is frozen by the dither hold), at 0.95 the dither passes the
 //! setpoint within its first cycles; on the other plants a piston frozen at rest still
 //! drifts a count past now and then (the back-off is 0.75 bands' worth at the model's gain,
 //! half a count's worth at a 30 % gain shortfall). The two plants with a 30 % gain excess
-//! and two samples of delay keep 28 and 25 of their 48 runs, with a worst peak-to-peak of
-//! 0.10 mm and a worst overshoot of 50 % of the step.
+//! and two samples of delay keep 32 and 27 of their 48 runs (17 and 19 without the logic),
+//! with a worst peak-to-peak of 0.03 and 0.06 mm and a worst overshoot of 20 % of the step
+//! (their law's decaying cycle is taken for one through play, and the creep that takes it
+//! over finds no play: see [`FREE_BACK`]).
 //!
 //! On play without friction 281 of 384 runs meet all three bounds: 44 and 37 of 48 on the
 //! 100 mm steps up and down, 37 and 34 on the 10 mm steps, 33 and 36 on the 1 mm steps, 31
