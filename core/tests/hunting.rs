@@ -257,7 +257,7 @@ const CLASSES: [&str; 5] = [
 /// The fewest runs per class of [`CLASSES`] that must meet all three bounds with the hold
 /// logic (of 384, 384, 48, 384 and 384 runs): what the logic achieves now. A change may
 /// raise these, never lower them.
-const MINIMUM_MET: [usize; 5] = [334, 375, 48, 281, 289];
+const MINIMUM_MET: [usize; 5] = [334, 375, 48, 281, 291];
 
 /// The index in [`CLASSES`] of a plant's class.
 fn class_of(plant: &FamilyPlant) -> usize {

@@ -219,6 +219,10 @@ pub const ARRIVE_SAMPLES: u32 = 30;
 pub const RETURN_SAMPLES: u32 = 100;
 /// A breakaway moves the piston by more than this multiple of its recent speed in a sample.
 pub const JUMP_FACTOR: f64 = 2.0;
+/// A piston known to stick, its play not measured, that the creep carries a band past the
+/// setpoint faster than this many bands a sample broke away: it is left to the law and the
+/// pulses rather than turned across the play.
+pub const PASS_SPEED: f64 = 2.0;
 /// Samples a piston may rest while u ramps to turn it before it counts as stuck (a piston
 /// free of friction turning under the ramp stays within a count for about 20).
 pub const TURN_REST: u32 = 120;
@@ -426,8 +430,13 @@ impl HoldState {
     /// piston free of friction.
     fn jumped(&self, config: &HoldConfig, position: f64) -> bool {
         let step = (position - self.last_position[1]).abs();
-        let speed = (position - self.position).abs() * POSITION_FILTER / (1.0 - POSITION_FILTER);
-        step > JUMP_BANDS * config.band && step > JUMP_FACTOR * speed
+        step > JUMP_BANDS * config.band && step > JUMP_FACTOR * self.speed(position)
+    }
+
+    /// The piston's recent speed, mm a sample, from the lag of the filtered position behind
+    /// the measurement `position`.
+    fn speed(&self, position: f64) -> f64 {
+        (position - self.position).abs() * POSITION_FILTER / (1.0 - POSITION_FILTER)
     }
 
     /// The piston broke away: it sticks, and is left to the law and the pulses.
@@ -504,6 +513,16 @@ impl HoldState {
         let s = if self.direction < 0 { -1.0 } else { 1.0 };
         let gain = config.gain.abs();
         if sub == CREEPING {
+            if (position - setpoint) * s >= band
+                && self.amplitude > 0.0
+                && self.play == 0.0
+                && self.speed(position) > PASS_SPEED * band
+            {
+                // Passed at speed, a piston known to stick whose play is not measured:
+                // it broke away, and a turn across the unknown play would carry it far
+                // (see "Creep"); left to the law and the pulses.
+                return self.sticks(config, u);
+            }
             if (position - setpoint) * s >= band {
                 // Passed: u turns back across the play, and the piston comes in again from
                 // this side.
