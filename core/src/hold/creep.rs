@@ -508,6 +508,9 @@ impl HoldState {
             return self.retarget(setpoint, position);
         }
         if self.phase > CREEP_TIMEOUT {
+            // A creep that could not bring the piston in leaves it to the law alone: pulses
+            // on a piston that only looked stuck kick it about the setpoint (see "Creep").
+            self.amplitude = NO_PULSES;
             return self.give_up_creep(u);
         }
         let s = if self.direction < 0 { -1.0 } else { 1.0 };
