@@ -111,6 +111,36 @@
 //! of the step and ended with a peak-to-peak of up to 0.10 mm, their law's approach taken
 //! for a cycle more often).
 //!
+//! **Fail safe.** Two exits hand the piston back to the law rather than leave it far from
+//! the setpoint. A piston known to stick whose play is not measured, that the creep carries
+//! a band past the setpoint faster than [`PASS_SPEED`] bands a sample, broke away: it is left
+//! to the law and the pulses (marked as sticking) instead of being turned across the play.
+//! The turn, at [`ENGAGE_RATE`] across an unknown play, carried such a piston 2.7 mm away
+//! before it stuck, again at every take-over: in a traced run (0.1 mm down at alpha 0.90,
+//! full-order observer, a 30 % gain excess, a dead band and two samples of delay) the run
+//! ended 0.59 mm off its setpoint with a peak-to-peak of 2.4 mm; with the exit, that plant's
+//! worst |Sse| is 0.041 mm and its worst peak-to-peak 0.57 mm, and the family gains 2 runs
+//! (1329, all on the stick-slip plants with play: 291). A creep that times out
+//! ([`CREEP_TIMEOUT`]) leaves the piston to the law without pulses: a piston that the creep
+//! could not bring in within that time is one free of friction behind a play it
+//! underestimated, which pulses kick about the setpoint (in a traced run, 0.1 mm up at
+//! alpha 0.99 with a 30 % gain excess and no delay, the play measured at 2.6 units against
+//! 10, the creep timed out 35 s after the step and the pulses that followed left the run
+//! 0.46 mm off). The count is unchanged; the worst |Sse| of that plant is 0.22 mm, and the
+//! worst peak-to-peak with a 30 % gain shortfall and no delay or dead band 0.35 mm instead
+//! of 1.65. Measured and rejected for the first exit: the hand-back for good
+//! ([`TURN_GUARD`]) also for a piston whose play is not measured (1322 runs: pistons free of
+//! friction that only looked stuck are handed back too); the hand-back for good when a
+//! turned piston rests [`TURN_REST`] samples (1322), or when it sticks further than
+//! [`TURN_GUARD`] bands away (1326: a later series of pulses ends the hand-back, and the next
+//! take-over turns the piston away again); leaving every piston passed at speed to the law
+//! whatever is known of it (1311), or every piston known to stick whatever its speed (1320:
+//! 272 with play and no friction); a pass speed of 1, 1.5 or 3 bands a sample (1327, 1328
+//! and 1328 runs, the first two with 279 and 280 runs with play and no friction, the third
+//! leaving the 0.59 mm run as it was). For the second: pulses that carry the piston out of
+//! their range also given up (1316 runs, one ending 2.8 mm off); the creep's settling
+//! timeout without pulses as well (no run changes).
+//!
 //! **Measured.** On play without friction the creep brought 267 of 384 runs within all
 //! three bounds when [`FREE_CYCLE_INPUT`] was added (33 with the logic before the creep, 18
 //! without the logic; 184 before the fast cycle's take-over and the lower [`CYCLE_INPUT`],

@@ -86,8 +86,8 @@
 //!
 //! **Limits** (measured by `core/tests/hunting.rs`, which prints a breakdown per class of
 //! plant, step and direction; what each mechanism gained when it was added, and the
-//! variants measured and rejected, are in its module's doc). Over the family 1327 of 1584
-//! runs meet all three bounds (388 without the logic): 334, 375, 48, 281 and 289 of the
+//! variants measured and rejected, are in its module's doc). Over the family 1329 of 1584
+//! runs meet all three bounds (388 without the logic): 334, 375, 48, 281 and 291 of the
 //! runs without friction or play, stick-slip without play, the realistic preset, play
 //! without friction, and stick-slip with play (263, 61, 11, 18 and 35 without the logic).
 //!
@@ -121,21 +121,23 @@
 //! held at rest before the step, the play not yet measured, takes the step under the law,
 //! which overshoots through the play before the creep takes its cycle over; at alpha 0.99
 //! the law's slow ramp inside the play looks like sticking, and pulses act on a piston that
-//! only looks stuck). The worst |Sse| on these 8 plants is 0.010 to 0.46 mm and the mean
+//! only looks stuck). The worst |Sse| on these 8 plants is 0.010 to 0.39 mm and the mean
 //! 0.0002 to 0.032 mm (issue 6's law, never resting there: 0.08 to 0.17 mm, its cycle
 //! spanning a peak-to-peak of 0.58 to 2.79 mm).
 //!
-//! On the plants with friction and play 289 of 384 runs meet all three bounds: 43 and 40 of
+//! On the plants with friction and play 291 of 384 runs meet all three bounds: 42 and 40 of
 //! 48 on the 100 mm steps up and down, 35 and 33 on the 10 mm steps, 35 and 31 on the 1 mm
-//! steps, 42 and 30 on the 0.1 mm steps. The play inverse makes the pulses work once the
+//! steps, 43 and 32 on the 0.1 mm steps. The play inverse makes the pulses work once the
 //! play is learned, the counter-pulses keep the first series after a step, which does not
 //! know the play yet, from ratcheting the valve, the creep takes the law's cycles over, and
-//! the approach governor of a piston known to stick stays armed through a breakaway. All 95
-//! runs left overshoot (51 of them first after u was held; 1 misses the Sse bound too, 2
-//! the limit-cycle bound). The worst |Sse| is a count on every plant but one, 0.59 mm with
-//! a 30 % gain excess, a dead band and two samples of delay (0.05 mm with issue 6's law);
-//! the two plants with a 30 % gain excess and two samples of delay end runs with a
-//! peak-to-peak of up to 0.57 and 2.40 mm.
+//! the approach governor of a piston known to stick stays armed through a breakaway. All 93
+//! runs left overshoot (53 of them first after u was held; 2 miss the Sse bound too, 3 the
+//! limit-cycle bound). The worst |Sse| is a count on every plant but two with a 30 % gain
+//! excess and two samples of delay: 0.014 mm without a dead band, 0.041 mm with one (0.59
+//! mm before a creep that carries such a piston past the setpoint at speed left it to the
+//! law and the pulses, see `hold/creep.rs`; 0.05 mm with issue 6's law on both); those two
+//! plants end runs with a peak-to-peak of up to 0.95 and 0.57 mm, within their law's own
+//! (0.96 and 0.97 mm).
 //!
 //! Under measurement noise of a count (the noise test on the family: steps of 1 and 0.1 mm
 //! up, 396 runs) 315 runs meet the Sse bound (248 without the logic) and u's peak-to-peak
