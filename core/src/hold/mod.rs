@@ -86,8 +86,8 @@
 //!
 //! **Limits** (measured by `core/tests/hunting.rs`, which prints a breakdown per class of
 //! plant, step and direction; what each mechanism gained when it was added, and the
-//! variants measured and rejected, are in its module's doc). Over the family 1333 of 1584
-//! runs meet all three bounds (388 without the logic): 340, 375, 48, 281 and 289 of the
+//! variants measured and rejected, are in its module's doc). Over the family 1335 of 1584
+//! runs meet all three bounds (388 without the logic): 340, 375, 48, 281 and 291 of the
 //! runs without friction or play, stick-slip without play, the realistic preset, play
 //! without friction, and stick-slip with play (263, 61, 11, 18 and 35 without the logic).
 //!
