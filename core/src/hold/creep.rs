@@ -394,10 +394,7 @@ impl HoldState {
             // engaged towards the new setpoint: the crossing towards it measures the play,
             // as on arrival, and the piston is then crept in across the measured play (or on
             // at once, if the valve was engaged its way after all).
-            self.direction = signed(LEARNING, s);
-            self.rest_u = self.held_u;
-            self.play = PLAY_NONE;
-            return self.held_u;
+            return self.measure_play(s);
         }
         // From rest across the play as from a hold; a piston still moving is turned.
         let sub = if self.still >= QUIET_SAMPLES {
@@ -423,11 +420,18 @@ impl HoldState {
         let s = f64::from(self.direction);
         self.mode = HoldMode::Creep;
         self.amplitude = 0.0;
-        self.play = PLAY_NONE;
         self.setpoint = setpoint;
+        self.measure_play(s)
+    }
+
+    /// Starts the play's measurement: u crosses the play towards `towards` from where it
+    /// is (`rest_u`, the valve on the far edge), and the play is marked as measured (none
+    /// so far), so that the measurement is made once.
+    fn measure_play(&mut self, towards: f64) -> f64 {
+        self.direction = signed(LEARNING, towards);
         self.phase = 0;
-        self.direction = signed(LEARNING, s);
         self.rest_u = self.held_u;
+        self.play = PLAY_NONE;
         self.held_u
     }
 
@@ -481,13 +485,7 @@ impl HoldState {
         if self.play != 0.0 {
             return self.hold_here();
         }
-        self.direction = signed(LEARNING, -s);
-        self.phase = 0;
-        // Where the crossing starts, the valve on the edge towards `s`.
-        self.rest_u = self.held_u;
-        // Marks the play as measured (none so far): the measurement is made once.
-        self.play = PLAY_NONE;
-        self.held_u
+        self.measure_play(-s)
     }
 
     /// Whether the piston moved by more than [`JUMP_BANDS`] over the last sample, and by
